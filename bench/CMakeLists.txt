@@ -1,0 +1,1 @@
+# breach-bench (issue: timing and benchmark) is added here.

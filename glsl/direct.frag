@@ -1,0 +1,21 @@
+#version 450 core
+#include "frame_block.glsl"
+#include "shading.glsl"
+
+layout(location = 4) uniform vec4 u_baseColor;
+layout(location = 5) uniform float u_alphaCutoff;
+layout(location = 6) uniform uint u_materialFlags;
+layout(location = 7) uniform uint u_objectId;
+layout(binding = 0) uniform sampler2D u_baseColorTexture;
+
+in vec3 v_normal;
+in vec2 v_uv;
+layout(location = 0) out vec4 o_color;
+
+void main() {
+    vec4 base = u_baseColor;
+    if ((u_materialFlags & kMaterialTextured) != 0u) base *= texture(u_baseColorTexture, v_uv);
+    if ((u_materialFlags & kMaterialAlphaMask) != 0u && base.a < u_alphaCutoff) discard;
+    o_color = breachShade(base, v_normal, v_uv, u_materialFlags, u_objectId);
+    if ((u_materialFlags & kMaterialAlphaBlend) == 0u) o_color.a = 1.0;
+}

@@ -1,0 +1,43 @@
+// Scene source dispatch: file extension or the synthetic: prefix.
+#include "breach/assets/scene_source.h"
+
+#include "breach/assets/synthetic.h"
+
+#include <algorithm>
+
+namespace breach {
+
+namespace {
+bool endsWith(const std::string& s, const std::string& suffix) {
+    if (s.size() < suffix.size()) return false;
+    return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                      [](char a, char b) { return std::tolower((unsigned char)a) == std::tolower((unsigned char)b); });
+}
+} // namespace
+
+ImportResult loadScene(const std::string& spec, Scene& out) {
+    ImportResult r;
+    out = Scene{};
+    const std::string prefix = "synthetic:";
+    if (spec.rfind(prefix, 0) == 0) {
+        SyntheticParams p;
+        std::string why;
+        if (!parseSyntheticSpec(spec.substr(prefix.size()), p, why)) {
+            r.error = spec + ": " + why;
+            return r;
+        }
+        out = makeSyntheticScene(p);
+        r.ok = true;
+        return r;
+    }
+    if (endsWith(spec, ".gltf") || endsWith(spec, ".glb")) return importGltf(spec, out);
+    if (endsWith(spec, ".breach")) {
+        r.error = spec + ": package: the .breach package format comes with offline conditioning and is not "
+                         "readable by this build";
+        return r;
+    }
+    r.error = spec + ": scene: unknown scene type (expected .gltf, .glb, .breach or synthetic:objects=N,meshes=M)";
+    return r;
+}
+
+} // namespace breach

@@ -1,0 +1,56 @@
+// GL loading and the call counter behind glad's debug hooks.
+#include "breach/gl/loader.h"
+
+#include <atomic>
+#include <cstdarg>
+
+namespace breach::gl {
+namespace {
+std::atomic<uint64_t> g_calls{0};
+
+void countCall(const char*, GLADapiproc, int, ...) { g_calls.fetch_add(1, std::memory_order_relaxed); }
+// glad's default post hook calls glGetError after every call, a pipeline stall on real drivers; errors are
+// reported through KHR_debug instead (gl/debug.h).
+void noPostCall(void*, const char*, GLADapiproc, int, ...) {}
+} // namespace
+
+bool loadGL(GLADloadfunc getProc, std::string& why) {
+    int version = gladLoadGL(getProc);
+    if (version == 0) {
+        why = "could not load GL entry points";
+        return false;
+    }
+    gladSetGLPreCallback(countCall);
+    gladSetGLPostCallback(noPostCall);
+    int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+    if (major < 4 || (major == 4 && minor < 5)) {
+        why = "OpenGL 4.5 core is required, the context has " + std::to_string(major) + "." + std::to_string(minor);
+        return false;
+    }
+    return true;
+}
+
+uint64_t callCount() { return g_calls.load(std::memory_order_relaxed); }
+
+ContextInfo queryContextInfo() {
+    ContextInfo info;
+    auto str = [](GLenum e) {
+        const GLubyte* s = glGetString(e);
+        return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();
+    };
+    info.version = str(GL_VERSION);
+    info.renderer = str(GL_RENDERER);
+    info.vendor = str(GL_VENDOR);
+    info.glsl = str(GL_SHADING_LANGUAGE_VERSION);
+    glGetIntegerv(GL_MAJOR_VERSION, &info.major);
+    glGetIntegerv(GL_MINOR_VERSION, &info.minor);
+    GLint n = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i) {
+        const GLubyte* e = glGetStringi(GL_EXTENSIONS, GLuint(i));
+        if (e) info.extensions.insert(reinterpret_cast<const char*>(e));
+    }
+    return info;
+}
+
+} // namespace breach::gl

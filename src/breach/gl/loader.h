@@ -1,0 +1,28 @@
+// Loads GL entry points for the current context and counts every GL call made through them.
+// glad is generated with --debug, so each entry point runs a pre-call hook: the per-frame GL call count is a
+// product metric here (an indirect frame must not issue more calls as the object count grows).
+#pragma once
+
+#include "breach/gl/gl.h"
+
+#include <cstdint>
+#include <set>
+#include <string>
+
+namespace breach::gl {
+
+// Loads entry points through getProc; false when GL 4.5 core is not there.
+bool loadGL(GLADloadfunc getProc, std::string& why);
+
+// GL calls made so far through the loader (monotonic, this thread's context).
+uint64_t callCount();
+
+struct ContextInfo {
+    std::string version, renderer, vendor, glsl;
+    int major = 0, minor = 0;
+    std::set<std::string> extensions;
+    bool has(const std::string& ext) const { return extensions.count(ext) != 0; }
+};
+ContextInfo queryContextInfo();
+
+} // namespace breach::gl

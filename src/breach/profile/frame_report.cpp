@@ -1,0 +1,150 @@
+// Frame report JSON and text, with nearest-rank percentiles.
+#include "breach/profile/frame_report.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <unistd.h>
+
+namespace breach {
+
+Stat summarize(std::vector<double> v) {
+    Stat s;
+    if (v.empty()) return s;
+    std::sort(v.begin(), v.end());
+    auto rank = [&](double p) {
+        size_t k = size_t(std::ceil(p * double(v.size())));
+        return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+    };
+    s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    s.p95 = rank(0.95);
+    s.p99 = rank(0.99);
+    s.min = v.front();
+    s.max = v.back();
+    double sum = 0;
+    for (double x : v) sum += x;
+    s.mean = sum / double(v.size());
+    return s;
+}
+
+namespace {
+const char* kCpuFields[] = {"package", "upload", "cull", "submit", "cpu_total"};
+const char* kCounterFields[] = {"gl_calls", "draw_calls", "objects", "visible", "triangles"};
+
+double field(const FrameRecord& r, const std::string& f) {
+    if (f == "package") return r.cpu.package;
+    if (f == "upload") return r.cpu.upload;
+    if (f == "cull") return r.cpu.cull;
+    if (f == "submit") return r.cpu.submit;
+    if (f == "cpu_total") return r.cpu.cpuTotal;
+    if (f == "gl_calls") return double(r.counters.glCalls);
+    if (f == "draw_calls") return double(r.counters.drawCalls);
+    if (f == "objects") return double(r.counters.objects);
+    if (f == "visible") return double(r.counters.visible);
+    if (f == "triangles") return double(r.counters.triangles);
+    if (f.rfind("gpu.", 0) == 0) {
+        auto it = r.gpuMs.find(f.substr(4));
+        return it == r.gpuMs.end() ? 0.0 : it->second;
+    }
+    return 0.0;
+}
+
+std::set<std::string> gpuPasses(const std::vector<FrameRecord>& frames) {
+    std::set<std::string> s;
+    for (auto& f : frames)
+        for (auto& [k, v] : f.gpuMs) s.insert(k);
+    return s;
+}
+
+nlohmann::json statJson(const Stat& s) {
+    return {{"median", s.median}, {"p95", s.p95}, {"p99", s.p99}, {"min", s.min}, {"max", s.max}, {"mean", s.mean}};
+}
+} // namespace
+
+std::vector<double> FrameReport::series(const std::string& f) const {
+    std::vector<double> v;
+    v.reserve(frames_.size());
+    for (auto& r : frames_) v.push_back(field(r, f));
+    return v;
+}
+
+std::string FrameReport::toJson(const RunInfo& info) const {
+    nlohmann::json j;
+    j["run"] = {{"scene", info.scene},         {"renderer", info.renderer},     {"backend", info.backend},
+                {"gl_version", info.glVersion}, {"gl_renderer", info.glRenderer}, {"cull", info.cull},
+                {"path", info.path},           {"width", info.width},           {"height", info.height},
+                {"animate", info.animate},     {"frames", frames_.size()}};
+    auto passes = gpuPasses(frames_);
+    nlohmann::json frames = nlohmann::json::array();
+    for (size_t i = 0; i < frames_.size(); ++i) {
+        const FrameRecord& r = frames_[i];
+        nlohmann::json cpu, gpu = nlohmann::json::object();
+        for (const char* f : kCpuFields) cpu[f] = field(r, f);
+        for (auto& [k, v] : r.gpuMs) gpu[k] = v;
+        nlohmann::json fr = {{"frame", i}, {"cpu_ms", cpu}, {"gpu_ms", gpu}};
+        for (const char* f : kCounterFields) fr[f] = uint64_t(field(r, f));
+        frames.push_back(fr);
+    }
+    j["frames"] = frames;
+    nlohmann::json summary, cpu, gpu = nlohmann::json::object(), counters;
+    for (const char* f : kCpuFields) cpu[f] = statJson(summarize(series(f)));
+    for (auto& p : passes) gpu[p] = statJson(summarize(series("gpu." + p)));
+    for (const char* f : kCounterFields) counters[f] = statJson(summarize(series(f)));
+    summary["cpu_ms"] = cpu;
+    summary["gpu_ms"] = gpu;
+    summary["counters"] = counters;
+    j["summary"] = summary;
+    return j.dump(2) + "\n";
+}
+
+std::string FrameReport::toText(const RunInfo& info) const {
+    std::string out;
+    char line[256];
+    std::snprintf(line, sizeof line, "frame report: %s, renderer %s, %ux%u, %zu frames, %s (%s)\n",
+                  info.scene.c_str(), info.renderer.c_str(), info.width, info.height, frames_.size(),
+                  info.glRenderer.c_str(), info.backend.c_str());
+    out += line;
+    std::snprintf(line, sizeof line, "  %-14s %10s %10s %10s %10s %10s\n", "ms", "median", "p95", "p99", "min", "max");
+    out += line;
+    auto row = [&](const std::string& name, const std::string& f) {
+        Stat s = summarize(series(f));
+        std::snprintf(line, sizeof line, "  %-14s %10.3f %10.3f %10.3f %10.3f %10.3f\n", name.c_str(), s.median, s.p95,
+                      s.p99, s.min, s.max);
+        out += line;
+    };
+    for (const char* f : kCpuFields) row(std::string("cpu ") + f, f);
+    for (auto& p : gpuPasses(frames_)) row("gpu " + p, "gpu." + p);
+    if (!frames_.empty()) {
+        const FrameCounters& c = frames_.back().counters;
+        std::snprintf(line, sizeof line,
+                      "  last frame: gl_calls=%llu draw_calls=%llu objects=%llu visible=%llu triangles=%llu\n",
+                      (unsigned long long)c.glCalls, (unsigned long long)c.drawCalls, (unsigned long long)c.objects,
+                      (unsigned long long)c.visible, (unsigned long long)c.triangles);
+        out += line;
+    }
+    return out;
+}
+
+bool writeFileAtomically(const std::string& path, const std::string& text, std::string& why) {
+    std::string tmp = path + ".tmp-" + std::to_string(getpid());
+    {
+        std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+        if (!o || !(o << text) || !(o.flush())) {
+            std::remove(tmp.c_str());
+            why = path + ": cannot write";
+            return false;
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        why = path + ": cannot move the written file into place";
+        return false;
+    }
+    return true;
+}
+
+} // namespace breach

@@ -1,0 +1,39 @@
+// GPU pass times from GL_TIMESTAMP query pairs in a ring a few frames deep, read only once available, so
+// timing never stalls the pipeline. Named scopes, not slot numbers.
+#pragma once
+
+#include "breach/gl/gl.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace breach {
+
+class GpuTimer {
+public:
+    static constexpr int kLatency = 4; // frames in flight before a result is waited for
+
+    void create();
+    bool enabled() const { return !pool_.empty(); }
+    void beginFrame(uint64_t frame);
+    void begin(const std::string& pass);
+    void end(const std::string& pass);
+    // Results that became available (frame index -> pass -> ms), without waiting.
+    std::map<uint64_t, std::map<std::string, double>> collect(bool wait = false);
+    ~GpuTimer();
+
+private:
+    struct Pending {
+        uint64_t frame;
+        std::string pass;
+        GLuint begin, end;
+    };
+    std::vector<GLuint> pool_, free_;
+    std::vector<Pending> pending_;
+    std::map<std::string, GLuint> open_;
+    uint64_t frame_ = 0;
+    GLuint take();
+};
+
+} // namespace breach

@@ -1,0 +1,41 @@
+// Pipeline buckets and blend ordering.
+#include "breach/render/draw_order.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace breach {
+
+Bucket bucketOf(const Material& m) {
+    switch (m.alphaMode) {
+    case AlphaMode::Blend: return Bucket::Blend;
+    case AlphaMode::Mask: return m.doubleSided ? Bucket::MaskDoubleSided : Bucket::Mask;
+    default: return m.doubleSided ? Bucket::OpaqueDoubleSided : Bucket::Opaque;
+    }
+}
+
+std::array<std::vector<uint32_t>, kBucketCount> bucketObjects(const Scene& scene) {
+    std::array<std::vector<uint32_t>, kBucketCount> out;
+    for (uint32_t i = 0; i < scene.objects.size(); ++i)
+        out[size_t(bucketOf(scene.materials[scene.objects[i].material]))].push_back(i);
+    return out;
+}
+
+void sortBackToFront(std::vector<uint32_t>& objects, std::vector<double>& distances) {
+    std::vector<size_t> order(objects.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        if (distances[a] != distances[b]) return distances[a] > distances[b];
+        return objects[a] < objects[b];
+    });
+    std::vector<uint32_t> o(objects.size());
+    std::vector<double> d(objects.size());
+    for (size_t i = 0; i < order.size(); ++i) {
+        o[i] = objects[order[i]];
+        d[i] = distances[order[i]];
+    }
+    objects.swap(o);
+    distances.swap(d);
+}
+
+} // namespace breach

@@ -1,0 +1,18 @@
+// Names of debug views.
+#include "breach/render/renderer.h"
+
+namespace breach {
+
+bool parseDebugView(const std::string& name, DebugView& out) {
+    static const struct { const char* n; DebugView v; } kViews[] = {
+        {"none", DebugView::None},   {"normals", DebugView::Normals}, {"basecolor", DebugView::BaseColor},
+        {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv}};
+    for (auto& v : kViews)
+        if (name == v.n) {
+            out = v.v;
+            return true;
+        }
+    return false;
+}
+
+} // namespace breach

@@ -1,0 +1,117 @@
+// Plain-data scene: what every importer produces and every renderer consumes. No GL here.
+// World placement is kept in double so that scenes far from the origin can be made camera-relative before upload.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace breach {
+
+struct Aabb {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    bool valid() const { return min.x <= max.x && min.y <= max.y && min.z <= max.z; }
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    glm::vec3 extent() const { return max - min; }
+};
+
+struct Sphere {
+    glm::vec3 center{0.0f};
+    float radius = 0.0f;
+};
+
+// One triangle list with one material (a glTF primitive). Attributes the source lacks stay empty:
+// the renderer stores and shades only what a mesh has.
+struct Mesh {
+    std::string name;                 // "meshes[i].primitives[j]" style or a generator name
+    std::vector<glm::vec3> positions; // object space
+    std::vector<glm::vec3> normals;   // empty or positions.size(); unit length
+    std::vector<glm::vec2> uvs;       // empty or positions.size(); TEXCOORD_0
+    std::vector<uint32_t> indices;    // triangle list, every index < positions.size()
+    Aabb bounds;                      // object space, of positions
+    Sphere sphere;                    // object space, encloses every position
+    int material = -1;                // default material of the primitive (index into Scene::materials), -1 = none
+
+    uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
+    bool hasNormals() const { return !normals.empty(); }
+    bool hasUvs() const { return !uvs.empty(); }
+};
+
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
+// RGBA8 image, rows top to bottom as decoded from the file. Colour textures are sRGB-encoded.
+struct Texture {
+    std::string name;
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba8;       // width * height * 4
+    bool srgb = true;
+    // Sampler state (GL enums as glTF uses them).
+    uint32_t wrapS = 10497, wrapT = 10497;            // GL_REPEAT
+    uint32_t minFilter = 9987, magFilter = 9729;      // LINEAR_MIPMAP_LINEAR, LINEAR
+};
+
+struct Material {
+    std::string name;
+    glm::vec4 baseColor{1.0f};        // linear RGBA factor
+    int baseColorTexture = -1;        // index into Scene::textures, -1 = none
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    glm::vec3 emissive{0.0f};
+};
+
+// One mesh instance placed in the world.
+struct Object {
+    std::string name;                 // "nodes[i]" path or generator name
+    uint32_t mesh = 0;                // index into Scene::meshes
+    uint32_t material = 0;            // index into Scene::materials (always valid: importers add a default material)
+    glm::dmat4 world{1.0};            // object -> world, affine, finite
+};
+
+enum class LightType : uint8_t { Directional, Point, Spot };
+
+struct Light {
+    std::string name;
+    LightType type = LightType::Directional;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;               // 0 = infinite
+    glm::dvec3 position{0.0};         // world
+    glm::vec3 direction{0.0f, 0.0f, -1.0f}; // world, unit, where the light points
+    float innerCone = 0.0f, outerCone = 0.7853982f; // radians, spot lights
+};
+
+struct Camera {
+    std::string name;
+    glm::dvec3 position{0.0};         // world eye
+    glm::dvec3 forward{0.0, 0.0, -1.0}; // unit
+    glm::dvec3 up{0.0, 1.0, 0.0};     // unit, orthogonal to forward
+    float yfov = 0.7853982f;          // radians
+    float aspect = 0.0f;              // 0 = from the viewport
+    float znear = 0.1f;
+    float zfar = 0.0f;                // 0 = infinite
+};
+
+struct Scene {
+    std::string source;               // file path or synthetic spec
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<Object> objects;
+    std::vector<Light> lights;
+    std::vector<Camera> cameras;
+
+    uint64_t triangleCount() const;   // over all objects
+    // World-space bounds of every object (transformed mesh AABBs), in double.
+    void worldBounds(glm::dvec3& min, glm::dvec3& max) const;
+};
+
+// Recomputes Mesh::bounds and Mesh::sphere from positions (sphere: Ritter-style, then grown to enclose all).
+void computeBounds(Mesh& mesh);
+// Generates smooth per-vertex normals (area-weighted); degenerate triangles contribute nothing, isolated vertices get +Z.
+void generateNormals(Mesh& mesh);
+
+} // namespace breach

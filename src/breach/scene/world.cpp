@@ -1,0 +1,42 @@
+// World state: transforms and change tracking; the animation used by --animate.
+#include "breach/scene/world.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <numeric>
+
+namespace breach {
+
+World::World(const Scene& scene) : scene_(&scene) {
+    transforms_.reserve(scene.objects.size());
+    for (const Object& o : scene.objects) transforms_.push_back(o.world);
+    changed_.resize(transforms_.size());
+    std::iota(changed_.begin(), changed_.end(), 0u);
+}
+
+void World::animate(double t) {
+    const Scene& s = *scene_;
+    changed_.resize(transforms_.size());
+    for (size_t i = 0; i < transforms_.size(); ++i) {
+        const Object& o = s.objects[i];
+        const Mesh& m = s.meshes[o.mesh];
+        glm::dvec3 c = glm::dvec3(o.world * glm::dvec4(glm::dvec3(m.sphere.center), 1.0));
+        // Axis and rate from the index (golden-ratio hashing): varied, reproducible, no state.
+        double h = double(i) * 0.6180339887498949;
+        h -= double(uint64_t(h));
+        glm::dvec3 axis = glm::normalize(glm::dvec3(std::cos(h * 6.283), 1.0, std::sin(h * 6.283)));
+        double angle = t * (0.5 + h);
+        glm::dmat4 r = glm::translate(glm::dmat4(1.0), c) * glm::rotate(glm::dmat4(1.0), angle, axis) *
+                       glm::translate(glm::dmat4(1.0), -c);
+        transforms_[i] = r * o.world;
+        changed_[i] = uint32_t(i);
+    }
+    allChanged_ = true;
+}
+
+void World::clearChanges() {
+    changed_.clear();
+    allChanged_ = false;
+}
+
+} // namespace breach

@@ -1,0 +1,191 @@
+// breach-headless: renders a scene without a window (OSMesa or EGL), writes the frame as PNG and a frame report.
+// Exit codes (DESIGN.md): 0 success, 2 bad input or arguments ("error: <what>: <why>"), 3 no usable GL context.
+#include "breach/assets/scene_source.h"
+#include "breach/gl/debug.h"
+#include "breach/gl/loader.h"
+#include "breach/image/image.h"
+#include "breach/platform/context.h"
+#include "breach/profile/cpu_timer.h"
+#include "breach/profile/frame_report.h"
+#include "breach/profile/gpu_timer.h"
+#include "breach/render/make_renderer.h"
+#include "breach/render/target.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+using namespace breach;
+
+namespace {
+
+const char* kUsage =
+    "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
+    "         [--renderer direct|indirect] [--backend auto|osmesa|egl] [--size WxH]\n"
+    "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
+    "         [--path auto|mdic|mdi|baseinstance] [--animate] [--debug none|normals|basecolor|depth|objectid|uv]\n"
+    "         [--out frame.png] [--report report.json] [--quiet]\n";
+
+struct Options {
+    std::string scene, renderer = "direct", camera = "auto", out, report;
+    platform::Backend backend = platform::Backend::Auto;
+    uint32_t width = 1280, height = 720, frames = 1;
+    RenderOptions render;
+    bool animate = false, quiet = false;
+};
+
+int fail(int code, const std::string& what, const std::string& why) {
+    std::fprintf(stderr, "error: %s: %s\n", what.c_str(), why.c_str());
+    return code;
+}
+
+bool parseUint(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& out) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    unsigned long v = std::strtoul(s.c_str(), nullptr, 10);
+    if (v < lo || v > hi) return false;
+    out = uint32_t(v);
+    return true;
+}
+
+// Returns 0 when parsed, else the exit code (after printing the error).
+int parseArgs(int argc, char** argv, Options& o) {
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&](std::string& v) {
+            if (i + 1 >= argc) return false;
+            v = argv[++i];
+            return true;
+        };
+        std::string v;
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            std::exit(0);
+        } else if (a == "--animate") {
+            o.animate = true;
+        } else if (a == "--quiet") {
+            o.quiet = true;
+        } else if (a.rfind("--", 0) == 0 && !value(v)) {
+            return fail(2, a, "needs a value");
+        } else if (a == "--scene") {
+            o.scene = v;
+        } else if (a == "--renderer") {
+            if (v != "direct" && v != "indirect") return fail(2, a, "expected direct or indirect, got '" + v + "'");
+            o.renderer = v;
+        } else if (a == "--backend") {
+            if (!platform::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
+        } else if (a == "--size") {
+            size_t x = v.find('x');
+            if (x == std::string::npos || !parseUint(v.substr(0, x), 1, 16384, o.width) ||
+                !parseUint(v.substr(x + 1), 1, 16384, o.height))
+                return fail(2, a, "expected WxH with each side 1..16384, got '" + v + "'");
+        } else if (a == "--camera") {
+            o.camera = v;
+        } else if (a == "--frames") {
+            if (!parseUint(v, 1, 1000000, o.frames)) return fail(2, a, "expected a whole number 1..1000000, got '" + v + "'");
+        } else if (a == "--cull") {
+            if (!parseCullMode(v, o.render.cull)) return fail(2, a, "expected none, frustum or occlusion, got '" + v + "'");
+        } else if (a == "--path") {
+            if (!parseDrawPath(v, o.render.path))
+                return fail(2, a, "expected auto, mdic, mdi or baseinstance, got '" + v + "'");
+        } else if (a == "--debug") {
+            if (!parseDebugView(v, o.render.debug))
+                return fail(2, a, "expected none, normals, basecolor, depth, objectid or uv, got '" + v + "'");
+        } else if (a == "--out") {
+            o.out = v;
+        } else if (a == "--report") {
+            o.report = v;
+        } else {
+            std::fputs(kUsage, stderr);
+            return fail(2, "arguments", "unknown argument '" + a + "'");
+        }
+    }
+    if (o.scene.empty()) {
+        std::fputs(kUsage, stderr);
+        return fail(2, "arguments", "--scene is required");
+    }
+    if (o.render.cull == CullMode::Occlusion)
+        return fail(2, "--cull", "occlusion culling is not part of this build yet (frustum and none are)");
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    if (int rc = parseArgs(argc, argv, o)) return rc;
+
+    Scene scene;
+    ImportResult imported = loadScene(o.scene, scene);
+    for (const std::string& w : imported.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (!imported.ok) {
+        std::fprintf(stderr, "error: %s\n", imported.error.c_str());
+        return 2;
+    }
+    if (scene.objects.empty()) return fail(2, o.scene, "the scene has no drawable objects");
+
+    View view;
+    std::string why;
+    if (!makeViewFromArgument(o.camera, scene, o.width, o.height, view, why)) return fail(2, "--camera", why);
+
+    auto context = platform::createHeadlessContext(o.backend, /*debug=*/true, why);
+    if (!context) return fail(3, std::string("backend ") + platform::backendName(o.backend), why);
+    gl::ContextInfo info = gl::queryContextInfo();
+    gl::installDebugOutput([&](const gl::DebugMessage& m) {
+        std::fprintf(stderr, "%s: GL: %s\n", m.isError ? "error" : "warning", m.text.c_str());
+    });
+
+    auto renderer = makeRenderer(o.renderer, why);
+    if (!renderer) return fail(3, "--renderer " + o.renderer, why);
+    RenderTarget target;
+    if (!target.create(o.width, o.height, why)) return fail(2, "--size", why);
+
+    World world(scene);
+    if (!renderer->init(world, o.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
+    GpuTimer gpu;
+    gpu.create();
+
+    FrameReport report;
+    auto attachGpu = [&](bool wait) {
+        for (auto& [frame, passes] : gpu.collect(wait)) report.setGpu(frame, passes);
+    };
+    for (uint32_t f = 0; f < o.frames; ++f) {
+        if (o.animate) world.animate(double(f) / 60.0);
+        target.bind();
+        gpu.beginFrame(f);
+        gpu.begin("frame");
+        FrameRecord rec;
+        renderer->render(world, view, rec.counters, rec.cpu);
+        gpu.end("frame");
+        world.clearChanges();
+        report.add(rec);
+        attachGpu(false); // results of earlier frames, only those already available
+    }
+    Image frame = target.readColor();
+    attachGpu(true);
+
+    RunInfo run;
+    run.scene = o.scene;
+    run.renderer = renderer->name();
+    run.backend = context->description();
+    run.glVersion = info.version;
+    run.glRenderer = info.renderer;
+    run.cull = cullModeName(o.render.cull);
+    run.path = drawPathName(o.render.path);
+    run.width = o.width;
+    run.height = o.height;
+    run.animate = o.animate;
+    if (!o.out.empty() && !writePng(o.out, frame, why)) return fail(2, "--out", why);
+    if (!o.report.empty() && !writeFileAtomically(o.report, report.toJson(run), why)) return fail(2, "--report", why);
+    if (!o.quiet) {
+        std::printf("GL %s | %s | %s\n", info.version.c_str(), info.renderer.c_str(), context->description().c_str());
+        std::printf("scene %s: %zu objects, %zu meshes, %zu materials, %zu textures, %llu triangles\n",
+                    o.scene.c_str(), scene.objects.size(), scene.meshes.size(), scene.materials.size(),
+                    scene.textures.size(), (unsigned long long)scene.triangleCount());
+        std::fputs(report.toText(run).c_str(), stdout);
+        if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
+        if (!o.report.empty()) std::printf("wrote %s\n", o.report.c_str());
+    }
+    if (gl::debugErrorCount() > 0) return fail(3, "GL", gl::lastDebugError());
+    return 0;
+}
