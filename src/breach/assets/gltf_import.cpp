@@ -1,0 +1,370 @@
+// glTF 2.0 import: guards (gltf_guard), JSON checks (gltf_schema), tinygltf parse, validation (gltf_validate),
+// then conversion into the plain-data Scene. Nothing reaches `out` unless the whole file is accepted.
+#include "breach/assets/gltf_import.h"
+
+#include "breach/assets/gltf_guard.h"
+#include "breach/assets/gltf_mesh.h"
+#include "breach/assets/gltf_schema.h"
+#include "breach/assets/gltf_validate.h"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <map>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace breach {
+
+namespace gltf {
+namespace {
+
+std::string at(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
+
+std::string oneLine(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ';';
+    return text;
+}
+
+glm::dmat4 localTransform(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data()); // column-major, as glTF stores it
+    glm::dmat4 m(1.0);
+    if (node.translation.size() == 3) m = glm::translate(m, glm::make_vec3(node.translation.data()));
+    if (node.rotation.size() == 4) {
+        glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+        const double length = glm::length(q);
+        if (length > 0) m *= glm::mat4_cast(q / length);
+    }
+    if (node.scale.size() == 3) m = glm::scale(m, glm::make_vec3(node.scale.data()));
+    return m;
+}
+
+bool finite(const glm::dmat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+glm::dvec3 unitOr(glm::dvec3 v, glm::dvec3 fallback) {
+    const double length = glm::length(v);
+    return length > 0 && std::isfinite(length) ? v / length : fallback;
+}
+
+class SceneBuilder {
+public:
+    SceneBuilder(tinygltf::Model& model, Warnings& warnings, Scene& scene) : model_(model), warnings_(warnings), scene_(scene) {}
+
+    void build(int sceneIndex) {
+        convertMaterials();
+        for (size_t m = 0; m < model_.meshes.size(); ++m) { // every mesh, so that unused ones are validated too
+            std::vector<Mesh> primitives;
+            for (size_t p = 0; p < model_.meshes[m].primitives.size(); ++p) {
+                auto mesh = convertPrimitive(model_, model_.meshes[m].primitives[p], at("meshes", m) + "." + at("primitives", p), warnings_);
+                if (!mesh) continue;
+                const int material = model_.meshes[m].primitives[p].material;
+                mesh->material = material >= 0 ? material : int(defaultMaterial());
+                primitives.push_back(std::move(*mesh));
+            }
+            converted_.push_back(std::move(primitives));
+        }
+        sceneMeshes_.assign(model_.meshes.size(), -1);
+        std::vector<int> roots;
+        if (sceneIndex >= 0) {
+            roots = model_.scenes[size_t(sceneIndex)].nodes;
+        } else {
+            std::vector<bool> child(model_.nodes.size(), false);
+            for (const auto& node : model_.nodes)
+                for (int c : node.children) child[size_t(c)] = true;
+            for (size_t n = 0; n < model_.nodes.size(); ++n)
+                if (!child[n]) roots.push_back(int(n));
+        }
+        // Iterative: validated acyclic, but a deep chain must not exhaust the stack.
+        std::vector<std::pair<int, glm::dmat4>> stack;
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, glm::dmat4(1.0));
+        while (!stack.empty()) {
+            auto [index, parentWorld] = stack.back();
+            stack.pop_back();
+            const tinygltf::Node& node = model_.nodes[size_t(index)];
+            const glm::dmat4 world = parentWorld * localTransform(node);
+            if (!finite(world)) throw ImportFailure(at("nodes", size_t(index)), "world transform is not finite");
+            place(node, size_t(index), world);
+            for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) stack.emplace_back(*c, world);
+        }
+        warnUnsupported();
+    }
+
+private:
+    uint32_t defaultMaterial() {
+        if (defaultMaterial_ < 0) {
+            defaultMaterial_ = int(scene_.materials.size());
+            Material m;
+            m.name = "default";
+            scene_.materials.push_back(m);
+        }
+        return uint32_t(defaultMaterial_);
+    }
+
+    void convertMaterials() {
+        for (size_t i = 0; i < model_.materials.size(); ++i) {
+            const tinygltf::Material& src = model_.materials[i];
+            Material m;
+            m.name = src.name.empty() ? at("materials", i) : src.name;
+            const auto& f = src.pbrMetallicRoughness.baseColorFactor;
+            m.baseColor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
+            const auto& info = src.pbrMetallicRoughness.baseColorTexture;
+            if (info.index >= 0) {
+                if (info.texCoord != 0)
+                    warnings_.once("texcoord", at("materials", i) + ".pbrMetallicRoughness.baseColorTexture.texCoord",
+                                   "only TEXCOORD_0 is supported; texture ignored");
+                else
+                    m.baseColorTexture = texture(size_t(info.index));
+            }
+            m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+            m.alphaCutoff = float(src.alphaCutoff);
+            m.doubleSided = src.doubleSided;
+            m.emissive = glm::vec3(float(src.emissiveFactor[0]), float(src.emissiveFactor[1]), float(src.emissiveFactor[2]));
+            if (const auto ext = src.extensions.find("KHR_materials_emissive_strength"); ext != src.extensions.end()) {
+                const tinygltf::Value& strength = ext->second.Get("emissiveStrength");
+                const double s = strength.IsNumber() ? strength.GetNumberAsDouble() : 1.0;
+                if (!finiteAsFloat(s) || s < 0)
+                    throw ImportFailure(at("materials", i) + ".extensions.KHR_materials_emissive_strength.emissiveStrength",
+                                        "must be a finite number >= 0");
+                m.emissive *= float(s);
+            }
+            scene_.materials.push_back(m);
+        }
+    }
+
+    // One Scene texture per (image, sampler) pair: glTF textures that repeat a pair share it.
+    int texture(size_t gltfTexture) {
+        const tinygltf::Texture& src = model_.textures[gltfTexture];
+        const std::pair<int, int> key(src.source, src.sampler);
+        if (const auto found = textures_.find(key); found != textures_.end()) return found->second;
+        int result = -1;
+        if (src.source < 0) {
+            warnings_.once("nosource", at("textures", gltfTexture), "texture without an image source is ignored");
+        } else {
+            tinygltf::Image& image = model_.images[size_t(src.source)];
+            Texture t;
+            t.name = image.name.empty() ? at("images", size_t(src.source)) : image.name;
+            t.width = uint32_t(image.width);
+            t.height = uint32_t(image.height);
+            // The image gate decoded it to RGBA8. Another (image, sampler) pair may need the same pixels later.
+            if (const auto first = imageTexture_.find(src.source); first != imageTexture_.end()) {
+                t.rgba8 = scene_.textures[first->second].rgba8;
+            } else {
+                t.rgba8 = std::move(image.image);
+                imageTexture_[src.source] = scene_.textures.size();
+            }
+            t.srgb = true;
+            if (src.sampler >= 0) {
+                const tinygltf::Sampler& s = model_.samplers[size_t(src.sampler)];
+                t.wrapS = uint32_t(s.wrapS);
+                t.wrapT = uint32_t(s.wrapT);
+                if (s.minFilter > 0) t.minFilter = uint32_t(s.minFilter);
+                if (s.magFilter > 0) t.magFilter = uint32_t(s.magFilter);
+            }
+            result = int(scene_.textures.size());
+            scene_.textures.push_back(std::move(t));
+        }
+        textures_[key] = result;
+        return result;
+    }
+
+    void place(const tinygltf::Node& node, size_t index, const glm::dmat4& world) {
+        const std::string path = at("nodes", index);
+        if (node.mesh >= 0) {
+            // Meshes are shared between the nodes that instance them (one Scene mesh per glTF primitive).
+            int& first = sceneMeshes_[size_t(node.mesh)];
+            std::vector<Mesh>& primitives = converted_[size_t(node.mesh)];
+            if (first < 0) {
+                first = int(scene_.meshes.size());
+                for (Mesh& m : primitives) scene_.meshes.push_back(std::move(m));
+            }
+            for (size_t p = 0; p < primitives.size(); ++p) {
+                Object o;
+                o.name = node.name.empty() ? path : node.name;
+                o.mesh = uint32_t(first) + uint32_t(p);
+                o.material = uint32_t(scene_.meshes[o.mesh].material);
+                o.world = world;
+                scene_.objects.push_back(o);
+            }
+        }
+        if (node.skin >= 0) warnings_.once("skin", path + ".skin", "skins are ignored");
+        const glm::dvec3 position(world[3]);
+        const glm::dmat3 basis(world);
+        const glm::dvec3 forward = unitOr(basis * glm::dvec3(0, 0, -1), glm::dvec3(0, 0, -1));
+        if (node.camera >= 0) {
+            const tinygltf::Camera& src = model_.cameras[size_t(node.camera)];
+            if (src.type != "perspective") {
+                warnings_.once("ortho", at("cameras", size_t(node.camera)), "orthographic cameras are skipped");
+            } else {
+                Camera c;
+                c.name = src.name.empty() ? at("cameras", size_t(node.camera)) : src.name;
+                c.position = position;
+                c.forward = forward;
+                // Up is the node's +Y made orthogonal to forward (a sheared or scaled node may skew it).
+                const glm::dvec3 up = basis * glm::dvec3(0, 1, 0);
+                c.up = unitOr(up - glm::dot(up, c.forward) * c.forward, std::fabs(c.forward.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0));
+                c.yfov = float(src.perspective.yfov);
+                c.aspect = float(src.perspective.aspectRatio);
+                c.znear = float(src.perspective.znear);
+                c.zfar = float(src.perspective.zfar);
+                scene_.cameras.push_back(c);
+            }
+        }
+        if (const auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end()) {
+            const size_t li = size_t(ext->second.Get("light").GetNumberAsInt());
+            const tinygltf::Light& src = model_.lights[li];
+            Light l;
+            l.name = src.name.empty() ? "lights[" + std::to_string(li) + "]" : src.name;
+            l.type = src.type == "point" ? LightType::Point : src.type == "spot" ? LightType::Spot : LightType::Directional;
+            if (src.color.size() == 3) l.color = glm::vec3(float(src.color[0]), float(src.color[1]), float(src.color[2]));
+            l.intensity = float(src.intensity);
+            l.range = float(src.range);
+            l.position = position;
+            l.direction = glm::vec3(forward);
+            l.innerCone = float(src.spot.innerConeAngle);
+            l.outerCone = float(src.spot.outerConeAngle);
+            scene_.lights.push_back(l);
+        }
+    }
+
+    void warnUnsupported() {
+        if (!model_.animations.empty()) warnings_.once("anim", "animations", "animations are ignored");
+        for (size_t i = 0; i < model_.extensionsUsed.size(); ++i) {
+            const std::string& e = model_.extensionsUsed[i];
+            if (e != "KHR_lights_punctual" && e != "KHR_materials_emissive_strength")
+                warnings_.once("ext:" + e, at("extensionsUsed", i), "extension " + e + " is ignored");
+        }
+    }
+
+    tinygltf::Model& model_; // not const: decoded pixels are moved out, not copied
+    Warnings& warnings_;
+    Scene& scene_;
+    int defaultMaterial_ = -1;
+    std::vector<std::vector<Mesh>> converted_;
+    std::vector<int> sceneMeshes_;
+    std::map<std::pair<int, int>, int> textures_;
+    std::map<int, size_t> imageTexture_; // image -> first Scene texture holding its pixels
+};
+
+void importDocument(const uint8_t* data, size_t size, const std::string& baseDir, bool binary, const ImportLimits& limits,
+                    Warnings& warnings, Scene& scene) {
+    if (size > limits.maxFileBytes || size > 0xFFFFFFFFull)
+        throw ImportFailure("file", std::to_string(size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
+    GlbChunks glb;
+    const uint8_t* json = data;
+    size_t jsonSize = size;
+    if (binary) {
+        glb = checkGlbContainer(data, size);
+        json = glb.json;
+        jsonSize = glb.jsonSize;
+    }
+    checkJsonDepth(json, jsonSize, limits.maxJsonDepth);
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(json, json + jsonSize);
+    } catch (const nlohmann::json::parse_error& e) {
+        const std::string what = e.what();
+        const size_t bracket = what.find("] ");
+        throw ImportFailure("json", bracket == std::string::npos ? what : what.substr(bracket + 2));
+    }
+    checkSchema(doc);
+    checkTinygltfPreconditions(doc);
+    checkRequiredExtensions(doc, warnings);
+    FileGate files(baseDir, limits.maxFileBytes);
+    checkSources(doc, files, binary ? &glb : nullptr);
+
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    files.install(loader);
+    ImageGate images(model, limits);
+    images.install(loader);
+    std::string err, warn;
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(glb.declaredLength), baseDir)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data), unsigned(size), baseDir);
+    if (images.failed()) throw images.failure();
+    // tinygltf 2.7 reports some type errors in err yet returns true: any message is a failure.
+    if (!ok || !err.empty()) throw ImportFailure("document", "tinygltf: " + oneLine(err.empty() ? "load failed" : err));
+    if (!warn.empty()) warnings.add("document", "tinygltf: " + oneLine(warn));
+    const int sceneIndex = validateModel(model, warnings);
+    SceneBuilder(model, warnings, scene).build(sceneIndex);
+}
+
+} // namespace
+} // namespace gltf
+
+ImportResult importGltfFromMemory(const uint8_t* data, size_t size, const std::string& displayName, const std::string& baseDir,
+                                  bool binary, Scene& out, const ImportLimits& limits) {
+    out = Scene{};
+    ImportResult result;
+    gltf::Warnings warnings;
+    warnings.file = displayName;
+    warnings.out = &result.warnings;
+    std::string path, why;
+    try {
+        Scene scene;
+        gltf::importDocument(data, size, baseDir, binary, limits, warnings, scene);
+        scene.source = displayName;
+        out = std::move(scene);
+        result.ok = true;
+        return result;
+    } catch (const gltf::ImportFailure& e) {
+        path = e.path;
+        why = e.what();
+    } catch (const std::bad_alloc&) {
+        path = "document";
+        why = "out of memory";
+    } catch (const std::exception& e) {
+        path = "document";
+        why = std::string("loader failed: ") + e.what();
+    }
+    result.error = gltf::oneLine(displayName + ": " + path + ": " + why);
+    return result;
+}
+
+ImportResult importGltf(const std::string& path, Scene& out, const ImportLimits& limits) {
+    out = Scene{};
+    auto fail = [&](const std::string& why) {
+        ImportResult r;
+        r.error = path + ": file: " + why;
+        return r;
+    };
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return fail(std::string("cannot open: ") + std::strerror(errno));
+    if (!S_ISREG(st.st_mode)) return fail("not a regular file");
+    if (uint64_t(st.st_size) > limits.maxFileBytes)
+        return fail(std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return fail(std::string("cannot open: ") + std::strerror(errno));
+    std::vector<uint8_t> bytes;
+    try {
+        bytes.resize(size_t(st.st_size));
+    } catch (const std::bad_alloc&) {
+        ::close(fd);
+        return fail("out of memory");
+    }
+    size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+        if (n <= 0) break;
+        done += size_t(n);
+    }
+    ::close(fd);
+    if (done != bytes.size()) return fail("short read");
+    const size_t slash = path.find_last_of('/');
+    const std::string baseDir = slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    return importGltfFromMemory(bytes.data(), bytes.size(), path, baseDir, binary, out, limits);
+}
+
+} // namespace breach

@@ -1,0 +1,225 @@
+// Reads glTF accessors (strided, normalized, sparse) into breach meshes and checks what the renderer trusts:
+// legal attribute formats, finite values, every index below the vertex count (indices feed indirect draws).
+#include "breach/assets/gltf_mesh.h"
+
+#include "breach/assets/gltf_validate.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace breach::gltf {
+
+namespace {
+
+const char* componentName(int type) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
+    default: return "?";
+    }
+}
+
+double readComponent(const uint8_t* p, int type, bool normalized) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    default: return 0.0; // validated: only the types above reach here
+    }
+}
+
+// Element i of an accessor (or of its sparse values), `components` doubles.
+struct ElementReader {
+    const uint8_t* base = nullptr; // null: all zeros
+    size_t stride = 0, componentBytes = 0;
+    int componentType = 0;
+    bool normalized = false;
+    void read(size_t i, size_t components, double* out) const {
+        for (size_t c = 0; c < components; ++c)
+            out[c] = base ? readComponent(base + i * stride + c * componentBytes, componentType, normalized) : 0.0;
+    }
+};
+
+ElementReader readerFor(const tinygltf::Model& model, const tinygltf::Accessor& a, int viewIndex, size_t offset) {
+    ElementReader r;
+    r.componentType = a.componentType;
+    r.componentBytes = componentSize(a.componentType);
+    r.normalized = a.normalized;
+    if (viewIndex < 0) return r;
+    const tinygltf::BufferView& view = model.bufferViews[size_t(viewIndex)];
+    r.base = model.buffers[size_t(view.buffer)].data.data() + view.byteOffset + offset;
+    r.stride = view.byteStride ? view.byteStride : elementSize(a);
+    return r;
+}
+
+// All elements as doubles, sparse substitution applied (ranges and indices checked by validateModel).
+std::vector<double> readAccessor(const tinygltf::Model& model, int index, size_t components) {
+    const tinygltf::Accessor& a = model.accessors[size_t(index)];
+    std::vector<double> out(a.count * components);
+    const ElementReader dense = readerFor(model, a, a.bufferView, a.byteOffset);
+    for (size_t i = 0; i < a.count; ++i) dense.read(i, components, &out[i * components]);
+    if (a.sparse.isSparse) {
+        ElementReader values = readerFor(model, a, a.sparse.values.bufferView, size_t(a.sparse.values.byteOffset));
+        values.stride = elementSize(a); // sparse values are tightly packed
+        const auto& iv = model.bufferViews[size_t(a.sparse.indices.bufferView)];
+        const uint8_t* ip = model.buffers[size_t(iv.buffer)].data.data() + iv.byteOffset + size_t(a.sparse.indices.byteOffset);
+        const size_t isize = componentSize(a.sparse.indices.componentType);
+        for (int s = 0; s < a.sparse.count; ++s) {
+            uint64_t target = 0;
+            std::memcpy(&target, ip + size_t(s) * isize, isize);
+            values.read(size_t(s), components, &out[size_t(target) * components]);
+        }
+    }
+    return out;
+}
+
+void requireFormat(const tinygltf::Accessor& a, int type, bool floatOk, bool normalizedUnsignedOk, bool integerOk,
+                   const std::string& path, const char* what) {
+    const bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+    const bool isSmallUnsigned =
+        a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    const bool isUnsigned = isSmallUnsigned || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    const bool ok = a.type == type && ((floatOk && isFloat) || (normalizedUnsignedOk && isSmallUnsigned && a.normalized) ||
+                                       (integerOk && isUnsigned && !a.normalized));
+    if (!ok)
+        throw ImportFailure(path, std::string("must be ") + what + ", got " + (a.normalized ? "normalized " : "") +
+                                      componentName(a.componentType) + " with " + std::to_string(elementSize(a) /
+                                      std::max<size_t>(1, componentSize(a.componentType))) + " components");
+}
+
+template <typename Vec>
+std::vector<Vec> readVectors(const tinygltf::Model& model, int index, const std::string& path) {
+    constexpr size_t n = sizeof(Vec) / sizeof(float);
+    const std::vector<double> values = readAccessor(model, index, n);
+    std::vector<Vec> out(values.size() / n);
+    for (size_t i = 0; i < out.size(); ++i) {
+        for (size_t c = 0; c < n; ++c) {
+            const double v = values[i * n + c];
+            if (!finiteAsFloat(v)) throw ImportFailure(path, "element " + std::to_string(i) + " is not finite");
+            out[i][int(c)] = float(v);
+        }
+    }
+    return out;
+}
+
+std::vector<uint32_t> triangleList(std::vector<uint32_t> order, int mode, const std::string& path) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        if (order.size() % 3 != 0)
+            throw ImportFailure(path, "triangle list of " + std::to_string(order.size()) + " vertices is not a multiple of 3");
+        return order;
+    }
+    std::vector<uint32_t> list;
+    for (size_t i = 2; i < order.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            // Every other strip triangle is flipped so that all keep the first one's winding (glTF 2.0 3.7.2.1).
+            const bool odd = i % 2 == 1;
+            list.insert(list.end(), {order[odd ? i - 1 : i - 2], order[odd ? i - 2 : i - 1], order[i]});
+        } else {
+            list.insert(list.end(), {order[0], order[i - 1], order[i]});
+        }
+    }
+    return list;
+}
+
+} // namespace
+
+std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim, const std::string& path,
+                                     Warnings& warnings) {
+    if (prim.mode < TINYGLTF_MODE_TRIANGLES) {
+        warnings.once("mode", path + ".mode", "points and lines are not supported; such primitives are skipped");
+        return std::nullopt;
+    }
+    const auto position = prim.attributes.find("POSITION");
+    if (position == prim.attributes.end()) {
+        warnings.once("noposition", path + ".attributes", "primitives without POSITION are skipped");
+        return std::nullopt;
+    }
+    if (!prim.targets.empty()) warnings.once("targets", path + ".targets", "morph targets are ignored");
+
+    Mesh mesh;
+    mesh.name = path;
+    const std::string positionPath = path + ".attributes.POSITION";
+    const tinygltf::Accessor& positions = model.accessors[size_t(position->second)];
+    requireFormat(positions, TINYGLTF_TYPE_VEC3, true, false, false, positionPath, "VEC3 FLOAT");
+    mesh.positions = readVectors<glm::vec3>(model, position->second, positionPath);
+    const size_t vertexCount = mesh.positions.size();
+
+    for (const auto& [name, index] : prim.attributes) {
+        const std::string attributePath = path + ".attributes." + name;
+        const tinygltf::Accessor& a = model.accessors[size_t(index)];
+        if (name == "POSITION") continue;
+        if (name != "NORMAL" && name != "TEXCOORD_0") {
+            warnings.once("attr:" + name, attributePath, "attribute " + name + " is ignored");
+            continue;
+        }
+        if (a.count != vertexCount)
+            throw ImportFailure(attributePath, "count " + std::to_string(a.count) + " != POSITION count " + std::to_string(vertexCount));
+        if (name == "NORMAL") {
+            requireFormat(a, TINYGLTF_TYPE_VEC3, true, false, false, attributePath, "VEC3 FLOAT");
+            mesh.normals = readVectors<glm::vec3>(model, index, attributePath);
+        } else {
+            requireFormat(a, TINYGLTF_TYPE_VEC2, true, true, false, attributePath, "VEC2 FLOAT or normalized UNSIGNED_BYTE/SHORT");
+            mesh.uvs = readVectors<glm::vec2>(model, index, attributePath);
+        }
+    }
+
+    std::vector<uint32_t> order;
+    if (prim.indices >= 0) {
+        const std::string indicesPath = path + ".indices";
+        const tinygltf::Accessor& a = model.accessors[size_t(prim.indices)];
+        requireFormat(a, TINYGLTF_TYPE_SCALAR, false, false, true, indicesPath, "SCALAR UNSIGNED_BYTE/SHORT/INT");
+        const std::vector<double> values = readAccessor(model, prim.indices, 1);
+        order.resize(values.size());
+        for (size_t i = 0; i < values.size(); ++i) {
+            if (values[i] >= double(vertexCount))
+                throw ImportFailure(indicesPath, "index " + std::to_string(uint64_t(values[i])) + " >= vertex count " +
+                                                     std::to_string(vertexCount));
+            order[i] = uint32_t(values[i]);
+        }
+    } else {
+        order.resize(vertexCount);
+        for (size_t i = 0; i < vertexCount; ++i) order[i] = uint32_t(i);
+    }
+    mesh.indices = triangleList(std::move(order), prim.mode, path);
+
+    if (!mesh.hasNormals()) {
+        warnings.once("normals", path + ".attributes", "NORMAL missing; smooth normals generated");
+        generateNormals(mesh);
+    } else {
+        size_t zero = 0, nonUnit = 0;
+        for (glm::vec3& n : mesh.normals) {
+            const float length = glm::length(n);
+            if (!(length > 1e-6f)) ++zero;
+            else if (std::fabs(length - 1.0f) > 1e-3f) ++nonUnit, n /= length;
+        }
+        if (zero > 0) {
+            warnings.add(path + ".attributes.NORMAL", std::to_string(zero) + " zero-length normals; normals regenerated");
+            generateNormals(mesh);
+        } else if (nonUnit > 0) {
+            warnings.add(path + ".attributes.NORMAL", std::to_string(nonUnit) + " normals not unit length; normalized");
+        }
+    }
+    computeBounds(mesh);
+    return mesh;
+}
+
+} // namespace breach::gltf

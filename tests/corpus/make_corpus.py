@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""Writes the hostile glTF corpus (one file per rule of ../shared/ROBUSTNESS.md) next to this script.
+Deterministic: rerunning gives byte-identical files. The generated files are committed so tests need no Python."""
+import base64, copy, json, os, struct, zlib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# One triangle: 3 float positions (36 bytes) then 3 u16 indices (6 bytes), padded to 44.
+POSITIONS = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+def payload(positions=POSITIONS, indices=(0, 1, 2)):
+    data = struct.pack('<9f', *positions) + struct.pack('<3H', *indices)
+    return data + b'\0' * (-len(data) % 4)
+
+def data_uri(data):
+    return 'data:application/octet-stream;base64,' + base64.b64encode(data).decode()
+
+def base(data=None):
+    data = payload() if data is None else data
+    return {
+        'asset': {'version': '2.0'},
+        'scene': 0,
+        'scenes': [{'nodes': [0]}],
+        'nodes': [{'mesh': 0}],
+        'meshes': [{'primitives': [{'attributes': {'POSITION': 0, 'NORMAL': 2}, 'indices': 1, 'material': 0}]}],
+        'materials': [{'pbrMetallicRoughness': {'baseColorFactor': [1, 0.5, 0.25, 1]}}],
+        'accessors': [
+            {'bufferView': 0, 'componentType': 5126, 'count': 3, 'type': 'VEC3'},
+            {'bufferView': 1, 'componentType': 5123, 'count': 3, 'type': 'SCALAR'},
+            {'bufferView': 2, 'componentType': 5126, 'count': 3, 'type': 'VEC3'},
+        ],
+        'bufferViews': [
+            {'buffer': 0, 'byteOffset': 0, 'byteLength': 36},
+            {'buffer': 0, 'byteOffset': 36, 'byteLength': 6},
+            {'buffer': 1, 'byteOffset': 0, 'byteLength': 36},
+        ],
+        'buffers': [{'byteLength': len(data), 'uri': data_uri(data)},
+                    {'byteLength': 36, 'uri': data_uri(struct.pack('<9f', *([0.0, 0.0, 1.0] * 3)))}],
+    }
+
+def glb(doc, bin_data, bin_length=None, length=None):
+    text = json.dumps(doc, separators=(',', ':')).encode()
+    text += b' ' * (-len(text) % 4)
+    body = struct.pack('<II', len(text), 0x4E4F534A) + text
+    if bin_data is not None:
+        body += struct.pack('<II', len(bin_data) if bin_length is None else bin_length, 0x004E4942) + bin_data
+    total = 12 + len(body)
+    return struct.pack('<4sII', b'glTF', 2, total if length is None else length) + body
+
+def glb_doc(data):
+    doc = base()
+    doc['buffers'][0] = {'byteLength': len(data)}
+    return doc
+
+def png(width, height, bit_depth, color_type, rows):
+    def chunk(kind, body):
+        return struct.pack('>I', len(body)) + kind + body + struct.pack('>I', zlib.crc32(kind + body) & 0xffffffff)
+    ihdr = struct.pack('>IIBBBBB', width, height, bit_depth, color_type, 0, 0, 0)
+    return b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', ihdr) + chunk(b'IDAT', zlib.compress(rows, 9)) + chunk(b'IEND', b'')
+
+def with_image(doc, uri):
+    doc['images'] = [{'uri': uri}]
+    doc['textures'] = [{'source': 0}]
+    doc['materials'][0]['pbrMetallicRoughness']['baseColorTexture'] = {'index': 0}
+    return doc
+
+files = {}
+def gltf(name, doc):
+    files[name] = json.dumps(doc, indent=1, sort_keys=True).encode() + b'\n'
+def mutate(name, change):
+    doc = base()
+    change(doc)
+    gltf(name, doc)
+
+# Container and parser guards.
+data = payload()
+files['glb_bin_chunk_past_eof.glb'] = glb(glb_doc(data), data, bin_length=4096)
+files['glb_chunk_header_truncated.glb'] = glb(glb_doc(data), None, length=len(glb(glb_doc(data), None)) + 4) + b'\0\0\0\0'
+files['glb_json_chunk_past_eof.glb'] = struct.pack('<4sII', b'glTF', 2, 24) + struct.pack('<II', 4000, 0x4E4F534A) + b'{}  '
+zero = glb_doc(data)
+zero['buffers'][0]['byteLength'] = 0
+files['glb_buffer_bytelength_zero.glb'] = glb(zero, data)
+files['json_nested_20000.gltf'] = b'{"asset":{"version":"2.0"},"extras":' + b'[' * 20000 + b']' * 20000 + b'}\n'
+
+# File access.
+mutate('buffer_uri_directory.gltf', lambda d: d['buffers'][0].update(uri='.'))
+mutate('uri_absolute.gltf', lambda d: d['buffers'][0].update(uri='/etc/hostname'))
+mutate('uri_dotdot.gltf', lambda d: d['buffers'][0].update(uri='../corpus/triangle.bin'))
+mutate('uri_percent_dotdot.gltf', lambda d: d['buffers'][0].update(uri='%2e%2e/corpus/triangle.bin'))
+mutate('uri_scheme.gltf', lambda d: d['buffers'][0].update(uri='https://example.com/triangle.bin'))
+files['triangle.bin'] = data
+mutate('uri_percent_encoded_ok.gltf', lambda d: d['buffers'][0].update(uri='tri%61ngle.bin'))
+gltf('image_uri_fifo.gltf', with_image(base(), 'fifo.png'))  # the test creates fifo.png with mkfifo()
+
+# Images.
+files['png_8000x8000.png'] = png(8000, 8000, 16, 6, b'\0' * (1 + 8000 * 8) * 4)  # header only matters: rejected before decoding
+gltf('png_8000x8000.gltf', with_image(base(), 'png_8000x8000.png'))
+files['png_20000x1.png'] = png(20000, 1, 8, 0, b'\0' * 20001)
+gltf('png_20000x1.gltf', with_image(base(), 'png_20000x1.png'))
+def image_past_buffer(d):
+    d['bufferViews'].append({'buffer': 0, 'byteOffset': 40, 'byteLength': 4000})
+    d['images'] = [{'bufferView': 3, 'mimeType': 'image/png'}]
+    d['textures'] = [{'source': 0}]
+gltf_doc = base(); image_past_buffer(gltf_doc); gltf('image_bufferview_past_buffer.gltf', gltf_doc)
+
+# Geometry and accessors.
+gltf('positions_inf.gltf', base(payload([0, 0, 0, float('inf'), 0, 0, 0, float('-inf'), 0])))
+gltf('index_past_vertex_count.gltf', base(payload(indices=(0, 1, 7))))
+mutate('bufferview_past_buffer.gltf', lambda d: d['bufferViews'][0].update(byteLength=1000))
+mutate('accessor_count_2e62.gltf', lambda d: d['accessors'][0].update(count=2 ** 62))
+mutate('accessor_past_bufferview.gltf', lambda d: d['accessors'][0].update(byteOffset=4))
+mutate('indices_float.gltf', lambda d: d['accessors'][1].update(componentType=5126, count=1))
+mutate('component_type_bogus.gltf', lambda d: d['accessors'][0].update(componentType=1234))
+mutate('mode_bogus.gltf', lambda d: d['meshes'][0]['primitives'][0].update(mode=9))
+mutate('stride_smaller_than_element.gltf', lambda d: d['bufferViews'][0].update(byteStride=4))
+mutate('attribute_count_mismatch.gltf', lambda d: d['accessors'][2].update(count=2))
+def sparse_negative(d):
+    d['accessors'][0]['sparse'] = {'count': 1, 'indices': {'bufferView': 1, 'byteOffset': -8, 'componentType': 5123},
+                                   'values': {'bufferView': 0, 'byteOffset': 0}}
+mutate('sparse_negative_offset.gltf', sparse_negative)
+def sparse_index_past_count(d):
+    d['accessors'][0]['sparse'] = {'count': 1, 'indices': {'bufferView': 1, 'componentType': 5123},
+                                   'values': {'bufferView': 0}}
+gltf('sparse_index_past_count.gltf', (lambda d: (sparse_index_past_count(d), d)[1])(base(payload(indices=(5, 1, 2)))))
+def missing_normals(d):
+    del d['meshes'][0]['primitives'][0]['attributes']['NORMAL']
+mutate('missing_normals.gltf', missing_normals)
+def no_scenes(d):
+    del d['scene'], d['scenes']
+mutate('no_scenes.gltf', no_scenes)
+
+# Nodes.
+def cycle(d):
+    d['nodes'] = [{'mesh': 0}, {'children': [2]}, {'children': [1]}]
+mutate('node_cycle.gltf', cycle)
+mutate('node_self_child.gltf', lambda d: d['nodes'][0].update(children=[0]))
+mutate('node_two_parents.gltf', lambda d: d.update(nodes=[{'children': [2]}, {'children': [2]}, {'mesh': 0}], scenes=[{'nodes': [0, 1]}]))
+mutate('matrix_5_numbers.gltf', lambda d: d['nodes'][0].update(matrix=[1, 0, 0, 0, 1]))
+mutate('matrix_1e39.gltf', lambda d: d['nodes'][0].update(matrix=[1e39, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]))
+mutate('translation_2_numbers.gltf', lambda d: d['nodes'][0].update(translation=[1, 2]))
+
+# Out-of-range references, one per kind.
+mutate('ref_node_mesh.gltf', lambda d: d['nodes'][0].update(mesh=5))
+mutate('ref_node_camera.gltf', lambda d: d['nodes'][0].update(camera=0))
+mutate('ref_node_light.gltf', lambda d: d['nodes'][0].update(extensions={'KHR_lights_punctual': {'light': 2}}))
+mutate('ref_scene_node.gltf', lambda d: d['scenes'][0].update(nodes=[7]))
+mutate('ref_default_scene.gltf', lambda d: d.update(scene=3))
+mutate('ref_primitive_material.gltf', lambda d: d['meshes'][0]['primitives'][0].update(material=4))
+mutate('ref_primitive_attribute.gltf', lambda d: d['meshes'][0]['primitives'][0]['attributes'].update(POSITION=9))
+mutate('ref_primitive_indices.gltf', lambda d: d['meshes'][0]['primitives'][0].update(indices=9))
+mutate('ref_accessor_bufferview.gltf', lambda d: d['accessors'][0].update(bufferView=9))
+mutate('ref_bufferview_buffer.gltf', lambda d: d['bufferViews'][0].update(buffer=3))
+mutate('ref_material_texture.gltf', lambda d: d['materials'][0]['pbrMetallicRoughness'].update(baseColorTexture={'index': 4}))
+mutate('ref_texture_source.gltf', lambda d: d.update(textures=[{'source': 2}]))
+mutate('ref_texture_sampler.gltf', lambda d: d.update(textures=[{'sampler': 1}]))
+mutate('index_too_large_for_int.gltf', lambda d: d['nodes'][0].update(mesh=2 ** 32))
+
+# Extensions.
+mutate('extension_required_unsupported.gltf', lambda d: d.update(extensionsUsed=['KHR_draco_mesh_compression'],
+                                                                 extensionsRequired=['KHR_draco_mesh_compression']))
+
+# Valid references for the tests and the fuzz seeds.
+gltf('triangle.gltf', base())
+files['triangle.glb'] = glb(glb_doc(data), data)
+
+def textured_glb():
+    image = png(2, 2, 8, 6, b'\0' + b'\xff\x00\x00\xff' * 2 + b'\0' + b'\x00\xff\x00\xff' * 2)
+    uvs = struct.pack('<6f', 0, 0, 1, 0, 0, 1)
+    blob = data + uvs + image
+    blob += b'\0' * (-len(blob) % 4)
+    doc = glb_doc(blob)
+    doc['buffers'][0]['byteLength'] = len(blob)
+    doc['bufferViews'] += [{'buffer': 0, 'byteOffset': 44, 'byteLength': 24},
+                           {'buffer': 0, 'byteOffset': 68, 'byteLength': len(image)}]
+    doc['accessors'].append({'bufferView': 3, 'componentType': 5126, 'count': 3, 'type': 'VEC2'})
+    doc['meshes'][0]['primitives'][0]['attributes']['TEXCOORD_0'] = 3
+    doc['images'] = [{'bufferView': 4, 'mimeType': 'image/png'}]
+    doc['samplers'] = [{'magFilter': 9728, 'wrapS': 33071}]
+    doc['textures'] = [{'source': 0, 'sampler': 0}]
+    doc['materials'][0]['pbrMetallicRoughness']['baseColorTexture'] = {'index': 0}
+    return glb(doc, blob)
+files['textured_triangle.glb'] = textured_glb()
+
+for name, content in sorted(files.items()):
+    with open(os.path.join(HERE, name), 'wb') as f:
+        f.write(content)

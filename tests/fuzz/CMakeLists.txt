@@ -1,0 +1,11 @@
+# libFuzzer targets for the glTF importer (clang only). The library itself needs coverage instrumentation too.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "BREACH_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+endif()
+target_compile_options(breach PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+foreach(target fuzz_gltf_text fuzz_glb)
+  add_executable(${target} ${target}.cpp)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${target} PRIVATE breach)
+endforeach()

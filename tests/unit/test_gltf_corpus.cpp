@@ -1,0 +1,185 @@
+// The crafted hostile corpus (tests/corpus, one file per ROBUSTNESS.md rule): exact messages, empty Scene, quick.
+#include "breach/assets/gltf_import.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace {
+
+const std::string kCorpus = BREACH_SOURCE_DIR "/tests/corpus/";
+
+struct Hostile {
+    const char* file;
+    const char* error; // after "<path>: "
+};
+
+const Hostile kHostile[] = {
+    {"glb_bin_chunk_past_eof.glb", "glb.chunks[1]: BIN chunk of 4096 bytes runs past the GLB length 816"},
+    {"glb_chunk_header_truncated.glb", "glb.chunks[1]: chunk header runs past the GLB length"},
+    {"glb_json_chunk_past_eof.glb", "glb.chunks[0]: JSON chunk of 4000 bytes runs past the GLB length 24"},
+    {"glb_buffer_bytelength_zero.glb", "buffers[0].byteLength: must be at least 1"},
+    {"json_nested_20000.gltf", "json: nested deeper than 64 levels at byte 99"},
+    {"buffer_uri_directory.gltf", "buffers[0].uri: '.' is not a regular file"},
+    {"uri_absolute.gltf", "buffers[0].uri: absolute path '/etc/hostname' is not allowed"},
+    {"uri_dotdot.gltf", "buffers[0].uri: path '../corpus/triangle.bin' has a '..' component"},
+    {"uri_percent_dotdot.gltf", "buffers[0].uri: path '../corpus/triangle.bin' has a '..' component"},
+    {"uri_scheme.gltf", "buffers[0].uri: URI scheme 'https' is not allowed (only relative paths and data:)"},
+    {"png_8000x8000.gltf", "images[0]: 8000x8000 decodes to 512000000 bytes, over the limit of 268435456"},
+    {"png_20000x1.gltf", "images[0]: 20000x1 exceeds the texture size limit 16384"},
+    {"image_bufferview_past_buffer.gltf", "images[0].bufferView: bufferViews[3] byteOffset 40 + byteLength 4000 > buffers[0] size 44"},
+    {"positions_inf.gltf", "meshes[0].primitives[0].attributes.POSITION: element 1 is not finite"},
+    {"index_past_vertex_count.gltf", "meshes[0].primitives[0].indices: index 7 >= vertex count 3"},
+    {"bufferview_past_buffer.gltf", "bufferViews[0]: byteOffset 0 + byteLength 1000 > buffers[0] size 44"},
+    {"accessor_count_2e62.gltf", "accessors[0].count: 4611686018427387904 is too large"},
+    {"accessor_past_bufferview.gltf",
+     "accessors[0]: byteOffset + (count - 1) * stride + element size = 40 > bufferViews[0].byteLength 36"},
+    {"attribute_count_mismatch.gltf", "meshes[0].primitives[0].attributes.NORMAL: count 2 != POSITION count 3"},
+    {"indices_float.gltf", "meshes[0].primitives[0].indices: must be SCALAR UNSIGNED_BYTE/SHORT/INT, got FLOAT with 1 components"},
+    {"component_type_bogus.gltf", "accessors[0].componentType: 1234 is not a glTF component type"},
+    {"mode_bogus.gltf", "meshes[0].primitives[0].mode: 9 is not a glTF primitive mode"},
+    {"stride_smaller_than_element.gltf", "accessors[0]: bufferViews[0].byteStride 4 < element size 12"},
+    {"sparse_negative_offset.gltf", "accessors[0].sparse.indices.byteOffset: expected an integer index 0..2147483647"},
+    {"sparse_index_past_count.gltf", "accessors[0].sparse.indices: index 5 at 0 is not increasing or >= count 3"},
+    {"node_cycle.gltf", "nodes[1]: node graph has a cycle (nodes[1] is its own ancestor)"},
+    {"node_self_child.gltf", "nodes[0].children: nodes[0] is its own child"},
+    {"node_two_parents.gltf", "nodes[2]: has two parents, nodes[0] and nodes[1]"},
+    {"matrix_5_numbers.gltf", "nodes[0].matrix: has 5 numbers, expected 16"},
+    {"matrix_1e39.gltf", "nodes[0].matrix: value 0 is not finite as a float"},
+    {"translation_2_numbers.gltf", "nodes[0].translation: has 2 numbers, expected 3"},
+    {"ref_node_mesh.gltf", "nodes[0].mesh: index 5 >= mesh count 1"},
+    {"ref_node_camera.gltf", "nodes[0].camera: index 0 >= camera count 0"},
+    {"ref_node_light.gltf", "nodes[0].extensions.KHR_lights_punctual.light: index 2 >= light count 0"},
+    {"ref_scene_node.gltf", "scenes[0].nodes[0]: index 7 >= node count 1"},
+    {"ref_default_scene.gltf", "scene: index 3 >= scene count 1"},
+    {"ref_primitive_material.gltf", "meshes[0].primitives[0].material: index 4 >= material count 1"},
+    {"ref_primitive_attribute.gltf", "meshes[0].primitives[0].attributes.POSITION: index 9 >= accessor count 3"},
+    {"ref_primitive_indices.gltf", "meshes[0].primitives[0].indices: index 9 >= accessor count 3"},
+    {"ref_accessor_bufferview.gltf", "accessors[0].bufferView: index 9 >= bufferView count 3"},
+    {"ref_bufferview_buffer.gltf", "bufferViews[0].buffer: index 3 >= buffer count 2"},
+    {"ref_material_texture.gltf", "materials[0].pbrMetallicRoughness.baseColorTexture.index: index 4 >= texture count 0"},
+    {"ref_texture_source.gltf", "textures[0].source: index 2 >= image count 0"},
+    {"ref_texture_sampler.gltf", "textures[0].sampler: index 1 >= sampler count 0"},
+    {"index_too_large_for_int.gltf", "nodes[0].mesh: expected an integer index 0..2147483647"},
+    {"extension_required_unsupported.gltf", "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported"},
+};
+
+class HostileFile : public testing::TestWithParam<Hostile> {};
+
+TEST_P(HostileFile, FailsWithExactMessageAndEmptyScene) {
+    const std::string path = kCorpus + GetParam().file;
+    breach::Scene scene;
+    scene.objects.resize(3); // must be cleared, not left half-written
+    const auto start = std::chrono::steady_clock::now();
+    const breach::ImportResult r = breach::importGltf(path, scene);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.error, path + ": " + GetParam().error);
+    EXPECT_TRUE(scene.objects.empty() && scene.meshes.empty() && scene.materials.empty() && scene.textures.empty());
+    EXPECT_LT(seconds, 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, HostileFile, testing::ValuesIn(kHostile), [](const testing::TestParamInfo<Hostile>& info) {
+    std::string name = info.param.file;
+    for (char& c : name)
+        if (!isalnum(uint8_t(c))) c = '_';
+    return name;
+});
+
+TEST(GltfCorpus, ImageUriNamingAFifoIsRejectedWithoutHanging) {
+    char dir[] = "/tmp/breach-fifo-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    const std::string gltf = std::string(dir) + "/image_uri_fifo.gltf", fifo = std::string(dir) + "/fifo.png";
+    {
+        std::ifstream in(kCorpus + "image_uri_fifo.gltf", std::ios::binary);
+        std::ofstream out(gltf, std::ios::binary);
+        out << in.rdbuf();
+    }
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    breach::Scene scene;
+    const breach::ImportResult r = breach::importGltf(gltf, scene);
+    EXPECT_EQ(r.error, gltf + ": images[0].uri: 'fifo.png' is not a regular file");
+    EXPECT_TRUE(scene.objects.empty());
+    unlink(fifo.c_str());
+    unlink(gltf.c_str());
+    rmdir(dir);
+}
+
+TEST(GltfCorpus, MainFileThatIsAFifoIsRejected) {
+    char dir[] = "/tmp/breach-fifo-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    const std::string fifo = std::string(dir) + "/scene.gltf";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    breach::Scene scene;
+    EXPECT_EQ(breach::importGltf(fifo, scene).error, fifo + ": file: not a regular file");
+    unlink(fifo.c_str());
+    rmdir(dir);
+}
+
+TEST(GltfCorpus, MissingNormalsAreGeneratedWithAWarning) {
+    const std::string path = kCorpus + "missing_normals.gltf";
+    breach::Scene scene;
+    const breach::ImportResult r = breach::importGltf(path, scene);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0], path + ": meshes[0].primitives[0].attributes: NORMAL missing; smooth normals generated");
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    ASSERT_EQ(scene.meshes[0].normals.size(), 3u);
+    for (const glm::vec3& n : scene.meshes[0].normals) EXPECT_EQ(n, glm::vec3(0, 0, 1)); // triangle in the z = 0 plane, CCW
+}
+
+TEST(GltfCorpus, TextAndBinaryTriangleGiveTheSameScene) {
+    breach::Scene text, binary, encoded;
+    ASSERT_TRUE(breach::importGltf(kCorpus + "triangle.gltf", text).ok);
+    ASSERT_TRUE(breach::importGltf(kCorpus + "triangle.glb", binary).ok);
+    const breach::ImportResult r = breach::importGltf(kCorpus + "uri_percent_encoded_ok.gltf", encoded); // "tri%61ngle.bin"
+    ASSERT_TRUE(r.ok) << r.error;
+    for (const breach::Scene* s : {&binary, &encoded}) {
+        ASSERT_EQ(s->meshes.size(), 1u);
+        EXPECT_EQ(s->meshes[0].positions, text.meshes[0].positions);
+        EXPECT_EQ(s->meshes[0].indices, text.meshes[0].indices);
+        EXPECT_EQ(s->materials[0].baseColor, glm::vec4(1, 0.5f, 0.25f, 1));
+    }
+    EXPECT_EQ(text.source, kCorpus + "triangle.gltf");
+}
+
+TEST(GltfCorpus, InMemoryInputMayNotReachFiles) {
+    std::ifstream in(kCorpus + "uri_percent_encoded_ok.gltf", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    breach::Scene scene;
+    const breach::ImportResult r = breach::importGltfFromMemory(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(),
+                                                                "mem.gltf", "", false, scene);
+    EXPECT_EQ(r.error, "mem.gltf: buffers[0].uri: external file 'triangle.bin' is not allowed for in-memory input");
+}
+
+TEST(GltfCorpus, TruncatedInputsNeverCrash) {
+    // Every prefix of a valid GLB: each must fail cleanly (the fuzzer explores further).
+    std::ifstream in(kCorpus + "triangle.glb", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (size_t n = 0; n < bytes.size(); n += 7) {
+        breach::Scene scene;
+        const auto r = breach::importGltfFromMemory(reinterpret_cast<const uint8_t*>(bytes.data()), n, "t.glb", "", true, scene);
+        EXPECT_FALSE(r.ok);
+        EXPECT_EQ(r.error.find('\n'), std::string::npos);
+    }
+}
+
+} // namespace
+
+namespace {
+
+TEST(GltfCorpus, NoScenesInstantiatesEveryRootNodeWithAWarning) {
+    const std::string path = kCorpus + "no_scenes.gltf";
+    breach::Scene scene;
+    const breach::ImportResult r = breach::importGltf(path, scene);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0], path + ": scenes: no scenes: every root node is instantiated");
+    EXPECT_EQ(scene.objects.size(), 1u);
+}
+
+} // namespace

@@ -1,0 +1,203 @@
+// glTF import against real files: Debian's assimp-testmodels (valid and deliberately broken) and ../shared/scenes.
+// Each test skips, saying why, when its files are not installed.
+#include "breach/assets/gltf_import.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <sys/stat.h>
+
+namespace {
+
+const std::string kModels = "/usr/share/assimp/models/glTF2/";
+const std::string kScenes = BREACH_SOURCE_DIR "/../shared/scenes/";
+
+bool exists(const std::string& path) {
+    struct stat st {};
+    return stat(path.c_str(), &st) == 0;
+}
+
+#define REQUIRE_FILE(path) \
+    if (!exists(path)) GTEST_SKIP() << (path) << " is absent (apt-get install assimp-testmodels / ../shared/scenes)"
+
+breach::Scene load(const std::string& path, breach::ImportResult* result = nullptr) {
+    breach::Scene scene;
+    const breach::ImportResult r = breach::importGltf(path, scene);
+    EXPECT_TRUE(r.ok) << r.error;
+    if (result) *result = r;
+    return scene;
+}
+
+TEST(GltfImport, BoxTexturedIsTheSameInAllThreeContainers) {
+    const std::string forms[] = {kModels + "BoxTextured-glTF/BoxTextured.gltf", kModels + "BoxTextured-glTF-Binary/BoxTextured.glb",
+                                 kModels + "BoxTextured-glTF-Embedded/BoxTextured.gltf"};
+    for (const auto& f : forms) REQUIRE_FILE(f);
+    const breach::Scene reference = load(forms[0]);
+    ASSERT_EQ(reference.meshes.size(), 1u);
+    EXPECT_EQ(reference.meshes[0].positions.size(), 24u);
+    EXPECT_EQ(reference.meshes[0].triangleCount(), 12u);
+    ASSERT_EQ(reference.textures.size(), 1u);
+    EXPECT_EQ(reference.textures[0].width, 211u);
+    EXPECT_EQ(reference.textures[0].rgba8.size(), 211u * 211u * 4u);
+    EXPECT_EQ(reference.materials[0].baseColorTexture, 0);
+    for (size_t i = 1; i < 3; ++i) {
+        SCOPED_TRACE(forms[i]);
+        const breach::Scene s = load(forms[i]);
+        ASSERT_EQ(s.meshes.size(), 1u);
+        EXPECT_EQ(s.meshes[0].positions, reference.meshes[0].positions);
+        EXPECT_EQ(s.meshes[0].normals, reference.meshes[0].normals);
+        EXPECT_EQ(s.meshes[0].uvs, reference.meshes[0].uvs);
+        EXPECT_EQ(s.meshes[0].indices, reference.meshes[0].indices);
+        ASSERT_EQ(s.materials.size(), reference.materials.size());
+        EXPECT_EQ(s.materials[0].baseColor, reference.materials[0].baseColor);
+        EXPECT_EQ(s.materials[0].baseColorTexture, reference.materials[0].baseColorTexture);
+        ASSERT_EQ(s.textures.size(), 1u);
+        EXPECT_EQ(s.textures[0].rgba8, reference.textures[0].rgba8);
+        ASSERT_EQ(s.objects.size(), 1u);
+        EXPECT_EQ(s.objects[0].world, reference.objects[0].world);
+    }
+}
+
+TEST(GltfImport, TwoCylinderEngineCounts) {
+    const std::string path = kModels + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+    REQUIRE_FILE(path);
+    const auto start = std::chrono::steady_clock::now();
+    const breach::Scene s = load(path);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.5); // ~0.4 s under ASan when idle
+    // 82 nodes, 29 glTF meshes with 34 primitives; 115 (node, primitive) pairs; 121 496 instanced triangles.
+    EXPECT_EQ(s.meshes.size(), 34u);
+    EXPECT_EQ(s.objects.size(), 115u);
+    EXPECT_EQ(s.triangleCount(), 121496u);
+    EXPECT_EQ(s.cameras.size(), 1u);
+}
+
+TEST(GltfImport, CamerasPerspectiveImportedOrthographicSkipped) {
+    const std::string path = kModels + "cameras/Cameras.gltf";
+    REQUIRE_FILE(path);
+    breach::ImportResult r;
+    const breach::Scene s = load(path, &r);
+    ASSERT_EQ(s.cameras.size(), 1u);
+    EXPECT_FLOAT_EQ(s.cameras[0].yfov, 0.7f);
+    EXPECT_FLOAT_EQ(s.cameras[0].aspect, 1.0f);
+    EXPECT_EQ(s.cameras[0].zfar, 100.0f);
+    EXPECT_NEAR(glm::length(s.cameras[0].forward), 1.0, 1e-9);
+    EXPECT_NE(std::find(r.warnings.begin(), r.warnings.end(), path + ": cameras[1]: orthographic cameras are skipped"), r.warnings.end());
+}
+
+struct Broken {
+    const char* file;
+    const char* error; // after "<path>: "; nullptr = imports (with the warning below, if any)
+    const char* warning;
+};
+
+// Decisions: BoxBadNormals has zero and non-unit normals, which we repair (regenerate) with a warning; SceneWithoutNodes
+// is valid glTF with nothing to draw; everything else is rejected at the first violation.
+const Broken kBroken[] = {
+    {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", nullptr,
+     "meshes[0].primitives[0].attributes.NORMAL: 4 zero-length normals; normals regenerated"},
+    {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "meshes[0].primitives[0].attributes.POSITION: element 0 is not finite", nullptr},
+    {"IndexOutOfRange/IndexOutOfRange.gltf", "meshes[0].primitives[0].indices: index 255 >= vertex count 24", nullptr},
+    {"IndexOutOfRange/AllIndicesOutOfRange.gltf", "meshes[0].primitives[0].indices: index 65535 >= vertex count 24", nullptr},
+    {"IncorrectVertexArrays/Cube.gltf", "bufferViews[2]: byteOffset 504 + byteLength 432 > buffers[0] size 514", nullptr},
+    {"RecursiveNodes/RecursiveNodes.gltf", "nodes[0]: node graph has a cycle (nodes[0] is its own ancestor)", nullptr},
+    {"MissingBin/BoxTextured.gltf", "buffers[0].uri: cannot open 'BoxTextured0.bin': No such file or directory", nullptr},
+    {"SchemaFailures/sceneWrongType.gltf", "scene: expected an integer index 0..2147483647", nullptr},
+    {"wrongTypes/badArray.gltf", "meshes[0].primitives: expected an array of objects", nullptr},
+    {"wrongTypes/badExtension.gltf",
+     "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform: expected an object", nullptr},
+    {"wrongTypes/badNumber.gltf", "materials[0].normalTexture.index: required property missing", nullptr},
+    {"wrongTypes/badObject.gltf", "materials[0].pbrMetallicRoughness: expected an object", nullptr},
+    {"wrongTypes/badString.gltf", "scenes[0].name: expected a string", nullptr},
+    {"wrongTypes/badUint.gltf", "materials[0].pbrMetallicRoughness.baseColorTexture.index: expected an integer index 0..2147483647", nullptr},
+    {"TestNoRootNode/NoScene.gltf", "scene: index 0 >= scene count 0", nullptr},
+    {"TestNoRootNode/SceneWithoutNodes.gltf", nullptr, nullptr},
+    {"issue_3269/texcoord_crash.gltf", nullptr, "meshes[0].primitives[0].attributes.TEXCOORD_1: attribute TEXCOORD_1 is ignored"},
+    {"draco/2CylinderEngine.gltf", "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported", nullptr},
+    {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "extensionsRequired[0]: extension KHR_technique_webgl is not supported", nullptr},
+    {"simple_skin/simple_skin.gltf", nullptr, "nodes[0].skin: skins are ignored"},
+    {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", nullptr,
+     "meshes[0].primitives[0].mode: points and lines are not supported; such primitives are skipped"},
+};
+
+class BrokenModel : public testing::TestWithParam<Broken> {};
+
+TEST_P(BrokenModel, ImportsWithJustifiedResultOrFailsExactly) {
+    const std::string path = kModels + GetParam().file;
+    REQUIRE_FILE(path);
+    breach::Scene scene;
+    const breach::ImportResult r = breach::importGltf(path, scene);
+    if (GetParam().error) {
+        EXPECT_FALSE(r.ok);
+        EXPECT_EQ(r.error, path + ": " + GetParam().error);
+        EXPECT_TRUE(scene.objects.empty() && scene.meshes.empty());
+    } else {
+        EXPECT_TRUE(r.ok) << r.error;
+        if (GetParam().warning)
+            EXPECT_NE(std::find(r.warnings.begin(), r.warnings.end(), path + ": " + GetParam().warning), r.warnings.end());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AssimpTestModels, BrokenModel, testing::ValuesIn(kBroken), [](const testing::TestParamInfo<Broken>& info) {
+    std::string name = info.param.file;
+    for (char& c : name)
+        if (!isalnum(uint8_t(c))) c = '_';
+    return name;
+});
+
+TEST(GltfImport, StripsAndFansBecomeTriangleLists) {
+    // Asset-Generator modes 5 (strip) and 6 (fan) draw the same quad as mode 4 (triangles).
+    const std::string strip = kModels + "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf";
+    const std::string fan = kModels + "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf";
+    REQUIRE_FILE(strip);
+    REQUIRE_FILE(fan);
+    EXPECT_EQ(load(strip).triangleCount(), 2u);
+    EXPECT_EQ(load(fan).triangleCount(), 2u);
+}
+
+struct SharedScene {
+    const char* file;
+    size_t objects, meshes, materials;
+    uint64_t triangles;
+};
+
+// Counts from ../shared/scenes/README.md (objects = (node, primitive) pairs; meshes = primitives).
+const SharedScene kShared[] = {
+    {"cesium-milk-truck/CesiumMilkTruck.gltf", 5, 4, 4, 3624},
+    {"dabrovic-sponza/sponza.gltf", 34, 34, 1, 66454},
+    {"reciprocating-saw/ReciprocatingSaw.gltf", 113, 65, 65, 198470},
+    {"fog-culling/fog_culling.gltf", 865, 2, 2, 96778},
+    {"dungeon/level-dungeon.gltf", 57, 57, 11, 32397},
+};
+
+class SharedScenes : public testing::TestWithParam<SharedScene> {};
+
+TEST_P(SharedScenes, ImportWithTheDocumentedCounts) {
+    const std::string path = kScenes + GetParam().file;
+    REQUIRE_FILE(path);
+    const breach::Scene s = load(path);
+    EXPECT_EQ(s.objects.size(), GetParam().objects);
+    EXPECT_EQ(s.meshes.size(), GetParam().meshes);
+    EXPECT_EQ(s.materials.size(), GetParam().materials);
+    EXPECT_EQ(s.triangleCount(), GetParam().triangles);
+    EXPECT_EQ(s.source, path);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, SharedScenes, testing::ValuesIn(kShared), [](const testing::TestParamInfo<SharedScene>& info) {
+    std::string name = info.param.file;
+    return name.substr(0, name.find('/')) == "cesium-milk-truck" ? std::string("CesiumMilkTruck")
+                                                                 : [&] { std::string n = name.substr(0, name.find('/'));
+                                                                         for (char& c : n) if (!isalnum(uint8_t(c))) c = '_';
+                                                                         return n; }();
+});
+
+TEST(GltfImport, CesiumMilkTruckIsFastAndTextured) {
+    const std::string path = kScenes + "cesium-milk-truck/CesiumMilkTruck.gltf";
+    REQUIRE_FILE(path);
+    const auto start = std::chrono::steady_clock::now();
+    const breach::Scene s = load(path);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.5); // ~0.4 s under ASan when idle
+    EXPECT_EQ(s.textures.size(), 1u); // two glTF textures share one (image, sampler)
+    EXPECT_EQ(s.textures[0].width, 2048u);
+}
+
+} // namespace
