@@ -9,6 +9,11 @@ vec3 breachObjectColor(uint id) {
     return vec3(float(h & 255u), float((h >> 8) & 255u), float((h >> 16) & 255u)) / 255.0;
 }
 
+// Narkowicz's ACES fit: keeps lit white surfaces from clipping to flat white.
+vec3 breachToneMap(vec3 x) {
+    return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+
 // baseColor: linear, factor * texture. N: interpolated normal (not yet normalised). Returns linear RGBA.
 vec4 breachShade(vec4 baseColor, vec3 N, vec2 uv, uint flags, uint objectId) {
     vec3 n = normalize(N);
@@ -21,5 +26,5 @@ vec4 breachShade(vec4 baseColor, vec3 N, vec2 uv, uint flags, uint objectId) {
     if (view == kDebugUv) return vec4(fract(uv), 0.0, 1.0);
     float ndl = max(dot(n, -frame.sunDirection.xyz), 0.0);
     vec3 c = baseColor.rgb * (frame.ambient.rgb + frame.sunRadiance.rgb * ndl);
-    return vec4(c, baseColor.a);
+    return vec4(breachToneMap(c), baseColor.a);
 }

@@ -96,12 +96,10 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--report") {
             o.report = v;
         } else {
-            std::fputs(kUsage, stderr);
             return fail(2, "arguments", "unknown argument '" + a + "'");
         }
     }
     if (o.scene.empty()) {
-        std::fputs(kUsage, stderr);
         return fail(2, "arguments", "--scene is required");
     }
     if (o.render.cull == CullMode::Occlusion)
@@ -182,6 +180,10 @@ int main(int argc, char** argv) {
         std::printf("scene %s: %zu objects, %zu meshes, %zu materials, %zu textures, %llu triangles\n",
                     o.scene.c_str(), scene.objects.size(), scene.meshes.size(), scene.materials.size(),
                     scene.textures.size(), (unsigned long long)scene.triangleCount());
+        glm::dvec3 mn, mx;
+        scene.worldBounds(mn, mx);
+        std::printf("bounds (%.3g, %.3g, %.3g) .. (%.3g, %.3g, %.3g); eye (%.4g, %.4g, %.4g)\n", mn.x, mn.y, mn.z, mx.x,
+                    mx.y, mx.z, view.eye.x, view.eye.y, view.eye.z);
         std::fputs(report.toText(run).c_str(), stdout);
         if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
         if (!o.report.empty()) std::printf("wrote %s\n", o.report.c_str());

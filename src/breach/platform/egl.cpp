@@ -10,6 +10,11 @@
 #include <cstring>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 namespace breach::platform {
 namespace {
 class EGLContextImpl final : public HeadlessContext {
@@ -23,6 +28,8 @@ public:
             if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
             eglTerminate(display);
         }
+        // Frees this thread's EGL state (Mesa allocates it on first use; without this LSan reports it).
+        eglReleaseThread();
     }
     Backend backend() const override { return Backend::EGL; }
     std::string description() const override { return how; }
@@ -35,6 +42,24 @@ bool hasExtension(const char* list, const char* name) {
         if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
     return false;
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+// Sanitizer builds only: glvnd unloads Mesa's EGL vendor and DRI driver at exit, before LeakSanitizer reports,
+// so Mesa's own small exit-time leaks show up with unresolvable frames that no suppression can name. Pinning the
+// already-loaded Mesa objects (RTLD_NOLOAD | RTLD_NODELETE) keeps their symbols, and tests/lsan.supp names them.
+void pinDriverLibraries() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void*) {
+            const char* n = info->dlpi_name;
+            if (n && (std::strstr(n, "mesa") || std::strstr(n, "_dri.so") || std::strstr(n, "gallium")))
+                dlopen(n, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
+}
+#else
+void pinDriverLibraries() {}
+#endif
 
 // Returns true with a current context on display d.
 bool makeContext(EGLContextImpl& c, EGLDisplay d, bool debug, std::string& why) {
@@ -125,6 +150,7 @@ std::unique_ptr<HeadlessContext> createEGLContext(bool debug, std::string& why) 
         why = tried.empty() ? "no EGL display" : tried;
         return nullptr;
     }
+    pinDriverLibraries();
     if (!gl::loadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress), why)) return nullptr;
     return c;
 }

@@ -9,7 +9,7 @@ gpu::FrameData makeFrameData(const Scene& scene, const View& view, DebugView deb
     gpu::FrameData f{};
     f.viewProj = view.viewProj;
     glm::vec3 dir = glm::normalize(glm::vec3(-0.35f, -0.8f, -0.5f));
-    glm::vec3 radiance(2.2f);
+    glm::vec3 radiance(2.6f);
     for (const Light& l : scene.lights)
         if (l.type == LightType::Directional) {
             dir = glm::normalize(l.direction);
@@ -18,7 +18,7 @@ gpu::FrameData makeFrameData(const Scene& scene, const View& view, DebugView deb
         }
     f.sunDirection = glm::vec4(dir, 0.0f);
     f.sunRadiance = glm::vec4(radiance, 0.0f);
-    f.ambient = glm::vec4(0.18f, 0.19f, 0.22f, 0.0f);
+    f.ambient = glm::vec4(0.30f, 0.31f, 0.35f, 0.0f);
     f.params = glm::uvec4(uint32_t(debug), uint32_t(scene.objects.size()), 0u, 0u);
     return f;
 }

@@ -75,13 +75,21 @@ View makeAutoView(const Scene& scene, uint32_t width, uint32_t height, float yfo
     glm::dvec3 mn, mx;
     scene.worldBounds(mn, mx);
     if (!(mn.x <= mx.x)) mn = mx = glm::dvec3(0.0);
-    glm::dvec3 c = 0.5 * (mn + mx);
-    double r = std::max(1e-3, 0.5 * glm::length(mx - mn));
+    glm::dvec3 c = 0.5 * (mn + mx), h = 0.5 * (mx - mn);
     double aspect = double(std::max<uint32_t>(1, width)) / double(std::max<uint32_t>(1, height));
-    double fov = std::min(double(yfov), 2.0 * std::atan(std::tan(yfov * 0.5) * aspect)); // the narrower one
-    double dist = r / std::sin(fov * 0.5);
+    double ty = std::tan(double(yfov) * 0.5), tx = ty * aspect;
+    // Closest eye on the +Z axis through the centre that keeps all eight AABB corners inside the frustum, with
+    // a 5% margin: a corner at (x, y, z) relative to c is inside when dist - z >= |x|/tx and >= |y|/ty.
+    double dist = 0.0;
+    for (int i = 0; i < 8; ++i) {
+        glm::dvec3 k((i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z);
+        dist = std::max(dist, k.z + std::max(std::abs(k.x) / tx, std::abs(k.y) / ty) * 1.05);
+    }
+    dist = std::max(dist, h.z + 1e-3);
+    if (dist < 1e-3) dist = 1.0;
     glm::dvec3 eye = c + glm::dvec3(0, 0, dist);
-    return makeView(eye, c, glm::dvec3(0, 1, 0), yfov, width, height, float(std::max(1e-3, (dist - r) * 0.5)), 0.0f);
+    double znear = std::max(1e-4, (dist - h.z) * 0.5);
+    return makeView(eye, c, glm::dvec3(0, 1, 0), yfov, width, height, float(znear), 0.0f);
 }
 
 namespace {

@@ -1,0 +1,142 @@
+// GL test fixture implementation.
+#include "gl_test.h"
+
+#include "breach/assets/scene_source.h"
+#include "breach/gl/debug.h"
+#include "breach/render/make_renderer.h"
+#include "breach/render/target.h"
+#include "breach/scene/world.h"
+
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <fstream>
+
+namespace breach::test {
+
+namespace {
+std::unique_ptr<platform::HeadlessContext> g_context;
+std::string g_contextError;
+
+bool exists(const std::string& p) {
+    struct stat st{};
+    return stat(p.c_str(), &st) == 0;
+}
+} // namespace
+
+platform::Backend testBackend() {
+    const char* b = std::getenv("BREACH_TEST_BACKEND");
+    platform::Backend out = platform::Backend::OSMesa;
+    if (b && *b) platform::parseBackend(b, out);
+    return out;
+}
+
+void GlTest::SetUp() {
+    if (!g_context && g_contextError.empty()) {
+        g_context = platform::createHeadlessContext(backend(), true, g_contextError);
+        if (g_context) {
+            gl::installDebugOutput([](const gl::DebugMessage& m) {
+                if (m.isError) ADD_FAILURE() << "GL error: " << m.text;
+            });
+        }
+    }
+    ASSERT_TRUE(g_context) << "no " << platform::backendName(backend()) << " context: " << g_contextError;
+    errorsAtStart_ = gl::debugErrorCount();
+}
+
+void GlTest::TearDown() {
+    if (g_context) {
+        EXPECT_EQ(gl::debugErrorCount(), errorsAtStart_) << "last GL error: " << gl::lastDebugError();
+    }
+}
+
+Scene loadOrFail(const std::string& spec) {
+    Scene s;
+    ImportResult r = loadScene(spec, s);
+    EXPECT_TRUE(r.ok) << r.error;
+    return s;
+}
+
+RenderResult render(const Scene& scene, const RenderRequest& req) {
+    RenderResult out;
+    std::string why;
+    View view;
+    if (!makeViewFromArgument(req.camera, scene, req.width, req.height, view, why)) {
+        ADD_FAILURE() << "camera: " << why;
+        return out;
+    }
+    auto renderer = makeRenderer(req.renderer, why);
+    if (!renderer) {
+        ADD_FAILURE() << why;
+        return out;
+    }
+    RenderTarget target;
+    if (!target.create(req.width, req.height, why)) {
+        ADD_FAILURE() << why;
+        return out;
+    }
+    World world(scene);
+    if (!renderer->init(world, req.options, why)) {
+        ADD_FAILURE() << "init: " << why;
+        return out;
+    }
+    for (uint32_t f = 0; f < req.frames; ++f) {
+        if (req.animate) world.animate(double(f) / 60.0);
+        target.bind();
+        out.counters = FrameCounters{};
+        renderer->render(world, view, out.counters, out.times);
+        world.clearChanges();
+    }
+    out.image = target.readColor();
+    return out;
+}
+
+std::string sharedScene(const std::string& relative) {
+    std::string p = std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/" + relative;
+    return exists(p) ? p : std::string();
+}
+
+std::string assimpModel(const std::string& relative) {
+    std::string p = "/usr/share/assimp/models/glTF2/" + relative;
+    return exists(p) ? p : std::string();
+}
+
+ImageDiff diffImages(const Image& a, const Image& b) {
+    ImageDiff d;
+    std::string why;
+    EXPECT_TRUE(compareImages(a, b, d, nullptr, why)) << why;
+    return d;
+}
+
+void expectMatchesGolden(const std::string& name, const Image& actual, double maxRmse) {
+    ASSERT_GT(actual.width, 0u);
+    std::string golden = std::string(BREACH_SOURCE_DIR) + "/tests/golden/" + name + ".png";
+    std::string outDir = std::string(BREACH_BINARY_DIR) + "/golden-out";
+    mkdir(outDir.c_str(), 0755);
+    std::string why;
+    const char* approve = std::getenv("BREACH_APPROVE_GOLDENS");
+    if (approve && std::string(approve) == "1") {
+        ASSERT_TRUE(writePng(golden, actual, why)) << why;
+        std::printf("approved golden %s\n", golden.c_str());
+        return;
+    }
+    std::string actualPath = outDir + "/" + name + ".actual.png", diffPath = outDir + "/" + name + ".diff.png";
+    Image expected;
+    if (!readPng(golden, expected, why)) {
+        writePng(actualPath, actual, why);
+        FAIL() << "no golden " << golden << " (actual frame written to " << actualPath
+               << "; look at it, then approve with scripts/approve-goldens)";
+    }
+    ImageDiff d;
+    Image diff;
+    ASSERT_TRUE(compareImages(expected, actual, d, &diff, why)) << why;
+    if (d.rmse > maxRmse) {
+        writePng(actualPath, actual, why);
+        writePng(diffPath, diff, why);
+        ADD_FAILURE() << name << ": rmse " << d.rmse << " > " << maxRmse << " (psnr " << d.psnr << ", max_diff "
+                      << d.maxDiff << ", " << d.differingPixels << " pixels differ); wrote " << actualPath << " and "
+                      << diffPath;
+    }
+}
+
+} // namespace breach::test

@@ -1,0 +1,61 @@
+// GL test fixture: one headless context per test process (backend from BREACH_TEST_BACKEND: osmesa or egl),
+// a KHR_debug callback that fails the running test on any GL error, and rendering/golden helpers.
+#pragma once
+
+#include "breach/image/image.h"
+#include "breach/platform/context.h"
+#include "breach/render/renderer.h"
+#include "breach/scene/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+namespace breach::test {
+
+// BREACH_TEST_BACKEND: osmesa (default) or egl.
+platform::Backend testBackend();
+
+class GlTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+    static platform::Backend backend() { return testBackend(); }
+
+    uint64_t errorsAtStart_ = 0;
+};
+
+struct RenderRequest {
+    std::string renderer = "direct";
+    RenderOptions options;
+    uint32_t width = 320, height = 240;
+    uint32_t frames = 1;
+    bool animate = false;
+    std::string camera = "auto";
+};
+
+struct RenderResult {
+    Image image;
+    FrameCounters counters; // of the last frame
+    StageTimes times;
+};
+
+// Renders scene as the CLI would; fails the test (and returns an empty image) on any error.
+RenderResult render(const Scene& scene, const RenderRequest& req);
+
+// Loads a scene from a spec (file or synthetic:); fails the test on error.
+Scene loadOrFail(const std::string& spec);
+
+// Path of a file in ../shared/scenes/ beside the checkout, or "" when absent (the test then skips, saying so).
+std::string sharedScene(const std::string& relative);
+std::string assimpModel(const std::string& relative);
+
+// Compares with tests/golden/<name>.png (max RMSE as given); on failure writes <name>.actual.png and
+// <name>.diff.png under the build tree and says where. BREACH_APPROVE_GOLDENS=1 writes the golden instead.
+void expectMatchesGolden(const std::string& name, const Image& actual, double maxRmse);
+
+// Image metrics helper for invariant tests.
+ImageDiff diffImages(const Image& a, const Image& b);
+
+} // namespace breach::test

@@ -1,0 +1,168 @@
+// breach-headless and breach-compare as a user runs them: exit codes, one-line errors, files written or not.
+#include "gl_test.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace breach;
+using namespace breach::test;
+
+namespace {
+struct CliRun {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+bool fileExists(const std::string& p) {
+    struct stat st{};
+    return stat(p.c_str(), &st) == 0;
+}
+
+const std::string& tempDir() {
+    static std::string dir = [] {
+        std::string t = std::string(BREACH_BINARY_DIR) + "/cli-test-XXXXXX";
+        char* d = mkdtemp(t.data());
+        return d ? std::string(d) : std::string("/tmp");
+    }();
+    return dir;
+}
+
+CliRun run(const std::string& args) {
+    std::string o = tempDir() + "/stdout", e = tempDir() + "/stderr";
+    std::string cmd = args + " >" + o + " 2>" + e + " </dev/null";
+    int st = std::system(cmd.c_str());
+    CliRun r;
+    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    r.out = slurp(o);
+    r.err = slurp(e);
+    return r;
+}
+
+std::string headless() {
+    return std::string(BREACH_HEADLESS_EXE) + " --backend " + platform::backendName(testBackend());
+}
+std::string compare() { return BREACH_COMPARE_EXE; }
+
+size_t lineCount(const std::string& s) {
+    size_t n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+// No GL context of the test process is needed; the fixture is used only for the backend choice.
+class Cli : public ::testing::Test {};
+} // namespace
+
+TEST_F(Cli, RendersAndWritesPngAndReport) {
+    std::string png = tempDir() + "/frame.png", json = tempDir() + "/report.json";
+    CliRun r = run(headless() + " --scene synthetic:objects=200,meshes=5 --size 160x120 --frames 3 --out " + png +
+                " --report " + json);
+    ASSERT_EQ(r.code, 0) << r.err;
+    Image img;
+    std::string why;
+    ASSERT_TRUE(readPng(png, img, why)) << why;
+    EXPECT_EQ(img.width, 160u);
+    EXPECT_EQ(img.height, 120u);
+    auto j = nlohmann::json::parse(slurp(json));
+    ASSERT_EQ(j["frames"].size(), 3u);
+    for (const char* f : {"package", "upload", "cull", "submit", "cpu_total"}) {
+        EXPECT_TRUE(j["frames"][0]["cpu_ms"].contains(f)) << f;
+        EXPECT_TRUE(j["summary"]["cpu_ms"][f].contains("p99")) << f;
+    }
+    for (const char* f : {"gl_calls", "draw_calls", "objects", "visible", "triangles"})
+        EXPECT_TRUE(j["frames"][2].contains(f)) << f;
+    EXPECT_EQ(j["frames"][0]["objects"], 200);
+    EXPECT_EQ(j["run"]["renderer"], "direct");
+    EXPECT_NE(r.out.find("cpu cpu_total"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
+    struct Case {
+        const char* args;
+        const char* error;
+    } cases[] = {
+        {"", "error: arguments: --scene is required"},
+        {"--scene synthetic:objects=1,meshes=1 --size 0x10", "error: --size: expected WxH with each side 1..16384, got '0x10'"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer fancy", "error: --renderer: expected direct or indirect, got 'fancy'"},
+        {"--scene synthetic:objects=1,meshes=1 --frames -3", "error: --frames: expected a whole number 1..1000000, got '-3'"},
+        {"--scene synthetic:objects=1,meshes=1 --camera eye=1,2,target=0,0,0", "error: --camera: eye and target need three finite numbers each, yfov one"},
+        {"--scene synthetic:objects=1,meshes=1 --camera gltf", "error: --camera: the scene has no camera"},
+        {"--scene synthetic:objects=1,meshes=1 --wat", "error: arguments: unknown argument '--wat'"},
+        {"--scene synthetic:objects=1", "error: synthetic:objects=1: objects=N and meshes=M are required"},
+        {"--scene /nonexistent/x.gltf", "error: /nonexistent/x.gltf: "},
+        {"--scene scene.obj", "error: scene.obj: scene: unknown scene type"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args);
+        std::string png = tempDir() + "/never.png";
+        CliRun r = run(headless() + " " + c.args + " --out " + png);
+        EXPECT_EQ(r.code, 2);
+        std::string firstLine = r.err.substr(0, r.err.find('\n'));
+        EXPECT_EQ(firstLine.rfind(c.error, 0), 0u) << r.err;
+        EXPECT_FALSE(fileExists(png)) << "a failed run must write nothing";
+    }
+}
+
+TEST_F(Cli, BrokenFilesExitTwoNamingFileAndObject) {
+    std::string corpus = std::string(BREACH_SOURCE_DIR) + "/tests/corpus/";
+    struct Case {
+        const char* file;
+        const char* fragment;
+    } cases[] = {
+        {"index_past_vertex_count.gltf", "index_past_vertex_count.gltf: meshes[0].primitives[0].indices"},
+        {"node_cycle.gltf", "node_cycle.gltf: nodes["},
+        {"glb_bin_chunk_past_eof.glb", "glb_bin_chunk_past_eof.glb: "},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.file);
+        std::string png = tempDir() + "/never.png";
+        CliRun r = run(headless() + " --scene " + corpus + c.file + " --out " + png);
+        EXPECT_EQ(r.code, 2);
+        EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+        EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+        EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
+        EXPECT_FALSE(fileExists(png));
+    }
+}
+
+TEST_F(Cli, CompareReportsMetricsAndThresholds) {
+    std::string a = tempDir() + "/a.png", b = tempDir() + "/b.png", d = tempDir() + "/d.png";
+    Image ia{4, 4, std::vector<uint8_t>(64, 100)}, ib = ia;
+    ib.rgba[0] = 110; // one pixel, one channel, 10 levels
+    std::string why;
+    ASSERT_TRUE(writePng(a, ia, why) && writePng(b, ib, why)) << why;
+    CliRun same = run(compare() + " " + a + " " + a);
+    EXPECT_EQ(same.code, 0);
+    EXPECT_EQ(same.out, "rmse=0.000000 psnr=inf max_diff=0 differing_pixels=0\n");
+    CliRun diff = run(compare() + " " + a + " " + b + " --diff " + d + " --max-rmse 0.5");
+    EXPECT_EQ(diff.code, 1) << diff.out << diff.err; // rmse = sqrt(100/48) = 1.44
+    EXPECT_NE(diff.out.find("max_diff=10 differing_pixels=1"), std::string::npos) << diff.out;
+    EXPECT_TRUE(fileExists(d));
+    EXPECT_EQ(run(compare() + " " + a + " " + b + " --min-psnr 40").code, 0);
+    EXPECT_EQ(run(compare() + " " + a + " " + b + " --min-psnr 50").code, 1);
+    CliRun missing = run(compare() + " " + a + " /nonexistent.png");
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_EQ(missing.err, "error: /nonexistent.png: not a readable image\n");
+}
+
+TEST_F(Cli, UnusableBackendExitsThree) {
+    // An EGL vendor file that names no library leaves EGL without a driver: exit 3, one line.
+    CliRun r = run("__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + std::string(BREACH_HEADLESS_EXE) +
+                " --backend egl --scene synthetic:objects=1,meshes=1");
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_EQ(r.err.rfind("error: backend egl: ", 0), 0u) << r.err;
+}
