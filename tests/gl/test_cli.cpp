@@ -100,7 +100,7 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
         {"--scene synthetic:objects=1,meshes=1 --renderer fancy", "error: --renderer: expected direct or indirect, got 'fancy'"},
         {"--scene synthetic:objects=1,meshes=1 --frames -3", "error: --frames: expected a whole number 1..1000000, got '-3'"},
         {"--scene synthetic:objects=1,meshes=1 --camera eye=1,2,target=0,0,0", "error: --camera: eye and target need three finite numbers each, yfov one"},
-        {"--scene synthetic:objects=1,meshes=1 --camera gltf", "error: --camera: the scene has no camera"},
+        {"--scene " BREACH_SOURCE_DIR "/tests/corpus/missing_normals.gltf --camera gltf", "error: --camera: the scene has no camera"},
         {"--scene synthetic:objects=1,meshes=1 --wat", "error: arguments: unknown argument '--wat'"},
         {"--scene synthetic:objects=1", "error: synthetic:objects=1: objects=N and meshes=M are required"},
         {"--scene /nonexistent/x.gltf", "error: /nonexistent/x.gltf: "},

@@ -20,7 +20,7 @@ struct GoldenCase {
 std::string synthetic(const std::string& spec) { return spec; }
 
 const GoldenCase kCases[] = {
-    {"synthetic-2000x10", synthetic, "synthetic:objects=2000,meshes=10,seed=1", "auto"},
+    {"synthetic-2000x10", synthetic, "synthetic:objects=2000,meshes=10,seed=1", "gltf"},
     {"box-textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0"},
     {"2cylinder-engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto"},
     {"cesium-milk-truck", sharedScene, "cesium-milk-truck/CesiumMilkTruck.gltf", "eye=4,2.2,6,target=0,1,0"},

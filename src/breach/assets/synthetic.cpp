@@ -220,13 +220,15 @@ Scene makeSyntheticScene(const SyntheticParams& params) {
     for (uint32_t i = 0; i < kMaterials; ++i) {
         Material mat;
         mat.name = "synthetic.materials[" + std::to_string(i) + "]";
-        glm::vec3 c = hsv(float(i) / kMaterials, 0.55f, 0.85f);
-        mat.baseColor = glm::vec4(c * c, 1.0f); // roughly sRGB -> linear
+        glm::vec3 c = hsv(float(i) / kMaterials, 0.7f, 0.9f);
+        mat.baseColor = glm::vec4(glm::pow(c, glm::vec3(2.2f)), 1.0f); // sRGB-ish -> linear
         s.materials.push_back(mat);
     }
 
-    // Jittered cubic lattice, 3 units apart; objects up to ~2 units across never touch.
-    uint32_t side = std::max<uint32_t>(1, uint32_t(std::ceil(std::cbrt(double(params.objects)))));
+    // Jittered lattice in a wide slab a few layers deep, 3 units apart (objects up to ~2 units across never
+    // touch): seen from above at an angle it recedes into the distance, so frustum culling has work to do.
+    uint32_t layers = std::max<uint32_t>(1, uint32_t(std::cbrt(double(params.objects)) / 4.0 + 0.5));
+    uint32_t side = std::max<uint32_t>(1, uint32_t(std::ceil(std::sqrt(double(params.objects) / layers))));
     uint32_t sideY = std::max<uint32_t>(1, (params.objects + side * side - 1) / (side * side));
     const double spacing = 3.0;
     glm::dvec3 origin = -0.5 * spacing * glm::dvec3(side - 1, sideY - 1, side - 1);
@@ -247,13 +249,25 @@ Scene makeSyntheticScene(const SyntheticParams& params) {
         s.objects.push_back(o);
     }
 
+    // A suggested view (--camera gltf): from the front, above, looking across the slab.
+    double width = spacing * side;
+    Camera cam;
+    cam.name = "synthetic.camera";
+    cam.position = glm::dvec3(0.28 * width, 0.20 * width + spacing * sideY, 0.62 * width);
+    glm::dvec3 target(-0.04 * width, 0.0, 0.02 * width);
+    cam.forward = glm::normalize(target - cam.position);
+    cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::dvec3(0, 1, 0)), cam.forward));
+    cam.yfov = float(50.0 * 3.14159265358979 / 180.0);
+    cam.znear = 0.05f;
+    s.cameras.push_back(cam);
+
     Light sun;
     sun.name = "synthetic.sun";
     sun.type = LightType::Directional;
     sun.direction = glm::normalize(glm::vec3(-0.4f, -0.8f, -0.45f));
     sun.intensity = 2.5f;
     s.lights.push_back(sun);
-    double extent = spacing * side * 0.5;
+    double extent = width * 0.5;
     for (uint32_t i = 0; i < params.lights; ++i) {
         Light l;
         l.name = "synthetic.lights[" + std::to_string(i) + "]";
