@@ -1,0 +1,23 @@
+#version 450 core
+// Test-only (tests/gl/test_mesh_pool.cpp): decodes every pool vertex through fetchVertex and writes the float
+// bits, 8 words per vertex (position, normal, uv), so the CPU can compare them with its own decode.
+#include "vertex_fetch.glsl"
+
+layout(local_size_x = 64) in;
+layout(std430, binding = 0) writeonly buffer Decoded { uint decodedWords[]; };
+layout(location = 0) uniform uint u_vertexCount;
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= u_vertexCount) return;
+    PulledVertex v = fetchVertex(i);
+    uint o = i * 8u;
+    decodedWords[o + 0u] = floatBitsToUint(v.position.x);
+    decodedWords[o + 1u] = floatBitsToUint(v.position.y);
+    decodedWords[o + 2u] = floatBitsToUint(v.position.z);
+    decodedWords[o + 3u] = floatBitsToUint(v.normal.x);
+    decodedWords[o + 4u] = floatBitsToUint(v.normal.y);
+    decodedWords[o + 5u] = floatBitsToUint(v.normal.z);
+    decodedWords[o + 6u] = floatBitsToUint(v.uv.x);
+    decodedWords[o + 7u] = floatBitsToUint(v.uv.y);
+}

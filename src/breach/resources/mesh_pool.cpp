@@ -1,0 +1,236 @@
+// Mesh pool: range bookkeeping on the CPU, immutable GL buffers that are replaced (with a GPU-side copy) when full.
+#include "breach/resources/mesh_pool.h"
+
+#include "shared/constants.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+namespace breach {
+
+namespace {
+
+constexpr uint64_t kRecordBytes = sizeof(gpu::MeshRecord);
+constexpr uint64_t kMaxElements = 0x7FFFFFFFu; // baseVertex is a GLint; counts are GLsizei
+constexpr uint64_t kInitialRecords = 64;
+
+void require(bool ok, const char* what, uint32_t id) {
+    if (ok) return;
+    std::fprintf(stderr, "MeshPool: %s (id %u)\n", what, id);
+    std::abort();
+}
+
+// A new immutable buffer of newBytes holding the first copyBytes of old. Immutable storage (not glNamedBufferData)
+// because the driver may then place it once; contents change only through glNamedBufferSubData.
+gl::Buffer reallocate(const gl::Buffer& old, uint64_t copyBytes, uint64_t newBytes) {
+    gl::Buffer b = gl::createBuffer();
+    glNamedBufferStorage(b.get(), GLsizeiptr(newBytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    if (old && copyBytes) glCopyNamedBufferSubData(old.get(), b.get(), 0, 0, GLsizeiptr(copyBytes));
+    return b;
+}
+
+// Roughly doubles, so n adds cost O(n) copying in total; never past the limit (fits() checked need <= limit).
+uint64_t grownCapacity(uint64_t capacity, uint64_t need, uint64_t limit) {
+    return std::min(std::max(capacity * 2, capacity + need), limit);
+}
+
+} // namespace
+
+uint64_t MeshPool::PoolStats::bytes() const { return (vertexWordsCapacity + indicesCapacity) * 4 + tableBytes; }
+
+bool MeshPool::create(const VertexLayout& layout, uint64_t initialVertexCapacity, uint64_t initialIndexCapacity,
+                      std::string& why) {
+    GLint64 maxBlock = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    const uint64_t vertexBytes = uint64_t(layout.strideWords) * 4;
+    const uint64_t maxVertices = std::min<uint64_t>(uint64_t(maxBlock) / vertexBytes, kMaxElements);
+    if (initialVertexCapacity > maxVertices || initialIndexCapacity > kMaxElements) {
+        why = "mesh pool: " + std::to_string(initialVertexCapacity) + " vertices / " +
+              std::to_string(initialIndexCapacity) + " indices exceed the limit of " + std::to_string(maxVertices) +
+              " vertices (GL_MAX_SHADER_STORAGE_BLOCK_SIZE " + std::to_string(maxBlock) + " bytes) / " +
+              std::to_string(kMaxElements) + " indices";
+        return false;
+    }
+    const uint64_t generation = generation_; // survives re-creation: the buffers are new either way
+    *this = MeshPool();
+    generation_ = generation;
+    layout_ = layout;
+    maxVertices_ = maxVertices;
+    maxIndices_ = kMaxElements;
+    maxRecords_ = std::max<uint64_t>(uint64_t(maxBlock) / kRecordBytes, 1);
+    vertexRanges_ = RangeAllocator(initialVertexCapacity);
+    indexRanges_ = RangeAllocator(initialIndexCapacity);
+    tableCapacity_ = std::min(kInitialRecords, maxRecords_);
+    // GL rejects zero-sized storage, so an empty part still gets one element.
+    vertices_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialVertexCapacity, 1) * vertexBytes);
+    indices_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialIndexCapacity, 1) * 4);
+    table_ = reallocate(gl::Buffer(), 0, tableCapacity_ * kRecordBytes);
+    ++generation_;
+    return true;
+}
+
+bool MeshPool::fits(uint64_t vertices, uint64_t indices, uint64_t records) const {
+    auto partFits = [](const RangeAllocator& r, uint64_t need, uint64_t limit) {
+        return need == 0 || r.largestFreeBlock() >= need || (need <= limit && r.capacity() <= limit - need);
+    };
+    return partFits(vertexRanges_, vertices, maxVertices_) && partFits(indexRanges_, indices, maxIndices_) &&
+           records <= maxRecords_;
+}
+
+void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t records) {
+    const uint64_t vertexBytes = uint64_t(layout_.strideWords) * 4;
+    if (vertices && vertexRanges_.largestFreeBlock() < vertices) {
+        const uint64_t cap = grownCapacity(vertexRanges_.capacity(), vertices, maxVertices_);
+        vertices_ = reallocate(vertices_, vertexRanges_.capacity() * vertexBytes, cap * vertexBytes);
+        vertexRanges_.grow(cap);
+        ++generation_;
+    }
+    if (indices && indexRanges_.largestFreeBlock() < indices) {
+        const uint64_t cap = grownCapacity(indexRanges_.capacity(), indices, maxIndices_);
+        indices_ = reallocate(indices_, indexRanges_.capacity() * 4, cap * 4);
+        indexRanges_.grow(cap);
+        ++generation_;
+    }
+    if (records > tableCapacity_) {
+        const uint64_t cap = grownCapacity(tableCapacity_, records - tableCapacity_, maxRecords_);
+        table_ = reallocate(table_, records_.size() * kRecordBytes, cap * kRecordBytes);
+        tableCapacity_ = cap;
+        ++generation_;
+    }
+}
+
+uint32_t MeshPool::add(const Mesh& mesh) {
+    require(bool(vertices_), "add before create", 0);
+    const uint64_t vcount = mesh.positions.size(), icount = mesh.indices.size();
+    const uint32_t id = freeIds_.empty() ? uint32_t(records_.size()) : *freeIds_.begin();
+    if (!fits(vcount, icount, uint64_t(id) + 1)) return kNoMesh;
+    reserve(vcount, icount, uint64_t(id) + 1);
+
+    Slot slot;
+    slot.live = true;
+    slot.vertexCount = vcount;
+    slot.indexCount = icount;
+    if (vcount) {
+        slot.vertexOffset = *vertexRanges_.allocate(vcount);
+        std::vector<uint32_t> words;
+        appendVertices(mesh, layout_, words);
+        glNamedBufferSubData(vertices_.get(), GLintptr(slot.vertexOffset * layout_.strideWords * 4),
+                             GLsizeiptr(words.size() * 4), words.data());
+    }
+    if (icount) {
+        slot.indexOffset = *indexRanges_.allocate(icount);
+        // Mesh-local indices as they are: the draw's baseVertex (or gl_VertexID with it) adds the vertex offset.
+        glNamedBufferSubData(indices_.get(), GLintptr(slot.indexOffset * 4), GLsizeiptr(icount * 4),
+                             mesh.indices.data());
+    }
+
+    gpu::MeshRecord r{};
+    r.range = glm::uvec4(uint32_t(slot.indexOffset), uint32_t(icount), uint32_t(slot.vertexOffset), 0u);
+    r.sphere = glm::vec4(mesh.sphere.center, mesh.sphere.radius);
+    r.aabbMin = glm::vec4(mesh.bounds.min, 0.0f);
+    r.aabbMax = glm::vec4(mesh.bounds.max, 0.0f);
+    if (id == records_.size()) {
+        records_.push_back(r);
+        slots_.push_back(slot);
+    } else {
+        freeIds_.erase(freeIds_.begin());
+        records_[id] = r;
+        slots_[id] = slot;
+    }
+    ++liveCount_;
+    writeRecord(id);
+    return id;
+}
+
+void MeshPool::remove(uint32_t id) {
+    require(id < slots_.size() && slots_[id].live, "remove of a mesh that is not live", id);
+    Slot& s = slots_[id];
+    if (s.vertexCount) vertexRanges_.release(s.vertexOffset, s.vertexCount);
+    if (s.indexCount) indexRanges_.release(s.indexOffset, s.indexCount);
+    s = Slot();
+    records_[id] = gpu::MeshRecord{};
+    records_[id].range = glm::uvec4(0u);
+    writeRecord(id);
+    freeIds_.insert(id);
+    --liveCount_;
+}
+
+void MeshPool::writeRecord(uint32_t id) {
+    glNamedBufferSubData(table_.get(), GLintptr(id * kRecordBytes), GLsizeiptr(kRecordBytes), &records_[id]);
+}
+
+bool MeshPool::uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, std::string& why) {
+    if (!vertices_) {
+        why = "mesh pool: uploadScene before create";
+        return false;
+    }
+    uint64_t totalV = 0, totalI = 0;
+    bool uvs = false;
+    for (const Mesh& m : scene.meshes) {
+        totalV += m.positions.size();
+        totalI += m.indices.size();
+        uvs = uvs || m.hasUvs();
+    }
+    if (uvs && !layout_.hasUv) {
+        why = "mesh pool: the scene has UVs but the vertex layout stores none (use VertexLayout::forScene)";
+        return false;
+    }
+    const uint64_t records = records_.size() + scene.meshes.size();
+    const bool ok = records_.empty() ? totalV <= maxVertices_ && totalI <= maxIndices_ && records <= maxRecords_
+                                     : fits(totalV, totalI, records);
+    if (!ok) {
+        why = "mesh pool: scene needs " + std::to_string(totalV) + " vertices, " + std::to_string(totalI) +
+              " indices and " + std::to_string(records) + " mesh records; the limits are " +
+              std::to_string(maxVertices_) + ", " + std::to_string(maxIndices_) + " and " +
+              std::to_string(maxRecords_) + " (GL_MAX_SHADER_STORAGE_BLOCK_SIZE)";
+        return false;
+    }
+    if (records_.empty()) {
+        // Empty pool: replace the buffers by exactly sized ones instead of growing (and copying) them.
+        const VertexLayout layout = layout_;
+        if (!create(layout, totalV, totalI, why)) return false;
+        const uint64_t cap = std::max<uint64_t>(scene.meshes.size(), 1);
+        if (cap != tableCapacity_) {
+            table_ = reallocate(gl::Buffer(), 0, cap * kRecordBytes);
+            tableCapacity_ = cap;
+        }
+    } else {
+        reserve(totalV, totalI, records);
+    }
+    const uint64_t generation = generation_;
+    meshIds.clear();
+    meshIds.reserve(scene.meshes.size());
+    for (const Mesh& m : scene.meshes) {
+        meshIds.push_back(add(m));
+        require(meshIds.back() != kNoMesh && generation_ == generation, "uploadScene did not reserve enough",
+                uint32_t(meshIds.size() - 1));
+    }
+    return true;
+}
+
+const gpu::MeshRecord& MeshPool::record(uint32_t id) const {
+    require(id < records_.size(), "record of an id never allocated", id);
+    return records_[id];
+}
+
+void MeshPool::bind() const {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, vertices_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMeshBinding, table_.get());
+}
+
+MeshPool::PoolStats MeshPool::stats() const {
+    PoolStats s;
+    s.vertexWordsUsed = vertexRanges_.used() * layout_.strideWords;
+    s.vertexWordsCapacity = vertexRanges_.capacity() * layout_.strideWords;
+    s.indicesUsed = indexRanges_.used();
+    s.indicesCapacity = indexRanges_.capacity();
+    s.vertexFreeBlocks = vertexRanges_.freeBlockCount();
+    s.indexFreeBlocks = indexRanges_.freeBlockCount();
+    s.vertexFragmentation = vertexRanges_.fragmentation();
+    s.indexFragmentation = indexRanges_.fragmentation();
+    s.tableBytes = tableCapacity_ * kRecordBytes;
+    return s;
+}
+
+} // namespace breach

@@ -1,0 +1,170 @@
+// Vertex packing for the mesh pool: octahedral normals, half UVs, and the word layout vertex_fetch.glsl reads.
+#include "breach/resources/vertex_format.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace breach {
+
+namespace {
+
+uint32_t floatBits(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    return u;
+}
+
+float bitsFloat(uint32_t u) {
+    float f;
+    std::memcpy(&f, &u, 4);
+    return f;
+}
+
+uint16_t floatToHalf(float f) {
+    const uint32_t x = floatBits(f);
+    const uint32_t sign = (x >> 16) & 0x8000u;
+    const uint32_t a = x & 0x7FFFFFFFu;
+    if (a > 0x7F800000u) return uint16_t(sign | 0x7E00u);  // NaN stays NaN (quiet)
+    if (a >= 0x477FF000u) return uint16_t(sign | 0x7C00u); // >= 65520 rounds to inf (65504 is the largest half)
+    if (a < 0x38800000u) {
+        // Below 2^-14: a half subnormal counts units of 2^-24. The scaling is exact, nearbyint rounds to even;
+        // 1024 units is the smallest normal half, whose encoding is the same number.
+        float units = std::nearbyint(bitsFloat(a) * 16777216.0f);
+        return uint16_t(sign | uint32_t(units));
+    }
+    uint32_t h = (((a >> 23) - 112u) << 10) | ((a >> 13) & 0x3FFu);
+    const uint32_t rest = a & 0x1FFFu;
+    if (rest > 0x1000u || (rest == 0x1000u && (h & 1u))) ++h; // a carry into the exponent is still correct
+    return uint16_t(sign | h);
+}
+
+float halfToFloat(uint16_t h) {
+    const uint32_t sign = uint32_t(h & 0x8000u) << 16;
+    const uint32_t e = (h >> 10) & 0x1Fu, m = h & 0x3FFu;
+    if (e == 0) {
+        float v = std::ldexp(float(m), -24);
+        return sign ? -v : v;
+    }
+    if (e == 31) return bitsFloat(sign | 0x7F800000u | (m << 13));
+    return bitsFloat(sign | ((e + 112u) << 23) | (m << 13));
+}
+
+uint32_t packSnorm2(int x, int y) { return (uint32_t(uint16_t(int16_t(x)))) | (uint32_t(uint16_t(int16_t(y))) << 16); }
+
+float signNotZero(float v) { return v >= 0.0f ? 1.0f : -1.0f; }
+
+} // namespace
+
+bool parseVertexFormat(const std::string& name, VertexFormat& out) {
+    if (name == "packed") out = VertexFormat::Packed;
+    else if (name == "float32") out = VertexFormat::Float32;
+    else return false;
+    return true;
+}
+
+const char* vertexFormatName(VertexFormat format) {
+    return format == VertexFormat::Packed ? "packed" : "float32";
+}
+
+VertexLayout VertexLayout::make(VertexFormat format, bool hasUv) {
+    VertexLayout l;
+    l.format = format;
+    l.hasUv = hasUv;
+    l.strideWords = format == VertexFormat::Packed ? (hasUv ? 5u : 4u) : (hasUv ? 8u : 6u);
+    return l;
+}
+
+VertexLayout VertexLayout::forScene(const Scene& scene, VertexFormat format) {
+    bool uv = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasUvs(); });
+    return make(format, uv);
+}
+
+std::vector<std::pair<std::string, std::string>> VertexLayout::shaderDefines() const {
+    return {{"VERTEX_STRIDE", std::to_string(strideWords)},
+            {"VERTEX_PACKED", format == VertexFormat::Packed ? "1" : "0"},
+            {"VERTEX_HAS_UV", hasUv ? "1" : "0"}};
+}
+
+glm::vec3 decodeOctahedral(uint32_t word) {
+    // Mirrors vertex_fetch.glsl operation for operation (it is `precise` there, so no reassociation or fma):
+    // unpackSnorm2x16, fold the lower hemisphere, then normalize as x * (1 / sqrt(dot(x, x))).
+    const float ex = std::clamp(float(int16_t(word & 0xFFFFu)) / 32767.0f, -1.0f, 1.0f);
+    const float ey = std::clamp(float(int16_t(word >> 16)) / 32767.0f, -1.0f, 1.0f);
+    float x = ex, y = ey;
+    const float z = 1.0f - std::fabs(ex) - std::fabs(ey);
+    const float t = std::max(-z, 0.0f);
+    x += x >= 0.0f ? -t : t;
+    y += y >= 0.0f ? -t : t;
+    const float len2 = x * x + y * y + z * z;
+    const float inv = 1.0f / std::sqrt(len2);
+    return {x * inv, y * inv, z * inv};
+}
+
+uint32_t encodeOctahedral(glm::vec3 n) {
+    float l1 = std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z);
+    if (!(l1 > 0.0f) || !std::isfinite(l1)) {
+        n = glm::vec3(0.0f, 0.0f, 1.0f);
+        l1 = 1.0f;
+    }
+    float px = n.x / l1, py = n.y / l1;
+    if (n.z < 0.0f) {
+        const float fx = (1.0f - std::fabs(py)) * signNotZero(px);
+        const float fy = (1.0f - std::fabs(px)) * signNotZero(py);
+        px = fx;
+        py = fy;
+    }
+    // Rounding each coordinate alone is up to ~2x worse in angle than the best code among the 4 neighbours
+    // (Cigolle et al. 2014, "precise" variant), so judge the candidates by their actual decode.
+    const glm::dvec3 target = glm::normalize(glm::dvec3(n));
+    const int x0 = int(std::floor(std::clamp(px, -1.0f, 1.0f) * 32767.0f));
+    const int y0 = int(std::floor(std::clamp(py, -1.0f, 1.0f) * 32767.0f));
+    uint32_t best = 0;
+    double bestDot = -2.0;
+    for (int dy = 0; dy <= 1; ++dy)
+        for (int dx = 0; dx <= 1; ++dx) {
+            const uint32_t w = packSnorm2(std::clamp(x0 + dx, -32767, 32767), std::clamp(y0 + dy, -32767, 32767));
+            // Normalized in double: the float decode's length is off by ~1e-7, which would swamp the
+            // 1 - cos(angle) ~ 1e-9 differences between candidates.
+            const double d = glm::dot(glm::normalize(glm::dvec3(decodeOctahedral(w))), target);
+            if (d > bestDot) {
+                bestDot = d;
+                best = w;
+            }
+        }
+    return best;
+}
+
+uint32_t packHalf2(glm::vec2 v) { return uint32_t(floatToHalf(v.x)) | (uint32_t(floatToHalf(v.y)) << 16); }
+
+glm::vec2 unpackHalf2(uint32_t word) {
+    return {halfToFloat(uint16_t(word & 0xFFFFu)), halfToFloat(uint16_t(word >> 16))};
+}
+
+void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<uint32_t>& out) {
+    const size_t n = mesh.positions.size();
+    out.reserve(out.size() + n * layout.strideWords);
+    const bool normals = mesh.normals.size() == n, uvs = mesh.uvs.size() == n;
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec3& p = mesh.positions[i];
+        const glm::vec3 nrm = normals ? mesh.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+        const glm::vec2 uv = uvs ? mesh.uvs[i] : glm::vec2(0.0f);
+        out.push_back(floatBits(p.x));
+        out.push_back(floatBits(p.y));
+        out.push_back(floatBits(p.z));
+        if (layout.format == VertexFormat::Packed) {
+            out.push_back(encodeOctahedral(nrm));
+            if (layout.hasUv) out.push_back(packHalf2(uv));
+        } else {
+            out.push_back(floatBits(nrm.x));
+            out.push_back(floatBits(nrm.y));
+            out.push_back(floatBits(nrm.z));
+            if (layout.hasUv) {
+                out.push_back(floatBits(uv.x));
+                out.push_back(floatBits(uv.y));
+            }
+        }
+    }
+}
+
+} // namespace breach

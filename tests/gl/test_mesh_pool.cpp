@@ -1,0 +1,291 @@
+// Mesh pool on a real context: buffer contents read back against the CPU packing, hole and id reuse, growth that
+// keeps earlier meshes bit-exact, and the GLSL fetchVertex decode against the C++ decode.
+#include "gl_test.h"
+
+#include "breach/assets/synthetic.h"
+#include "breach/gl/shader.h"
+#include "breach/resources/mesh_pool.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace breach;
+using namespace breach::test;
+
+namespace {
+
+// The synthetic meshes have no UVs; give every other one UVs in [-4, 4] (glTF UVs repeat) so both cases occur.
+Scene poolScene() {
+    SyntheticParams p;
+    p.objects = 10;
+    p.meshes = 6;
+    p.seed = 5;
+    Scene s = makeSyntheticScene(p);
+    for (size_t i = 0; i < s.meshes.size(); i += 2) {
+        Mesh& m = s.meshes[i];
+        for (const glm::vec3& q : m.positions)
+            m.uvs.push_back(glm::clamp(glm::vec2(q.x, q.y) * 1.7f, glm::vec2(-4.0f), glm::vec2(4.0f)));
+    }
+    return s;
+}
+
+template <typename T>
+std::vector<T> readBack(GLuint buffer, uint64_t firstElement, uint64_t count) {
+    std::vector<T> out(count);
+    if (count)
+        glGetNamedBufferSubData(buffer, GLintptr(firstElement * sizeof(T)), GLsizeiptr(count * sizeof(T)), out.data());
+    return out;
+}
+
+// The GPU copy of one mesh equals what the CPU packs, and its record says where it is.
+void expectMeshOnGpu(const MeshPool& pool, uint32_t id, const Mesh& mesh) {
+    SCOPED_TRACE("mesh id " + std::to_string(id) + " (" + mesh.name + ")");
+    const gpu::MeshRecord& r = pool.record(id);
+    EXPECT_EQ(r.range.y, mesh.indices.size());
+    EXPECT_EQ(glm::vec4(r.sphere), glm::vec4(mesh.sphere.center, mesh.sphere.radius));
+    EXPECT_EQ(glm::vec3(r.aabbMin), mesh.bounds.min);
+    EXPECT_EQ(glm::vec3(r.aabbMax), mesh.bounds.max);
+    const auto table = readBack<gpu::MeshRecord>(pool.meshTable(), id, 1);
+    EXPECT_EQ(std::memcmp(&table[0], &r, sizeof(r)), 0) << "GPU mesh table differs from record()";
+
+    std::vector<uint32_t> words;
+    appendVertices(mesh, pool.layout(), words);
+    const uint32_t stride = pool.layout().strideWords;
+    EXPECT_EQ(readBack<uint32_t>(pool.vertexBuffer(), uint64_t(r.range.z) * stride, words.size()), words);
+    EXPECT_EQ(readBack<uint32_t>(pool.indexBuffer(), r.range.x, r.range.y), mesh.indices);
+}
+
+void expectRangesDisjoint(const MeshPool& pool, const std::vector<uint32_t>& ids, const Scene& s,
+                          const std::vector<size_t>& meshOf) {
+    for (size_t a = 0; a < ids.size(); ++a)
+        for (size_t b = a + 1; b < ids.size(); ++b) {
+            const auto &ra = pool.record(ids[a]).range, &rb = pool.record(ids[b]).range;
+            const uint64_t va = s.meshes[meshOf[a]].positions.size(), vb = s.meshes[meshOf[b]].positions.size();
+            EXPECT_TRUE(ra.x + ra.y <= rb.x || rb.x + rb.y <= ra.x) << "index ranges overlap";
+            EXPECT_TRUE(ra.z + va <= rb.z || rb.z + vb <= ra.z) << "vertex ranges overlap";
+        }
+}
+
+uint32_t ulpDistance(float a, float b) {
+    int32_t ia, ib;
+    std::memcpy(&ia, &a, 4);
+    std::memcpy(&ib, &b, 4);
+    if ((ia < 0) != (ib < 0)) return a == b ? 0 : 0xFFFFFFFFu; // +0 / -0, or different signs
+    return uint32_t(std::abs(int64_t(ia) - int64_t(ib)));
+}
+
+} // namespace
+
+class MeshPoolTest : public GlTest {};
+
+TEST_F(MeshPoolTest, AddedMeshesReadBackAsTheCpuPacking) {
+    const Scene s = poolScene();
+    for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
+        SCOPED_TRACE(vertexFormatName(f));
+        MeshPool pool;
+        std::string why;
+        const VertexLayout layout = VertexLayout::forScene(s, f);
+        ASSERT_TRUE(layout.hasUv);
+        ASSERT_TRUE(pool.create(layout, 1 << 16, 1 << 18, why)) << why;
+        std::vector<uint32_t> ids;
+        std::vector<size_t> meshOf;
+        for (size_t i = 0; i < s.meshes.size(); ++i) {
+            ids.push_back(pool.add(s.meshes[i]));
+            meshOf.push_back(i);
+            EXPECT_EQ(ids.back(), i);
+        }
+        EXPECT_EQ(pool.meshCount(), s.meshes.size());
+        EXPECT_EQ(pool.tableSize(), s.meshes.size());
+        for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, ids[i], s.meshes[i]);
+        expectRangesDisjoint(pool, ids, s, meshOf);
+        const MeshPool::PoolStats st = pool.stats();
+        uint64_t v = 0, n = 0;
+        for (const Mesh& m : s.meshes) v += m.positions.size(), n += m.indices.size();
+        EXPECT_EQ(st.vertexWordsUsed, v * layout.strideWords);
+        EXPECT_EQ(st.indicesUsed, n);
+        EXPECT_EQ(st.vertexFreeBlocks, 1u);
+        EXPECT_EQ(st.bytes(), (st.vertexWordsCapacity + st.indicesCapacity) * 4 + st.tableBytes);
+    }
+}
+
+TEST_F(MeshPoolTest, RemoveFreesTheRecordAndTheHoleIsReused) {
+    const Scene s = poolScene();
+    MeshPool pool;
+    std::string why;
+    ASSERT_TRUE(pool.create(VertexLayout::forScene(s, VertexFormat::Packed), 1 << 16, 1 << 18, why)) << why;
+    std::vector<uint32_t> ids;
+    for (const Mesh& m : s.meshes) ids.push_back(pool.add(m));
+    const gpu::MeshRecord removed = pool.record(2);
+    pool.remove(2);
+    EXPECT_EQ(pool.meshCount(), s.meshes.size() - 1);
+    EXPECT_EQ(pool.tableSize(), s.meshes.size());
+    EXPECT_EQ(pool.record(2).range.y, 0u);
+    EXPECT_EQ(readBack<gpu::MeshRecord>(pool.meshTable(), 2, 1)[0].range, glm::uvec4(0u)); // a stale draw draws nothing
+    EXPECT_EQ(pool.stats().vertexFreeBlocks, 2u);
+
+    // A different, smaller mesh: the best fit is the hole mesh 2 left, not the pool's free tail.
+    Mesh small;
+    small.name = "small";
+    for (uint32_t i = 0; i < 30; ++i) {
+        small.positions.emplace_back(float(i), float(i % 7), -float(i));
+        small.normals.push_back(glm::normalize(glm::vec3(1.0f, float(i), 2.0f)));
+        small.uvs.emplace_back(float(i) * 0.1f - 2.0f, 0.5f);
+    }
+    for (uint32_t i = 0; i + 2 < 30; ++i) small.indices.insert(small.indices.end(), {i, i + 1, i + 2});
+    computeBounds(small);
+    ASSERT_LT(small.positions.size(), s.meshes[2].positions.size());
+    ASSERT_LT(small.indices.size(), s.meshes[2].indices.size());
+    const uint64_t generation = pool.generation();
+    EXPECT_EQ(pool.add(small), 2u);
+    EXPECT_EQ(pool.record(2).range.z, removed.range.z);
+    EXPECT_EQ(pool.record(2).range.x, removed.range.x);
+    EXPECT_EQ(pool.generation(), generation);
+    expectMeshOnGpu(pool, 2, small);
+    for (uint32_t i : {0u, 1u, 3u, 4u, 5u}) expectMeshOnGpu(pool, i, s.meshes[i]);
+
+    // With no hole left, the next id is past the end again.
+    EXPECT_EQ(pool.add(s.meshes[2]), uint32_t(s.meshes.size()));
+    expectMeshOnGpu(pool, uint32_t(s.meshes.size()), s.meshes[2]);
+}
+
+TEST_F(MeshPoolTest, GrowthKeepsEarlierMeshesBitExact) {
+    const Scene s = poolScene();
+    for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
+        SCOPED_TRACE(vertexFormatName(f));
+        MeshPool pool;
+        std::string why;
+        ASSERT_TRUE(pool.create(VertexLayout::forScene(s, f), 8, 8, why)) << why; // far too small
+        std::vector<gpu::MeshRecord> before;
+        uint64_t reallocations = 0;
+        // Add the scene three times so the table (64 records at first) does not grow, but the buffers do often.
+        std::vector<size_t> meshOf;
+        std::vector<uint32_t> ids;
+        for (int round = 0; round < 3; ++round)
+            for (size_t i = 0; i < s.meshes.size(); ++i) {
+                const uint64_t g = pool.generation();
+                const GLuint vb = pool.vertexBuffer(), ib = pool.indexBuffer();
+                ids.push_back(pool.add(s.meshes[i]));
+                meshOf.push_back(i);
+                ASSERT_NE(ids.back(), MeshPool::kNoMesh);
+                const bool replaced = pool.vertexBuffer() != vb || pool.indexBuffer() != ib;
+                EXPECT_EQ(replaced, pool.generation() != g);
+                reallocations += pool.generation() - g;
+                for (size_t k = 0; k < before.size(); ++k) // earlier meshes keep their offsets
+                    EXPECT_EQ(std::memcmp(&pool.record(ids[k]), &before[k], sizeof(gpu::MeshRecord)), 0);
+                before.push_back(pool.record(ids.back()));
+            }
+        EXPECT_GT(reallocations, 4u);
+        for (size_t k = 0; k < ids.size(); ++k) expectMeshOnGpu(pool, ids[k], s.meshes[meshOf[k]]);
+        expectRangesDisjoint(pool, ids, s, meshOf);
+        const MeshPool::PoolStats st = pool.stats();
+        std::printf("%s: %llu reallocations, %llu of %llu vertex words, %llu of %llu indices, %.2f MiB\n",
+                    vertexFormatName(f), (unsigned long long)reallocations, (unsigned long long)st.vertexWordsUsed,
+                    (unsigned long long)st.vertexWordsCapacity, (unsigned long long)st.indicesUsed,
+                    (unsigned long long)st.indicesCapacity, double(st.bytes()) / (1 << 20));
+        EXPECT_LE(st.vertexWordsCapacity, 4 * st.vertexWordsUsed); // ~2x growth, not per-add reallocation
+    }
+}
+
+TEST_F(MeshPoolTest, UploadSceneAllocatesOnceAndExactly) {
+    const Scene s = poolScene();
+    MeshPool pool;
+    std::string why;
+    ASSERT_TRUE(pool.create(VertexLayout::forScene(s, VertexFormat::Packed), 0, 0, why)) << why;
+    std::vector<uint32_t> ids;
+    ASSERT_TRUE(pool.uploadScene(s, ids, why)) << why;
+    ASSERT_EQ(ids.size(), s.meshes.size());
+    for (size_t i = 0; i < ids.size(); ++i) {
+        EXPECT_EQ(ids[i], i);
+        expectMeshOnGpu(pool, ids[i], s.meshes[i]);
+    }
+    const MeshPool::PoolStats st = pool.stats();
+    EXPECT_EQ(st.vertexWordsUsed, st.vertexWordsCapacity);
+    EXPECT_EQ(st.indicesUsed, st.indicesCapacity);
+    EXPECT_EQ(st.tableBytes, s.meshes.size() * sizeof(gpu::MeshRecord));
+    EXPECT_EQ(st.vertexFragmentation, 0.0);
+
+    // A second upload into a non-empty pool grows each buffer once, then adds without further reallocation.
+    const uint64_t g = pool.generation();
+    ASSERT_TRUE(pool.uploadScene(s, ids, why)) << why;
+    EXPECT_LE(pool.generation() - g, 3u);
+    for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, ids[i], s.meshes[i]);
+    for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, uint32_t(i), s.meshes[i]);
+}
+
+TEST_F(MeshPoolTest, UploadSceneRejectsUvsTheLayoutLacks) {
+    const Scene s = poolScene();
+    MeshPool pool;
+    std::string why;
+    ASSERT_TRUE(pool.create(VertexLayout::make(VertexFormat::Packed, false), 0, 0, why)) << why;
+    std::vector<uint32_t> ids;
+    EXPECT_FALSE(pool.uploadScene(s, ids, why));
+    EXPECT_NE(why.find("UVs"), std::string::npos) << why;
+}
+
+// fetchVertex on the GPU against the C++ decode of the same words. Positions and UVs must be bit-exact (float
+// bits and half -> float are exact conversions); normals too, on a driver that honours `precise` and rounds
+// division and sqrt correctly (llvmpipe); GLSL only promises 2.5 ulp for division, so other drivers get 3 ulp.
+TEST_F(MeshPoolTest, GlslFetchVertexMatchesCpuDecode) {
+    const Scene s = poolScene();
+    for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
+        for (bool uv : {true, false}) {
+            SCOPED_TRACE(std::string(vertexFormatName(f)) + (uv ? " with uv" : " without uv"));
+            const VertexLayout layout = VertexLayout::make(f, uv);
+            Scene scene = s;
+            if (!uv)
+                for (Mesh& m : scene.meshes) m.uvs.clear();
+            MeshPool pool;
+            std::string why;
+            ASSERT_TRUE(pool.create(layout, 0, 0, why)) << why;
+            std::vector<uint32_t> ids;
+            ASSERT_TRUE(pool.uploadScene(scene, ids, why)) << why;
+            gl::Program program =
+                gl::buildProgram({{GL_COMPUTE_SHADER, "tests/fetch_vertices.comp"}}, layout.shaderDefines(), why);
+            ASSERT_TRUE(program) << why;
+
+            std::vector<uint32_t> words;
+            for (const Mesh& m : scene.meshes) appendVertices(m, layout, words);
+            const uint32_t count = uint32_t(words.size() / layout.strideWords);
+            gl::Buffer out = gl::createBuffer();
+            glNamedBufferStorage(out.get(), GLsizeiptr(count) * 32, nullptr, GL_DYNAMIC_STORAGE_BIT);
+            pool.bind();
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, out.get());
+            glUseProgram(program.get());
+            glUniform1ui(0, count);
+            glDispatchCompute((count + 63) / 64, 1, 1);
+            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+            glUseProgram(0);
+            const std::vector<float> gpu = readBack<float>(out.get(), 0, uint64_t(count) * 8);
+
+            uint32_t maxNormalUlp = 0, exactNormals = 0;
+            for (uint32_t v = 0; v < count; ++v) {
+                const uint32_t* w = &words[size_t(v) * layout.strideWords];
+                float cpu[8];
+                std::memcpy(cpu, w, 12);
+                glm::vec3 n;
+                glm::vec2 t(0.0f);
+                if (f == VertexFormat::Packed) {
+                    n = decodeOctahedral(w[3]);
+                    if (uv) t = unpackHalf2(w[4]);
+                } else {
+                    std::memcpy(&n, w + 3, 12);
+                    if (uv) std::memcpy(&t, w + 6, 8);
+                }
+                cpu[3] = n.x, cpu[4] = n.y, cpu[5] = n.z, cpu[6] = t.x, cpu[7] = t.y;
+                const float* g = &gpu[size_t(v) * 8];
+                for (int c : {0, 1, 2, 6, 7}) ASSERT_EQ(ulpDistance(g[c], cpu[c]), 0u) << "vertex " << v << " c " << c;
+                uint32_t worst = 0;
+                for (int c : {3, 4, 5}) worst = std::max(worst, ulpDistance(g[c], cpu[c]));
+                maxNormalUlp = std::max(maxNormalUlp, worst);
+                exactNormals += worst == 0;
+                ASSERT_LE(worst, 3u) << "vertex " << v;
+            }
+            std::printf("%s%s: %u vertices, normals bit-exact %u, max %u ulp\n", vertexFormatName(f),
+                        uv ? "+uv" : "", count, exactNormals, maxNormalUlp);
+            const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+            if (renderer.find("llvmpipe") != std::string::npos) {
+                EXPECT_EQ(maxNormalUlp, 0u) << renderer;
+            }
+        }
+    }
+}
