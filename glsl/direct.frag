@@ -14,7 +14,9 @@ layout(location = 0) out vec4 o_color;
 
 void main() {
     vec4 base = u_baseColor;
-    if ((u_materialFlags & kMaterialTextured) != 0u) base *= texture(u_baseColorTexture, v_uv);
+    // Explicit gradients, as the GPU-driven renderer samples (same mip selection, same image).
+    vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
+    if ((u_materialFlags & kMaterialTextured) != 0u) base *= textureGrad(u_baseColorTexture, v_uv, dx, dy);
     if ((u_materialFlags & kMaterialAlphaMask) != 0u && base.a < u_alphaCutoff) discard;
     o_color = breachShade(base, v_normal, v_uv, u_materialFlags, u_objectId);
     if ((u_materialFlags & kMaterialAlphaBlend) == 0u) o_color.a = 1.0;

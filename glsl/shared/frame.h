@@ -9,13 +9,16 @@ struct FrameData {
     vec4 sunDirection;   // xyz: unit direction the light travels (world); w unused
     vec4 sunRadiance;    // rgb: colour * intensity
     vec4 ambient;        // rgb: ambient radiance
-    uvec4 params;        // x: debug view, y: object count, zw: unused
+    uvec4 params;        // x: debug view, y: object count, z: frustum plane count, w: unused
+    vec4 eyeFromAnchor;  // xyz: eye - anchor (see ObjectRecord), small by construction
+    vec4 unused0;
+    vec4 planes[6];      // frustum in camera-relative world space: inside when dot(xyz, p) + w >= 0
 };
 
 BREACH_NAMESPACE_END
 
 #ifndef BREACH_GLSL
-static_assert(sizeof(breach::gpu::FrameData) == 128, "FrameData must match std140");
+static_assert(sizeof(breach::gpu::FrameData) == 256, "FrameData must match std140");
 static_assert(offsetof(breach::gpu::FrameData, sunDirection) == 64, "FrameData.sunDirection offset");
 static_assert(offsetof(breach::gpu::FrameData, params) == 112, "FrameData.params offset");
 #endif

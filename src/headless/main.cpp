@@ -25,6 +25,7 @@ const char* kUsage =
     "         [--renderer direct|indirect] [--backend auto|osmesa|egl] [--size WxH]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
     "         [--path auto|mdic|mdi|baseinstance] [--animate] [--debug none|normals|basecolor|depth|objectid|uv]\n"
+    "         [--vertex-format packed|float32] [--textures auto|arrays|bindless]\n"
     "         [--out frame.png] [--report report.json] [--quiet]\n";
 
 struct Options {
@@ -91,6 +92,15 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--debug") {
             if (!parseDebugView(v, o.render.debug))
                 return fail(2, a, "expected none, normals, basecolor, depth, objectid or uv, got '" + v + "'");
+        } else if (a == "--vertex-format") {
+            if (v == "packed") o.render.vertexFormat = VertexFormatChoice::Packed;
+            else if (v == "float32") o.render.vertexFormat = VertexFormatChoice::Float32;
+            else return fail(2, a, "expected packed or float32, got '" + v + "'");
+        } else if (a == "--textures") {
+            if (v == "auto") o.render.textures = TextureChoice::Auto;
+            else if (v == "arrays") o.render.textures = TextureChoice::Arrays;
+            else if (v == "bindless") o.render.textures = TextureChoice::Bindless;
+            else return fail(2, a, "expected auto, arrays or bindless, got '" + v + "'");
         } else if (a == "--out") {
             o.out = v;
         } else if (a == "--report") {
@@ -146,6 +156,11 @@ int main(int argc, char** argv) {
     FrameReport report;
     auto attachGpu = [&](bool wait) {
         for (auto& [frame, passes] : gpu.collect(wait)) report.setGpu(frame, passes);
+        for (const Renderer::LateCounters& c : renderer->collectLateCounters(wait)) {
+            report.setLate(c);
+            if (c.overflow) std::fprintf(stderr, "warning: frame %llu: %llu draw commands overflowed their bucket\n",
+                                         (unsigned long long)c.frame, (unsigned long long)c.overflow);
+        }
     };
     for (uint32_t f = 0; f < o.frames; ++f) {
         if (o.animate) world.animate(double(f) / 60.0);
@@ -169,7 +184,7 @@ int main(int argc, char** argv) {
     run.glVersion = info.version;
     run.glRenderer = info.renderer;
     run.cull = cullModeName(o.render.cull);
-    run.path = drawPathName(o.render.path);
+    run.path = renderer->pathName();
     run.width = o.width;
     run.height = o.height;
     run.animate = o.animate;

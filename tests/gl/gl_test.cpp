@@ -88,6 +88,13 @@ RenderResult render(const Scene& scene, const RenderRequest& req) {
         world.clearChanges();
     }
     out.image = target.readColor();
+    for (const Renderer::LateCounters& c : renderer->collectLateCounters(true)) {
+        if (c.frame + 1 != req.frames) continue;
+        out.counters.visible = c.visible;
+        out.counters.triangles = c.triangles;
+        EXPECT_EQ(c.overflow, 0u);
+    }
+    if (req.inspect) req.inspect(*renderer);
     return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,8 @@ struct RenderRequest {
     uint32_t frames = 1;
     bool animate = false;
     std::string camera = "auto";
+    // Called after the last frame, with the renderer still alive (command-buffer checks).
+    std::function<void(Renderer&)> inspect;
 };
 
 struct RenderResult {

@@ -111,8 +111,17 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
         std::string png = tempDir() + "/never.png";
         CliRun r = run(headless() + " " + c.args + " --out " + png);
         EXPECT_EQ(r.code, 2);
-        std::string firstLine = r.err.substr(0, r.err.find('\n'));
-        EXPECT_EQ(firstLine.rfind(c.error, 0), 0u) << r.err;
+        // Exactly one error line (warnings about repairs may come before it), and it says what was expected.
+        std::istringstream lines(r.err);
+        std::string line, errorLine;
+        int errors = 0;
+        while (std::getline(lines, line))
+            if (line.rfind("error: ", 0) == 0) {
+                ++errors;
+                errorLine = line;
+            }
+        EXPECT_EQ(errors, 1) << r.err;
+        EXPECT_EQ(errorLine.rfind(c.error, 0), 0u) << r.err;
         EXPECT_FALSE(fileExists(png)) << "a failed run must write nothing";
     }
 }

@@ -33,6 +33,13 @@ public:
     void setGpu(uint64_t frame, const std::map<std::string, double>& passes) {
         if (frame < frames_.size()) frames_[frame].gpuMs = passes;
     }
+    // Counters the GPU produced for an earlier frame (GPU-driven renderer), merged in when they arrive.
+    void setLate(const Renderer::LateCounters& c) {
+        if (c.frame < frames_.size()) {
+            frames_[c.frame].counters.visible = c.visible;
+            frames_[c.frame].counters.triangles = c.triangles;
+        }
+    }
     const std::vector<FrameRecord>& frames() const { return frames_; }
     // Field by report name: "package", "upload", "cull", "submit", "cpu_total", "gpu.<pass>", "gl_calls", ...
     std::vector<double> series(const std::string& field) const;

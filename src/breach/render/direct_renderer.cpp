@@ -4,6 +4,7 @@
 #include "breach/gl/loader.h"
 #include "breach/gl/shader.h"
 #include "breach/profile/cpu_timer.h"
+#include "breach/render/cull_reference.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
 
@@ -87,7 +88,7 @@ void DirectRenderer::render(const World& world, const View& view, FrameCounters&
     } else {
         for (uint32_t i : world.changed()) normalMatrices_[i] = normalMatrix(world.transform(i));
     }
-    frameUniforms_.update(makeFrameData(scene, view, options_.debug));
+    frameUniforms_.update(makeFrameData(scene, view, options_.debug, view.eye));
     times.upload = t.ms();
 
     beginFrame(view);
@@ -104,13 +105,10 @@ void DirectRenderer::render(const World& world, const View& view, FrameCounters&
         visible_.clear();
         distances_.clear();
         for (uint32_t i : buckets_[b]) {
-            glm::dvec3 c;
-            double r;
-            worldSphere(scene.meshes[scene.objects[i].mesh], world.transform(i), c, r);
-            c -= view.eye;
-            if (options_.cull != CullMode::None && !sphereInFrustum(view, c, r)) continue;
+            const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
+            if (options_.cull != CullMode::None && !objectInFrustum(view, mesh, world.transform(i))) continue;
             visible_.push_back(i);
-            if (bucket == Bucket::Blend) distances_.push_back(glm::length(c));
+            if (bucket == Bucket::Blend) distances_.push_back(blendDistance(mesh, world.transform(i), view));
         }
         if (bucket == Bucket::Blend) sortBackToFront(visible_, distances_);
         cullMs += t.ms();

@@ -21,6 +21,13 @@ std::array<std::vector<uint32_t>, kBucketCount> bucketObjects(const Scene& scene
     return out;
 }
 
+double blendDistance(const Mesh& mesh, const glm::dmat4& world, const View& view) {
+    glm::dvec3 c;
+    double r;
+    worldSphere(mesh, world, c, r);
+    return glm::length(c - view.eye);
+}
+
 void sortBackToFront(std::vector<uint32_t>& objects, std::vector<double>& distances) {
     std::vector<size_t> order(objects.size());
     std::iota(order.begin(), order.end(), size_t(0));

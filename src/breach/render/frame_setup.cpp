@@ -5,7 +5,7 @@
 
 namespace breach {
 
-gpu::FrameData makeFrameData(const Scene& scene, const View& view, DebugView debug) {
+gpu::FrameData makeFrameData(const Scene& scene, const View& view, DebugView debug, const glm::dvec3& anchor) {
     gpu::FrameData f{};
     f.viewProj = view.viewProj;
     glm::vec3 dir = glm::normalize(glm::vec3(-0.35f, -0.8f, -0.5f));
@@ -19,7 +19,12 @@ gpu::FrameData makeFrameData(const Scene& scene, const View& view, DebugView deb
     f.sunDirection = glm::vec4(dir, 0.0f);
     f.sunRadiance = glm::vec4(radiance, 0.0f);
     f.ambient = glm::vec4(0.30f, 0.31f, 0.35f, 0.0f);
-    f.params = glm::uvec4(uint32_t(debug), uint32_t(scene.objects.size()), 0u, 0u);
+    f.params = glm::uvec4(uint32_t(debug), uint32_t(scene.objects.size()), uint32_t(view.planeCount), 0u);
+    f.eyeFromAnchor = glm::vec4(glm::vec3(view.eye - anchor), 0.0f);
+    for (int i = 0; i < 6; ++i) {
+        const Plane& p = view.planes[size_t(i)];
+        f.planes[i] = i < view.planeCount ? glm::vec4(glm::vec3(p.n), float(p.d)) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    }
     return f;
 }
 

@@ -8,7 +8,8 @@
 namespace breach {
 
 // Lighting of a frame: the scene's first directional light, else a default sun.
-gpu::FrameData makeFrameData(const Scene& scene, const View& view, DebugView debug);
+// anchor: the GPU-driven renderer's object-translation origin (ObjectRecord); the direct renderer passes the eye.
+gpu::FrameData makeFrameData(const Scene& scene, const View& view, DebugView debug, const glm::dvec3& anchor);
 
 // Clear to the background and set the depth/raster state (GL_GREATER against a 0 clear, ZERO_TO_ONE clip).
 void beginFrame(const View& view);

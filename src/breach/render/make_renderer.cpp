@@ -2,11 +2,13 @@
 #include "breach/render/make_renderer.h"
 
 #include "breach/render/direct_renderer.h"
+#include "breach/render/indirect_renderer.h"
 
 namespace breach {
 
 std::unique_ptr<Renderer> makeRenderer(const std::string& name, std::string& why) {
     if (name == "direct") return std::make_unique<DirectRenderer>();
+    if (name == "indirect") return std::make_unique<IndirectRenderer>();
     why = "unknown renderer '" + name + "' (direct, indirect)";
     return nullptr;
 }

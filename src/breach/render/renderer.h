@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace breach {
 
@@ -16,10 +17,15 @@ enum class DrawPath { Auto, Mdic, Mdi, BaseInstance };
 enum class DebugView : int { None = 0, Normals = 1, BaseColor = 2, Depth = 3, ObjectId = 4, Uv = 5 };
 bool parseDebugView(const std::string& name, DebugView& out);
 
+enum class VertexFormatChoice { Packed, Float32 };
+enum class TextureChoice { Auto, Arrays, Bindless };
+
 struct RenderOptions {
     CullMode cull = CullMode::Frustum;
     DrawPath path = DrawPath::Auto;
     DebugView debug = DebugView::None;
+    VertexFormatChoice vertexFormat = VertexFormatChoice::Packed; // GPU-driven renderer's mesh pool layout
+    TextureChoice textures = TextureChoice::Auto;
 };
 
 // Counters of one frame, as the frame report carries them.
@@ -44,6 +50,19 @@ public:
     virtual bool init(const World& world, const RenderOptions& options, std::string& why) = 0;
     // Draws one frame into the bound framebuffer (cleared by the renderer).
     virtual void render(const World& world, const View& view, FrameCounters& counters, StageTimes& times) = 0;
+
+    // Counters the GPU produces (visible, triangles), for frames rendered earlier: frame index (0-based count of
+    // render() calls) -> counters with only those fields meaningful. wait = block until all are in.
+    struct LateCounters {
+        uint64_t frame;
+        uint64_t visible, triangles, overflow;
+    };
+    virtual std::vector<LateCounters> collectLateCounters(bool wait) {
+        (void)wait;
+        return {};
+    }
+    // The draw path in use after init (resolved from Auto), for reports.
+    virtual std::string pathName() const { return "direct"; }
 };
 
 } // namespace breach

@@ -74,7 +74,9 @@ View makeView(const Camera& cam, uint32_t width, uint32_t height) {
 View makeAutoView(const Scene& scene, uint32_t width, uint32_t height, float yfov) {
     glm::dvec3 mn, mx;
     scene.worldBounds(mn, mx);
-    if (!(mn.x <= mx.x)) mn = mx = glm::dvec3(0.0);
+    bool finite = glm::all(glm::lessThan(glm::abs(mn), glm::dvec3(1e300))) &&
+                  glm::all(glm::lessThan(glm::abs(mx), glm::dvec3(1e300)));
+    if (!finite || !(mn.x <= mx.x)) mn = mx = glm::dvec3(0.0); // nothing to frame (or hostile transforms)
     glm::dvec3 c = 0.5 * (mn + mx), h = 0.5 * (mx - mn);
     double aspect = double(std::max<uint32_t>(1, width)) / double(std::max<uint32_t>(1, height));
     double ty = std::tan(double(yfov) * 0.5), tx = ty * aspect;

@@ -11,6 +11,21 @@ int mipLevelCount(uint32_t w, uint32_t h) {
     return levels;
 }
 
+void applySamplerState(GLuint texture, const Texture& tex) {
+    bool mipmapped = tex.minFilter == GL_NEAREST_MIPMAP_NEAREST || tex.minFilter == GL_LINEAR_MIPMAP_NEAREST ||
+                     tex.minFilter == GL_NEAREST_MIPMAP_LINEAR || tex.minFilter == GL_LINEAR_MIPMAP_LINEAR;
+    GLenum minF = (tex.minFilter == GL_NEAREST || tex.minFilter == GL_LINEAR || mipmapped) ? tex.minFilter
+                                                                                          : GL_LINEAR_MIPMAP_LINEAR;
+    GLenum magF = tex.magFilter == GL_NEAREST ? GL_NEAREST : GL_LINEAR;
+    auto wrap = [](uint32_t w) -> GLenum {
+        return (w == GL_CLAMP_TO_EDGE || w == GL_MIRRORED_REPEAT) ? GLenum(w) : GLenum(GL_REPEAT);
+    };
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GLint(minF));
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GLint(magF));
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GLint(wrap(tex.wrapS)));
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GLint(wrap(tex.wrapT)));
+}
+
 gl::Texture uploadTexture2D(const Texture& tex) {
     gl::Texture t = gl::createTexture(GL_TEXTURE_2D);
     int levels = mipLevelCount(tex.width, tex.height);
@@ -22,18 +37,7 @@ gl::Texture uploadTexture2D(const Texture& tex) {
     glTextureSubImage2D(t.get(), 0, 0, 0, GLsizei(tex.width), GLsizei(tex.height), GL_RGBA, GL_UNSIGNED_BYTE,
                         tex.rgba8.data());
     if (levels > 1) glGenerateTextureMipmap(t.get());
-    bool mipmapped = tex.minFilter == GL_NEAREST_MIPMAP_NEAREST || tex.minFilter == GL_LINEAR_MIPMAP_NEAREST ||
-                     tex.minFilter == GL_NEAREST_MIPMAP_LINEAR || tex.minFilter == GL_LINEAR_MIPMAP_LINEAR;
-    GLenum minF = (tex.minFilter == GL_NEAREST || tex.minFilter == GL_LINEAR || mipmapped) ? tex.minFilter
-                                                                                          : GL_LINEAR_MIPMAP_LINEAR;
-    GLenum magF = tex.magFilter == GL_NEAREST ? GL_NEAREST : GL_LINEAR;
-    auto wrap = [](uint32_t w) -> GLenum {
-        return (w == GL_CLAMP_TO_EDGE || w == GL_MIRRORED_REPEAT) ? GLenum(w) : GLenum(GL_REPEAT);
-    };
-    glTextureParameteri(t.get(), GL_TEXTURE_MIN_FILTER, GLint(minF));
-    glTextureParameteri(t.get(), GL_TEXTURE_MAG_FILTER, GLint(magF));
-    glTextureParameteri(t.get(), GL_TEXTURE_WRAP_S, GLint(wrap(tex.wrapS)));
-    glTextureParameteri(t.get(), GL_TEXTURE_WRAP_T, GLint(wrap(tex.wrapT)));
+    applySamplerState(t.get(), tex);
     return t;
 }
 

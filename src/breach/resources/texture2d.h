@@ -8,6 +8,10 @@ namespace breach {
 
 gl::Texture uploadTexture2D(const Texture& tex);
 
+// glTF sampler state -> GL texture parameters (filters made valid, unknown wraps -> REPEAT). Texture arrays use
+// it too, so both texture paths sample alike.
+void applySamplerState(GLuint texture, const Texture& tex);
+
 // Number of mip levels of a full chain for w x h.
 int mipLevelCount(uint32_t w, uint32_t h);
 

@@ -34,6 +34,11 @@ void World::animate(double t) {
     allChanged_ = true;
 }
 
+void World::setTransform(size_t object, const glm::dmat4& world) {
+    transforms_[object] = world;
+    if (!allChanged_) changed_.push_back(uint32_t(object));
+}
+
 void World::clearChanges() {
     changed_.clear();
     allChanged_ = false;

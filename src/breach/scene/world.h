@@ -19,6 +19,9 @@ public:
     // object moves every frame (the fully dynamic case of the benchmark). Deterministic in t.
     void animate(double t);
 
+    // Moves one object (an editor, a physics step); recorded as a change.
+    void setTransform(size_t object, const glm::dmat4& world);
+
     // Objects changed since clearChanges() (all of them right after construction).
     const std::vector<uint32_t>& changed() const { return changed_; }
     bool allChanged() const { return allChanged_; }

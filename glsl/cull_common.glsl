@@ -1,0 +1,43 @@
+// Frustum test of one object, conservative in float: the CPU double-precision reference
+// (render/cull_reference.cpp) never finds a visible object that this culls. Margins cover float rounding of the
+// camera-relative centre and of the planes (~1e-7 relative each; 1e-5 leaves a wide safety factor).
+#include "frame_block.glsl"
+#include "shared/gpu_records.h"
+
+layout(std430, binding = 2) readonly buffer Objects { ObjectRecord objects[]; };  // kObjectBinding
+layout(std430, binding = 3) readonly buffer Meshes { MeshRecord meshes[]; };      // kMeshBinding
+
+vec3 objectRelativeTranslation(ObjectRecord o) { return o.translation.xyz - frame.eyeFromAnchor.xyz; }
+
+vec3 transformPoint(ObjectRecord o, vec3 p, vec3 rel) {
+    return vec3(dot(o.row0.xyz, p), dot(o.row1.xyz, p), dot(o.row2.xyz, p)) + rel;
+}
+
+bool objectVisible(ObjectRecord o, MeshRecord m) {
+    vec3 rel = objectRelativeTranslation(o);
+    vec3 c = transformPoint(o, m.sphere.xyz, rel);
+    // Largest axis scale: lengths of the linear part's columns.
+    vec3 col0 = vec3(o.row0.x, o.row1.x, o.row2.x), col1 = vec3(o.row0.y, o.row1.y, o.row2.y),
+         col2 = vec3(o.row0.z, o.row1.z, o.row2.z);
+    float s = sqrt(max(dot(col0, col0), max(dot(col1, col1), dot(col2, col2))));
+    float margin = 1e-5 * length(c);
+    float r = m.sphere.w * s * (1.0 + 1e-5) + margin;
+    uint planeCount = frame.params.z;
+    bool straddles = false;
+    for (uint i = 0u; i < planeCount; ++i) {
+        float d = dot(frame.planes[i].xyz, c) + frame.planes[i].w;
+        if (d < -r) return false;
+        straddles = straddles || d < r;
+    }
+    if (!straddles) return true;
+    // The sphere touches a plane: the world-space box (centre + |L| * half extent) is often tighter.
+    vec3 bc = transformPoint(o, 0.5 * (m.aabbMin.xyz + m.aabbMax.xyz), rel);
+    vec3 h = 0.5 * (m.aabbMax.xyz - m.aabbMin.xyz);
+    vec3 e = vec3(dot(abs(o.row0.xyz), h), dot(abs(o.row1.xyz), h), dot(abs(o.row2.xyz), h)) * (1.0 + 1e-5);
+    float bmargin = 1e-5 * length(bc);
+    for (uint i = 0u; i < planeCount; ++i) {
+        vec3 n = frame.planes[i].xyz;
+        if (dot(n, bc) + frame.planes[i].w < -(dot(abs(n), e) + bmargin)) return false;
+    }
+    return true;
+}

@@ -1,0 +1,37 @@
+#version 450 core
+// GPU-driven renderer, vertex stage: no vertex attributes. The object comes from the draw's baseInstance (the
+// cull pass put the object index there), the vertex is pulled from the mesh pool by gl_VertexID (which already
+// includes the command's baseVertex).
+#if OBJECT_FROM_ATTRIBUTE
+layout(location = 0) in uint a_object; // instanced attribute over 0..N-1: fetched at baseInstance + 0
+#define OBJECT_INDEX a_object
+#else
+#extension GL_ARB_shader_draw_parameters : require
+#define OBJECT_INDEX uint(gl_BaseInstanceARB)
+#endif
+
+#include "cull_common.glsl"
+#include "vertex_fetch.glsl"
+
+out vec3 v_normal;
+out vec2 v_uv;
+flat out uint v_object;
+flat out uint v_material;
+
+void main() {
+    uint object = OBJECT_INDEX;
+    ObjectRecord o = objects[object];
+    PulledVertex v = fetchVertex(uint(gl_VertexID));
+    vec3 p = transformPoint(o, v.position, objectRelativeTranslation(o));
+    gl_Position = frame.viewProj * vec4(p, 1.0);
+    // Normals by the cofactor matrix (= inverse transpose * determinant): right for non-uniform and negative
+    // scale, and no per-object inverse to store. The sign keeps mirrored objects' normals pointing outwards.
+    vec3 c0 = vec3(o.row0.x, o.row1.x, o.row2.x), c1 = vec3(o.row0.y, o.row1.y, o.row2.y),
+         c2 = vec3(o.row0.z, o.row1.z, o.row2.z);
+    mat3 cof = mat3(cross(c1, c2), cross(c2, c0), cross(c0, c1));
+    float det = dot(c0, cross(c1, c2));
+    v_normal = (det < 0.0 ? -1.0 : 1.0) * (cof * v.normal);
+    v_uv = v.uv;
+    v_object = object;
+    v_material = o.ids.y;
+}

@@ -1,0 +1,69 @@
+// GPU records (std430 SSBO elements) shared by C++ and GLSL. Every member is a 16-byte vector or a packed
+// group of four scalars, so std430 and C++ agree without hidden padding; static_asserts below pin it.
+#pragma once
+#include "shared/shim.h"
+
+BREACH_NAMESPACE_BEGIN
+
+// One mesh in the pool: its index range, vertex base and object-space bounds.
+struct MeshRecord {
+    uvec4 range;      // x firstIndex, y indexCount, z baseVertex (as uint; pools never exceed 2^31 vertices), w unused
+    vec4 sphere;      // xyz centre, w radius
+    vec4 aabbMin;     // xyz, w unused
+    vec4 aabbMax;     // xyz, w unused
+};
+
+// One object: the 3x3 linear part in rows and the translation relative to the frame's anchor, a point the
+// CPU keeps near the camera (world translations stay double on the CPU and are made relative before upload; the
+// anchor moves, and every record is rewritten, only when the camera strays kRebaseDistance from it). The shader
+// subtracts the small float (eye - anchor), so positions 10^7 units from the origin keep their precision. A
+// float hi/lo pair per object was tried first: compilers reassociate it (llvmpipe did, even under `precise`).
+struct ObjectRecord {
+    vec4 row0;        // xyz: first row of the 3x3 linear part
+    vec4 row1;
+    vec4 row2;
+    vec4 translation; // xyz: world translation - anchor
+    uvec4 ids;        // x mesh, y material, z flags (kObject*), w unused
+};
+
+struct MaterialRecord {
+    vec4 baseColor;   // linear RGBA factor
+    uvec4 texture;    // x texture array slot (kNoTexture = none), y layer, zw bindless handle (lo, hi) or 0
+    vec4 params;      // x alpha cutoff, yzw unused
+    uvec4 flags;      // x kMaterial* flags, yzw unused
+};
+
+// Exactly GL's DrawElementsIndirectCommand (20 bytes, tightly packed: the indirect stride is 20).
+struct DrawCommand {
+    uint count;
+    uint instanceCount;
+    uint firstIndex;
+    uint baseVertex;  // GLint in the GL struct; never negative here
+    uint baseInstance; // the object index: the vertex shader reads it as gl_BaseInstanceARB
+};
+
+// Counters the cull pass accumulates; read back a frame or two late.
+struct CullStats {
+    uint visible;
+    uint triangles;   // of visible objects; exact below 2^32 (the 10^6-object benchmark stays below it)
+    uint overflow;    // commands that did not fit their bucket (never by construction; reported, not dropped silently)
+    uint unused;
+};
+
+// A changed object on its way from the upload ring into the object buffer (object_scatter.comp).
+struct ObjectUpdate {
+    uvec4 target;     // x object index
+    ObjectRecord record;
+};
+
+BREACH_NAMESPACE_END
+
+#ifndef BREACH_GLSL
+static_assert(sizeof(breach::gpu::MeshRecord) == 64, "MeshRecord std430 size");
+static_assert(sizeof(breach::gpu::ObjectRecord) == 80, "ObjectRecord std430 size");
+static_assert(offsetof(breach::gpu::ObjectRecord, ids) == 64, "ObjectRecord.ids offset");
+static_assert(sizeof(breach::gpu::MaterialRecord) == 64, "MaterialRecord std430 size");
+static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
+static_assert(sizeof(breach::gpu::CullStats) == 16, "CullStats std430 size");
+static_assert(sizeof(breach::gpu::ObjectUpdate) == 96, "ObjectUpdate std430 size");
+#endif

@@ -1,0 +1,108 @@
+// Material table and texture residency.
+#include "breach/resources/material_table.h"
+
+#include "breach/resources/texture2d.h"
+#include "shared/constants.h"
+
+#include <map>
+#include <tuple>
+
+namespace breach {
+
+MaterialTable::~MaterialTable() {
+    for (GLuint64 h : handles_) glMakeTextureHandleNonResidentARB(h);
+}
+
+bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAvailable, std::string& why) {
+    bindless_ = path == TexturePath::Bindless || (path == TexturePath::Auto && bindlessAvailable);
+    if (bindless_ && !bindlessAvailable) {
+        why = "GL_ARB_bindless_texture is not available on this driver";
+        return false;
+    }
+    // Which textures are sampled at all: by a material of an object whose mesh has UVs.
+    std::vector<bool> used(scene.textures.size(), false);
+    for (const Object& o : scene.objects) {
+        const Material& m = scene.materials[o.material];
+        if (m.baseColorTexture >= 0 && scene.meshes[o.mesh].hasUvs()) used[size_t(m.baseColorTexture)] = true;
+    }
+    struct Slot {
+        uint32_t array = gpu::kNoTexture, layer = 0;
+        GLuint64 handle = 0;
+    };
+    std::vector<Slot> slots(scene.textures.size());
+    if (bindless_) {
+        for (size_t i = 0; i < scene.textures.size(); ++i) {
+            if (!used[i]) continue;
+            gl::Texture t = uploadTexture2D(scene.textures[i]);
+            GLuint64 h = glGetTextureHandleARB(t.get());
+            glMakeTextureHandleResidentARB(h);
+            handles_.push_back(h);
+            slots[i] = {0, 0, h};
+            singles_.push_back(std::move(t));
+            ++textureCount_;
+        }
+    } else {
+        // Group by everything a texture array shares: size, encoding and sampler state.
+        using Key = std::tuple<uint32_t, uint32_t, bool, uint32_t, uint32_t, uint32_t, uint32_t>;
+        std::map<Key, std::vector<size_t>> groups;
+        for (size_t i = 0; i < scene.textures.size(); ++i) {
+            if (!used[i]) continue;
+            const Texture& t = scene.textures[i];
+            groups[Key{t.width, t.height, t.srgb, t.wrapS, t.wrapT, t.minFilter, t.magFilter}].push_back(i);
+        }
+        if (groups.size() > gpu::kMaxTextureArrays) {
+            why = "the scene needs " + std::to_string(groups.size()) + " texture arrays (sizes x sampler states), " +
+                  "more than the " + std::to_string(gpu::kMaxTextureArrays) +
+                  " this path binds; use --textures bindless where the driver has it";
+            return false;
+        }
+        for (auto& [key, members] : groups) {
+            const Texture& first = scene.textures[members.front()];
+            gl::Texture arr = gl::createTexture(GL_TEXTURE_2D_ARRAY);
+            int levels = mipLevelCount(first.width, first.height);
+            glTextureStorage3D(arr.get(), levels, first.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, GLsizei(first.width),
+                               GLsizei(first.height), GLsizei(members.size()));
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            for (size_t l = 0; l < members.size(); ++l) {
+                const Texture& t = scene.textures[members[l]];
+                glTextureSubImage3D(arr.get(), 0, 0, 0, GLint(l), GLsizei(t.width), GLsizei(t.height), 1, GL_RGBA,
+                                    GL_UNSIGNED_BYTE, t.rgba8.data());
+                slots[members[l]] = {uint32_t(arrays_.size()), uint32_t(l), 0};
+            }
+            if (levels > 1) glGenerateTextureMipmap(arr.get());
+            applySamplerState(arr.get(), first);
+            arrays_.push_back(std::move(arr));
+            textureCount_ += uint32_t(members.size());
+        }
+    }
+    records_.clear();
+    for (const Material& m : scene.materials) {
+        gpu::MaterialRecord r{};
+        r.baseColor = m.baseColor;
+        Slot s = m.baseColorTexture >= 0 ? slots[size_t(m.baseColorTexture)] : Slot{};
+        r.texture = glm::uvec4(s.array, s.layer, uint32_t(s.handle & 0xFFFFFFFFu), uint32_t(s.handle >> 32));
+        r.params = glm::vec4(m.alphaCutoff, 0, 0, 0);
+        uint32_t flags = 0;
+        if (s.array != gpu::kNoTexture) flags |= gpu::kMaterialTextured; // cleared per mesh without UVs in the shader
+        if (m.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
+        if (m.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
+        if (m.doubleSided) flags |= gpu::kMaterialDoubleSided;
+        r.flags = glm::uvec4(flags, 0, 0, 0);
+        records_.push_back(r);
+    }
+    table_ = gl::createBuffer();
+    glNamedBufferStorage(table_.get(), GLsizeiptr(std::max<size_t>(1, records_.size()) * sizeof(gpu::MaterialRecord)),
+                         records_.empty() ? nullptr : records_.data(), 0);
+    return true;
+}
+
+void MaterialTable::bind() const {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMaterialBinding, table_.get());
+    for (size_t i = 0; i < arrays_.size(); ++i) glBindTextureUnit(GLuint(i), arrays_[i].get());
+}
+
+std::vector<std::pair<std::string, std::string>> MaterialTable::shaderDefines() const {
+    return {{"TEXTURE_ARRAY_COUNT", std::to_string(arrays_.size())}, {"TEXTURE_BINDLESS", bindless_ ? "1" : "0"}};
+}
+
+} // namespace breach

@@ -1,0 +1,43 @@
+// Materials as one SSBO, textures as GL texture arrays grouped by size and sampler state (always available), or
+// as ARB_bindless_texture handles where the driver has them. Both paths sample the same texels with the same
+// explicit gradients, so they draw the same image.
+#pragma once
+
+#include "breach/gl/handles.h"
+#include "breach/scene/scene.h"
+#include "shared/gpu_records.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace breach {
+
+enum class TexturePath { Auto, Arrays, Bindless };
+
+class MaterialTable {
+public:
+    // meshHasUv: per scene mesh; a texture is used only where the mesh has UVs, so textures no drawn mesh can
+    // sample are not uploaded ("model only what a scene needs").
+    bool create(const Scene& scene, TexturePath path, bool bindlessAvailable, std::string& why);
+    void bind() const;
+    ~MaterialTable();
+
+    bool bindless() const { return bindless_; }
+    uint32_t arrayCount() const { return uint32_t(arrays_.size()); }
+    uint32_t textureCount() const { return textureCount_; }
+    // TEXTURE_ARRAY_COUNT, TEXTURE_BINDLESS for the fragment shader.
+    std::vector<std::pair<std::string, std::string>> shaderDefines() const;
+    const std::vector<gpu::MaterialRecord>& records() const { return records_; }
+
+private:
+    gl::Buffer table_;
+    std::vector<gl::Texture> arrays_;    // arrays path
+    std::vector<gl::Texture> singles_;   // bindless path
+    std::vector<GLuint64> handles_;
+    std::vector<gpu::MaterialRecord> records_;
+    bool bindless_ = false;
+    uint32_t textureCount_ = 0;
+};
+
+} // namespace breach

@@ -1,0 +1,49 @@
+// Object records on the GPU: a device buffer the cull and vertex shaders read, fed through a persistently mapped,
+// fence-guarded, triple-buffered upload ring. Only changed objects are written: a few changes go as
+// (index, record) pairs that object_scatter.comp moves into place; when (nearly) everything changed the whole
+// array is written into the slice and copied on the GPU with one call.
+#pragma once
+
+#include "breach/gl/handles.h"
+#include "breach/scene/world.h"
+#include "shared/gpu_records.h"
+
+#include <array>
+#include <vector>
+
+namespace breach {
+
+// The record the shaders read: translation made relative to anchor in double; kObjectSkip when not finite.
+gpu::ObjectRecord makeObjectRecord(const glm::dmat4& world, const glm::dvec3& anchor, uint32_t mesh,
+                                   uint32_t material);
+
+class ObjectBuffer {
+public:
+    static constexpr int kSlices = 3;
+
+    // meshOfObject/materialOfObject: GPU ids per scene object.
+    bool create(const World& world, std::vector<uint32_t> meshOfObject, std::vector<uint32_t> materialOfObject,
+                std::string& why);
+    // Uploads what changed since the last call (everything on the first, or when the anchor moved). Returns the
+    // number of records written.
+    uint32_t upload(const World& world, const glm::dvec3& anchor);
+    void bind() const;
+    uint32_t skippedObjects() const { return skipped_; }
+    GLuint buffer() const { return objects_.get(); }
+    ~ObjectBuffer();
+
+private:
+    void ensureSlice(size_t bytes);
+    gl::Buffer objects_, ring_;
+    gl::Program scatter_;
+    uint8_t* mapped_ = nullptr;
+    size_t sliceBytes_ = 0;
+    std::array<gl::Fence, kSlices> fences_;
+    int slice_ = 0;
+    bool first_ = true;
+    glm::dvec3 anchor_{0.0};
+    uint32_t count_ = 0, skipped_ = 0;
+    std::vector<uint32_t> mesh_, material_;
+};
+
+} // namespace breach

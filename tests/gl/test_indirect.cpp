@@ -1,0 +1,287 @@
+// The GPU-driven renderer against the direct one and against itself: same image, every rung alike, culling
+// invisible, deterministic, GL calls flat in the object count, commands consistent with the mesh table.
+#include "gl_test.h"
+
+#include "breach/assets/synthetic.h"
+#include "breach/render/cull_reference.h"
+#include "breach/render/indirect_renderer.h"
+#include "breach/render/make_renderer.h"
+#include "breach/render/target.h"
+#include "breach/gl/loader.h"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <set>
+
+using namespace breach;
+using namespace breach::test;
+
+namespace {
+// Thresholds, RMSE on 0..255 (see tests/README.md): float32 vertices differ from the direct renderer only in
+// float rounding order (a handful of edge pixels by 1 level); packed vertices add octahedral-normal and half-UV
+// quantisation, whose worst case among the goldens is the milk truck's texture atlas (measured 0.99 at 320x240).
+constexpr double kFloat32Rmse = 0.1;
+constexpr int kFloat32MaxDiff = 2;
+constexpr double kPackedRmse = 1.5;
+
+Scene synthetic(uint32_t objects, uint32_t meshes = 10, uint32_t seed = 3) {
+    SyntheticParams p;
+    p.objects = objects;
+    p.meshes = meshes;
+    p.seed = seed;
+    return makeSyntheticScene(p);
+}
+
+RenderRequest indirect(DrawPath path = DrawPath::Auto) {
+    RenderRequest r;
+    r.renderer = "indirect";
+    r.options.path = path;
+    return r;
+}
+
+struct SceneCase {
+    const char* name;
+    std::string (*locate)(const std::string&);
+    const char* path;
+    const char* camera;
+};
+std::string spec(const std::string& s) { return s; }
+const SceneCase kScenes[] = {
+    {"synthetic", spec, "synthetic:objects=2000,meshes=10,seed=1", "gltf"},
+    {"box_textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0"},
+    {"engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto"},
+    {"milk_truck", sharedScene, "cesium-milk-truck/CesiumMilkTruck.gltf", "eye=4,2.2,6,target=0,1,0"},
+    {"sponza", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60"},
+    {"fog_culling", sharedScene, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60"},
+    {"saw", sharedScene, "reciprocating-saw/ReciprocatingSaw.gltf", "auto"},
+    {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto"},
+};
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
+
+class IndirectScenes : public GlTest, public ::testing::WithParamInterface<SceneCase> {};
+class Indirect : public GlTest {};
+} // namespace
+
+TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
+    const SceneCase& c = GetParam();
+    std::string s = c.locate(c.path);
+    if (s.empty()) GTEST_SKIP() << c.path << " is not on this machine";
+    Scene scene = loadOrFail(s);
+    RenderRequest d;
+    d.camera = c.camera;
+    RenderResult direct = render(scene, d);
+
+    RenderRequest r = indirect(DrawPath::Mdi);
+    r.camera = c.camera;
+    r.options.vertexFormat = VertexFormatChoice::Float32;
+    RenderResult f32 = render(scene, r);
+    ImageDiff df = diffImages(direct.image, f32.image);
+    EXPECT_LE(df.rmse, kFloat32Rmse) << "float32 vs direct: psnr " << df.psnr;
+    EXPECT_LE(df.maxDiff, kFloat32MaxDiff);
+    EXPECT_EQ(f32.counters.visible >= direct.counters.visible, true) << "GPU culling must be conservative";
+
+    r.options.vertexFormat = VertexFormatChoice::Packed;
+    RenderResult packed = render(scene, r);
+    ImageDiff dp = diffImages(direct.image, packed.image);
+    EXPECT_LE(dp.rmse, kPackedRmse) << "packed vs direct: psnr " << dp.psnr << " max_diff " << dp.maxDiff;
+    std::printf("%s: indirect vs direct: float32 rmse %.4f (max %d), packed rmse %.4f psnr %.1f (max %d)\n", c.name,
+                df.rmse, df.maxDiff, dp.rmse, dp.psnr, dp.maxDiff);
+
+    // Every rung draws the same pixels (same commands, same shaders but for where the object id comes from).
+    for (DrawPath p : {DrawPath::Mdic, DrawPath::BaseInstance}) {
+        r.options.path = p;
+        RenderResult other = render(scene, r);
+        EXPECT_EQ(other.image.rgba, packed.image.rgba) << "rung " << int(p);
+    }
+    // Culling changes no pixel.
+    r.options.path = DrawPath::Mdic;
+    r.options.cull = CullMode::None;
+    RenderResult all = render(scene, r);
+    EXPECT_EQ(all.image.rgba, packed.image.rgba);
+    EXPECT_EQ(all.counters.visible, scene.objects.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, IndirectScenes, ::testing::ValuesIn(kScenes),
+                         [](const ::testing::TestParamInfo<SceneCase>& i) { return std::string(i.param.name); });
+
+TEST_F(Indirect, RunOneEqualsRunTwoBitExactIncludingCommands) {
+    Scene s = synthetic(1500);
+    RenderRequest r = indirect(DrawPath::Mdic);
+    r.camera = "eye=0,10,40,target=30,0,-20,yfov=60";
+    std::vector<gpu::DrawCommand> first, second;
+    r.inspect = [&](Renderer& rr) { first = static_cast<IndirectRenderer&>(rr).dumpCommands().commands; };
+    RenderResult a = render(s, r);
+    r.inspect = [&](Renderer& rr) { second = static_cast<IndirectRenderer&>(rr).dumpCommands().commands; };
+    RenderResult b = render(s, r);
+    EXPECT_EQ(a.image.rgba, b.image.rgba);
+    ASSERT_EQ(first.size(), second.size());
+    EXPECT_EQ(0, std::memcmp(first.data(), second.data(), first.size() * sizeof(gpu::DrawCommand)));
+}
+
+TEST_F(Indirect, CommandsAgreeWithMeshTableAndVisibleCount) {
+    Scene s = synthetic(3000, 12);
+    for (DrawPath path : {DrawPath::Mdic, DrawPath::Mdi}) {
+        SCOPED_TRACE(int(path));
+        RenderRequest r = indirect(path);
+        r.camera = "eye=0,10,40,target=30,0,-20,yfov=60";
+        View view;
+        std::string why;
+        ASSERT_TRUE(makeViewFromArgument(r.camera, s, r.width, r.height, view, why));
+        IndirectRenderer::CommandDump dump;
+        uint32_t meshCount = 0;
+        std::vector<gpu::MeshRecord> table;
+        r.inspect = [&](Renderer& rr) {
+            auto& ir = static_cast<IndirectRenderer&>(rr);
+            dump = ir.dumpCommands();
+            meshCount = ir.meshPool().tableSize();
+            for (uint32_t m = 0; m < meshCount; ++m) table.push_back(ir.meshPool().record(m));
+        };
+        RenderResult res = render(s, r);
+        const auto stats = res.counters;
+        uint64_t drawn = 0;
+        std::set<uint32_t> objects;
+        for (const gpu::DrawCommand& c : dump.commands) {
+            if (c.instanceCount == 0) continue;
+            ++drawn;
+            ASSERT_EQ(c.instanceCount, 1u);
+            ASSERT_LT(c.baseInstance, s.objects.size());
+            EXPECT_TRUE(objects.insert(c.baseInstance).second) << "object drawn twice";
+            // The command is exactly its mesh's range.
+            bool found = false;
+            for (const gpu::MeshRecord& m : table)
+                if (m.range.x == c.firstIndex && m.range.y == c.count && m.range.z == c.baseVertex) found = true;
+            EXPECT_TRUE(found) << "command does not match any mesh record";
+            EXPECT_EQ(c.count, s.meshes[s.objects[c.baseInstance].mesh].indices.size());
+        }
+        uint64_t sumDraws = 0;
+        for (uint32_t n : dump.bucketDraws) sumDraws += n;
+        EXPECT_EQ(drawn, sumDraws);
+        EXPECT_EQ(drawn, stats.visible);
+        EXPECT_LT(drawn, s.objects.size()); // the camera sees part of the slab
+        // Conservative: every object the double reference sees is drawn.
+        for (uint32_t i = 0; i < s.objects.size(); ++i) {
+            if (objectInFrustum(view, s.meshes[s.objects[i].mesh], s.objects[i].world)) {
+                EXPECT_TRUE(objects.count(i)) << "visible object " << i << " was culled";
+            }
+        }
+    }
+}
+
+TEST_F(Indirect, GlCallsDoNotGrowWithObjectCount) {
+    // Looking away from the slab keeps llvmpipe's raster work small; the CPU-side sequence is the same.
+    std::map<DrawPath, uint64_t> calls1k;
+    for (uint32_t n : {1000u, 64000u}) {
+        Scene s = synthetic(n);
+        for (DrawPath path : {DrawPath::Mdi, DrawPath::Mdic}) {
+            RenderRequest r = indirect(path);
+            r.frames = 3;
+            r.width = r.height = 64;
+            r.camera = "eye=0,500,0,target=0,1000,1";
+            RenderResult res = render(s, r);
+            if (n == 1000) {
+                calls1k[path] = res.counters.glCalls;
+            } else {
+                EXPECT_EQ(res.counters.glCalls, calls1k[path]) << "path " << int(path);
+            }
+            std::printf("objects %u path %d: gl_calls %llu draw_calls %llu\n", n, int(path),
+                        (unsigned long long)res.counters.glCalls, (unsigned long long)res.counters.drawCalls);
+        }
+    }
+}
+
+TEST_F(Indirect, FarFromOriginRendersTheSameImage) {
+    Scene s = synthetic(200);
+    RenderRequest r = indirect();
+    r.camera = "eye=2,3,40,target=0,0,0";
+    RenderResult near = render(s, r);
+    const glm::dvec3 offset(1.0e7, -3.0e6, 2.5e7);
+    for (Object& o : s.objects) o.world = glm::translate(glm::dmat4(1.0), offset) * o.world;
+    r.camera = "eye=" + std::to_string(2 + offset.x) + "," + std::to_string(3 + offset.y) + "," +
+               std::to_string(40 + offset.z) + ",target=" + std::to_string(offset.x) + "," + std::to_string(offset.y) +
+               "," + std::to_string(offset.z);
+    RenderResult far = render(s, r);
+    
+    ImageDiff d = diffImages(near.image, far.image);
+    EXPECT_LT(d.rmse, 0.5) << "psnr " << d.psnr << " max_diff " << d.maxDiff;
+}
+
+TEST_F(Indirect, NonFiniteTransformsAreNeverDrawn) {
+    Scene s = synthetic(300);
+    RenderRequest r = indirect(DrawPath::Mdic);
+    r.options.cull = CullMode::None;
+    r.camera = "eye=0,30,120,target=0,0,0"; // auto would frame the NaN bounds
+    RenderResult clean = render(s, r);
+    s.objects[5].world[3][0] = std::nan("");
+    s.objects[9].world[1][1] = INFINITY;
+    RenderResult dirty = render(s, r);
+    EXPECT_EQ(dirty.counters.visible, s.objects.size() - 2);
+    EXPECT_EQ(clean.counters.visible, s.objects.size());
+}
+
+TEST_F(Indirect, PartialUpdatesMatchTheDirectRenderer) {
+    // Frame 0 uploads everything; later frames move a few objects through the scatter path.
+    Scene s = synthetic(400);
+    auto run = [&](const std::string& renderer) {
+        RenderRequest r;
+        r.renderer = renderer;
+        r.frames = 3;
+        r.camera = "gltf";
+        Image out;
+        // A custom loop: move objects between frames.
+        World world(s);
+        std::string why;
+        View view;
+        EXPECT_TRUE(makeViewFromArgument("gltf", s, r.width, r.height, view, why));
+        auto rr = makeRenderer(renderer, why);
+        RenderTarget target;
+        EXPECT_TRUE(target.create(r.width, r.height, why));
+        EXPECT_TRUE(rr->init(world, r.options, why)) << why;
+        for (int f = 0; f < 3; ++f) {
+            if (f > 0)
+                for (uint32_t i : {3u, 50u, 51u, 399u})
+                    world.setTransform(i, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 2.0 * f, 0)) * s.objects[i].world);
+            target.bind();
+            FrameCounters c;
+            StageTimes t;
+            rr->render(world, view, c, t);
+            world.clearChanges();
+        }
+        return target.readColor();
+    };
+    Image d = run("direct"), i = run("indirect");
+    ImageDiff diff = diffImages(d, i);
+    EXPECT_LE(diff.rmse, kPackedRmse);
+    // And the moved objects really moved: compare with the unmoved scene.
+    Image still = render(s, [] { RenderRequest r; r.renderer = "indirect"; r.camera = "gltf"; return r; }()).image;
+    EXPECT_NE(still.rgba, i.rgba);
+}
+
+TEST_F(Indirect, AnimatedMatchesDirect) {
+    Scene s = synthetic(500);
+    RenderRequest d;
+    d.animate = true;
+    d.frames = 4;
+    d.camera = "gltf";
+    RenderRequest r = d;
+    r.renderer = "indirect";
+    ImageDiff diff = diffImages(render(s, d).image, render(s, r).image);
+    EXPECT_LE(diff.rmse, kPackedRmse) << "psnr " << diff.psnr;
+}
+
+TEST_F(Indirect, UnavailableRungIsAClearError) {
+    // Bindless is absent on llvmpipe; asking for it fails at init with a reason, not a GL error.
+    gl::ContextInfo info = gl::queryContextInfo();
+    if (info.has("GL_ARB_bindless_texture")) GTEST_SKIP() << "this driver has bindless textures";
+    Scene s = synthetic(10);
+    World world(s);
+    RenderOptions o;
+    o.textures = TextureChoice::Bindless;
+    IndirectRenderer r;
+    std::string why;
+    EXPECT_FALSE(r.init(world, o, why));
+    EXPECT_EQ(why, "GL_ARB_bindless_texture is not available on this driver");
+}
