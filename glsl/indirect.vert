@@ -5,6 +5,11 @@
 #if OBJECT_FROM_ATTRIBUTE
 layout(location = 0) in uint a_object; // instanced attribute over 0..N-1: fetched at baseInstance + 0
 #define OBJECT_INDEX a_object
+#elif OBJECT_FROM_LIST
+// The "instanced" comparison variant: one instanced draw per mesh, objects listed by the CPU.
+layout(std430, binding = 13) readonly buffer InstanceList { uint instanceObjects[]; }; // kInstanceListBinding
+layout(location = 1) uniform uint u_listOffset;
+#define OBJECT_INDEX instanceObjects[u_listOffset + uint(gl_InstanceID)]
 #else
 #extension GL_ARB_shader_draw_parameters : require
 #define OBJECT_INDEX uint(gl_BaseInstanceARB)

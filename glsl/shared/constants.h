@@ -18,6 +18,7 @@ BREACH_CONST uint kCommandBinding = 9u;      // SSBO DrawCommand[] (as uint[], 5
 BREACH_CONST uint kDrawCountBinding = 10u;   // SSBO uint[]: draws per bucket (the indirect-parameters count)
 BREACH_CONST uint kStatsBinding = 11u;       // SSBO CullStats
 BREACH_CONST uint kUpdateBinding = 12u;      // SSBO ObjectUpdate[]: this frame's slice of the upload ring
+BREACH_CONST uint kInstanceListBinding = 13u; // SSBO uint[]: object per instance ("instanced" comparison variant)
 
 // Compute workgroup sizes. Each pipeline bucket's cull slots are padded to a multiple of kCullGroupSize so a
 // workgroup never straddles two buckets (the deterministic prefix-sum compaction relies on it).

@@ -22,7 +22,7 @@ namespace {
 
 const char* kUsage =
     "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
-    "         [--renderer direct|indirect] [--backend auto|osmesa|egl] [--size WxH]\n"
+    "         [--renderer direct|indirect|mdi-cpu|instanced] [--backend auto|osmesa|egl] [--size WxH]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
     "         [--path auto|mdic|mdi|baseinstance] [--animate] [--debug none|normals|basecolor|depth|objectid|uv]\n"
     "         [--vertex-format packed|float32] [--textures auto|arrays|bindless]\n"
@@ -71,7 +71,8 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--scene") {
             o.scene = v;
         } else if (a == "--renderer") {
-            if (v != "direct" && v != "indirect") return fail(2, a, "expected direct or indirect, got '" + v + "'");
+            if (v != "direct" && v != "indirect" && v != "mdi-cpu" && v != "instanced")
+                return fail(2, a, "expected direct, indirect, mdi-cpu or instanced, got '" + v + "'");
             o.renderer = v;
         } else if (a == "--backend") {
             if (!platform::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
@@ -152,6 +153,7 @@ int main(int argc, char** argv) {
     if (!renderer->init(world, o.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
     GpuTimer gpu;
     gpu.create();
+    renderer->setGpuTimer(&gpu);
 
     FrameReport report;
     auto attachGpu = [&](bool wait) {

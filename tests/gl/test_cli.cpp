@@ -97,7 +97,7 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
     } cases[] = {
         {"", "error: arguments: --scene is required"},
         {"--scene synthetic:objects=1,meshes=1 --size 0x10", "error: --size: expected WxH with each side 1..16384, got '0x10'"},
-        {"--scene synthetic:objects=1,meshes=1 --renderer fancy", "error: --renderer: expected direct or indirect, got 'fancy'"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer fancy", "error: --renderer: expected direct, indirect, mdi-cpu or instanced, got 'fancy'"},
         {"--scene synthetic:objects=1,meshes=1 --frames -3", "error: --frames: expected a whole number 1..1000000, got '-3'"},
         {"--scene synthetic:objects=1,meshes=1 --camera eye=1,2,target=0,0,0", "error: --camera: eye and target need three finite numbers each, yfov one"},
         {"--scene " BREACH_SOURCE_DIR "/tests/corpus/missing_normals.gltf --camera gltf", "error: --camera: the scene has no camera"},

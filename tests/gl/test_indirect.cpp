@@ -97,6 +97,16 @@ TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
         RenderResult other = render(scene, r);
         EXPECT_EQ(other.image.rgba, packed.image.rgba) << "rung " << int(p);
     }
+    // The CPU-command comparison variants share pool, buffers and shaders: same pixels but for draw order.
+    for (const char* variant : {"mdi-cpu", "instanced"}) {
+        RenderRequest v = r;
+        v.renderer = variant;
+        v.options.path = DrawPath::Auto;
+        RenderResult other = render(scene, v);
+        ImageDiff dv = diffImages(packed.image, other.image);
+        EXPECT_LE(dv.rmse, kFloat32Rmse) << variant;
+        EXPECT_EQ(other.counters.visible, direct.counters.visible) << variant << " culls with the CPU reference";
+    }
     // Culling changes no pixel.
     r.options.path = DrawPath::Mdic;
     r.options.cull = CullMode::None;
@@ -270,6 +280,36 @@ TEST_F(Indirect, AnimatedMatchesDirect) {
     r.renderer = "indirect";
     ImageDiff diff = diffImages(render(s, d).image, render(s, r).image);
     EXPECT_LE(diff.rmse, kPackedRmse) << "psnr " << diff.psnr;
+}
+
+TEST_F(Indirect, EveryPipelineBucketMatchesDirect) {
+    // Opaque, double-sided, alpha-masked and blended objects in one scene: buckets, face culling, back-to-front.
+    Scene s = synthetic(1200);
+    for (size_t m = 0; m < s.materials.size(); ++m) {
+        Material& mat = s.materials[m];
+        if (m % 4 == 1) mat.doubleSided = true;
+        if (m % 4 == 2) {
+            mat.alphaMode = AlphaMode::Blend;
+            mat.baseColor.a = 0.45f;
+            mat.doubleSided = m % 8 == 2;
+        }
+        if (m % 4 == 3) {
+            mat.alphaMode = AlphaMode::Mask;
+            mat.baseColor.a = m % 8 == 3 ? 0.2f : 0.9f; // half of them discarded entirely
+            mat.alphaCutoff = 0.5f;
+        }
+    }
+    RenderRequest d;
+    d.camera = "gltf";
+    RenderResult direct = render(s, d);
+    for (const char* variant : {"indirect", "mdi-cpu", "instanced"}) {
+        RenderRequest r = d;
+        r.renderer = variant;
+        r.options.vertexFormat = VertexFormatChoice::Float32;
+        RenderResult res = render(s, r);
+        ImageDiff diff = diffImages(direct.image, res.image);
+        EXPECT_LE(diff.rmse, kFloat32Rmse) << variant << " psnr " << diff.psnr << " max " << diff.maxDiff;
+    }
 }
 
 TEST_F(Indirect, UnavailableRungIsAClearError) {

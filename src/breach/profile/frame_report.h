@@ -31,7 +31,9 @@ class FrameReport {
 public:
     void add(const FrameRecord& r) { frames_.push_back(r); }
     void setGpu(uint64_t frame, const std::map<std::string, double>& passes) {
-        if (frame < frames_.size()) frames_[frame].gpuMs = passes;
+        // Passes of one frame may arrive in several batches: merge.
+        if (frame < frames_.size())
+            for (auto& [k, v] : passes) frames_[frame].gpuMs[k] = v;
     }
     // Counters the GPU produced for an earlier frame (GPU-driven renderer), merged in when they arrive.
     void setLate(const Renderer::LateCounters& c) {

@@ -36,4 +36,23 @@ private:
     GLuint take();
 };
 
+// Scope helper that tolerates a null timer (profiling off).
+class GpuScope {
+public:
+    GpuScope(GpuTimer* t, const char* pass) : t_(t), pass_(pass) {
+        if (t_) t_->begin(pass_);
+    }
+    ~GpuScope() { end(); }
+    void end() {
+        if (t_) t_->end(pass_);
+        t_ = nullptr;
+    }
+    GpuScope(const GpuScope&) = delete;
+    GpuScope& operator=(const GpuScope&) = delete;
+
+private:
+    GpuTimer* t_;
+    const char* pass_;
+};
+
 } // namespace breach

@@ -4,6 +4,7 @@
 #include "breach/gl/loader.h"
 #include "breach/gl/shader.h"
 #include "breach/profile/cpu_timer.h"
+#include "breach/profile/gpu_timer.h"
 #include "breach/render/cull_reference.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
@@ -91,6 +92,7 @@ void DirectRenderer::render(const World& world, const View& view, FrameCounters&
     frameUniforms_.update(makeFrameData(scene, view, options_.debug, view.eye));
     times.upload = t.ms();
 
+    GpuScope drawScope(gpuTimer_, "draw");
     beginFrame(view);
     glUseProgram(program_.get());
 
@@ -170,6 +172,7 @@ void DirectRenderer::render(const World& world, const View& view, FrameCounters&
         submitMs += t.ms();
     }
     glBindVertexArray(0);
+    drawScope.end();
 
     times.package = 0.0; // the direct renderer builds no draw packages
     times.cull = cullMs;

@@ -3,6 +3,7 @@
 
 #include "breach/gl/shader.h"
 #include "breach/profile/cpu_timer.h"
+#include "breach/profile/gpu_timer.h"
 #include "shared/constants.h"
 
 namespace breach {
@@ -32,11 +33,13 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     bool hasCount = gl46 || info.has("GL_ARB_indirect_parameters");
     bool hasDrawParams = gl46 || info.has("GL_ARB_shader_draw_parameters");
     path_ = options.path == DrawPath::Auto ? defaultPath(info) : options.path;
+    if (source_ == CommandSource::CpuInstanced) path_ = DrawPath::Mdi; // plain instanced draws; no count, no draw id
+    if (source_ == CommandSource::CpuMdi && path_ == DrawPath::Mdic) path_ = DrawPath::Mdi; // the CPU knows the count
     if (path_ == DrawPath::Mdic && !hasCount) {
         why = "--path mdic needs GL 4.6 or GL_ARB_indirect_parameters";
         return false;
     }
-    if (path_ != DrawPath::BaseInstance && !hasDrawParams) {
+    if (source_ != CommandSource::CpuInstanced && path_ != DrawPath::BaseInstance && !hasDrawParams) {
         why = "--path " + pathName() + " needs GL_ARB_shader_draw_parameters (use --path baseinstance)";
         return false;
     }
@@ -59,13 +62,19 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     }
     if (!objects_.create(world, std::move(meshOf), std::move(materialOf), why)) return false;
 
-    auto buckets = bucketObjects(scene);
-    if (!culler_.create(buckets, path_ != DrawPath::Mdic, why)) return false;
-    blendObjects_ = buckets[size_t(Bucket::Blend)];
+    bucketLists_ = bucketObjects(scene);
+    if (!culler_.create(bucketLists_, path_ != DrawPath::Mdic, why)) return false;
+    if (source_ != CommandSource::Gpu) {
+        std::vector<uint32_t> meshOfObject(scene.objects.size());
+        for (size_t i = 0; i < scene.objects.size(); ++i) meshOfObject[i] = meshIds[scene.objects[i].mesh];
+        cpu_.create(source_ == CommandSource::CpuInstanced, culler_.buckets(), std::move(meshOfObject),
+                    pool_.tableSize());
+    }
 
     auto defines = layout.shaderDefines();
     for (auto& d : materials_.shaderDefines()) defines.push_back(d);
     defines.push_back({"OBJECT_FROM_ATTRIBUTE", path_ == DrawPath::BaseInstance ? "1" : "0"});
+    defines.push_back({"OBJECT_FROM_LIST", source_ == CommandSource::CpuInstanced ? "1" : "0"});
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "indirect.vert"}, {GL_FRAGMENT_SHADER, "indirect.frag"}},
                                 defines, why);
     if (!program_) return false;
@@ -97,14 +106,15 @@ void IndirectRenderer::render(const World& world, const View& view, FrameCounter
     uint64_t calls0 = gl::callCount();
 
     // package: CPU ordering of blended objects (none in most scenes).
-    if (!blendObjects_.empty()) {
-        blendDistances_.resize(blendObjects_.size());
-        for (size_t k = 0; k < blendObjects_.size(); ++k) {
-            uint32_t i = blendObjects_[k];
+    auto& blend = bucketLists_[size_t(Bucket::Blend)];
+    if (!blend.empty()) {
+        blendDistances_.resize(blend.size());
+        for (size_t k = 0; k < blend.size(); ++k) {
+            uint32_t i = blend[k];
             blendDistances_[k] = blendDistance(scene.meshes[scene.objects[i].mesh], world.transform(i), view);
         }
-        sortBackToFront(blendObjects_, blendDistances_);
-        culler_.reorderBucket(Bucket::Blend, blendObjects_);
+        sortBackToFront(blend, blendDistances_);
+        if (source_ == CommandSource::Gpu) culler_.reorderBucket(Bucket::Blend, blend);
     }
     times.package = t.ms();
 
@@ -113,15 +123,22 @@ void IndirectRenderer::render(const World& world, const View& view, FrameCounter
         anchor_ = view.eye;
         anchored_ = true;
     }
+    GpuScope uploadScope(gpuTimer_, "upload");
     objects_.upload(world, anchor_);
     frameUniforms_.update(makeFrameData(scene, view, options_.debug, anchor_));
+    uploadScope.end();
     times.upload = t.ms();
 
     t.reset();
     objects_.bind();
     pool_.bind();
     materials_.bind();
-    culler_.dispatch(options_.cull != CullMode::None, frame_);
+    if (source_ == CommandSource::Gpu) {
+        GpuScope cullScope(gpuTimer_, "cull");
+        culler_.dispatch(options_.cull != CullMode::None, frame_);
+    } else {
+        cpu_.build(world, view, pool_, bucketLists_, options_.cull != CullMode::None, cpuVisible_, cpuTriangles_);
+    }
     times.cull = t.ms();
 
     t.reset();
@@ -129,24 +146,52 @@ void IndirectRenderer::render(const World& world, const View& view, FrameCounter
         glVertexArrayElementBuffer(vao_.get(), pool_.indexBuffer());
         poolGeneration_ = pool_.generation();
     }
+    GpuScope drawScope(gpuTimer_, "draw");
     beginFrame(view);
     glUseProgram(program_.get());
     glBindVertexArray(vao_.get());
+    uint64_t draws0 = draws_;
+    if (source_ == CommandSource::Gpu) submitGpu();
+    else submitCpu();
+    glBindVertexArray(0);
+    drawScope.end();
+    times.submit = t.ms();
+    times.cpuTotal = total.ms();
+
+    counters.objects = scene.objects.size();
+    counters.drawCalls = draws_ - draws0;
+    counters.glCalls = gl::callCount() - calls0;
+    // GPU-made counters arrive through collectLateCounters; the CPU variants know theirs now.
+    counters.visible = source_ == CommandSource::Gpu ? 0 : cpuVisible_;
+    counters.triangles = source_ == CommandSource::Gpu ? 0 : cpuTriangles_;
+    ++frame_;
+}
+
+void IndirectRenderer::beginBucket(Bucket b) const {
+    bool blend = b == Bucket::Blend;
+    if (isDoubleSided(b) || blend) glDisable(GL_CULL_FACE); // blended: sidedness handled in indirect.frag
+    else glEnable(GL_CULL_FACE);
+    if (blend) {
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+    }
+}
+
+void IndirectRenderer::endBucket(Bucket b) const {
+    if (b == Bucket::Blend) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
+}
+
+void IndirectRenderer::submitGpu() {
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, culler_.commandBuffer());
     if (path_ == DrawPath::Mdic) glBindBuffer(GL_PARAMETER_BUFFER_ARB, culler_.drawCountBuffer());
-    uint64_t draws = 0;
     const auto& buckets = culler_.buckets();
     for (size_t k = 0; k < buckets.size(); ++k) {
         const CullBucket& b = buckets[k];
-        bool blend = b.bucket == Bucket::Blend;
-        bool twoSided = isDoubleSided(b.bucket) || blend; // blended: per-material sidedness is not per draw here
-        if (twoSided) glDisable(GL_CULL_FACE);
-        else glEnable(GL_CULL_FACE);
-        if (blend) {
-            glEnable(GL_BLEND);
-            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
-        }
+        beginBucket(b.bucket);
         const void* offset = reinterpret_cast<const void*>(uintptr_t(b.firstSlot) * sizeof(gpu::DrawCommand));
         if (path_ == DrawPath::Mdic)
             glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, GL_UNSIGNED_INT, offset, GLintptr(k * 4),
@@ -154,25 +199,44 @@ void IndirectRenderer::render(const World& world, const View& view, FrameCounter
         else
             glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, offset, GLsizei(b.objectCount),
                                         sizeof(gpu::DrawCommand));
-        ++draws;
-        if (blend) {
-            glDisable(GL_BLEND);
-            glDepthMask(GL_TRUE);
-        }
+        ++draws_;
+        endBucket(b.bucket);
     }
-    glBindVertexArray(0);
-    times.submit = t.ms();
-    times.cpuTotal = total.ms();
+}
 
-    counters.objects = scene.objects.size();
-    counters.drawCalls = draws;
-    counters.glCalls = gl::callCount() - calls0;
-    counters.visible = counters.triangles = 0; // GPU-made: arrive through collectLateCounters
-    ++frame_;
+void IndirectRenderer::submitCpu() {
+    const auto& buckets = culler_.buckets();
+    if (source_ == CommandSource::CpuMdi) glBindBuffer(GL_DRAW_INDIRECT_BUFFER, cpu_.buffer());
+    else
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, gpu::kInstanceListBinding, cpu_.buffer(),
+                          GLintptr(cpu_.sliceOffset()), GLsizeiptr(cpu_.sliceBytes()));
+    for (size_t k = 0; k < buckets.size(); ++k) {
+        const CpuCommands::BucketDraws& d = cpu_.bucket(k);
+        if (source_ == CommandSource::CpuMdi ? d.commandCount == 0 : d.draws.empty()) continue;
+        beginBucket(buckets[k].bucket);
+        if (source_ == CommandSource::CpuMdi) {
+            glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                                        reinterpret_cast<const void*>(uintptr_t(d.commandOffset)),
+                                        GLsizei(d.commandCount), sizeof(gpu::DrawCommand));
+            ++draws_;
+        } else {
+            for (const CpuCommands::Draw& dr : d.draws) {
+                const gpu::MeshRecord& m = pool_.record(dr.mesh);
+                glUniform1ui(1, dr.listOffset);
+                glDrawElementsInstancedBaseVertex(GL_TRIANGLES, GLsizei(m.range.y), GL_UNSIGNED_INT,
+                                                  reinterpret_cast<const void*>(uintptr_t(m.range.x) * 4),
+                                                  GLsizei(dr.instances), GLint(m.range.z));
+                ++draws_;
+            }
+        }
+        endBucket(buckets[k].bucket);
+    }
+    cpu_.finish();
 }
 
 std::vector<Renderer::LateCounters> IndirectRenderer::collectLateCounters(bool wait) {
     std::vector<LateCounters> out;
+    if (source_ != CommandSource::Gpu) return out; // counted on the CPU, reported with the frame
     for (const CullCounters& c : culler_.collect(wait))
         out.push_back({c.frame, c.stats.visible, c.stats.triangles, c.stats.overflow});
     return out;

@@ -14,6 +14,7 @@
 
 #include "breach/gl/handles.h"
 #include "breach/gl/loader.h"
+#include "breach/render/cpu_commands.h"
 #include "breach/render/frame_setup.h"
 #include "breach/render/gpu_cull.h"
 #include "breach/render/renderer.h"
@@ -23,9 +24,15 @@
 
 namespace breach {
 
+// Where draw commands come from: the GPU (the renderer proper) or, for the benchmark's comparison, the CPU.
+enum class CommandSource { Gpu, CpuMdi, CpuInstanced };
+
 class IndirectRenderer final : public Renderer {
 public:
-    const char* name() const override { return "indirect"; }
+    explicit IndirectRenderer(CommandSource source = CommandSource::Gpu) : source_(source) {}
+    const char* name() const override {
+        return source_ == CommandSource::Gpu ? "indirect" : source_ == CommandSource::CpuMdi ? "mdi-cpu" : "instanced";
+    }
     bool init(const World& world, const RenderOptions& options, std::string& why) override;
     void render(const World& world, const View& view, FrameCounters& counters, StageTimes& times) override;
     std::vector<LateCounters> collectLateCounters(bool wait) override;
@@ -48,6 +55,15 @@ public:
     static DrawPath defaultPath(const gl::ContextInfo& info);
 
 private:
+    void beginBucket(Bucket b) const;
+    void endBucket(Bucket b) const;
+    void submitGpu();
+    void submitCpu();
+
+    CommandSource source_;
+    CpuCommands cpu_;
+    std::array<std::vector<uint32_t>, kBucketCount> bucketLists_;
+    uint64_t cpuVisible_ = 0, cpuTriangles_ = 0;
     RenderOptions options_;
     DrawPath path_ = DrawPath::Mdi;
     MeshPool pool_;
@@ -59,10 +75,9 @@ private:
     gl::VertexArray vao_;
     gl::Buffer objectIds_; // baseinstance rung: 0..N-1
     uint64_t poolGeneration_ = 0;
-    uint64_t frame_ = 0;
+    uint64_t frame_ = 0, draws_ = 0;
     glm::dvec3 anchor_{0.0};
     bool anchored_ = false;
-    std::vector<uint32_t> blendObjects_;
     std::vector<double> blendDistances_;
 };
 

@@ -8,8 +8,10 @@ namespace breach {
 
 std::unique_ptr<Renderer> makeRenderer(const std::string& name, std::string& why) {
     if (name == "direct") return std::make_unique<DirectRenderer>();
-    if (name == "indirect") return std::make_unique<IndirectRenderer>();
-    why = "unknown renderer '" + name + "' (direct, indirect)";
+    if (name == "indirect") return std::make_unique<IndirectRenderer>(CommandSource::Gpu);
+    if (name == "mdi-cpu") return std::make_unique<IndirectRenderer>(CommandSource::CpuMdi);
+    if (name == "instanced") return std::make_unique<IndirectRenderer>(CommandSource::CpuInstanced);
+    why = "unknown renderer '" + name + "' (direct, indirect, mdi-cpu, instanced)";
     return nullptr;
 }
 

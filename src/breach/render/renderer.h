@@ -42,9 +42,13 @@ struct StageTimes {
     double package = 0, upload = 0, cull = 0, submit = 0, cpuTotal = 0;
 };
 
+class GpuTimer;
+
 class Renderer {
 public:
     virtual ~Renderer() = default;
+    // Optional: GPU pass scopes ("upload", "cull", "draw") go to this timer; nullptr (default) times nothing.
+    void setGpuTimer(GpuTimer* timer) { gpuTimer_ = timer; }
     virtual const char* name() const = 0;
     // Uploads everything the scene needs (meshes, materials, textures); false + why on failure.
     virtual bool init(const World& world, const RenderOptions& options, std::string& why) = 0;
@@ -63,6 +67,9 @@ public:
     }
     // The draw path in use after init (resolved from Auto), for reports.
     virtual std::string pathName() const { return "direct"; }
+
+protected:
+    GpuTimer* gpuTimer_ = nullptr;
 };
 
 } // namespace breach

@@ -31,10 +31,6 @@ gpu::ObjectRecord makeObjectRecord(const glm::dmat4& world, const glm::dvec3& an
     return r;
 }
 
-ObjectBuffer::~ObjectBuffer() {
-    if (mapped_ && ring_) glUnmapNamedBuffer(ring_.get());
-}
-
 bool ObjectBuffer::create(const World& world, std::vector<uint32_t> meshOfObject,
                           std::vector<uint32_t> materialOfObject, std::string& why) {
     count_ = uint32_t(world.objectCount());
@@ -45,25 +41,8 @@ bool ObjectBuffer::create(const World& world, std::vector<uint32_t> meshOfObject
     objects_ = gl::createBuffer();
     glNamedBufferStorage(objects_.get(), GLsizeiptr(std::max<size_t>(1, count_) * sizeof(gpu::ObjectRecord)), nullptr,
                          0);
-    // Room for a few changes at first; grows to a full array when a frame changes (nearly) everything.
-    ensureSlice(std::max<size_t>(4096, size_t(count_) / 16) * sizeof(gpu::ObjectUpdate));
     first_ = true;
     return true;
-}
-
-void ObjectBuffer::ensureSlice(size_t bytes) {
-    bytes = (bytes + 255) & ~size_t(255); // slice offsets stay aligned for SSBO binding (>= 256 everywhere)
-    if (bytes <= sliceBytes_) return;
-    // Growing replaces the ring: wait until the GPU is done with every slice of the old one.
-    for (auto& f : fences_)
-        if (f.get()) glClientWaitSync(f.get(), GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(10) * 1000000000ull);
-    for (auto& f : fences_) f.reset();
-    if (mapped_) glUnmapNamedBuffer(ring_.get());
-    ring_ = gl::createBuffer();
-    const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
-    glNamedBufferStorage(ring_.get(), GLsizeiptr(bytes * kSlices), nullptr, flags);
-    mapped_ = static_cast<uint8_t*>(glMapNamedBufferRange(ring_.get(), 0, GLsizeiptr(bytes * kSlices), flags));
-    sliceBytes_ = bytes;
 }
 
 uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
@@ -73,16 +52,8 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
     size_t n = full ? count_ : changed.size();
     if (n == 0 || count_ == 0) return 0;
     size_t need = full ? n * sizeof(gpu::ObjectRecord) : n * sizeof(gpu::ObjectUpdate);
-    ensureSlice(need);
-    slice_ = (slice_ + 1) % kSlices;
-    gl::Fence& fence = fences_[size_t(slice_)];
-    if (fence.get()) {
-        // Triple buffering: this slice was last used two frames ago, so this rarely waits.
-        glClientWaitSync(fence.get(), GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(10) * 1000000000ull);
-        fence.reset();
-    }
-    uint8_t* dst = mapped_ + size_t(slice_) * sliceBytes_;
-    size_t sliceOffset = size_t(slice_) * sliceBytes_;
+    uint8_t* dst = ring_.begin(need);
+    size_t sliceOffset = ring_.sliceOffset();
     if (full) {
         auto* rec = reinterpret_cast<gpu::ObjectRecord*>(dst);
         skipped_ = 0;
@@ -90,7 +61,7 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
             rec[i] = makeObjectRecord(world.transform(i), anchor_, mesh_[i], material_[i]);
             skipped_ += (rec[i].ids.z & gpu::kObjectSkip) ? 1u : 0u;
         }
-        glCopyNamedBufferSubData(ring_.get(), objects_.get(), GLintptr(sliceOffset), 0,
+        glCopyNamedBufferSubData(ring_.buffer(), objects_.get(), GLintptr(sliceOffset), 0,
                                  GLsizeiptr(n * sizeof(gpu::ObjectRecord)));
     } else {
         auto* up = reinterpret_cast<gpu::ObjectUpdate*>(dst);
@@ -100,14 +71,14 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
             up[k].record = makeObjectRecord(world.transform(i), anchor_, mesh_[i], material_[i]);
         }
         glUseProgram(scatter_.get());
-        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, gpu::kUpdateBinding, ring_.get(), GLintptr(sliceOffset),
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, gpu::kUpdateBinding, ring_.buffer(), GLintptr(sliceOffset),
                           GLsizeiptr(n * sizeof(gpu::ObjectUpdate)));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kObjectBinding, objects_.get());
         glUniform1ui(0, uint32_t(n));
         glDispatchCompute(GLuint((n + gpu::kScatterGroupSize - 1) / gpu::kScatterGroupSize), 1, 1);
     }
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    fence.insert();
+    ring_.end();
     first_ = false;
     return uint32_t(n);
 }

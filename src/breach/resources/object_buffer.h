@@ -5,10 +5,10 @@
 #pragma once
 
 #include "breach/gl/handles.h"
+#include "breach/resources/stream_ring.h"
 #include "breach/scene/world.h"
 #include "shared/gpu_records.h"
 
-#include <array>
 #include <vector>
 
 namespace breach {
@@ -19,8 +19,6 @@ gpu::ObjectRecord makeObjectRecord(const glm::dmat4& world, const glm::dvec3& an
 
 class ObjectBuffer {
 public:
-    static constexpr int kSlices = 3;
-
     // meshOfObject/materialOfObject: GPU ids per scene object.
     bool create(const World& world, std::vector<uint32_t> meshOfObject, std::vector<uint32_t> materialOfObject,
                 std::string& why);
@@ -30,16 +28,11 @@ public:
     void bind() const;
     uint32_t skippedObjects() const { return skipped_; }
     GLuint buffer() const { return objects_.get(); }
-    ~ObjectBuffer();
 
 private:
-    void ensureSlice(size_t bytes);
-    gl::Buffer objects_, ring_;
+    gl::Buffer objects_;
+    StreamRing ring_;
     gl::Program scatter_;
-    uint8_t* mapped_ = nullptr;
-    size_t sliceBytes_ = 0;
-    std::array<gl::Fence, kSlices> fences_;
-    int slice_ = 0;
     bool first_ = true;
     glm::dvec3 anchor_{0.0};
     uint32_t count_ = 0, skipped_ = 0;

@@ -1,0 +1,36 @@
+// A persistently mapped, coherent buffer in kSlices slices, each guarded by a fence: the CPU writes slice k while
+// the GPU still reads slices k-1 and k-2. Used for per-frame data that the CPU produces (object updates,
+// CPU-written draw commands, instance lists).
+#pragma once
+
+#include "breach/gl/handles.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace breach {
+
+class StreamRing {
+public:
+    static constexpr int kSlices = 3;
+
+    // Starts the next slice with room for bytes (grows the ring, after the GPU is done with it, when needed);
+    // waits on that slice's fence, which triple buffering makes rare. Returns where to write.
+    uint8_t* begin(size_t bytes);
+    // Fences the slice: call after the GL commands that read it are issued.
+    void end();
+    GLuint buffer() const { return buffer_.get(); }
+    size_t sliceOffset() const { return size_t(slice_) * sliceBytes_; }
+    size_t sliceBytes() const { return sliceBytes_; }
+    ~StreamRing();
+
+private:
+    gl::Buffer buffer_;
+    uint8_t* mapped_ = nullptr;
+    size_t sliceBytes_ = 0;
+    std::array<gl::Fence, kSlices> fences_;
+    int slice_ = 0;
+};
+
+} // namespace breach
