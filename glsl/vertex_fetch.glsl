@@ -2,6 +2,9 @@
 // (which already includes the draw's baseVertex). Layout per src/breach/resources/vertex_format.h.
 #include "shared/constants.h"
 
+#ifndef VERTEX_UV_UNORM
+#define VERTEX_UV_UNORM 0
+#endif
 #if !defined(VERTEX_STRIDE) || !defined(VERTEX_PACKED) || !defined(VERTEX_HAS_UV)
 #error "vertex_fetch.glsl needs VertexLayout::shaderDefines()"
 #endif
@@ -35,7 +38,11 @@ PulledVertex fetchVertex(uint vertexIndex) {
 #if VERTEX_PACKED
     v.normal = decodeOctahedral(vertexWords[base + 3u]);
 #if VERTEX_HAS_UV
+#if VERTEX_UV_UNORM
+    v.uv = unpackUnorm2x16(vertexWords[base + 4u]);
+#else
     v.uv = unpackHalf2x16(vertexWords[base + 4u]);
+#endif
 #else
     v.uv = vec2(0.0);
 #endif

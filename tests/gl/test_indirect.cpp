@@ -22,11 +22,12 @@ using namespace breach::test;
 
 namespace {
 // Thresholds, RMSE on 0..255 (see tests/README.md): float32 vertices differ from the direct renderer only in
-// float rounding order (a handful of edge pixels by 1 level); packed vertices add octahedral-normal and half-UV
-// quantisation, whose worst case among the goldens is the milk truck's texture atlas (measured 0.99 at 320x240).
+// float rounding order (a handful of edge pixels by 1 level); packed vertices add octahedral-normal and UV
+// quantisation, whose worst case among the goldens is the milk truck's texture atlas (measured 0.14 at 320x240
+// with unorm16 UVs; 0.99 with half UVs, which scenes with repeating UVs still use).
 constexpr double kFloat32Rmse = 0.1;
 constexpr int kFloat32MaxDiff = 2;
-constexpr double kPackedRmse = 1.5;
+constexpr double kPackedRmse = 0.5;
 
 Scene synthetic(uint32_t objects, uint32_t meshes = 10, uint32_t seed = 3) {
     SyntheticParams p;

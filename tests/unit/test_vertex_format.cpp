@@ -143,9 +143,9 @@ TEST(VertexFormat, LayoutStridesAndDefines) {
     EXPECT_TRUE(l.hasUv);
     EXPECT_EQ(l.strideWords, 8u);
     using Defines = std::vector<std::pair<std::string, std::string>>;
-    EXPECT_EQ(l.shaderDefines(), (Defines{{"VERTEX_STRIDE", "8"}, {"VERTEX_PACKED", "0"}, {"VERTEX_HAS_UV", "1"}}));
+    EXPECT_EQ(l.shaderDefines(), (Defines{{"VERTEX_STRIDE", "8"}, {"VERTEX_PACKED", "0"}, {"VERTEX_HAS_UV", "1"}, {"VERTEX_UV_UNORM", "0"}}));
     EXPECT_EQ(VertexLayout::make(VertexFormat::Packed, false).shaderDefines(),
-              (Defines{{"VERTEX_STRIDE", "4"}, {"VERTEX_PACKED", "1"}, {"VERTEX_HAS_UV", "0"}}));
+              (Defines{{"VERTEX_STRIDE", "4"}, {"VERTEX_PACKED", "1"}, {"VERTEX_HAS_UV", "0"}, {"VERTEX_UV_UNORM", "0"}}));
 }
 
 TEST(VertexFormat, AppendVerticesWordContents) {
@@ -191,3 +191,23 @@ TEST(VertexFormat, AppendVerticesWordContents) {
 }
 
 } // namespace
+
+TEST(VertexFormat, UnormUvsWhenEveryUvIsInTheUnitSquare) {
+    Scene s;
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    m.uvs = {{0.0f, 1.0f}, {0.5f, 0.25f}, {1.0f, 0.123457f}};
+    m.indices = {0, 1, 2};
+    s.meshes.push_back(m);
+    VertexLayout l = VertexLayout::forScene(s, VertexFormat::Packed);
+    EXPECT_TRUE(l.uvUnorm);
+    double maxErr = 0;
+    for (const glm::vec2& uv : m.uvs) {
+        glm::vec2 back = unpackUnorm2(packUnorm2(uv));
+        maxErr = std::max(maxErr, double(glm::length(back - uv)));
+    }
+    EXPECT_LE(maxErr, 0.5 / 65535.0 * 1.5);
+    s.meshes[0].uvs[1].x = 1.5f; // a repeating UV: half precision keeps the range
+    EXPECT_FALSE(VertexLayout::forScene(s, VertexFormat::Packed).uvUnorm);
+    EXPECT_FALSE(VertexLayout::forScene(s, VertexFormat::Float32).uvUnorm);
+}

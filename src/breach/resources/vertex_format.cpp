@@ -67,23 +67,30 @@ const char* vertexFormatName(VertexFormat format) {
     return format == VertexFormat::Packed ? "packed" : "float32";
 }
 
-VertexLayout VertexLayout::make(VertexFormat format, bool hasUv) {
+VertexLayout VertexLayout::make(VertexFormat format, bool hasUv, bool uvUnorm) {
     VertexLayout l;
     l.format = format;
     l.hasUv = hasUv;
+    l.uvUnorm = format == VertexFormat::Packed && hasUv && uvUnorm;
     l.strideWords = format == VertexFormat::Packed ? (hasUv ? 5u : 4u) : (hasUv ? 8u : 6u);
     return l;
 }
 
 VertexLayout VertexLayout::forScene(const Scene& scene, VertexFormat format) {
     bool uv = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasUvs(); });
-    return make(format, uv);
+    bool unitRange = std::all_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) {
+        return std::all_of(m.uvs.begin(), m.uvs.end(), [](const glm::vec2& t) {
+            return t.x >= 0.0f && t.x <= 1.0f && t.y >= 0.0f && t.y <= 1.0f;
+        });
+    });
+    return make(format, uv, unitRange);
 }
 
 std::vector<std::pair<std::string, std::string>> VertexLayout::shaderDefines() const {
     return {{"VERTEX_STRIDE", std::to_string(strideWords)},
             {"VERTEX_PACKED", format == VertexFormat::Packed ? "1" : "0"},
-            {"VERTEX_HAS_UV", hasUv ? "1" : "0"}};
+            {"VERTEX_HAS_UV", hasUv ? "1" : "0"},
+            {"VERTEX_UV_UNORM", uvUnorm ? "1" : "0"}};
 }
 
 glm::vec3 decodeOctahedral(uint32_t word) {
@@ -141,6 +148,15 @@ glm::vec2 unpackHalf2(uint32_t word) {
     return {halfToFloat(uint16_t(word & 0xFFFFu)), halfToFloat(uint16_t(word >> 16))};
 }
 
+uint32_t packUnorm2(glm::vec2 v) {
+    auto q = [](float f) { return uint32_t(std::nearbyint(std::clamp(f, 0.0f, 1.0f) * 65535.0f)); };
+    return q(v.x) | (q(v.y) << 16);
+}
+
+glm::vec2 unpackUnorm2(uint32_t word) {
+    return {float(word & 0xFFFFu) / 65535.0f, float(word >> 16) / 65535.0f};
+}
+
 void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<uint32_t>& out) {
     const size_t n = mesh.positions.size();
     out.reserve(out.size() + n * layout.strideWords);
@@ -154,7 +170,7 @@ void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<ui
         out.push_back(floatBits(p.z));
         if (layout.format == VertexFormat::Packed) {
             out.push_back(encodeOctahedral(nrm));
-            if (layout.hasUv) out.push_back(packHalf2(uv));
+            if (layout.hasUv) out.push_back(layout.uvUnorm ? packUnorm2(uv) : packHalf2(uv));
         } else {
             out.push_back(floatBits(nrm.x));
             out.push_back(floatBits(nrm.y));
