@@ -1,1 +1,26 @@
-# breach-bench (issue: timing and benchmark) is added here.
+# breach-bench: the frame-loop benchmark (own statistics, no Google Benchmark), bench/plot, and a CTest smoke run.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(breach-bench ${BENCH_SOURCES})
+target_compile_options(breach-bench PRIVATE ${BREACH_WARNINGS})
+target_link_libraries(breach-bench PRIVATE breach)
+target_compile_definitions(breach-bench PRIVATE BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The commit goes into every row: bench_commit.h is rewritten at each build, touched only when HEAD moved.
+set(BENCH_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_commit.h)
+add_custom_target(breach-bench-commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${BENCH_COMMIT_HEADER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/commit.cmake
+  BYPRODUCTS ${BENCH_COMMIT_HEADER}
+  COMMENT "breach-bench: commit id")
+add_dependencies(breach-bench breach-bench-commit)
+target_include_directories(breach-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(breach-bench PRIVATE BREACH_HAVE_COMMIT_HEADER=1)
+
+if(BREACH_TESTS)
+  enable_testing() # the top level enables testing after add_subdirectory(bench): do it here too
+  # Quick sweep at a tiny size: the CSV exists and carries every column.
+  add_test(NAME bench.quick
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:breach-bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/quick-test
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.cmake)
+  set_tests_properties(bench.quick PROPERTIES TIMEOUT 120 LABELS bench)
+endif()

@@ -1,0 +1,182 @@
+// The frame loop of breach-headless (GPU timer, late counters), with warmup, pacing and statistics per variant.
+#include "run_variant.h"
+
+#include "breach/gl/debug.h"
+#include "breach/profile/cpu_timer.h"
+#include "breach/profile/frame_report.h"
+#include "breach/profile/gpu_timer.h"
+#include "breach/render/make_renderer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <exception>
+
+namespace bench {
+
+using namespace breach;
+
+namespace {
+
+// Swap-chain-like pacing: at most kFramesInFlight frames queued on the GPU.
+class FramePacer {
+public:
+    void endFrame() {
+        fences_.push_back(glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+        while (int(fences_.size()) > kFramesInFlight) pop();
+    }
+    ~FramePacer() {
+        while (!fences_.empty()) pop();
+    }
+
+private:
+    std::deque<GLsync> fences_;
+    void pop() {
+        GLsync s = fences_.front();
+        fences_.pop_front();
+        // 1 s per try; a minute without progress means a lost context: stop pacing rather than hang.
+        for (int tries = 0; tries < 60; ++tries)
+            if (glClientWaitSync(s, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull) != GL_TIMEOUT_EXPIRED) break;
+        glDeleteSync(s);
+    }
+};
+
+// Values of field over the measured frames only (warmup excluded).
+std::vector<double> measured(const FrameReport& r, const std::string& field, uint32_t warmup) {
+    std::vector<double> all = r.series(field);
+    return std::vector<double>(all.begin() + std::min<size_t>(warmup, all.size()), all.end());
+}
+
+// GPU pass times over the measured frames where the pass has a result (empty when the driver gave none).
+std::vector<double> gpuSeries(const FrameReport& r, const std::string& pass, uint32_t warmup) {
+    std::vector<double> v;
+    const auto& frames = r.frames();
+    for (size_t i = warmup; i < frames.size(); ++i) {
+        auto it = frames[i].gpuMs.find(pass);
+        if (it != frames[i].gpuMs.end()) v.push_back(it->second);
+    }
+    return v;
+}
+
+std::string glErrorsSince(uint64_t before) {
+    std::string out;
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
+        char b[32];
+        std::snprintf(b, sizeof b, "glGetError 0x%04x", e);
+        out += (out.empty() ? "" : ", ") + std::string(b);
+    }
+    if (gl::debugErrorCount() > before) out += (out.empty() ? "" : "; ") + ("GL: " + gl::lastDebugError());
+    return out;
+}
+
+void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantSpec& v, FrameCounts counts,
+         RenderTarget& target, VariantResult& res) {
+    Row& row = res.row;
+    std::string why;
+    auto renderer = makeRenderer(v.renderer, why);
+    if (!renderer) {
+        row["error"] = "not available in this build: " + why;
+        return;
+    }
+    World world(scene); // fresh per variant: every renderer starts from "all changed", same state at frame f
+    uint64_t errors0 = gl::debugErrorCount();
+    if (!renderer->init(world, v.options, why)) {
+        row["error"] = "init failed: " + why;
+        std::string gl = glErrorsSince(errors0);
+        if (!gl.empty()) row["error"] += " (" + gl + ")";
+        return;
+    }
+    row["path"] = renderer->pathName();
+    GpuTimer gpu;
+    if (v.gpuTimer) gpu.create();
+    GpuTimer* timer = v.gpuTimer && gpu.enabled() ? &gpu : nullptr;
+    renderer->setGpuTimer(timer);
+
+    FrameReport report;
+    std::vector<double> wall;
+    uint64_t overflow = 0;
+    auto attachGpu = [&](bool wait) {
+        if (timer)
+            for (auto& [frame, passes] : gpu.collect(wait)) report.setGpu(frame, passes);
+        for (const Renderer::LateCounters& lc : renderer->collectLateCounters(wait)) {
+            report.setLate(lc);
+            overflow += lc.overflow;
+        }
+    };
+    const uint32_t total = counts.warmup + counts.frames;
+    {
+        FramePacer pacer;
+        for (uint32_t f = 0; f < total; ++f) {
+            // Same t at the same frame index for every variant, so their last frames show the same world.
+            if (c.dynamic) world.animate(double(f) / 60.0);
+            CpuTimer frameWall; // World::animate (the benchmark's simulation) is not part of the frame
+            target.bind();
+            if (timer) {
+                gpu.beginFrame(f);
+                gpu.begin("frame");
+            }
+            FrameRecord rec;
+            renderer->render(world, view, rec.counters, rec.cpu);
+            if (timer) gpu.end("frame");
+            world.clearChanges();
+            report.add(rec);
+            attachGpu(false);
+            pacer.endFrame();
+            wall.push_back(frameWall.ms());
+        }
+    }
+    res.image = target.readColor();
+    attachGpu(true);
+
+    auto ms = [&](const std::string& field, const std::string& prefix, bool p99) {
+        Stat s = summarize(measured(report, field, counts.warmup));
+        row[prefix + "_ms_median"] = formatMs(s.median);
+        row[prefix + "_ms_p95"] = formatMs(s.p95);
+        if (p99) row[prefix + "_ms_p99"] = formatMs(s.p99);
+    };
+    ms("package", "package", false);
+    ms("upload", "upload", false);
+    ms("cull", "cull", false);
+    ms("submit", "submit", false);
+    ms("cpu_total", "cpu_total", true);
+    row["frame_ms_median"] = formatMs(summarize(std::vector<double>(wall.begin() + counts.warmup, wall.end())).median);
+    for (const char* pass : {"upload", "cull", "draw", "frame"}) {
+        std::vector<double> g = gpuSeries(report, pass, counts.warmup);
+        if (g.empty()) continue;
+        Stat s = summarize(g);
+        row[std::string("gpu_") + pass + "_ms_median"] = formatMs(s.median);
+        if (std::string(pass) == "frame") row["gpu_frame_ms_p95"] = formatMs(s.p95);
+    }
+    for (const char* f : {"gl_calls", "draw_calls", "visible", "triangles"})
+        row[f] = formatCount(summarize(measured(report, f, counts.warmup)).median);
+    row["frames"] = std::to_string(counts.frames);
+
+    std::string gl = glErrorsSince(errors0);
+    if (!gl.empty()) row["error"] = gl;
+    if (overflow) {
+        std::string n = std::to_string(overflow) + " draw commands overflowed their bucket";
+        row["error"] += (row["error"].empty() ? "" : "; ") + n;
+    }
+    res.ok = row["error"].empty();
+}
+
+} // namespace
+
+VariantResult runVariant(const Scene& scene, const View& view, const CaseSpec& c, const VariantSpec& v,
+                         FrameCounts counts, RenderTarget& target) {
+    VariantResult res;
+    res.row["variant"] = v.renderer;
+    res.row["note"] = v.note;
+    if (v.options.path != DrawPath::Auto) res.row["path"] = drawPathName(v.options.path);
+    CpuTimer t;
+    try {
+        run(scene, view, c, v, counts, target, res);
+    } catch (const std::exception& e) { // e.g. bad_alloc at a million objects: a row, not a crash
+        res.row["error"] = std::string("exception: ") + e.what();
+        res.ok = false;
+    }
+    res.seconds = t.ms() / 1000.0;
+    return res;
+}
+
+} // namespace bench

@@ -1,0 +1,194 @@
+// Sweep definition (issue "timing and benchmark"): the thesis's synthetic scenes, the indirect-only extension, the
+// draw-path and vertex-format sub-sweeps, and every real scene the tests use.
+#include "sweep.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sys/stat.h>
+
+namespace bench {
+
+using breach::DrawPath;
+using breach::VertexFormatChoice;
+
+const std::vector<std::string>& allVariants() {
+    static const std::vector<std::string> v = {"direct", "instanced", "mdi-cpu", "indirect"};
+    return v;
+}
+
+std::string CaseSpec::label() const {
+    std::string s = sceneName;
+    if (objects) s += " objects=" + std::to_string(objects) + " meshes=" + std::to_string(meshes);
+    return s + (dynamic ? " dynamic" : " static");
+}
+
+namespace {
+
+bool fileExists(const std::string& p) {
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+class Builder {
+public:
+    explicit Builder(const SweepConfig& c) : c_(c) {}
+
+    bool wanted(const std::string& variant) const {
+        return c_.variants.empty() || std::find(c_.variants.begin(), c_.variants.end(), variant) != c_.variants.end();
+    }
+
+    VariantSpec variant(const std::string& name, const std::string& note = {}) const {
+        VariantSpec v;
+        v.renderer = name;
+        v.note = note;
+        return v;
+    }
+
+    // The four variants, with the per-object ones replaced by skip rows above kPerObjectLimit.
+    std::vector<VariantSpec> standard(uint64_t objects) const {
+        std::vector<VariantSpec> out;
+        for (const std::string& name : allVariants()) {
+            if (!wanted(name)) continue;
+            VariantSpec v = variant(name);
+            if (name != "indirect" && objects > kPerObjectLimit)
+                v.skip = "skipped: per-object variants stop at " + std::to_string(kPerObjectLimit) + " objects";
+            out.push_back(v);
+        }
+        return out;
+    }
+
+    // Draw-path sub-sweep: the indirect renderer on each rung of the ladder.
+    void addPaths(std::vector<VariantSpec>& vs) const {
+        if (!wanted("indirect")) return;
+        for (DrawPath p : {DrawPath::Mdic, DrawPath::Mdi, DrawPath::BaseInstance}) {
+            VariantSpec v = variant("indirect", "path sweep");
+            v.options.path = p;
+            vs.push_back(v);
+        }
+    }
+
+    CaseSpec synthetic(uint64_t objects, uint32_t meshes, bool dynamic, std::vector<VariantSpec> vs) const {
+        CaseSpec c;
+        c.scene = "synthetic:objects=" + std::to_string(objects) + ",meshes=" + std::to_string(meshes) + ",seed=1";
+        c.sceneName = "synthetic";
+        c.camera = "gltf"; // synthetic scenes carry a camera that frames the slab
+        c.objects = objects;
+        c.meshes = meshes;
+        c.dynamic = dynamic;
+        c.variants = std::move(vs);
+        if (c_.maxObjects && objects > c_.maxObjects)
+            for (VariantSpec& v : c.variants)
+                if (v.skip.empty()) v.skip = "skipped: above --max-objects " + std::to_string(c_.maxObjects);
+        return c;
+    }
+
+    // Static then dynamic of one synthetic scene (consecutive, so the scene is generated once).
+    void staticAndDynamic(std::vector<CaseSpec>& out, uint64_t objects, uint32_t meshes, bool withPaths,
+                          bool dynamicToo = true) const {
+        std::vector<VariantSpec> vs = standard(objects);
+        if (withPaths) addPaths(vs);
+        out.push_back(synthetic(objects, meshes, false, vs));
+        if (dynamicToo) out.push_back(synthetic(objects, meshes, true, standard(objects)));
+    }
+
+    // A path-sweep-only scene: direct (reference, where allowed) and the three rungs.
+    void pathsOnly(std::vector<CaseSpec>& out, uint64_t objects) const {
+        std::vector<VariantSpec> vs;
+        if (wanted("direct") && objects <= kPerObjectLimit) vs.push_back(variant("direct"));
+        addPaths(vs);
+        if (!vs.empty()) out.push_back(synthetic(objects, 10, false, vs));
+    }
+
+    void realScene(std::vector<CaseSpec>& out, const std::string& dir, const std::string& rel,
+                   const std::string& camera) const {
+        std::string path = dir + "/" + rel;
+        if (!fileExists(path)) {
+            std::fprintf(stderr, "breach-bench: skipping %s (not found)\n", path.c_str());
+            return;
+        }
+        CaseSpec c;
+        c.scene = path;
+        c.sceneName = rel.substr(rel.find_last_of('/') + 1);
+        c.camera = camera;
+        for (const std::string& name : allVariants()) {
+            if (!wanted(name)) continue;
+            if (name != "indirect") {
+                c.variants.push_back(variant(name));
+                continue;
+            }
+            // Vertex-format sub-case: image error per vertex layout, each against direct.
+            VariantSpec packed = variant("indirect", "vertex=packed");
+            packed.options.vertexFormat = VertexFormatChoice::Packed;
+            VariantSpec f32 = variant("indirect", "vertex=float32");
+            f32.options.vertexFormat = VertexFormatChoice::Float32;
+            c.variants.push_back(packed);
+            c.variants.push_back(f32);
+        }
+        if (!c.variants.empty()) out.push_back(c);
+    }
+
+    void realScenes(std::vector<CaseSpec>& out, bool quick) const {
+        const std::string& a = c_.assimpDir;
+        const std::string& s = c_.scenesDir;
+        if (quick) {
+            realScene(out, a, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto");
+            return;
+        }
+        realScene(out, a, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0");
+        realScene(out, a, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto");
+        realScene(out, s, "cesium-milk-truck/CesiumMilkTruck.gltf", "eye=4,2.2,6,target=0,1,0");
+        realScene(out, s, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60");
+        realScene(out, s, "reciprocating-saw/ReciprocatingSaw.gltf", "auto");
+        realScene(out, s, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60");
+        realScene(out, s, "dungeon/level-dungeon.gltf", "auto");
+    }
+
+    // Same direct and indirect case with the GPU timer off and on: the cost of profiling itself.
+    void profileOverhead(std::vector<CaseSpec>& out, uint64_t objects) const {
+        std::vector<VariantSpec> vs;
+        for (const char* name : {"direct", "indirect"}) {
+            if (!wanted(name)) continue;
+            for (bool on : {false, true}) {
+                VariantSpec v = variant(name, on ? "profiling=on" : "profiling=off");
+                v.gpuTimer = on;
+                vs.push_back(v);
+            }
+        }
+        if (!vs.empty()) out.push_back(synthetic(objects, 10, false, vs));
+    }
+
+private:
+    const SweepConfig& c_;
+};
+
+} // namespace
+
+std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
+    Builder b(config);
+    std::vector<CaseSpec> out;
+    if (config.quick) {
+        b.staticAndDynamic(out, 100, 10, false, false);
+        b.staticAndDynamic(out, 1000, 10, true, true);
+        b.staticAndDynamic(out, 4000, 10, false, false);
+        b.staticAndDynamic(out, 4000, 100, false, false);
+        // (the path sweep runs at 1000 only: at 10000 objects llvmpipe needs seconds per frame)
+        b.realScenes(out, true);
+        if (config.profileOverhead) b.profileOverhead(out, 1000);
+        return out;
+    }
+    // 1. The thesis's object sweep (meshes = 10), with the draw-path sub-sweep at 1000, 10000 and 64000.
+    for (uint64_t n : {100u, 1000u, 4000u, 16000u, 64000u}) {
+        if (n == 16000) b.pathsOnly(out, 10000);
+        b.staticAndDynamic(out, n, 10, n == 1000 || n == 64000);
+    }
+    // 2. Indirect-only extension (what the GPU-driven path is for).
+    for (uint64_t n : {250000u, 1000000u}) b.staticAndDynamic(out, n, 10, true);
+    // 3. Real scenes, with the vertex-format sub-case.
+    b.realScenes(out, false);
+    // 4. The thesis's mesh sweep at 32000 objects.
+    for (uint32_t m : {10u, 100u, 1000u, 10000u}) b.staticAndDynamic(out, 32000, m, false);
+    if (config.profileOverhead) b.profileOverhead(out, 16000);
+    return out;
+}
+
+} // namespace bench

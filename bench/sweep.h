@@ -1,0 +1,49 @@
+// The benchmark's cases: which scenes, which renderer variants on each, in which order (most important first, so a
+// time budget cuts the least important cases).
+#pragma once
+
+#include "breach/render/renderer.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bench {
+
+struct VariantSpec {
+    std::string renderer;             // makeRenderer name: direct, instanced, mdi-cpu, indirect
+    breach::RenderOptions options;
+    bool gpuTimer = true;             // false: setGpuTimer(nullptr), no GPU scopes (profiling=off)
+    std::string note;                 // goes to the row's note column
+    std::string skip;                 // non-empty: not run, a row with this note instead
+};
+
+struct CaseSpec {
+    std::string scene;                // loadScene argument
+    std::string sceneName;            // CSV scene column
+    std::string camera;               // makeViewFromArgument argument
+    uint64_t objects = 0;             // synthetic: the object count (0 for files: known after loading)
+    uint32_t meshes = 0;
+    bool dynamic = false;             // World::animate every frame
+    std::vector<VariantSpec> variants;
+    std::string label() const;        // "synthetic objects=16000 meshes=10 static"
+};
+
+struct SweepConfig {
+    bool quick = false;
+    bool profileOverhead = false;
+    std::vector<std::string> variants; // empty: all four
+    uint64_t maxObjects = 0;           // 0: no limit
+    std::string scenesDir, assimpDir;  // where the real scenes are
+};
+
+// The variant names in render order; direct first (its last frame is the reference image).
+const std::vector<std::string>& allVariants();
+
+// Missing real scenes are left out with a line on stderr.
+std::vector<CaseSpec> buildSweep(const SweepConfig& config);
+
+// Per-object variants (direct, instanced, mdi-cpu) are not run above this many objects.
+constexpr uint64_t kPerObjectLimit = 64000;
+
+} // namespace bench
