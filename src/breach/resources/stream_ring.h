@@ -1,5 +1,7 @@
 // A persistently mapped, coherent buffer in kSlices slices, each guarded by a fence: the CPU writes slice k while
-// the GPU still reads slices k-1 and k-2. Used for per-frame data that the CPU produces (object updates,
+// the GPU still reads the slices of the frames before it. One slice more than the frames a swap chain (or the
+// benchmark's pacing) keeps in flight, so a GPU-bound frame waits in the pacing, not inside render(): with 3
+// slices the CPU-command variants measured the GPU's frame time as their own CPU time. Used for per-frame data that the CPU produces (object updates,
 // CPU-written draw commands, instance lists).
 #pragma once
 
@@ -13,7 +15,7 @@ namespace breach {
 
 class StreamRing {
 public:
-    static constexpr int kSlices = 3;
+    static constexpr int kSlices = 4;
 
     // Starts the next slice with room for bytes (grows the ring, after the GPU is done with it, when needed);
     // waits on that slice's fence, which triple buffering makes rare. Returns where to write.
