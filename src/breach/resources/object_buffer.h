@@ -1,7 +1,7 @@
 // Object records on the GPU: a device buffer the cull and vertex shaders read, fed through a persistently mapped,
-// fence-guarded, triple-buffered upload ring. Only changed objects are written: a few changes go as
-// (index, record) pairs that object_scatter.comp moves into place; when (nearly) everything changed the whole
-// array is written into the slice and copied on the GPU with one call.
+// fence-guarded upload ring (StreamRing: one slice more than the frames in flight). Only changed objects are
+// written: a few changes go as (index, record) pairs that object_scatter.comp moves into place; when (nearly)
+// everything changed the whole array is written into the slice and copied on the GPU with one call.
 #pragma once
 
 #include "breach/gl/handles.h"

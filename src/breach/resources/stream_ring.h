@@ -18,7 +18,7 @@ public:
     static constexpr int kSlices = 4;
 
     // Starts the next slice with room for bytes (grows the ring, after the GPU is done with it, when needed);
-    // waits on that slice's fence, which triple buffering makes rare. Returns where to write.
+    // waits on that slice's fence, which the spare slice makes rare. Returns where to write.
     uint8_t* begin(size_t bytes);
     // Fences the slice: call after the GL commands that read it are issued.
     void end();
