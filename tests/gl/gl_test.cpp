@@ -108,6 +108,40 @@ std::string assimpModel(const std::string& relative) {
     return exists(p) ? p : std::string();
 }
 
+namespace {
+std::string syntheticSpec(const std::string& spec) { return spec; }
+} // namespace
+
+const std::vector<TestScene>& testScenes() {
+    static const std::vector<TestScene> scenes = {
+        {"synthetic-2000x10", syntheticSpec, "synthetic:objects=2000,meshes=10,seed=1", "gltf", true},
+        {"box-textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0", true},
+        {"2cylinder-engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto", true},
+        {"cesium-milk-truck", sharedScene, "cesium-milk-truck/CesiumMilkTruck.gltf", "eye=4,2.2,6,target=0,1,0", true},
+        {"sponza-atrium", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60", true},
+        {"fog-culling", sharedScene, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60", true},
+        {"reciprocating-saw", sharedScene, "reciprocating-saw/ReciprocatingSaw.gltf", "auto", true},
+        {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto", false},
+    };
+    return scenes;
+}
+
+std::vector<TestScene> goldenScenes() {
+    std::vector<TestScene> out;
+    for (const TestScene& s : testScenes())
+        if (s.golden) out.push_back(s);
+    return out;
+}
+
+std::string testSceneParamName(const TestScene& s) {
+    std::string n = s.name;
+    for (char& ch : n)
+        if (!std::isalnum((unsigned char)ch)) ch = '_';
+    return n;
+}
+
+void PrintTo(const TestScene& s, std::ostream* os) { *os << s.name; }
+
 ImageDiff diffImages(const Image& a, const Image& b) {
     ImageDiff d;
     std::string why;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace breach::test {
 
@@ -53,6 +54,21 @@ Scene loadOrFail(const std::string& spec);
 // Path of a file in ../shared/scenes/ beside the checkout, or "" when absent (the test then skips, saying so).
 std::string sharedScene(const std::string& relative);
 std::string assimpModel(const std::string& relative);
+
+// The real and synthetic scenes the GL tests render, with the camera each is seen from. locate returns "" when
+// the file is not on this machine (the test then skips, saying so). golden: has tests/golden/<name>.png.
+struct TestScene {
+    const char* name;
+    std::string (*locate)(const std::string&);
+    const char* path; // relative to its collection, or a synthetic: spec
+    const char* camera;
+    bool golden;
+};
+const std::vector<TestScene>& testScenes();
+std::vector<TestScene> goldenScenes();
+// gtest parameter name: the scene name with every non-alphanumeric character replaced by '_'.
+std::string testSceneParamName(const TestScene& s);
+void PrintTo(const TestScene& s, std::ostream* os);
 
 // Compares with tests/golden/<name>.png (max RMSE as given); on failure writes <name>.actual.png and
 // <name>.diff.png under the build tree and says where. BREACH_APPROVE_GOLDENS=1 writes the golden instead.

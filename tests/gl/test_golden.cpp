@@ -10,32 +10,11 @@ using namespace breach::test;
 namespace {
 constexpr double kGoldenRmse = 1.0;
 
-struct GoldenCase {
-    const char* name;
-    std::string (*locate)(const std::string&);
-    const char* path;   // scene file relative to its collection, or a synthetic spec (locate = nullptr)
-    const char* camera;
-};
-
-std::string synthetic(const std::string& spec) { return spec; }
-
-const GoldenCase kCases[] = {
-    {"synthetic-2000x10", synthetic, "synthetic:objects=2000,meshes=10,seed=1", "gltf"},
-    {"box-textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0"},
-    {"2cylinder-engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto"},
-    {"cesium-milk-truck", sharedScene, "cesium-milk-truck/CesiumMilkTruck.gltf", "eye=4,2.2,6,target=0,1,0"},
-    {"sponza-atrium", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60"},
-    {"fog-culling", sharedScene, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60"},
-    {"reciprocating-saw", sharedScene, "reciprocating-saw/ReciprocatingSaw.gltf", "auto"},
-};
-
-void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
-
-class Golden : public GlTest, public ::testing::WithParamInterface<GoldenCase> {};
+class Golden : public GlTest, public ::testing::WithParamInterface<TestScene> {};
 } // namespace
 
 TEST_P(Golden, DirectMatchesGolden) {
-    const GoldenCase& c = GetParam();
+    const TestScene& c = GetParam();
     std::string spec = c.locate(c.path);
     if (spec.empty()) GTEST_SKIP() << c.path << " is not on this machine (../shared/scenes or assimp-testmodels)";
     Scene scene = loadOrFail(spec);
@@ -47,10 +26,5 @@ TEST_P(Golden, DirectMatchesGolden) {
     expectMatchesGolden(c.name, r.image, kGoldenRmse);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Golden, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<GoldenCase>& i) {
-                             std::string n = i.param.name;
-                             for (char& ch : n)
-                                 if (!std::isalnum((unsigned char)ch)) ch = '_';
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenes, Golden, ::testing::ValuesIn(goldenScenes()),
+                         [](const ::testing::TestParamInfo<TestScene>& i) { return testSceneParamName(i.param); });

@@ -44,31 +44,12 @@ RenderRequest indirect(DrawPath path = DrawPath::Auto) {
     return r;
 }
 
-struct SceneCase {
-    const char* name;
-    std::string (*locate)(const std::string&);
-    const char* path;
-    const char* camera;
-};
-std::string spec(const std::string& s) { return s; }
-const SceneCase kScenes[] = {
-    {"synthetic", spec, "synthetic:objects=2000,meshes=10,seed=1", "gltf"},
-    {"box_textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0"},
-    {"engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto"},
-    {"milk_truck", sharedScene, "cesium-milk-truck/CesiumMilkTruck.gltf", "eye=4,2.2,6,target=0,1,0"},
-    {"sponza", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60"},
-    {"fog_culling", sharedScene, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60"},
-    {"saw", sharedScene, "reciprocating-saw/ReciprocatingSaw.gltf", "auto"},
-    {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto"},
-};
-void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
-
-class IndirectScenes : public GlTest, public ::testing::WithParamInterface<SceneCase> {};
+class IndirectScenes : public GlTest, public ::testing::WithParamInterface<TestScene> {};
 class Indirect : public GlTest {};
 } // namespace
 
 TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
-    const SceneCase& c = GetParam();
+    const TestScene& c = GetParam();
     std::string s = c.locate(c.path);
     if (s.empty()) GTEST_SKIP() << c.path << " is not on this machine";
     Scene scene = loadOrFail(s);
@@ -116,8 +97,8 @@ TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
     EXPECT_EQ(all.counters.visible, scene.objects.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, IndirectScenes, ::testing::ValuesIn(kScenes),
-                         [](const ::testing::TestParamInfo<SceneCase>& i) { return std::string(i.param.name); });
+INSTANTIATE_TEST_SUITE_P(Scenes, IndirectScenes, ::testing::ValuesIn(testScenes()),
+                         [](const ::testing::TestParamInfo<TestScene>& i) { return testSceneParamName(i.param); });
 
 TEST_F(Indirect, RunOneEqualsRunTwoBitExactIncludingCommands) {
     Scene s = synthetic(1500);
