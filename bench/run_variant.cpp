@@ -1,10 +1,12 @@
-// The frame loop of breach-headless (GPU timer, late counters), with warmup, pacing and statistics per variant.
+// One variant through the library's frame loop (render/frame_loop.h, as breach-headless runs it), with warmup,
+// pacing and statistics.
 #include "run_variant.h"
 
 #include "breach/gl/debug.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/frame_report.h"
 #include "breach/profile/gpu_timer.h"
+#include "breach/render/frame_loop.h"
 #include "breach/render/make_renderer.h"
 
 #include <algorithm>
@@ -17,29 +19,6 @@ namespace bench {
 using namespace breach;
 
 namespace {
-
-// Swap-chain-like pacing: at most kFramesInFlight frames queued on the GPU.
-class FramePacer {
-public:
-    void endFrame() {
-        fences_.push_back(glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
-        while (int(fences_.size()) > kFramesInFlight) pop();
-    }
-    ~FramePacer() {
-        while (!fences_.empty()) pop();
-    }
-
-private:
-    std::deque<GLsync> fences_;
-    void pop() {
-        GLsync s = fences_.front();
-        fences_.pop_front();
-        // 1 s per try; a minute without progress means a lost context: stop pacing rather than hang.
-        for (int tries = 0; tries < 60; ++tries)
-            if (glClientWaitSync(s, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull) != GL_TIMEOUT_EXPIRED) break;
-        glDeleteSync(s);
-    }
-};
 
 // Values of field over the measured frames only (warmup excluded).
 std::vector<double> measured(const FrameReport& r, const std::string& field, uint32_t warmup) {
@@ -90,43 +69,27 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     GpuTimer gpu;
     if (v.gpuTimer) gpu.create();
     GpuTimer* timer = v.gpuTimer && gpu.enabled() ? &gpu : nullptr;
-    renderer->setGpuTimer(timer);
 
     FrameReport report;
     std::vector<double> wall;
     uint64_t overflow = 0;
-    auto attachGpu = [&](bool wait) {
-        if (timer)
-            for (auto& [frame, passes] : gpu.collect(wait)) report.setGpu(frame, passes);
-        for (const Renderer::LateCounters& lc : renderer->collectLateCounters(wait)) {
-            report.setLate(lc);
-            overflow += lc.overflow;
-        }
-    };
+    ViewGpu mainView("main");
+    mainView.setView(view);
+    const std::vector<ViewGpu*> views{&mainView};
     const uint32_t total = counts.warmup + counts.frames;
     {
-        FramePacer pacer;
+        FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
             // Same t at the same frame index for every variant, so their last frames show the same world.
             if (c.dynamic) world.animate(double(f) / 60.0);
             CpuTimer frameWall; // World::animate (the benchmark's simulation) is not part of the frame
-            target.bind();
-            if (timer) {
-                gpu.beginFrame(f);
-                gpu.begin("frame");
-            }
-            FrameRecord rec;
-            renderer->render(world, view, rec.counters, rec.cpu);
-            if (timer) gpu.end("frame");
-            world.clearChanges();
-            report.add(rec);
-            attachGpu(false);
-            pacer.endFrame();
+            report.add(loop.render(world, f, {{&mainView, target.passTarget()}}));
+            overflow += loop.collect(report, views, false);
             wall.push_back(frameWall.ms());
         }
+        res.image = target.readColor();
+        overflow += loop.collect(report, views, true);
     }
-    res.image = target.readColor();
-    attachGpu(true);
 
     auto ms = [&](const std::string& field, const std::string& prefix, bool p99) {
         Stat s = summarize(measured(report, field, counts.warmup));
@@ -140,12 +103,15 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     ms("submit", "submit", false);
     ms("cpu_total", "cpu_total", true);
     row["frame_ms_median"] = formatMs(summarize(std::vector<double>(wall.begin() + counts.warmup, wall.end())).median);
-    for (const char* pass : {"upload", "cull", "draw", "frame"}) {
+    // Timer scopes of the one view, "main"; the columns keep the pass names.
+    const std::pair<const char*, const char*> passes[] = {
+        {"upload", "upload"}, {"cull", "cull.main"}, {"draw", "draw.main"}, {"frame", "frame"}};
+    for (const auto& [column, pass] : passes) {
         std::vector<double> g = gpuSeries(report, pass, counts.warmup);
         if (g.empty()) continue;
         Stat s = summarize(g);
-        row[std::string("gpu_") + pass + "_ms_median"] = formatMs(s.median);
-        if (std::string(pass) == "frame") row["gpu_frame_ms_p95"] = formatMs(s.p95);
+        row[std::string("gpu_") + column + "_ms_median"] = formatMs(s.median);
+        if (std::string(column) == "frame") row["gpu_frame_ms_p95"] = formatMs(s.p95);
     }
     for (const char* f : {"gl_calls", "draw_calls", "visible", "triangles"})
         row[f] = formatCount(summarize(measured(report, f, counts.warmup)).median);

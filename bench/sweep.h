@@ -13,7 +13,7 @@ namespace bench {
 struct VariantSpec {
     std::string renderer;             // makeRenderer name: direct, instanced, mdi-cpu, indirect
     breach::RenderOptions options;
-    bool gpuTimer = true;             // false: setGpuTimer(nullptr), no GPU scopes (profiling=off)
+    bool gpuTimer = true;             // false: no GpuTimer in the frame loop, no GPU scopes (profiling=off)
     std::string note;                 // goes to the row's note column
     std::string skip;                 // non-empty: not run, a row with this note instead
 };

@@ -4,10 +4,10 @@
 #include "frame_block.glsl"
 #include "shared/gpu_records.h"
 
-layout(std430, binding = 2) readonly buffer Objects { ObjectRecord objects[]; };  // kObjectBinding
-layout(std430, binding = 3) readonly buffer Meshes { MeshRecord meshes[]; };      // kMeshBinding
+layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
+layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
 
-vec3 objectRelativeTranslation(ObjectRecord o) { return o.translation.xyz - frame.eyeFromAnchor.xyz; }
+vec3 objectRelativeTranslation(ObjectRecord o) { return o.translation.xyz - view.eyeFromAnchor.xyz; }
 
 vec3 transformPoint(ObjectRecord o, vec3 p, vec3 rel) {
     return vec3(dot(o.row0.xyz, p), dot(o.row1.xyz, p), dot(o.row2.xyz, p)) + rel;
@@ -22,10 +22,10 @@ bool objectVisible(ObjectRecord o, MeshRecord m) {
     float s = sqrt(max(dot(col0, col0), max(dot(col1, col1), dot(col2, col2))));
     float margin = 1e-5 * length(c);
     float r = m.sphere.w * s * (1.0 + 1e-5) + margin;
-    uint planeCount = frame.params.z;
+    uint planeCount = view.params.y;
     bool straddles = false;
     for (uint i = 0u; i < planeCount; ++i) {
-        float d = dot(frame.planes[i].xyz, c) + frame.planes[i].w;
+        float d = dot(view.planes[i].xyz, c) + view.planes[i].w;
         if (d < -r) return false;
         straddles = straddles || d < r;
     }
@@ -36,8 +36,8 @@ bool objectVisible(ObjectRecord o, MeshRecord m) {
     vec3 e = vec3(dot(abs(o.row0.xyz), h), dot(abs(o.row1.xyz), h), dot(abs(o.row2.xyz), h)) * (1.0 + 1e-5);
     float bmargin = 1e-5 * length(bc);
     for (uint i = 0u; i < planeCount; ++i) {
-        vec3 n = frame.planes[i].xyz;
-        if (dot(n, bc) + frame.planes[i].w < -(dot(abs(n), e) + bmargin)) return false;
+        vec3 n = view.planes[i].xyz;
+        if (dot(n, bc) + view.planes[i].w < -(dot(abs(n), e) + bmargin)) return false;
     }
     return true;
 }

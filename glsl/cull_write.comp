@@ -4,17 +4,17 @@
 #include "shared/constants.h"
 #include "shared/gpu_records.h"
 
-layout(local_size_x = 256) in; // kCullGroupSize
-layout(std430, binding = 2) readonly buffer Objects { ObjectRecord objects[]; };   // kObjectBinding
-layout(std430, binding = 3) readonly buffer Meshes { MeshRecord meshes[]; };       // kMeshBinding
-layout(std430, binding = 5) readonly buffer CullList { uint cullList[]; };         // kCullListBinding
-layout(std430, binding = 6) readonly buffer SlotRank { uint slotRank[]; };         // kSlotPrefixBinding
-layout(std430, binding = 8) readonly buffer GroupOffset { uint groupOffset[]; };   // kGroupOffsetBinding
-layout(std430, binding = 9) writeonly buffer Commands { uint commands[]; };        // kCommandBinding
+layout(local_size_x = kCullGroupSize) in;
+layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
+layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
+layout(std430, binding = kBucketBinding) readonly buffer Buckets { BucketRecord buckets[]; };
+layout(std430, binding = kCullListBinding) readonly buffer CullList { uint cullList[]; };
+layout(std430, binding = kSlotPrefixBinding) readonly buffer SlotRank { uint slotRank[]; };
+layout(std430, binding = kGroupOffsetBinding) readonly buffer GroupOffset { uint groupOffset[]; };
+layout(std430, binding = kCommandBinding) writeonly buffer Commands { DrawCommand commands[]; };
 
-layout(location = 0) uniform uint u_slotCount;
-layout(location = 1) uniform uint u_bucketCount;
-layout(location = 2) uniform uvec4 u_buckets[8]; // x first group, y group count, z command capacity, w first slot
+layout(location = kLocSlotCount) uniform uint u_slotCount;
+layout(location = kLocBucketCount) uniform uint u_bucketCount;
 
 void main() {
     uint slot = gl_GlobalInvocationID.x;
@@ -24,15 +24,10 @@ void main() {
     uint group = gl_WorkGroupID.x;
     uint b = 0u;
     for (uint k = 0u; k < u_bucketCount; ++k)
-        if (group >= u_buckets[k].x && group < u_buckets[k].x + u_buckets[k].y) b = k;
+        if (group >= buckets[k].firstGroup && group < buckets[k].firstGroup + buckets[k].groupCount) b = k;
     uint local = groupOffset[group] + rank;
-    if (local >= u_buckets[b].z) return; // counted as overflow by pass 2
-    uint dst = u_buckets[b].w + local;
+    if (local >= buckets[b].capacity) return; // counted as overflow by pass 2
     uint object = cullList[slot];
     MeshRecord m = meshes[objects[object].ids.x];
-    commands[dst * 5u + 0u] = m.range.y;
-    commands[dst * 5u + 1u] = 1u;
-    commands[dst * 5u + 2u] = m.range.x;
-    commands[dst * 5u + 3u] = m.range.z;
-    commands[dst * 5u + 4u] = object;
+    commands[buckets[b].firstSlot + local] = DrawCommand(m.range.y, 1u, m.range.x, m.range.z, object);
 }

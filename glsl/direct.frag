@@ -2,15 +2,15 @@
 #include "frame_block.glsl"
 #include "shading.glsl"
 
-layout(location = 4) uniform vec4 u_baseColor;
-layout(location = 5) uniform float u_alphaCutoff;
-layout(location = 6) uniform uint u_materialFlags;
-layout(location = 7) uniform uint u_objectId;
-layout(binding = 0) uniform sampler2D u_baseColorTexture;
+layout(location = kLocBaseColor) uniform vec4 u_baseColor;
+layout(location = kLocAlphaCutoff) uniform float u_alphaCutoff;
+layout(location = kLocMaterialFlags) uniform uint u_materialFlags;
+layout(location = kLocObjectId) uniform uint u_objectId;
+layout(binding = kBaseColorUnit) uniform sampler2D u_baseColorTexture;
 
 in vec3 v_normal;
 in vec2 v_uv;
-layout(location = 0) out vec4 o_color;
+layout(location = kFragColor) out vec4 o_color;
 
 void main() {
     vec4 base = u_baseColor;

@@ -7,16 +7,16 @@
 #include "shading.glsl"
 #include "shared/gpu_records.h"
 
-layout(std430, binding = 4) readonly buffer Materials { MaterialRecord materials[]; }; // kMaterialBinding
+layout(std430, binding = kMaterialBinding) readonly buffer Materials { MaterialRecord materials[]; };
 #if !TEXTURE_BINDLESS && TEXTURE_ARRAY_COUNT > 0
-layout(binding = 0) uniform sampler2DArray u_arrays[TEXTURE_ARRAY_COUNT];
+layout(binding = kBaseColorUnit) uniform sampler2DArray u_arrays[TEXTURE_ARRAY_COUNT];
 #endif
 
 in vec3 v_normal;
 in vec2 v_uv;
 flat in uint v_object;
 flat in uint v_material;
-layout(location = 0) out vec4 o_color;
+layout(location = kFragColor) out vec4 o_color;
 
 // dx, dy: UV gradients taken before any branch (implicit ones are undefined in divergent control flow); the
 // direct renderer samples with the same textureGrad, so both choose the same mip level.

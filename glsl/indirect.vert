@@ -2,16 +2,19 @@
 // GPU-driven renderer, vertex stage: no vertex attributes. The object comes from the draw's baseInstance (the
 // cull pass put the object index there), the vertex is pulled from the mesh pool by gl_VertexID (which already
 // includes the command's baseVertex).
+#if !OBJECT_FROM_ATTRIBUTE && !OBJECT_FROM_LIST
+#extension GL_ARB_shader_draw_parameters : require
+#endif
+#include "shared/constants.h"
 #if OBJECT_FROM_ATTRIBUTE
-layout(location = 0) in uint a_object; // instanced attribute over 0..N-1: fetched at baseInstance + 0
+layout(location = kAttribObject) in uint a_object; // instanced attribute over 0..N-1: fetched at baseInstance + 0
 #define OBJECT_INDEX a_object
 #elif OBJECT_FROM_LIST
 // The "instanced" comparison variant: one instanced draw per mesh, objects listed by the CPU.
-layout(std430, binding = 13) readonly buffer InstanceList { uint instanceObjects[]; }; // kInstanceListBinding
-layout(location = 1) uniform uint u_listOffset;
+layout(std430, binding = kInstanceListBinding) readonly buffer InstanceList { uint instanceObjects[]; };
+layout(location = kLocListOffset) uniform uint u_listOffset;
 #define OBJECT_INDEX instanceObjects[u_listOffset + uint(gl_InstanceID)]
 #else
-#extension GL_ARB_shader_draw_parameters : require
 #define OBJECT_INDEX uint(gl_BaseInstanceARB)
 #endif
 
@@ -28,7 +31,7 @@ void main() {
     ObjectRecord o = objects[object];
     PulledVertex v = fetchVertex(uint(gl_VertexID));
     vec3 p = transformPoint(o, v.position, objectRelativeTranslation(o));
-    gl_Position = frame.viewProj * vec4(p, 1.0);
+    gl_Position = view.viewProj * vec4(p, 1.0);
     // Normals by the cofactor matrix (= inverse transpose * determinant): right for non-uniform and negative
     // scale, and no per-object inverse to store. The sign keeps mirrored objects' normals pointing outwards.
     vec3 c0 = vec3(o.row0.x, o.row1.x, o.row2.x), c1 = vec3(o.row0.y, o.row1.y, o.row2.y),

@@ -3,10 +3,10 @@
 #include "shared/constants.h"
 #include "shared/gpu_records.h"
 
-layout(local_size_x = 64) in; // kScatterGroupSize
-layout(std430, binding = 12) readonly buffer Updates { ObjectUpdate updates[]; };   // kUpdateBinding
-layout(std430, binding = 2) writeonly buffer Objects { ObjectRecord objects[]; };   // kObjectBinding
-layout(location = 0) uniform uint u_count;
+layout(local_size_x = kScatterGroupSize) in;
+layout(std430, binding = kUpdateBinding) readonly buffer Updates { ObjectUpdate updates[]; };
+layout(std430, binding = kObjectBinding) writeonly buffer Objects { ObjectRecord objects[]; };
+layout(location = kLocUpdateCount) uniform uint u_count;
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

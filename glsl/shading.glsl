@@ -18,12 +18,12 @@ vec3 breachToneMap(vec3 x) {
 vec4 breachShade(vec4 baseColor, vec3 N, vec2 uv, uint flags, uint objectId) {
     vec3 n = normalize(N);
     if ((flags & kMaterialDoubleSided) != 0u && !gl_FrontFacing) n = -n;
-    uint view = frame.params.x;
-    if (view == kDebugNormals) return vec4(n * 0.5 + 0.5, 1.0);
-    if (view == kDebugBaseColor) return vec4(baseColor.rgb, 1.0);
-    if (view == kDebugDepth) return vec4(vec3(pow(gl_FragCoord.z, 0.25)), 1.0);
-    if (view == kDebugObjectId) return vec4(breachObjectColor(objectId), 1.0);
-    if (view == kDebugUv) return vec4(fract(uv), 0.0, 1.0);
+    uint debugView = view.params.x;
+    if (debugView == kDebugNormals) return vec4(n * 0.5 + 0.5, 1.0);
+    if (debugView == kDebugBaseColor) return vec4(baseColor.rgb, 1.0);
+    if (debugView == kDebugDepth) return vec4(vec3(pow(gl_FragCoord.z, 0.25)), 1.0);
+    if (debugView == kDebugObjectId) return vec4(breachObjectColor(objectId), 1.0);
+    if (debugView == kDebugUv) return vec4(fract(uv), 0.0, 1.0);
     float ndl = max(dot(n, -frame.sunDirection.xyz), 0.0);
     vec3 c = baseColor.rgb * (frame.ambient.rgb + frame.sunRadiance.rgb * ndl);
     return vec4(breachToneMap(c), baseColor.a);

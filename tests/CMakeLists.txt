@@ -24,3 +24,28 @@ foreach(backend osmesa egl)
   gtest_discover_tests(breach-gl-tests TEST_SUFFIX .${backend} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "BREACH_TEST_BACKEND=${backend};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
+
+# Module graph (src/breach/CMakeLists.txt, cmake/check_modules.cmake). Configure runs the include check already;
+# modules.graph repeats it on the tree as it is at test time (an edited include does not re-run configure), and
+# modules.graph_rejects_violation shows the check can fail, on bad trees it writes into the build dir.
+add_test(NAME modules.graph
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DGRAPH_FILE=${BREACH_MODULE_GRAPH_FILE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/check_modules.cmake)
+add_test(NAME modules.graph_rejects_violation
+  COMMAND ${CMAKE_COMMAND} -DCHECKER=${CMAKE_SOURCE_DIR}/cmake/check_modules.cmake
+          -DGRAPH_FILE=${BREACH_MODULE_GRAPH_FILE} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/modules-violation
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_rejects_violation.cmake)
+set_tests_properties(modules.graph modules.graph_rejects_violation PROPERTIES LABELS modules)
+
+# The offline conditioning tool's link line, without GL: assets + vertex formats (and scene through them) only.
+add_executable(breach-no-gl-probe modules/no_gl_probe.cpp)
+target_compile_options(breach-no-gl-probe PRIVATE ${BREACH_WARNINGS})
+target_link_libraries(breach-no-gl-probe PRIVATE breach_assets breach_vertex)
+add_test(NAME modules.no_gl_probe
+  COMMAND breach-no-gl-probe /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf)
+add_test(NAME modules.no_gl_probe_links
+  COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:breach-no-gl-probe> -DNM=${CMAKE_NM}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_no_gl_link.cmake)
+set_tests_properties(modules.no_gl_probe PROPERTIES SKIP_RETURN_CODE 77 LABELS modules
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+set_tests_properties(modules.no_gl_probe_links PROPERTIES LABELS modules)

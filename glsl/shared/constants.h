@@ -1,11 +1,15 @@
-// Constants shared by GLSL and C++: binding points, flags, workgroup sizes.
+// Constants shared by GLSL and C++: binding points, uniform locations, flags, workgroup sizes, debug-view ids.
+// Every number both sides use is defined here once; GLSL layout qualifiers name these constants (no literals).
 #pragma once
 #include "shared/shim.h"
 
 BREACH_NAMESPACE_BEGIN
 
-// Uniform / storage block bindings.
-BREACH_CONST uint kFrameBinding = 0u;        // UBO FrameData
+// Uniform / storage block bindings. They belong to the library: a pass rebinds what it uses and does not restore
+// a caller's buffers at these points (render/pass_target.h lists the GL state passes do restore).
+BREACH_CONST uint kFrameBinding = 0u;        // UBO FrameData: per frame (lighting), written once by the scene update
+BREACH_CONST uint kViewBinding = 14u;        // UBO ViewData: per view (matrices, planes, anchor offset, debug view)
+BREACH_CONST uint kBucketBinding = 15u;      // SSBO BucketRecord[]: the cull layout's pipeline buckets
 BREACH_CONST uint kVertexBinding = 1u;       // SSBO uint[]: the mesh pool's packed vertices
 BREACH_CONST uint kObjectBinding = 2u;       // SSBO ObjectRecord[]
 BREACH_CONST uint kMeshBinding = 3u;         // SSBO MeshRecord[]
@@ -14,11 +18,40 @@ BREACH_CONST uint kCullListBinding = 5u;     // SSBO uint[]: object index per cu
 BREACH_CONST uint kSlotPrefixBinding = 6u;   // SSBO uint[]: rank of a visible slot within its workgroup
 BREACH_CONST uint kGroupCountBinding = 7u;   // SSBO uint[]: visible slots per workgroup
 BREACH_CONST uint kGroupOffsetBinding = 8u;  // SSBO uint[]: exclusive prefix of group counts within a bucket
-BREACH_CONST uint kCommandBinding = 9u;      // SSBO DrawCommand[] (as uint[], 5 words each)
+BREACH_CONST uint kCommandBinding = 9u;      // SSBO DrawCommand[]
 BREACH_CONST uint kDrawCountBinding = 10u;   // SSBO uint[]: draws per bucket (the indirect-parameters count)
 BREACH_CONST uint kStatsBinding = 11u;       // SSBO CullStats
 BREACH_CONST uint kUpdateBinding = 12u;      // SSBO ObjectUpdate[]: this frame's slice of the upload ring
 BREACH_CONST uint kInstanceListBinding = 13u; // SSBO uint[]: object per instance ("instanced" comparison variant)
+BREACH_CONST uint kTestOutputBinding = 16u;  // SSBO: output of test-only shaders (glsl/tests/)
+
+// Uniform locations (explicit, so C++ sets them without glGetUniformLocation).
+// cull.comp / cull_scan.comp / cull_write.comp
+BREACH_CONST int kLocSlotCount = 0;          // uint: cull slots (all buckets, padded)
+BREACH_CONST int kLocCullEnabled = 1;        // uint: 0 keeps every object (culling off), still compacts
+BREACH_CONST int kLocDirectWrite = 2;        // uint: 1 on the MDI rung (each slot writes its own command)
+BREACH_CONST int kLocBucketCount = 3;        // uint: entries of BucketRecord[] in use
+// glsl/tests/*.comp
+BREACH_CONST int kLocTestCount = 0;          // uint: items the test shader processes
+// object_scatter.comp
+BREACH_CONST int kLocUpdateCount = 0;        // uint: ObjectUpdate records in this frame's slice
+// indirect.vert, "instanced" comparison variant
+BREACH_CONST int kLocListOffset = 1;         // uint: first entry of the draw's instance list
+// direct.vert / direct.frag: per-object uniforms of the conventional renderer
+BREACH_CONST int kLocModel = 0;              // mat4: object -> camera-relative world
+BREACH_CONST int kLocNormalMatrix = 1;       // mat3: inverse transpose of the world 3x3
+BREACH_CONST int kLocBaseColor = 4;          // vec4
+BREACH_CONST int kLocAlphaCutoff = 5;        // float
+BREACH_CONST int kLocMaterialFlags = 6;      // uint: kMaterial* flags
+BREACH_CONST int kLocObjectId = 7;           // uint: scene object index (debug view objectid)
+// Vertex attributes and fragment outputs.
+BREACH_CONST int kAttribPosition = 0;        // direct renderer: vec3
+BREACH_CONST int kAttribNormal = 1;          // direct renderer: vec3
+BREACH_CONST int kAttribUv = 2;              // direct renderer: vec2
+BREACH_CONST int kAttribObject = 0;          // GPU-driven renderer, baseinstance rung: uint object id per instance
+BREACH_CONST int kFragColor = 0;             // colour output of every draw shader
+// Texture units: the direct renderer's base colour texture, or the first of the GPU-driven renderer's arrays.
+BREACH_CONST int kBaseColorUnit = 0;
 
 // Compute workgroup sizes. Each pipeline bucket's cull slots are padded to a multiple of kCullGroupSize so a
 // workgroup never straddles two buckets (the deterministic prefix-sum compaction relies on it).
@@ -39,7 +72,7 @@ BREACH_CONST uint kMaterialAlphaMask = 2u;
 BREACH_CONST uint kMaterialAlphaBlend = 4u;
 BREACH_CONST uint kMaterialDoubleSided = 8u;
 
-// Debug views (FrameData.params.x), as render/renderer.h DebugView.
+// Debug views (ViewData.params.x); render/renderer.h DebugView takes its values from these.
 BREACH_CONST uint kDebugNone = 0u;
 BREACH_CONST uint kDebugNormals = 1u;
 BREACH_CONST uint kDebugBaseColor = 2u;

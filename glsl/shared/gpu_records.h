@@ -42,6 +42,15 @@ struct DrawCommand {
     uint baseInstance; // the object index: the vertex shader reads it as gl_BaseInstanceARB
 };
 
+// One pipeline bucket of the cull layout (resources/gpu_scene.h): its slots are a whole number of workgroups, so
+// no workgroup straddles two buckets. The scan and write passes read this table (kBucketBinding).
+struct BucketRecord {
+    uint firstGroup;  // first workgroup of the bucket = firstSlot / kCullGroupSize
+    uint groupCount;  // workgroups (padded slots / kCullGroupSize)
+    uint capacity;    // real objects: the most commands the bucket can hold (the draw's maxdrawcount)
+    uint firstSlot;   // first cull slot, also the bucket's first command
+};
+
 // Counters the cull pass accumulates; read back a frame or two late.
 struct CullStats {
     uint visible;
@@ -64,6 +73,7 @@ static_assert(sizeof(breach::gpu::ObjectRecord) == 80, "ObjectRecord std430 size
 static_assert(offsetof(breach::gpu::ObjectRecord, ids) == 64, "ObjectRecord.ids offset");
 static_assert(sizeof(breach::gpu::MaterialRecord) == 64, "MaterialRecord std430 size");
 static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
+static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");
 static_assert(sizeof(breach::gpu::CullStats) == 16, "CullStats std430 size");
 static_assert(sizeof(breach::gpu::ObjectUpdate) == 96, "ObjectUpdate std430 size");
 #endif

@@ -3,9 +3,9 @@
 // bits, 8 words per vertex (position, normal, uv), so the CPU can compare them with its own decode.
 #include "vertex_fetch.glsl"
 
-layout(local_size_x = 64) in;
-layout(std430, binding = 0) writeonly buffer Decoded { uint decodedWords[]; };
-layout(location = 0) uniform uint u_vertexCount;
+layout(local_size_x = kScatterGroupSize) in;
+layout(std430, binding = kTestOutputBinding) writeonly buffer Decoded { uint decodedWords[]; };
+layout(location = kLocTestCount) uniform uint u_vertexCount;
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

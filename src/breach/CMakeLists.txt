@@ -1,25 +1,145 @@
-# The one library. Modules are folders; each depends only on the ones above it in DESIGN.md's data flow.
-file(GLOB BREACH_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+# The module graph is declared here (the breach_module() calls below) and documented in docs/ARCHITECTURE.md.
+# Each folder is one static library that links only the modules it is allowed to see, so a tool that needs assets
+# and vertex formats (offline conditioning) links without GL or OSMesa. cmake/check_modules.cmake reads the same
+# declarations (through the generated module_graph.cmake) and fails the configure on includes that the link graph
+# alone would let through: every module shares the include dir ${CMAKE_SOURCE_DIR}/src, so they would compile.
 
+# glad is generated code (scripts/gen-glad), so it is not a module: no project warnings, not scanned by the checker.
 add_library(breach_glad STATIC gl/glad/src/gl.c gl/glad/src/egl.c)
 target_include_directories(breach_glad SYSTEM PUBLIC gl/glad/include)
 target_link_libraries(breach_glad PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(breach_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(breach STATIC ${BREACH_SOURCES})
-target_include_directories(breach PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/glsl)
-target_compile_options(breach PRIVATE ${BREACH_WARNINGS})
-# Shaders are read at run time from this folder unless BREACH_GLSL_DIR is set in the environment.
-target_compile_definitions(breach PRIVATE BREACH_GLSL_DIR="${BREACH_GLSL_DIR}")
-target_link_libraries(breach PUBLIC breach_glad glm::glm nlohmann_json::nlohmann_json
-  PRIVATE TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::OSMESA PkgConfig::STB Threads::Threads)
+# breach_module(<name> [NO_GL] [DEPS <module>...] [LIBS <target>...] [PRIVATE_LIBS <target>...])
+#   DEPS          other breach modules; public, because module headers include theirs. This is the module graph.
+#   LIBS          third-party targets this module's headers expose to its users.
+#   PRIVATE_LIBS  third-party targets only its .cpp files use.
+#   NO_GL         promise checked below: nothing on the link line leads to glad, OSMesa, EGL or libGL.
+# A module must be declared after its DEPS; that makes a cycle impossible to write.
+function(breach_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "NO_GL" "" "DEPS;LIBS;PRIVATE_LIBS")
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "breach_module(${name}): unexpected arguments ${arg_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+    message(FATAL_ERROR "breach_module(${name}): there is no folder src/breach/${name}")
+  endif()
+  set(dep_targets "")
+  foreach(dep IN LISTS arg_DEPS)
+    if(NOT TARGET breach_${dep})
+      message(FATAL_ERROR "breach_module(${name}): declare module '${dep}' before the modules that depend on it")
+    endif()
+    list(APPEND dep_targets breach_${dep})
+  endforeach()
 
-# Shaders embedded into the library (cmake/embed_glsl.cmake), regenerated whenever a file under glsl/ changes.
+  # CONFIGURE_DEPENDS: a .cpp added to the folder joins its module at the next build, without a manual re-configure.
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/gl/glad/")
+  add_library(breach_${name} STATIC ${sources})
+  target_include_directories(breach_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/glsl)
+  target_compile_options(breach_${name} PRIVATE ${BREACH_WARNINGS})
+  target_link_libraries(breach_${name} PUBLIC ${dep_targets} ${arg_LIBS} PRIVATE ${arg_PRIVATE_LIBS})
+
+  set_property(GLOBAL APPEND PROPERTY BREACH_MODULES ${name})
+  set_property(GLOBAL PROPERTY BREACH_MODULE_DEPS_${name} ${arg_DEPS})
+  if(arg_NO_GL)
+    set_property(GLOBAL APPEND PROPERTY BREACH_MODULES_NO_GL ${name})
+  endif()
+endfunction()
+
+# The graph, lowest layer first. Changing a DEPS list changes what the checker allows: say why in
+# docs/ARCHITECTURE.md.
+breach_module(gl LIBS breach_glad)
+breach_module(platform DEPS gl PRIVATE_LIBS PkgConfig::OSMESA)
+breach_module(image NO_GL PRIVATE_LIBS PkgConfig::STB)
+breach_module(scene NO_GL LIBS glm::glm)
+breach_module(vertex NO_GL DEPS scene)
+breach_module(assets NO_GL DEPS scene
+  PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
+breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
+breach_module(resources DEPS gl scene vertex)
+breach_module(render DEPS resources profile image gl scene)
+
+# Shaders come from the embedded copy below unless $BREACH_GLSL_DIR is set in the environment; the source folder's
+# path stays defined for the module that loads shaders, as it was on the old single library.
+target_compile_definitions(breach_gl PRIVATE BREACH_GLSL_DIR="${BREACH_GLSL_DIR}")
+
+# Shaders embedded into breach_gl (cmake/embed_glsl.cmake), regenerated whenever a file under glsl/ changes.
 file(GLOB_RECURSE BREACH_GLSL_FILES CONFIGURE_DEPENDS ${BREACH_GLSL_DIR}/*)
 set(BREACH_EMBEDDED_GLSL ${CMAKE_CURRENT_BINARY_DIR}/embedded_glsl.cpp)
 add_custom_command(OUTPUT ${BREACH_EMBEDDED_GLSL}
   COMMAND ${CMAKE_COMMAND} -DGLSL_DIR=${BREACH_GLSL_DIR} -DOUT=${BREACH_EMBEDDED_GLSL} -P ${CMAKE_SOURCE_DIR}/cmake/embed_glsl.cmake
   DEPENDS ${BREACH_GLSL_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_glsl.cmake
   COMMENT "Embedding glsl/")
-target_sources(breach PRIVATE ${BREACH_EMBEDDED_GLSL})
+target_sources(breach_gl PRIVATE ${BREACH_EMBEDDED_GLSL})
+
+# `breach` stays the one name consumers link (headless, tools, bench, tests, fuzz). nlohmann_json and Threads were
+# public on the old single library and bench/tests include <nlohmann/json.hpp> through it, so they stay here.
+get_property(BREACH_MODULES GLOBAL PROPERTY BREACH_MODULES)
+list(TRANSFORM BREACH_MODULES PREPEND breach_ OUTPUT_VARIABLE BREACH_MODULE_TARGETS)
+add_library(breach INTERFACE)
+target_link_libraries(breach INTERFACE ${BREACH_MODULE_TARGETS} nlohmann_json::nlohmann_json Threads::Threads)
+
+# The graph as data, for cmake/check_modules.cmake here and in CTest (tests/CMakeLists.txt). file(CONFIGURE) leaves
+# the file untouched when the graph did not change.
+set(graph_text "# Generated from the breach_module() calls in src/breach/CMakeLists.txt; do not edit.\n")
+string(APPEND graph_text "set(BREACH_MODULES \"${BREACH_MODULES}\")\n")
+foreach(module IN LISTS BREACH_MODULES)
+  get_property(deps GLOBAL PROPERTY BREACH_MODULE_DEPS_${module})
+  string(APPEND graph_text "set(BREACH_MODULE_DEPS_${module} \"${deps}\")\n")
+endforeach()
+set(BREACH_MODULE_GRAPH_FILE ${CMAKE_CURRENT_BINARY_DIR}/module_graph.cmake)
+file(CONFIGURE OUTPUT ${BREACH_MODULE_GRAPH_FILE} CONTENT "${graph_text}" @ONLY)
+
+# Includes: a function scope keeps the checker's variables out of this directory.
+function(breach_check_module_includes)
+  set(SOURCE_DIR ${CMAKE_SOURCE_DIR})
+  set(GRAPH_FILE ${BREACH_MODULE_GRAPH_FILE})
+  include(${CMAKE_SOURCE_DIR}/cmake/check_modules.cmake)
+endfunction()
+breach_check_module_includes()
+
+# Links: NO_GL modules must not reach glad, OSMesa, EGL or libGL through any transitive link dependency. Walks
+# LINK_LIBRARIES and INTERFACE_LINK_LIBRARIES ($<LINK_ONLY:x> is how a static library's PRIVATE deps travel).
+function(breach_check_no_gl)
+  get_property(no_gl_modules GLOBAL PROPERTY BREACH_MODULES_NO_GL)
+  set(gl_targets breach_glad)
+  foreach(module IN LISTS BREACH_MODULES)
+    if(NOT module IN_LIST no_gl_modules)
+      list(APPEND gl_targets breach_${module})
+    endif()
+  endforeach()
+  foreach(module IN LISTS no_gl_modules)
+    set(queue breach_${module})
+    set(seen "")
+    while(queue)
+      list(POP_FRONT queue item)
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+      if(item IN_LIST seen)
+        continue()
+      endif()
+      list(APPEND seen "${item}")
+      if(item IN_LIST gl_targets OR item MATCHES "OSMesa|OSMESA|EGL|OpenGL|GLX|glad|(^|/)libGL[.]")
+        message(FATAL_ERROR "breach_${module} is declared NO_GL but its link dependencies reach ${item}")
+      endif()
+      if(TARGET "${item}")
+        get_target_property(imported "${item}" IMPORTED)
+        set(props INTERFACE_LINK_LIBRARIES)
+        if(NOT imported)
+          list(APPEND props LINK_LIBRARIES)
+        endif()
+        foreach(prop IN LISTS props)
+          get_target_property(libs "${item}" ${prop})
+          if(libs)
+            list(APPEND queue ${libs})
+          endif()
+        endforeach()
+      endif()
+    endwhile()
+  endforeach()
+endfunction()
+breach_check_no_gl()
+
+# For tests/CMakeLists.txt (the checker's CTests) and tests/fuzz (instruments every module).
+set(BREACH_MODULE_TARGETS ${BREACH_MODULE_TARGETS} PARENT_SCOPE)
+set(BREACH_MODULE_GRAPH_FILE ${BREACH_MODULE_GRAPH_FILE} PARENT_SCOPE)

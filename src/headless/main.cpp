@@ -1,5 +1,5 @@
 // breach-headless: renders a scene without a window (OSMesa or EGL), writes the frame as PNG and a frame report.
-// Exit codes (DESIGN.md): 0 success, 2 bad input or arguments ("error: <what>: <why>"), 3 no usable GL context.
+// Exit codes: 0 success, 2 bad input or arguments ("error: <what>: <why>"), 3 no usable GL context.
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/gl/loader.h"
@@ -8,6 +8,7 @@
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/frame_report.h"
 #include "breach/profile/gpu_timer.h"
+#include "breach/render/frame_loop.h"
 #include "breach/render/make_renderer.h"
 #include "breach/render/target.h"
 
@@ -33,6 +34,7 @@ struct Options {
     platform::Backend backend = platform::Backend::Auto;
     uint32_t width = 1280, height = 720, frames = 1;
     RenderOptions render;
+    DebugView debug = DebugView::None;
     bool animate = false, quiet = false;
 };
 
@@ -91,7 +93,7 @@ int parseArgs(int argc, char** argv, Options& o) {
             if (!parseDrawPath(v, o.render.path))
                 return fail(2, a, "expected auto, mdic, mdi or baseinstance, got '" + v + "'");
         } else if (a == "--debug") {
-            if (!parseDebugView(v, o.render.debug))
+            if (!parseDebugView(v, o.debug))
                 return fail(2, a, "expected none, normals, basecolor, depth, objectid or uv, got '" + v + "'");
         } else if (a == "--vertex-format") {
             if (v == "packed") o.render.vertexFormat = VertexFormatChoice::Packed;
@@ -153,31 +155,18 @@ int main(int argc, char** argv) {
     if (!renderer->init(world, o.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
     GpuTimer gpu;
     gpu.create();
-    renderer->setGpuTimer(&gpu);
 
+    ViewGpu mainView("main", o.debug);
+    mainView.setView(view);
+    FrameLoop loop(*renderer, &gpu);
     FrameReport report;
-    auto attachGpu = [&](bool wait) {
-        for (auto& [frame, passes] : gpu.collect(wait)) report.setGpu(frame, passes);
-        for (const Renderer::LateCounters& c : renderer->collectLateCounters(wait)) {
-            report.setLate(c);
-            if (c.overflow) std::fprintf(stderr, "warning: frame %llu: %llu draw commands overflowed their bucket\n",
-                                         (unsigned long long)c.frame, (unsigned long long)c.overflow);
-        }
-    };
     for (uint32_t f = 0; f < o.frames; ++f) {
         if (o.animate) world.animate(double(f) / 60.0);
-        target.bind();
-        gpu.beginFrame(f);
-        gpu.begin("frame");
-        FrameRecord rec;
-        renderer->render(world, view, rec.counters, rec.cpu);
-        gpu.end("frame");
-        world.clearChanges();
-        report.add(rec);
-        attachGpu(false); // results of earlier frames, only those already available
+        report.add(loop.render(world, f, {{&mainView, target.passTarget()}}));
+        loop.collect(report, {&mainView}, false); // results of earlier frames, only those already available
     }
     Image frame = target.readColor();
-    attachGpu(true);
+    loop.collect(report, {&mainView}, true);
 
     RunInfo run;
     run.scene = o.scene;

@@ -3,6 +3,7 @@
 
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
+#include "breach/render/frame_loop.h"
 #include "breach/render/make_renderer.h"
 #include "breach/render/target.h"
 #include "breach/scene/world.h"
@@ -80,21 +81,20 @@ RenderResult render(const Scene& scene, const RenderRequest& req) {
         ADD_FAILURE() << "init: " << why;
         return out;
     }
+    ViewGpu mainView("main", req.debug);
+    mainView.setView(view);
+    FrameLoop loop(*renderer);
+    FrameReport report;
     for (uint32_t f = 0; f < req.frames; ++f) {
         if (req.animate) world.animate(double(f) / 60.0);
-        target.bind();
-        out.counters = FrameCounters{};
-        renderer->render(world, view, out.counters, out.times);
-        world.clearChanges();
+        if (req.beforeFrame) req.beforeFrame(world, f);
+        report.add(loop.render(world, f, {{&mainView, target.passTarget()}}));
     }
     out.image = target.readColor();
-    for (const Renderer::LateCounters& c : renderer->collectLateCounters(true)) {
-        if (c.frame + 1 != req.frames) continue;
-        out.counters.visible = c.visible;
-        out.counters.triangles = c.triangles;
-        EXPECT_EQ(c.overflow, 0u);
-    }
-    if (req.inspect) req.inspect(*renderer);
+    EXPECT_EQ(loop.collect(report, {&mainView}, true), 0u) << "draw commands overflowed";
+    out.counters = report.frames().back().counters;
+    out.times = report.frames().back().cpu;
+    if (req.inspect) req.inspect(*renderer, mainView);
     return out;
 }
 

@@ -5,6 +5,7 @@
 #include "breach/image/image.h"
 #include "breach/platform/context.h"
 #include "breach/render/renderer.h"
+#include "breach/scene/world.h"
 #include "breach/scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -31,12 +32,15 @@ protected:
 struct RenderRequest {
     std::string renderer = "direct";
     RenderOptions options;
+    DebugView debug = DebugView::None;
     uint32_t width = 320, height = 240;
     uint32_t frames = 1;
     bool animate = false;
     std::string camera = "auto";
-    // Called after the last frame, with the renderer still alive (command-buffer checks).
-    std::function<void(Renderer&)> inspect;
+    // Called before each frame (after animate), to change the world (moving a few objects, say).
+    std::function<void(World&, uint32_t frame)> beforeFrame;
+    // Called after the last frame, with the renderer and its view still alive (command-buffer checks).
+    std::function<void(Renderer&, ViewGpu&)> inspect;
 };
 
 struct RenderResult {
@@ -45,7 +49,8 @@ struct RenderResult {
     StageTimes times;
 };
 
-// Renders scene as the CLI would; fails the test (and returns an empty image) on any error.
+// Renders scene as the CLI would (render/frame_loop.h, one view "main"); fails the test (and returns an empty
+// image) on any error.
 RenderResult render(const Scene& scene, const RenderRequest& req);
 
 // Loads a scene from a spec (file or synthetic:); fails the test on error.

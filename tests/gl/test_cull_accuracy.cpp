@@ -3,8 +3,8 @@
 #include "gl_test.h"
 
 #include "breach/render/cull_reference.h"
+#include "breach/render/frame_loop.h"
 #include "breach/render/indirect_renderer.h"
-#include "breach/render/target.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -62,7 +62,26 @@ struct Counts {
     uint64_t pairs = 0, referenceVisible = 0, gpuVisible = 0, falseNegatives = 0, falsePositives = 0;
 };
 
-// Renders from each view and compares the objects the GPU drew with the reference.
+// Objects the GPU cull pass keeps for view v: one frame of scene update (the anchor follows v's eye, as the
+// frame loop does) and a cull, no draw.
+std::set<uint32_t> gpuKept(IndirectRenderer& r, World& world, ViewGpu& gv, AnchorTracker& anchor, uint64_t frame,
+                           const View& v) {
+    FrameStats stats;
+    FrameContext ctx;
+    ctx.frame = frame;
+    ctx.anchor = anchor.follow(v.eye);
+    r.updateScene(world, ctx, stats);
+    world.clearChanges();
+    gv.setView(v);
+    r.cull(world, gv, stats);
+    std::set<uint32_t> drawn;
+    for (const gpu::DrawCommand& cmd : r.dumpCommands(gv).commands)
+        if (cmd.instanceCount) drawn.insert(cmd.baseInstance);
+    r.collectLateCounters(gv, true);
+    return drawn;
+}
+
+// Culls from each view and compares the objects the GPU kept with the reference.
 void compareViews(const Scene& scene, const std::vector<View>& views, Counts& counts) {
     World world(scene);
     IndirectRenderer r;
@@ -70,18 +89,11 @@ void compareViews(const Scene& scene, const std::vector<View>& views, Counts& co
     o.path = DrawPath::Mdic;
     std::string why;
     ASSERT_TRUE(r.init(world, o, why)) << why;
-    RenderTarget target;
-    ASSERT_TRUE(target.create(16, 16, why)) << why;
+    ViewGpu gv("cull");
+    AnchorTracker anchor;
+    uint64_t frame = 0;
     for (const View& v : views) {
-        target.bind();
-        FrameCounters c;
-        StageTimes t;
-        r.render(world, v, c, t);
-        world.clearChanges();
-        std::set<uint32_t> drawn;
-        for (const gpu::DrawCommand& cmd : r.dumpCommands().commands)
-            if (cmd.instanceCount) drawn.insert(cmd.baseInstance);
-        r.collectLateCounters(true);
+        std::set<uint32_t> drawn = gpuKept(r, world, gv, anchor, frame++, v);
         for (uint32_t i = 0; i < scene.objects.size(); ++i) {
             bool ref = objectInFrustum(v, scene.meshes[scene.objects[i].mesh], scene.objects[i].world);
             bool gpu = drawn.count(i) != 0;
@@ -182,16 +194,9 @@ TEST_F(CullAccuracy, HandMadeHardCases) {
     IndirectRenderer r;
     std::string why;
     ASSERT_TRUE(r.init(world, RenderOptions{CullMode::Frustum, DrawPath::Mdic}, why)) << why;
-    RenderTarget target;
-    ASSERT_TRUE(target.create(64, 64, why));
-    target.bind();
-    FrameCounters fc;
-    StageTimes t;
-    r.render(world, v, fc, t);
-    std::set<uint32_t> drawn;
-    for (const gpu::DrawCommand& cmd : r.dumpCommands().commands)
-        if (cmd.instanceCount) drawn.insert(cmd.baseInstance);
-    r.collectLateCounters(true);
+    ViewGpu gv("cull");
+    AnchorTracker anchor;
+    std::set<uint32_t> drawn = gpuKept(r, world, gv, anchor, 0, v);
     for (size_t i = 0; i < std::size(cases); ++i) {
         SCOPED_TRACE(cases[i].what);
         bool ref = objectInFrustum(v, s.meshes[0], s.objects[i].world);

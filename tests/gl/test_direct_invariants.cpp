@@ -86,7 +86,7 @@ TEST_F(DirectInvariants, DebugViewsRender) {
     RenderRequest req;
     RenderResult shaded = render(s, req);
     for (DebugView v : {DebugView::Normals, DebugView::BaseColor, DebugView::Depth, DebugView::ObjectId}) {
-        req.options.debug = v;
+        req.debug = v;
         RenderResult r = render(s, req);
         EXPECT_NE(r.image.rgba, shaded.image.rgba) << "debug view " << int(v) << " looks like the shaded frame";
     }

@@ -105,9 +105,9 @@ TEST_F(Indirect, RunOneEqualsRunTwoBitExactIncludingCommands) {
     RenderRequest r = indirect(DrawPath::Mdic);
     r.camera = "eye=0,10,40,target=30,0,-20,yfov=60";
     std::vector<gpu::DrawCommand> first, second;
-    r.inspect = [&](Renderer& rr) { first = static_cast<IndirectRenderer&>(rr).dumpCommands().commands; };
+    r.inspect = [&](Renderer& rr, ViewGpu& v) { first = static_cast<IndirectRenderer&>(rr).dumpCommands(v).commands; };
     RenderResult a = render(s, r);
-    r.inspect = [&](Renderer& rr) { second = static_cast<IndirectRenderer&>(rr).dumpCommands().commands; };
+    r.inspect = [&](Renderer& rr, ViewGpu& v) { second = static_cast<IndirectRenderer&>(rr).dumpCommands(v).commands; };
     RenderResult b = render(s, r);
     EXPECT_EQ(a.image.rgba, b.image.rgba);
     ASSERT_EQ(first.size(), second.size());
@@ -126,11 +126,11 @@ TEST_F(Indirect, CommandsAgreeWithMeshTableAndVisibleCount) {
         IndirectRenderer::CommandDump dump;
         uint32_t meshCount = 0;
         std::vector<gpu::MeshRecord> table;
-        r.inspect = [&](Renderer& rr) {
+        r.inspect = [&](Renderer& rr, ViewGpu& v) {
             auto& ir = static_cast<IndirectRenderer&>(rr);
-            dump = ir.dumpCommands();
-            meshCount = ir.meshPool().tableSize();
-            for (uint32_t m = 0; m < meshCount; ++m) table.push_back(ir.meshPool().record(m));
+            dump = ir.dumpCommands(v);
+            meshCount = ir.scene().pool().tableSize();
+            for (uint32_t m = 0; m < meshCount; ++m) table.push_back(ir.scene().pool().record(m));
         };
         RenderResult res = render(s, r);
         const auto stats = res.counters;
@@ -222,27 +222,13 @@ TEST_F(Indirect, PartialUpdatesMatchTheDirectRenderer) {
         r.renderer = renderer;
         r.frames = 3;
         r.camera = "gltf";
-        Image out;
-        // A custom loop: move objects between frames.
-        World world(s);
-        std::string why;
-        View view;
-        EXPECT_TRUE(makeViewFromArgument("gltf", s, r.width, r.height, view, why));
-        auto rr = makeRenderer(renderer, why);
-        RenderTarget target;
-        EXPECT_TRUE(target.create(r.width, r.height, why));
-        EXPECT_TRUE(rr->init(world, r.options, why)) << why;
-        for (int f = 0; f < 3; ++f) {
+        // Move a few objects between frames.
+        r.beforeFrame = [&](World& world, uint32_t f) {
             if (f > 0)
                 for (uint32_t i : {3u, 50u, 51u, 399u})
                     world.setTransform(i, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 2.0 * f, 0)) * s.objects[i].world);
-            target.bind();
-            FrameCounters c;
-            StageTimes t;
-            rr->render(world, view, c, t);
-            world.clearChanges();
-        }
-        return target.readColor();
+        };
+        return render(s, r).image;
     };
     Image d = run("direct"), i = run("indirect");
     ImageDiff diff = diffImages(d, i);

@@ -5,6 +5,7 @@
 #include "breach/assets/synthetic.h"
 #include "breach/gl/shader.h"
 #include "breach/resources/mesh_pool.h"
+#include "shared/constants.h"
 
 #include <cmath>
 #include <cstring>
@@ -249,10 +250,10 @@ TEST_F(MeshPoolTest, GlslFetchVertexMatchesCpuDecode) {
             gl::Buffer out = gl::createBuffer();
             glNamedBufferStorage(out.get(), GLsizeiptr(count) * 32, nullptr, GL_DYNAMIC_STORAGE_BIT);
             pool.bind();
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, out.get());
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kTestOutputBinding, out.get());
             glUseProgram(program.get());
-            glUniform1ui(0, count);
-            glDispatchCompute((count + 63) / 64, 1, 1);
+            glUniform1ui(gpu::kLocTestCount, count);
+            glDispatchCompute((count + gpu::kScatterGroupSize - 1) / gpu::kScatterGroupSize, 1, 1);
             glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
             glUseProgram(0);
             const std::vector<float> gpu = readBack<float>(out.get(), 0, uint64_t(count) * 8);

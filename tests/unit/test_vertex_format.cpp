@@ -1,5 +1,5 @@
 // Vertex packing: octahedral normal and half UV error (measured and printed), layout strides, word contents.
-#include "breach/resources/vertex_format.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <gtest/gtest.h>
 

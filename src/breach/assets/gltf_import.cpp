@@ -2,10 +2,10 @@
 // then conversion into the plain-data Scene. Nothing reaches `out` unless the whole file is accepted.
 #include "breach/assets/gltf_import.h"
 
-#include "breach/assets/gltf_guard.h"
-#include "breach/assets/gltf_mesh.h"
-#include "breach/assets/gltf_schema.h"
-#include "breach/assets/gltf_validate.h"
+#include "breach/assets/detail/gltf_guard.h"
+#include "breach/assets/detail/gltf_mesh.h"
+#include "breach/assets/detail/gltf_schema.h"
+#include "breach/assets/detail/gltf_validate.h"
 
 #include <tiny_gltf.h>
 

@@ -1,8 +1,8 @@
 // Reads glTF accessors (strided, normalized, sparse) into breach meshes and checks what the renderer trusts:
 // legal attribute formats, finite values, every index below the vertex count (indices feed indirect draws).
-#include "breach/assets/gltf_mesh.h"
+#include "breach/assets/detail/gltf_mesh.h"
 
-#include "breach/assets/gltf_validate.h"
+#include "breach/assets/detail/gltf_validate.h"
 
 #include <tiny_gltf.h>
 

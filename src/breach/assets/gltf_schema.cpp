@@ -1,6 +1,6 @@
 // Table-driven type checks of the glTF JSON (the part of the glTF 2.0 schema the importer reads), plus the checks
 // on extensionsRequired and on buffer/image sources, which must run before tinygltf loads anything.
-#include "breach/assets/gltf_schema.h"
+#include "breach/assets/detail/gltf_schema.h"
 
 #include <climits>
 

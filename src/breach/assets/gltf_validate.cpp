@@ -1,6 +1,6 @@
 // Structural validation of a parsed glTF model: what tinygltf 2.7 accepts silently and the renderer would trust.
 // Arithmetic on sizes uses checked operations, so hostile counts (2^62) and offsets cannot wrap around.
-#include "breach/assets/gltf_validate.h"
+#include "breach/assets/detail/gltf_validate.h"
 
 #include <tiny_gltf.h>
 

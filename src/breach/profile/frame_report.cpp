@@ -65,6 +65,23 @@ nlohmann::json statJson(const Stat& s) {
 }
 } // namespace
 
+void FrameReport::setGpu(uint64_t frame, const std::map<std::string, double>& passes) {
+    auto it = index_.find(frame);
+    if (it == index_.end()) return;
+    for (auto& [k, v] : passes) frames_[it->second].gpuMs[k] = v;
+}
+
+void FrameReport::setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles) {
+    auto it = index_.find(frame);
+    if (it == index_.end()) return;
+    FrameRecord& r = frames_[it->second];
+    r.views[view] = ViewCounts{visible, triangles};
+    if (view == r.mainView) {
+        r.counters.visible = visible;
+        r.counters.triangles = triangles;
+    }
+}
+
 std::vector<double> FrameReport::series(const std::string& f) const {
     std::vector<double> v;
     v.reserve(frames_.size());
@@ -85,7 +102,9 @@ std::string FrameReport::toJson(const RunInfo& info) const {
         nlohmann::json cpu, gpu = nlohmann::json::object();
         for (const char* f : kCpuFields) cpu[f] = field(r, f);
         for (auto& [k, v] : r.gpuMs) gpu[k] = v;
-        nlohmann::json fr = {{"frame", i}, {"cpu_ms", cpu}, {"gpu_ms", gpu}};
+        nlohmann::json views = nlohmann::json::object();
+        for (auto& [name, c] : r.views) views[name] = {{"visible", c.visible}, {"triangles", c.triangles}};
+        nlohmann::json fr = {{"frame", r.frame}, {"cpu_ms", cpu}, {"gpu_ms", gpu}, {"views", views}};
         for (const char* f : kCounterFields) fr[f] = uint64_t(field(r, f));
         frames.push_back(fr);
     }

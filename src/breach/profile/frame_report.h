@@ -1,7 +1,7 @@
 // Frame reports: every frame's stage times and counters, and a summary (median, p95, p99, min, max) per field.
 #pragma once
 
-#include "breach/render/renderer.h"
+#include "breach/profile/frame_stats.h"
 
 #include <map>
 #include <string>
@@ -9,10 +9,17 @@
 
 namespace breach {
 
+struct ViewCounts {
+    uint64_t visible = 0, triangles = 0;
+};
+
 struct FrameRecord {
+    uint64_t frame = 0;                  // the caller's frame number
     StageTimes cpu;
     std::map<std::string, double> gpuMs; // per pass; empty where the driver has no timer queries
-    FrameCounters counters;
+    FrameCounters counters;              // visible/triangles: the main view's
+    std::string mainView = "main";
+    std::map<std::string, ViewCounts> views; // every view of the frame
 };
 
 struct Stat {
@@ -29,19 +36,14 @@ struct RunInfo {
 
 class FrameReport {
 public:
-    void add(const FrameRecord& r) { frames_.push_back(r); }
-    void setGpu(uint64_t frame, const std::map<std::string, double>& passes) {
-        // Passes of one frame may arrive in several batches: merge.
-        if (frame < frames_.size())
-            for (auto& [k, v] : passes) frames_[frame].gpuMs[k] = v;
+    void add(const FrameRecord& r) {
+        index_[r.frame] = frames_.size();
+        frames_.push_back(r);
     }
-    // Counters the GPU produced for an earlier frame (GPU-driven renderer), merged in when they arrive.
-    void setLate(const Renderer::LateCounters& c) {
-        if (c.frame < frames_.size()) {
-            frames_[c.frame].counters.visible = c.visible;
-            frames_[c.frame].counters.triangles = c.triangles;
-        }
-    }
+    // GPU pass times of an earlier frame; passes of one frame may arrive in several batches: merged.
+    void setGpu(uint64_t frame, const std::map<std::string, double>& passes);
+    // Counters the GPU produced for an earlier frame of one view (GPU-driven renderer), merged in when they arrive.
+    void setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles);
     const std::vector<FrameRecord>& frames() const { return frames_; }
     // Field by report name: "package", "upload", "cull", "submit", "cpu_total", "gpu.<pass>", "gl_calls", ...
     std::vector<double> series(const std::string& field) const;
@@ -51,6 +53,7 @@ public:
 
 private:
     std::vector<FrameRecord> frames_;
+    std::map<uint64_t, size_t> index_; // frame number -> frames_ index
 };
 
 // Writes text to path atomically (temporary + rename). false + why.

@@ -7,13 +7,10 @@ void GpuTimer::create() {
     GLint bits = 0;
     glGetQueryiv(GL_TIMESTAMP, GL_QUERY_COUNTER_BITS, &bits);
     if (bits == 0) return; // no timer on this driver: reports carry no GPU times
-    pool_.resize(256);
-    glGenQueries(GLsizei(pool_.size()), pool_.data());
-    free_ = pool_;
-}
-
-GpuTimer::~GpuTimer() {
-    if (!pool_.empty()) glDeleteQueries(GLsizei(pool_.size()), pool_.data());
+    pool_.clear();
+    for (size_t i = 0; i < kQueries; ++i) pool_.push_back(gl::createQuery(GL_TIMESTAMP));
+    free_.clear();
+    for (const gl::Query& q : pool_) free_.push_back(q.get());
 }
 
 GLuint GpuTimer::take() {

@@ -7,56 +7,52 @@
 
 namespace breach {
 
-void CpuCommands::create(bool instanced, const std::vector<CullBucket>& buckets, std::vector<uint32_t> meshOfObject,
-                         uint32_t meshTableSize) {
-    instanced_ = instanced;
-    buckets_ = buckets;
-    meshOf_ = std::move(meshOfObject);
-    draws_.assign(buckets_.size(), BucketDraws{});
-    perMesh_.assign(meshTableSize, {});
-}
-
-void CpuCommands::build(const World& world, const View& view, const MeshPool& pool,
-                        const std::array<std::vector<uint32_t>, kBucketCount>& bucketObjects, bool cull,
+void CpuCommands::build(const World& world, const View& view, const GpuScene& scene,
+                        const std::array<std::vector<uint32_t>, kBucketCount>& order, bool instanced, bool cull,
                         uint64_t& visible, uint64_t& triangles) {
-    const Scene& scene = world.scene();
+    const Scene& s = world.scene();
+    const std::vector<CullBucket>& buckets = scene.buckets();
+    const MeshPool& pool = scene.pool();
+    const std::vector<uint32_t>& meshOf = scene.meshOfObject();
+    draws_.resize(buckets.size());
+    perMesh_.resize(pool.tableSize());
     size_t capacity = 0;
-    for (const CullBucket& b : buckets_) capacity += b.objectCount;
-    size_t bytes = capacity * (instanced_ ? sizeof(uint32_t) : sizeof(gpu::DrawCommand));
+    for (const CullBucket& b : buckets) capacity += b.objectCount;
+    size_t bytes = capacity * (instanced ? sizeof(uint32_t) : sizeof(gpu::DrawCommand));
     uint8_t* base = ring_.begin(bytes);
     visible = triangles = 0;
     size_t cursor = 0; // commands or list entries written so far
-    for (size_t k = 0; k < buckets_.size(); ++k) {
-        const CullBucket& cb = buckets_[k];
+    for (size_t k = 0; k < buckets.size(); ++k) {
+        const CullBucket& cb = buckets[k];
         BucketDraws& out = draws_[k];
         out.draws.clear();
         out.commandCount = 0;
         out.commandOffset = ring_.sliceOffset() + cursor * sizeof(gpu::DrawCommand);
         const bool blend = cb.bucket == Bucket::Blend;
         touchedMeshes_.clear();
-        for (uint32_t i : bucketObjects[size_t(cb.bucket)]) {
-            const Object& o = scene.objects[i];
-            if (cull && !objectInFrustum(view, scene.meshes[o.mesh], world.transform(i))) continue;
-            const gpu::MeshRecord& m = pool.record(meshOf_[i]);
+        for (uint32_t i : order[size_t(cb.bucket)]) {
+            const Object& o = s.objects[i];
+            if (cull && !objectInFrustum(view, s.meshes[o.mesh], world.transform(i))) continue;
+            const gpu::MeshRecord& m = pool.record(meshOf[i]);
             if (m.range.y == 0) continue;
             ++visible;
             triangles += m.range.y / 3;
-            if (!instanced_) {
+            if (!instanced) {
                 gpu::DrawCommand c{m.range.y, 1, m.range.x, m.range.z, i};
                 std::memcpy(base + cursor * sizeof(c), &c, sizeof(c));
                 ++cursor;
                 ++out.commandCount;
             } else if (blend) {
                 reinterpret_cast<uint32_t*>(base)[cursor] = i;
-                out.draws.push_back({meshOf_[i], uint32_t(cursor), 1});
+                out.draws.push_back({meshOf[i], uint32_t(cursor), 1});
                 ++cursor;
             } else {
-                auto& list = perMesh_[meshOf_[i]];
-                if (list.empty()) touchedMeshes_.push_back(meshOf_[i]);
+                auto& list = perMesh_[meshOf[i]];
+                if (list.empty()) touchedMeshes_.push_back(meshOf[i]);
                 list.push_back(i);
             }
         }
-        if (instanced_ && !blend) {
+        if (instanced && !blend) {
             // Meshes in first-seen order, objects in bucket order within each mesh.
             for (uint32_t mesh : touchedMeshes_) {
                 auto& list = perMesh_[mesh];
@@ -67,6 +63,7 @@ void CpuCommands::build(const World& world, const View& view, const MeshPool& po
             }
         }
     }
+    written_ = cursor * (instanced ? sizeof(uint32_t) : sizeof(gpu::DrawCommand));
 }
 
 } // namespace breach

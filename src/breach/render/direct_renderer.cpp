@@ -1,4 +1,5 @@
-// Direct renderer: upload per mesh, then per frame cull on the CPU and issue one draw per object.
+// Direct renderer: upload per mesh; per frame the normal matrices of moved objects; per view a CPU cull and one
+// draw per visible object.
 #include "breach/render/direct_renderer.h"
 
 #include "breach/gl/loader.h"
@@ -6,12 +7,19 @@
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/gpu_timer.h"
 #include "breach/render/cull_reference.h"
+#include "breach/render/draw_order.h"
+#include "breach/resources/gpu_scene.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
 namespace breach {
+
+struct DirectRenderer::PerView : ViewState {
+    std::array<std::vector<uint32_t>, kBucketCount> visible; // per bucket; blended ones back to front
+    std::vector<double> distances;
+};
 
 namespace {
 glm::mat3 normalMatrix(const glm::dmat4& world) {
@@ -29,6 +37,7 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, {}, why);
     if (!program_) return false;
     frameUniforms_.create();
+    frameUniforms_.write(makeFrameData(scene)); // the scene's lighting: written once
 
     meshes_.clear();
     meshes_.reserve(scene.meshes.size());
@@ -56,17 +65,14 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
         GLuint vao = g.vao.get();
         glVertexArrayVertexBuffer(vao, 0, g.vertices.get(), 0, GLsizei(stride * 4));
         glVertexArrayElementBuffer(vao, g.indices.get());
-        glEnableVertexArrayAttrib(vao, 0);
-        glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
-        glVertexArrayAttribBinding(vao, 0, 0);
-        glEnableVertexArrayAttrib(vao, 1);
-        glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 12);
-        glVertexArrayAttribBinding(vao, 1, 0);
-        if (g.hasUvs) {
-            glEnableVertexArrayAttrib(vao, 2);
-            glVertexArrayAttribFormat(vao, 2, 2, GL_FLOAT, GL_FALSE, 24);
-            glVertexArrayAttribBinding(vao, 2, 0);
-        }
+        auto attrib = [&](int location, GLint size, GLuint offset) {
+            glEnableVertexArrayAttrib(vao, GLuint(location));
+            glVertexArrayAttribFormat(vao, GLuint(location), size, GL_FLOAT, GL_FALSE, offset);
+            glVertexArrayAttribBinding(vao, GLuint(location), 0);
+        };
+        attrib(gpu::kAttribPosition, 3, 0);
+        attrib(gpu::kAttribNormal, 3, 12);
+        if (g.hasUvs) attrib(gpu::kAttribUv, 2, 24);
         meshes_.push_back(std::move(g));
     }
     textures_.clear();
@@ -77,112 +83,114 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     return true;
 }
 
-void DirectRenderer::render(const World& world, const View& view, FrameCounters& counters, StageTimes& times) {
-    const Scene& scene = world.scene();
-    CpuTimer total;
-    uint64_t calls0 = gl::callCount();
-
+void DirectRenderer::updateScene(const World& world, const FrameContext& frame, FrameStats& stats) {
+    frame_ = frame;
     // upload: what changed since the last frame (a conventional renderer keeps its per-object CPU state).
     CpuTimer t;
     if (world.allChanged()) {
-        for (size_t i = 0; i < scene.objects.size(); ++i) normalMatrices_[i] = normalMatrix(world.transform(i));
+        for (size_t i = 0; i < world.objectCount(); ++i) normalMatrices_[i] = normalMatrix(world.transform(i));
     } else {
         for (uint32_t i : world.changed()) normalMatrices_[i] = normalMatrix(world.transform(i));
     }
-    frameUniforms_.update(makeFrameData(scene, view, options_.debug, view.eye));
-    times.upload = t.ms();
+    stats.times.upload += t.ms();
+    stats.counters.objects = world.objectCount();
+}
 
-    GpuScope drawScope(gpuTimer_, "draw");
-    beginFrame(view);
-    glUseProgram(program_.get());
-
-    double cullMs = 0.0, submitMs = 0.0;
-    uint64_t draws = 0, visibleCount = 0, triangles = 0;
-    GLuint boundTexture = 0, boundVao = 0;
-    int cullState = -1; // -1 unknown, 0 off, 1 back
+void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) {
+    const Scene& scene = world.scene();
+    PerView& pv = view.state<PerView>(this);
+    CpuTimer t;
+    uint64_t visible = 0, triangles = 0;
     for (size_t b = 0; b < kBucketCount; ++b) {
-        Bucket bucket = Bucket(b);
-        // cull: CPU frustum test per object (double, camera-relative).
-        t.reset();
-        visible_.clear();
-        distances_.clear();
+        std::vector<uint32_t>& out = pv.visible[b];
+        out.clear();
+        pv.distances.clear();
+        const bool blend = Bucket(b) == Bucket::Blend;
         for (uint32_t i : buckets_[b]) {
             const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
-            if (options_.cull != CullMode::None && !objectInFrustum(view, mesh, world.transform(i))) continue;
-            visible_.push_back(i);
-            if (bucket == Bucket::Blend) distances_.push_back(blendDistance(mesh, world.transform(i), view));
+            if (options_.cull != CullMode::None && !objectInFrustum(view.view(), mesh, world.transform(i))) continue;
+            out.push_back(i);
+            if (blend) pv.distances.push_back(blendDistance(mesh, world.transform(i), view.view()));
+            triangles += uint64_t(meshes_[scene.objects[i].mesh].indexCount / 3);
         }
-        if (bucket == Bucket::Blend) sortBackToFront(visible_, distances_);
-        cullMs += t.ms();
+        visible += out.size();
+        if (blend) sortBackToFront(out, pv.distances);
+    }
+    stats.counters.visible = visible;
+    stats.counters.triangles = triangles;
+    stats.times.cull += t.ms();
+}
 
-        if (visible_.empty()) continue;
-        t.reset();
+void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask mask,
+                          FrameStats& stats) {
+    const Scene& scene = world.scene();
+    PerView& pv = view.state<PerView>(this);
+    CpuTimer t;
+    GpuScope drawScope(frame_.timer, view.drawScope().c_str());
+    view.updateUniforms(frame_.frame, view.view().eye); // draws camera-relative to its own eye, in double
+    gl::StateScope state;
+    beginPass(state, target);
+    setDrawState(state);
+    frameUniforms_.bind(gpu::kFrameBinding);
+    view.bindUniforms();
+    state.useProgram(program_.get());
+
+    uint64_t draws = 0;
+    GLuint boundTexture = 0, boundVao = 0;
+    for (size_t b = 0; b < kBucketCount; ++b) {
+        Bucket bucket = Bucket(b);
+        const std::vector<uint32_t>& visible = pv.visible[b];
+        if (visible.empty() || !mask.has(bucket)) continue;
         bool blend = bucket == Bucket::Blend;
         if (blend) {
-            glEnable(GL_BLEND);
-            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
+            state.enable(GL_BLEND, true);
+            state.blendEquation(GL_FUNC_ADD);
+            state.blendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            state.depthMask(false);
         }
-        for (uint32_t i : visible_) {
+        for (uint32_t i : visible) {
             const Object& o = scene.objects[i];
             const Material& mat = scene.materials[o.material];
             const GpuMesh& gm = meshes_[o.mesh];
             if (gm.indexCount == 0) continue;
-            int wantCull = (mat.doubleSided || isDoubleSided(bucket)) ? 0 : 1;
-            if (wantCull != cullState) {
-                if (wantCull) glEnable(GL_CULL_FACE);
-                else glDisable(GL_CULL_FACE);
-                cullState = wantCull;
-            }
+            state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(bucket)));
             glm::dmat4 rel = world.transform(i);
-            rel[3] -= glm::dvec4(view.eye, 0.0); // camera-relative translation, in double
+            rel[3] -= glm::dvec4(view.view().eye, 0.0); // camera-relative translation, in double
             glm::mat4 model(rel);
-            glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(model));
-            glUniformMatrix3fv(1, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
+            glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
+            glUniformMatrix3fv(gpu::kLocNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
             uint32_t flags = 0;
             bool textured = mat.baseColorTexture >= 0 && gm.hasUvs;
             if (textured) flags |= gpu::kMaterialTextured;
             if (mat.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
             if (mat.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
             if (mat.doubleSided) flags |= gpu::kMaterialDoubleSided;
-            glUniform4fv(4, 1, glm::value_ptr(mat.baseColor));
-            glUniform1f(5, mat.alphaCutoff);
-            glUniform1ui(6, flags);
-            glUniform1ui(7, i);
+            glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
+            glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
+            glUniform1ui(gpu::kLocMaterialFlags, flags);
+            glUniform1ui(gpu::kLocObjectId, i);
             if (textured) {
                 GLuint tex = textures_[size_t(mat.baseColorTexture)].get();
                 if (tex != boundTexture) {
-                    glBindTextureUnit(0, tex);
+                    glBindTextureUnit(GLuint(gpu::kBaseColorUnit), tex);
                     boundTexture = tex;
                 }
             }
             if (gm.vao.get() != boundVao) {
-                glBindVertexArray(gm.vao.get());
+                state.bindVertexArray(gm.vao.get());
                 boundVao = gm.vao.get();
             }
             glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
             ++draws;
-            triangles += uint64_t(gm.indexCount / 3);
         }
-        visibleCount += visible_.size();
         if (blend) {
-            glDisable(GL_BLEND);
-            glDepthMask(GL_TRUE);
+            state.enable(GL_BLEND, false);
+            state.depthMask(true);
         }
-        submitMs += t.ms();
     }
-    glBindVertexArray(0);
+    stats.counters.drawCalls += draws;
     drawScope.end();
-
-    times.package = 0.0; // the direct renderer builds no draw packages
-    times.cull = cullMs;
-    times.submit = submitMs;
-    times.cpuTotal = total.ms();
-    counters.objects = scene.objects.size();
-    counters.visible = visibleCount;
-    counters.drawCalls = draws;
-    counters.triangles = triangles;
-    counters.glCalls = gl::callCount() - calls0;
+    stats.times.submit += t.ms();
 }
 
 } // namespace breach

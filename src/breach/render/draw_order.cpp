@@ -1,25 +1,10 @@
-// Pipeline buckets and blend ordering.
+// Blend ordering.
 #include "breach/render/draw_order.h"
 
 #include <algorithm>
 #include <numeric>
 
 namespace breach {
-
-Bucket bucketOf(const Material& m) {
-    switch (m.alphaMode) {
-    case AlphaMode::Blend: return Bucket::Blend;
-    case AlphaMode::Mask: return m.doubleSided ? Bucket::MaskDoubleSided : Bucket::Mask;
-    default: return m.doubleSided ? Bucket::OpaqueDoubleSided : Bucket::Opaque;
-    }
-}
-
-std::array<std::vector<uint32_t>, kBucketCount> bucketObjects(const Scene& scene) {
-    std::array<std::vector<uint32_t>, kBucketCount> out;
-    for (uint32_t i = 0; i < scene.objects.size(); ++i)
-        out[size_t(bucketOf(scene.materials[scene.objects[i].material]))].push_back(i);
-    return out;
-}
 
 double blendDistance(const Mesh& mesh, const glm::dmat4& world, const View& view) {
     glm::dvec3 c;

@@ -1,19 +1,28 @@
-// GPU-driven renderer: resource setup and the per-frame sequence upload -> cull -> multi-draw.
+// GPU-driven renderer: resource setup, and the passes scene update -> per view (cull -> multi-draw).
 #include "breach/render/indirect_renderer.h"
 
 #include "breach/gl/shader.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/gpu_timer.h"
+#include "breach/render/draw_order.h"
 #include "shared/constants.h"
 
 namespace breach {
 
+struct IndirectRenderer::PerView : ViewState {
+    CullOutputs gpu;            // GPU source: the view's commands, counts and counters
+    CpuCommands cpu;            // CPU sources
+    std::array<std::vector<uint32_t>, kBucketCount> order; // slot order per bucket (blended: back to front)
+    std::vector<double> blendDistances;
+    bool ordered = false;
+};
+
 DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
     bool drawParams = info.has("GL_ARB_shader_draw_parameters") || info.major > 4 || (info.major == 4 && info.minor >= 6);
     if (!drawParams) return DrawPath::BaseInstance;
-    // Plain MDI over every slot on both drivers measured: on NVIDIA the count draw cost ~0.33 ms of CPU from
-    // 10 000 draws up while MDI stayed near 0.01 ms (../shared/GPU.md); on llvmpipe the count draw waits for the
-    // compute result on the calling thread. bench/RESULTS.md has this project's own numbers.
+    // Plain MDI over every slot on both drivers measured: on the H100 the count draw cost ~0.33 ms of CPU from
+    // 10 000 draws up while MDI stayed near 0.01 ms; on llvmpipe the count draw waits for the compute result on
+    // the calling thread. bench/RESULTS.md has the numbers.
     return DrawPath::Mdi;
 }
 
@@ -44,154 +53,149 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         return false;
     }
 
-    VertexLayout layout = VertexLayout::forScene(
-        scene, options.vertexFormat == VertexFormatChoice::Float32 ? VertexFormat::Float32 : VertexFormat::Packed);
-    std::vector<uint32_t> meshIds;
-    if (!pool_.create(layout, 0, 0, why) || !pool_.uploadScene(scene, meshIds, why)) return false;
-    poolGeneration_ = pool_.generation();
+    GpuSceneOptions so;
+    so.vertexFormat = options.vertexFormat == VertexFormatChoice::Float32 ? VertexFormat::Float32 : VertexFormat::Packed;
+    so.textures = options.textures == TextureChoice::Arrays     ? TexturePath::Arrays
+                  : options.textures == TextureChoice::Bindless ? TexturePath::Bindless
+                                                                : TexturePath::Auto;
+    so.bindlessAvailable = info.has("GL_ARB_bindless_texture");
+    if (!scene_.create(world, so, why)) return false;
+    poolGeneration_ = scene_.pool().generation();
+    if (source_ == CommandSource::Gpu && !culler_.create(path_ != DrawPath::Mdic, why)) return false;
 
-    TexturePath tp = options.textures == TextureChoice::Arrays     ? TexturePath::Arrays
-                     : options.textures == TextureChoice::Bindless ? TexturePath::Bindless
-                                                                   : TexturePath::Auto;
-    if (!materials_.create(scene, tp, info.has("GL_ARB_bindless_texture"), why)) return false;
-
-    std::vector<uint32_t> meshOf(scene.objects.size()), materialOf(scene.objects.size());
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        meshOf[i] = meshIds[scene.objects[i].mesh];
-        materialOf[i] = scene.objects[i].material;
-    }
-    if (!objects_.create(world, std::move(meshOf), std::move(materialOf), why)) return false;
-
-    bucketLists_ = bucketObjects(scene);
-    if (!culler_.create(bucketLists_, path_ != DrawPath::Mdic, why)) return false;
-    if (source_ != CommandSource::Gpu) {
-        std::vector<uint32_t> meshOfObject(scene.objects.size());
-        for (size_t i = 0; i < scene.objects.size(); ++i) meshOfObject[i] = meshIds[scene.objects[i].mesh];
-        cpu_.create(source_ == CommandSource::CpuInstanced, culler_.buckets(), std::move(meshOfObject),
-                    pool_.tableSize());
-    }
-
-    auto defines = layout.shaderDefines();
-    for (auto& d : materials_.shaderDefines()) defines.push_back(d);
+    auto defines = scene_.pool().layout().shaderDefines();
+    for (auto& d : scene_.materials().shaderDefines()) defines.push_back(d);
     defines.push_back({"OBJECT_FROM_ATTRIBUTE", path_ == DrawPath::BaseInstance ? "1" : "0"});
     defines.push_back({"OBJECT_FROM_LIST", source_ == CommandSource::CpuInstanced ? "1" : "0"});
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "indirect.vert"}, {GL_FRAGMENT_SHADER, "indirect.frag"}},
                                 defines, why);
     if (!program_) return false;
-    frameUniforms_.create();
 
     vao_ = gl::createVertexArray();
-    glVertexArrayElementBuffer(vao_.get(), pool_.indexBuffer());
+    glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());
     if (path_ == DrawPath::BaseInstance) {
         std::vector<uint32_t> ids(std::max<size_t>(1, scene.objects.size()));
         for (uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
         objectIds_ = gl::createBuffer();
         glNamedBufferStorage(objectIds_.get(), GLsizeiptr(ids.size() * 4), ids.data(), 0);
+        const GLuint a = GLuint(gpu::kAttribObject);
         glVertexArrayVertexBuffer(vao_.get(), 0, objectIds_.get(), 0, 4);
         glVertexArrayBindingDivisor(vao_.get(), 0, 1);
-        glEnableVertexArrayAttrib(vao_.get(), 0);
-        glVertexArrayAttribIFormat(vao_.get(), 0, 1, GL_UNSIGNED_INT, 0);
-        glVertexArrayAttribBinding(vao_.get(), 0, 0);
+        glEnableVertexArrayAttrib(vao_.get(), a);
+        glVertexArrayAttribIFormat(vao_.get(), a, 1, GL_UNSIGNED_INT, 0);
+        glVertexArrayAttribBinding(vao_.get(), a, 0);
     }
-    if (objects_.skippedObjects() > 0) {
-        // Reported by upload on the first frame; nothing to do here.
-    }
-    frame_ = 0;
     return true;
 }
 
-void IndirectRenderer::render(const World& world, const View& view, FrameCounters& counters, StageTimes& times) {
-    const Scene& scene = world.scene();
-    CpuTimer total, t;
-    uint64_t calls0 = gl::callCount();
+IndirectRenderer::PerView& IndirectRenderer::perView(ViewGpu& view) {
+    PerView& pv = view.state<PerView>(this);
+    if (!pv.ordered) {
+        pv.order = scene_.bucketObjects();
+        pv.ordered = true;
+    }
+    return pv;
+}
 
-    // package: CPU ordering of blended objects (none in most scenes).
-    auto& blend = bucketLists_[size_t(Bucket::Blend)];
-    if (!blend.empty()) {
-        blendDistances_.resize(blend.size());
+void IndirectRenderer::updateScene(const World& world, const FrameContext& frame, FrameStats& stats) {
+    frame_ = frame;
+    CpuTimer t;
+    GpuScope scope(frame.timer, "upload");
+    scene_.update(world, frame.frame, frame.anchor);
+    scope.end();
+    stats.times.upload += t.ms();
+    stats.counters.objects = world.objectCount();
+}
+
+void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) {
+    const Scene& scene = world.scene();
+    PerView& pv = perView(view);
+    CpuTimer t;
+    // package: this view's back-to-front order of blended objects (none in most scenes).
+    auto& blend = pv.order[size_t(Bucket::Blend)];
+    const bool hasBlend = !blend.empty();
+    if (hasBlend) {
+        pv.blendDistances.resize(blend.size());
         for (size_t k = 0; k < blend.size(); ++k) {
             uint32_t i = blend[k];
-            blendDistances_[k] = blendDistance(scene.meshes[scene.objects[i].mesh], world.transform(i), view);
+            pv.blendDistances[k] = blendDistance(scene.meshes[scene.objects[i].mesh], world.transform(i), view.view());
         }
-        sortBackToFront(blend, blendDistances_);
-        if (source_ == CommandSource::Gpu) culler_.reorderBucket(Bucket::Blend, blend);
+        sortBackToFront(blend, pv.blendDistances);
     }
-    times.package = t.ms();
-
-    t.reset();
-    if (!anchored_ || glm::length(view.eye - anchor_) > kRebaseDistance) {
-        anchor_ = view.eye;
-        anchored_ = true;
-    }
-    GpuScope uploadScope(gpuTimer_, "upload");
-    objects_.upload(world, anchor_);
-    frameUniforms_.update(makeFrameData(scene, view, options_.debug, anchor_));
-    uploadScope.end();
-    times.upload = t.ms();
-
-    t.reset();
-    objects_.bind();
-    pool_.bind();
-    materials_.bind();
     if (source_ == CommandSource::Gpu) {
-        GpuScope cullScope(gpuTimer_, "cull");
-        culler_.dispatch(options_.cull != CullMode::None, frame_);
-    } else {
-        cpu_.build(world, view, pool_, bucketLists_, options_.cull != CullMode::None, cpuVisible_, cpuTriangles_);
+        pv.gpu.ensure(scene_, hasBlend);
+        if (hasBlend) pv.gpu.reorderBucket(*scene_.findBucket(Bucket::Blend), blend);
     }
-    times.cull = t.ms();
+    stats.times.package += t.ms();
 
     t.reset();
-    if (pool_.generation() != poolGeneration_) {
-        glVertexArrayElementBuffer(vao_.get(), pool_.indexBuffer());
-        poolGeneration_ = pool_.generation();
+    view.updateUniforms(frame_.frame, frame_.anchor);
+    const bool cullOn = options_.cull != CullMode::None;
+    if (source_ == CommandSource::Gpu) {
+        GpuScope scope(frame_.timer, view.cullScope().c_str());
+        scene_.bind();
+        view.bindUniforms();
+        culler_.dispatch(scene_, pv.gpu, cullOn, frame_.frame);
+    } else {
+        pv.cpu.build(world, view.view(), scene_, pv.order, source_ == CommandSource::CpuInstanced, cullOn,
+                     stats.counters.visible, stats.counters.triangles);
     }
-    GpuScope drawScope(gpuTimer_, "draw");
-    beginFrame(view);
-    glUseProgram(program_.get());
-    glBindVertexArray(vao_.get());
-    uint64_t draws0 = draws_;
-    if (source_ == CommandSource::Gpu) submitGpu();
-    else submitCpu();
-    glBindVertexArray(0);
-    drawScope.end();
-    times.submit = t.ms();
-    times.cpuTotal = total.ms();
-
-    counters.objects = scene.objects.size();
-    counters.drawCalls = draws_ - draws0;
-    counters.glCalls = gl::callCount() - calls0;
-    // GPU-made counters arrive through collectLateCounters; the CPU variants know theirs now.
-    counters.visible = source_ == CommandSource::Gpu ? 0 : cpuVisible_;
-    counters.triangles = source_ == CommandSource::Gpu ? 0 : cpuTriangles_;
-    ++frame_;
+    stats.times.cull += t.ms();
 }
 
-void IndirectRenderer::beginBucket(Bucket b) const {
+void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask buckets,
+                            FrameStats& stats) {
+    (void)world;
+    PerView& pv = perView(view);
+    CpuTimer t;
+    if (scene_.pool().generation() != poolGeneration_) {
+        glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());
+        poolGeneration_ = scene_.pool().generation();
+    }
+    GpuScope scope(frame_.timer, view.drawScope().c_str());
+    view.updateUniforms(frame_.frame, frame_.anchor);
+    {
+        gl::StateScope state;
+        beginPass(state, target);
+        setDrawState(state);
+        scene_.bind();
+        view.bindUniforms();
+        state.useProgram(program_.get());
+        state.bindVertexArray(vao_.get());
+        if (source_ == CommandSource::Gpu) submitGpu(state, pv, buckets, stats.counters.drawCalls);
+        else submitCpu(state, pv, buckets, stats.counters.drawCalls);
+    }
+    scope.end();
+    stats.times.submit += t.ms();
+}
+
+namespace {
+void beginBucket(gl::StateScope& s, Bucket b) {
     bool blend = b == Bucket::Blend;
-    if (isDoubleSided(b) || blend) glDisable(GL_CULL_FACE); // blended: sidedness handled in indirect.frag
-    else glEnable(GL_CULL_FACE);
+    s.enable(GL_CULL_FACE, !(isDoubleSided(b) || blend)); // blended: sidedness handled in indirect.frag
     if (blend) {
-        glEnable(GL_BLEND);
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
+        s.enable(GL_BLEND, true);
+        s.blendEquation(GL_FUNC_ADD);
+        s.blendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        s.depthMask(false);
     }
 }
-
-void IndirectRenderer::endBucket(Bucket b) const {
+void endBucket(gl::StateScope& s, Bucket b) {
     if (b == Bucket::Blend) {
-        glDisable(GL_BLEND);
-        glDepthMask(GL_TRUE);
+        s.enable(GL_BLEND, false);
+        s.depthMask(true);
     }
 }
+} // namespace
 
-void IndirectRenderer::submitGpu() {
-    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, culler_.commandBuffer());
-    if (path_ == DrawPath::Mdic) glBindBuffer(GL_PARAMETER_BUFFER_ARB, culler_.drawCountBuffer());
-    const auto& buckets = culler_.buckets();
+void IndirectRenderer::submitGpu(gl::StateScope& state, const PerView& pv, BucketMask mask, uint64_t& draws) const {
+    state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, pv.gpu.commandBuffer());
+    if (path_ == DrawPath::Mdic) state.bindBuffer(GL_PARAMETER_BUFFER_ARB, pv.gpu.drawCountBuffer());
+    const auto& buckets = scene_.buckets();
     for (size_t k = 0; k < buckets.size(); ++k) {
         const CullBucket& b = buckets[k];
-        beginBucket(b.bucket);
+        if (!mask.has(b.bucket)) continue;
+        beginBucket(state, b.bucket);
         const void* offset = reinterpret_cast<const void*>(uintptr_t(b.firstSlot) * sizeof(gpu::DrawCommand));
         if (path_ == DrawPath::Mdic)
             glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, GL_UNSIGNED_INT, offset, GLintptr(k * 4),
@@ -199,60 +203,63 @@ void IndirectRenderer::submitGpu() {
         else
             glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, offset, GLsizei(b.objectCount),
                                         sizeof(gpu::DrawCommand));
-        ++draws_;
-        endBucket(b.bucket);
+        ++draws;
+        endBucket(state, b.bucket);
     }
 }
 
-void IndirectRenderer::submitCpu() {
-    const auto& buckets = culler_.buckets();
-    if (source_ == CommandSource::CpuMdi) glBindBuffer(GL_DRAW_INDIRECT_BUFFER, cpu_.buffer());
+void IndirectRenderer::submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws) const {
+    const auto& buckets = scene_.buckets();
+    const CpuCommands& cpu = pv.cpu;
+    if (source_ == CommandSource::CpuMdi) state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, cpu.buffer());
     else
-        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, gpu::kInstanceListBinding, cpu_.buffer(),
-                          GLintptr(cpu_.sliceOffset()), GLsizeiptr(cpu_.sliceBytes()));
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, gpu::kInstanceListBinding, cpu.buffer(),
+                          GLintptr(cpu.sliceOffset()), GLsizeiptr(cpu.sliceBytes()));
     for (size_t k = 0; k < buckets.size(); ++k) {
-        const CpuCommands::BucketDraws& d = cpu_.bucket(k);
+        const CpuCommands::BucketDraws& d = cpu.bucket(k);
+        if (!mask.has(buckets[k].bucket)) continue;
         if (source_ == CommandSource::CpuMdi ? d.commandCount == 0 : d.draws.empty()) continue;
-        beginBucket(buckets[k].bucket);
+        beginBucket(state, buckets[k].bucket);
         if (source_ == CommandSource::CpuMdi) {
             glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
                                         reinterpret_cast<const void*>(uintptr_t(d.commandOffset)),
                                         GLsizei(d.commandCount), sizeof(gpu::DrawCommand));
-            ++draws_;
+            ++draws;
         } else {
             for (const CpuCommands::Draw& dr : d.draws) {
-                const gpu::MeshRecord& m = pool_.record(dr.mesh);
-                glUniform1ui(1, dr.listOffset);
+                const gpu::MeshRecord& m = scene_.pool().record(dr.mesh);
+                glUniform1ui(gpu::kLocListOffset, dr.listOffset);
                 glDrawElementsInstancedBaseVertex(GL_TRIANGLES, GLsizei(m.range.y), GL_UNSIGNED_INT,
                                                   reinterpret_cast<const void*>(uintptr_t(m.range.x) * 4),
                                                   GLsizei(dr.instances), GLint(m.range.z));
-                ++draws_;
+                ++draws;
             }
         }
-        endBucket(buckets[k].bucket);
+        endBucket(state, buckets[k].bucket);
     }
-    cpu_.finish();
+    pv.cpu.finish();
 }
 
-std::vector<Renderer::LateCounters> IndirectRenderer::collectLateCounters(bool wait) {
+std::vector<LateCounters> IndirectRenderer::collectLateCounters(ViewGpu& view, bool wait) {
     std::vector<LateCounters> out;
     if (source_ != CommandSource::Gpu) return out; // counted on the CPU, reported with the frame
-    for (const CullCounters& c : culler_.collect(wait))
-        out.push_back({c.frame, c.stats.visible, c.stats.triangles, c.stats.overflow});
+    for (const CullCounters& c : GpuCuller::collect(perView(view).gpu, wait))
+        out.push_back({c.frame, view.name(), c.stats.visible, c.stats.triangles, c.stats.overflow});
     return out;
 }
 
-IndirectRenderer::CommandDump IndirectRenderer::dumpCommands() const {
+IndirectRenderer::CommandDump IndirectRenderer::dumpCommands(ViewGpu& view) {
     CommandDump d;
+    const PerView& pv = perView(view);
     glFinish();
-    const auto& buckets = culler_.buckets();
+    const auto& buckets = scene_.buckets();
     std::vector<uint32_t> counts(gpu::kMaxBuckets, 0);
     if (path_ == DrawPath::Mdic)
-        glGetNamedBufferSubData(culler_.drawCountBuffer(), 0, GLsizeiptr(counts.size() * 4), counts.data());
+        glGetNamedBufferSubData(pv.gpu.drawCountBuffer(), 0, GLsizeiptr(counts.size() * 4), counts.data());
     for (size_t k = 0; k < buckets.size(); ++k) {
         const CullBucket& b = buckets[k];
         std::vector<gpu::DrawCommand> cmds(b.objectCount);
-        glGetNamedBufferSubData(culler_.commandBuffer(), GLintptr(b.firstSlot * sizeof(gpu::DrawCommand)),
+        glGetNamedBufferSubData(pv.gpu.commandBuffer(), GLintptr(b.firstSlot * sizeof(gpu::DrawCommand)),
                                 GLsizeiptr(cmds.size() * sizeof(gpu::DrawCommand)), cmds.data());
         uint32_t n = 0;
         if (path_ == DrawPath::Mdic) {

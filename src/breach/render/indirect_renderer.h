@@ -1,26 +1,24 @@
 // The GPU-driven renderer (the thesis's core): all meshes in one pool pulled by gl_VertexID, objects and
-// materials in storage buffers, compute culling that writes DrawElementsIndirectCommands, and one multi-draw
-// per pipeline bucket. The CPU's per-frame work does not grow with the object count (only changed objects are
-// uploaded; blended objects, if any, are ordered on the CPU: see draw order below).
+// materials in storage buffers (resources/gpu_scene.h), compute culling per view that writes
+// DrawElementsIndirectCommands into the view's own buffers, and one multi-draw per pipeline bucket. The CPU's
+// per-frame work does not grow with the object count (only changed objects are uploaded, once per frame
+// whatever the number of views; blended objects, if any, are ordered on the CPU per view: see draw order below).
 //
-// Capability ladder (DESIGN.md), each rung selectable with --path:
+// Capability ladder, each rung selectable with --path:
 //   mdic         compaction + glMultiDrawElementsIndirectCount (GL 4.6 or ARB_indirect_parameters)
 //   mdi          every slot a command, instanceCount 0 when culled, glMultiDrawElementsIndirect
 //   baseinstance mdi without ARB_shader_draw_parameters: object id through baseInstance as an instanced attribute
 // Draw order: buckets as the direct renderer (opaque, double-sided, masked, blended); inside a bucket object order,
-// which the stable compaction preserves. Blended objects are sorted back to front on the CPU each frame and their
-// slot order uploaded (O(blended) CPU work, none when the scene has no blending); the GPU keeps that order.
+// which the stable compaction preserves. Blended objects are sorted back to front on the CPU for each view and
+// that view's slot order uploaded (O(blended) CPU work, none when the scene has no blending).
 #pragma once
 
 #include "breach/gl/handles.h"
 #include "breach/gl/loader.h"
 #include "breach/render/cpu_commands.h"
-#include "breach/render/frame_setup.h"
 #include "breach/render/gpu_cull.h"
 #include "breach/render/renderer.h"
-#include "breach/resources/material_table.h"
-#include "breach/resources/mesh_pool.h"
-#include "breach/resources/object_buffer.h"
+#include "breach/resources/gpu_scene.h"
 
 namespace breach {
 
@@ -34,51 +32,39 @@ public:
         return source_ == CommandSource::Gpu ? "indirect" : source_ == CommandSource::CpuMdi ? "mdi-cpu" : "instanced";
     }
     bool init(const World& world, const RenderOptions& options, std::string& why) override;
-    void render(const World& world, const View& view, FrameCounters& counters, StageTimes& times) override;
-    std::vector<LateCounters> collectLateCounters(bool wait) override;
+    void updateScene(const World& world, const FrameContext& frame, FrameStats& stats) override;
+    void cull(const World& world, ViewGpu& view, FrameStats& stats) override;
+    void draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask buckets,
+              FrameStats& stats) override;
+    std::vector<LateCounters> collectLateCounters(ViewGpu& view, bool wait) override;
     std::string pathName() const override;
 
-    // For tests: the command buffer and per-bucket counts of the last frame (waits for the GPU).
+    // For tests: the command buffer and per-bucket counts of the view's last cull (waits for the GPU).
     struct CommandDump {
         std::vector<gpu::DrawCommand> commands; // per bucket, the commands the draw consumed
         std::vector<uint32_t> bucketDraws;      // draws per bucket (count buffer, or non-zero instances in MDI)
     };
-    CommandDump dumpCommands() const;
-    const MeshPool& meshPool() const { return pool_; }
-    const GpuCuller& culler() const { return culler_; }
-
-    // The object-translation origin follows the camera in steps: once the eye is this far from it, every record
-    // is rewritten relative to the eye. Float positions within this distance of the anchor resolve ~1e-5 units.
-    static constexpr double kRebaseDistance = 128.0;
+    CommandDump dumpCommands(ViewGpu& view);
+    const GpuScene& scene() const { return scene_; }
 
     // The rung Auto picks on this driver (from measurements in bench/RESULTS.md).
     static DrawPath defaultPath(const gl::ContextInfo& info);
 
 private:
-    void beginBucket(Bucket b) const;
-    void endBucket(Bucket b) const;
-    void submitGpu();
-    void submitCpu();
+    struct PerView; // this renderer's state in a ViewGpu
+    PerView& perView(ViewGpu& view);
+    void submitGpu(gl::StateScope& state, const PerView& pv, BucketMask mask, uint64_t& draws) const;
+    void submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws) const;
 
     CommandSource source_;
-    CpuCommands cpu_;
-    std::array<std::vector<uint32_t>, kBucketCount> bucketLists_;
-    uint64_t cpuVisible_ = 0, cpuTriangles_ = 0;
     RenderOptions options_;
     DrawPath path_ = DrawPath::Mdi;
-    MeshPool pool_;
-    MaterialTable materials_;
-    ObjectBuffer objects_;
+    GpuScene scene_;
     GpuCuller culler_;
-    FrameUniforms frameUniforms_;
     gl::Program program_;
     gl::VertexArray vao_;
     gl::Buffer objectIds_; // baseinstance rung: 0..N-1
     uint64_t poolGeneration_ = 0;
-    uint64_t frame_ = 0, draws_ = 0;
-    glm::dvec3 anchor_{0.0};
-    bool anchored_ = false;
-    std::vector<double> blendDistances_;
 };
 
 } // namespace breach

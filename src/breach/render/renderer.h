@@ -1,7 +1,17 @@
-// What every renderer offers: upload a scene once, then draw frames of a World from a View into the bound target.
+// What every renderer offers, as passes the caller sequences each frame:
+//   init(world)              once: upload what the scene needs (meshes, materials, textures)
+//   updateScene(world, frame) once per frame, before any view: what every view shares (changed object records)
+//   cull(view)               per view: which objects this view draws, into the view's own outputs
+//   draw(view, target)       per view: draws them into the caller's target (which buckets: a mask)
+// render/frame_loop.h runs this sequence for the CLI, the benchmark, the tests and the viewer. No pass leaves GL
+// state behind (gl/state_scope.h).
 #pragma once
 
-#include "breach/render/view.h"
+#include "breach/profile/frame_stats.h"
+#include "breach/render/pass_target.h"
+#include "breach/render/renderer_types.h"
+#include "breach/render/view_gpu.h"
+#include "breach/scene/buckets.h"
 #include "breach/scene/world.h"
 
 #include <cstdint>
@@ -10,66 +20,49 @@
 
 namespace breach {
 
-enum class CullMode { None, Frustum, Occlusion };
-enum class DrawPath { Auto, Mdic, Mdi, BaseInstance };
-
-// Debug views share the one shading path (glsl/shading.glsl): a scene is inspected with the shader that draws it.
-enum class DebugView : int { None = 0, Normals = 1, BaseColor = 2, Depth = 3, ObjectId = 4, Uv = 5 };
-bool parseDebugView(const std::string& name, DebugView& out);
-
-enum class VertexFormatChoice { Packed, Float32 };
-enum class TextureChoice { Auto, Arrays, Bindless };
-
-struct RenderOptions {
-    CullMode cull = CullMode::Frustum;
-    DrawPath path = DrawPath::Auto;
-    DebugView debug = DebugView::None;
-    VertexFormatChoice vertexFormat = VertexFormatChoice::Packed; // GPU-driven renderer's mesh pool layout
-    TextureChoice textures = TextureChoice::Auto;
-};
-
-// Counters of one frame, as the frame report carries them.
-struct FrameCounters {
-    uint64_t glCalls = 0;     // GL entry points called while rendering the frame (loader-counted)
-    uint64_t drawCalls = 0;   // glDraw* / glMultiDraw* calls issued
-    uint64_t objects = 0;     // objects in the scene
-    uint64_t visible = 0;     // objects that passed culling
-    uint64_t triangles = 0;   // triangles submitted (of visible objects)
-};
-
-// CPU milliseconds per stage (frame report names).
-struct StageTimes {
-    double package = 0, upload = 0, cull = 0, submit = 0, cpuTotal = 0;
-};
-
 class GpuTimer;
+
+// What the caller decided for this frame.
+struct FrameContext {
+    uint64_t frame = 0;        // the caller's frame number: GPU times and late counters are keyed by it
+    glm::dvec3 anchor{0.0};    // object-translation origin for the frame (the main view's, render/frame_loop.h)
+    GpuTimer* timer = nullptr; // GPU pass scopes go here; nullptr times nothing
+};
+
+// Counters the GPU produced for an earlier frame of one view (GPU-driven renderer), read back without stalling.
+struct LateCounters {
+    uint64_t frame = 0;
+    std::string view;
+    uint64_t visible = 0, triangles = 0, overflow = 0;
+};
 
 class Renderer {
 public:
     virtual ~Renderer() = default;
-    // Optional: GPU pass scopes ("upload", "cull", "draw") go to this timer; nullptr (default) times nothing.
-    void setGpuTimer(GpuTimer* timer) { gpuTimer_ = timer; }
     virtual const char* name() const = 0;
-    // Uploads everything the scene needs (meshes, materials, textures); false + why on failure.
+    // Uploads everything the scene needs; false + why on failure.
     virtual bool init(const World& world, const RenderOptions& options, std::string& why) = 0;
-    // Draws one frame into the bound framebuffer (cleared by the renderer).
-    virtual void render(const World& world, const View& view, FrameCounters& counters, StageTimes& times) = 0;
-
-    // Counters the GPU produces (visible, triangles), for frames rendered earlier: frame index (0-based count of
-    // render() calls) -> counters with only those fields meaningful. wait = block until all are in.
-    struct LateCounters {
-        uint64_t frame;
-        uint64_t visible, triangles, overflow;
-    };
-    virtual std::vector<LateCounters> collectLateCounters(bool wait) {
+    // Once per frame, before any view's passes. Adds its CPU time to stats.times.upload.
+    virtual void updateScene(const World& world, const FrameContext& frame, FrameStats& stats) = 0;
+    // Culls view for the frame of the last updateScene. Adds to stats.times (package, cull); CPU-culling
+    // renderers set stats.counters.visible/triangles here, the GPU-driven one reports them late.
+    virtual void cull(const World& world, ViewGpu& view, FrameStats& stats) = 0;
+    // Draws what the last cull of view kept, restricted to buckets, into target. Adds to stats.times.submit and
+    // stats.counters.drawCalls.
+    virtual void draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask buckets,
+                      FrameStats& stats) = 0;
+    // Counters of earlier frames of view that the GPU has finished (wait: all in flight).
+    virtual std::vector<LateCounters> collectLateCounters(ViewGpu& view, bool wait) {
+        (void)view;
         (void)wait;
         return {};
     }
     // The draw path in use after init (resolved from Auto), for reports.
     virtual std::string pathName() const { return "direct"; }
+    const FrameContext& frame() const { return frame_; }
 
 protected:
-    GpuTimer* gpuTimer_ = nullptr;
+    FrameContext frame_;
 };
 
 } // namespace breach

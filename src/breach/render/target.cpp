@@ -30,11 +30,6 @@ bool RenderTarget::create(uint32_t width, uint32_t height, std::string& why) {
     return true;
 }
 
-void RenderTarget::bind() const {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glViewport(0, 0, GLsizei(width_), GLsizei(height_));
-}
-
 Image RenderTarget::readColor() const {
     Image img;
     img.width = width_;
@@ -42,11 +37,18 @@ Image RenderTarget::readColor() const {
     img.rgba.resize(size_t(width_) * height_ * 4);
     std::vector<uint8_t> raw(img.rgba.size());
     // With GL_FRAMEBUFFER_SRGB on, some drivers decode sRGB on readback; the PNG wants the stored bytes.
+    GLboolean srgb = glIsEnabled(GL_FRAMEBUFFER_SRGB);
+    GLint pack = 4, readFbo = 0;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFbo);
     glDisable(GL_FRAMEBUFFER_SRGB);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glNamedFramebufferReadBuffer(fbo_.get(), GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
     glReadPixels(0, 0, GLsizei(width_), GLsizei(height_), GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(readFbo));
+    glPixelStorei(GL_PACK_ALIGNMENT, pack);
+    if (srgb) glEnable(GL_FRAMEBUFFER_SRGB);
     // GL rows are bottom to top.
     size_t row = size_t(width_) * 4;
     for (uint32_t y = 0; y < height_; ++y)

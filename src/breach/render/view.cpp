@@ -71,6 +71,16 @@ View makeView(const Camera& cam, uint32_t width, uint32_t height) {
     return v;
 }
 
+View resizeView(const View& view, uint32_t width, uint32_t height) {
+    View v = view;
+    v.width = std::max<uint32_t>(1, width);
+    v.height = std::max<uint32_t>(1, height);
+    v.projection = reversedZPerspective(v.yfov, double(v.width) / double(v.height), v.znear, v.zfar);
+    v.viewProj = glm::mat4(v.projection * v.rotation);
+    extractPlanes(v);
+    return v;
+}
+
 View makeAutoView(const Scene& scene, uint32_t width, uint32_t height, float yfov) {
     glm::dvec3 mn, mx;
     scene.worldBounds(mn, mx);

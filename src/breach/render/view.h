@@ -33,6 +33,9 @@ View makeView(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3&
               uint32_t height, float znear = 0.0f, float zfar = 0.0f);
 View makeView(const Camera& cam, uint32_t width, uint32_t height);
 
+// The same camera (eye, orientation, yfov, near and far) seen through a viewport of another size.
+View resizeView(const View& view, uint32_t width, uint32_t height);
+
 // "auto": frames the scene's world bounds from +Z, looking at their centre, with yfov (radians).
 View makeAutoView(const Scene& scene, uint32_t width, uint32_t height, float yfov);
 

@@ -4,7 +4,7 @@
 
 #include "breach/gl/handles.h"
 #include "breach/resources/range_allocator.h"
-#include "breach/resources/vertex_format.h"
+#include "breach/vertex/vertex_format.h"
 #include "breach/scene/scene.h"
 #include "shared/gpu_records.h"
 

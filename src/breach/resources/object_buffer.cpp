@@ -1,9 +1,11 @@
 // Object record upload through the persistent ring.
 #include "breach/resources/object_buffer.h"
 
+#include "breach/gl/diagnostics.h"
 #include "breach/gl/shader.h"
 #include "shared/constants.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -69,17 +71,26 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
             uint32_t i = changed[k];
             up[k].target = glm::uvec4(i, 0, 0, 0);
             up[k].record = makeObjectRecord(world.transform(i), anchor_, mesh_[i], material_[i]);
+            // A partial update only learns about the objects it rewrites: enough to warn, not to count them all.
+            if (up[k].record.ids.z & gpu::kObjectSkip) skipped_ = std::max(skipped_, 1u);
         }
+        GLint previous = 0; // the scene update is a pass too: it leaves the caller's program bound
+        glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
         glUseProgram(scatter_.get());
         glBindBufferRange(GL_SHADER_STORAGE_BUFFER, gpu::kUpdateBinding, ring_.buffer(), GLintptr(sliceOffset),
                           GLsizeiptr(n * sizeof(gpu::ObjectUpdate)));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kObjectBinding, objects_.get());
-        glUniform1ui(0, uint32_t(n));
+        glUniform1ui(gpu::kLocUpdateCount, uint32_t(n));
         glDispatchCompute(GLuint((n + gpu::kScatterGroupSize - 1) / gpu::kScatterGroupSize), 1, 1);
+        glUseProgram(GLuint(previous));
     }
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    ring_.end();
+    ring_.end(need);
     first_ = false;
+    if (skipped_ > 0 && !warned_) {
+        warn(std::to_string(skipped_) + " object(s) have non-finite transforms (NaN or Inf) and are not drawn");
+        warned_ = true;
+    }
     return uint32_t(n);
 }
 

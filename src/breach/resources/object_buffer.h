@@ -23,17 +23,20 @@ public:
     bool create(const World& world, std::vector<uint32_t> meshOfObject, std::vector<uint32_t> materialOfObject,
                 std::string& why);
     // Uploads what changed since the last call (everything on the first, or when the anchor moved). Returns the
-    // number of records written.
+    // number of records written. Objects with non-finite transforms are flagged kObjectSkip (never drawn); the
+    // first upload that finds any raises one warning for the scene.
     uint32_t upload(const World& world, const glm::dvec3& anchor);
     void bind() const;
     uint32_t skippedObjects() const { return skipped_; }
     GLuint buffer() const { return objects_.get(); }
+    // Bytes written to the upload ring so far: what the per-frame object update costs in CPU -> GPU traffic.
+    uint64_t bytesUploaded() const { return ring_.bytesWritten(); }
 
 private:
     gl::Buffer objects_;
     StreamRing ring_;
     gl::Program scatter_;
-    bool first_ = true;
+    bool first_ = true, warned_ = false;
     glm::dvec3 anchor_{0.0};
     uint32_t count_ = 0, skipped_ = 0;
     std::vector<uint32_t> mesh_, material_;

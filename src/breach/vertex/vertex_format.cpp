@@ -1,5 +1,5 @@
 // Vertex packing for the mesh pool: octahedral normals, half UVs, and the word layout vertex_fetch.glsl reads.
-#include "breach/resources/vertex_format.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <algorithm>
 #include <cmath>

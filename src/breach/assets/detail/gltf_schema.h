@@ -1,7 +1,7 @@
 // Private to the glTF importer: checks on the raw JSON that tinygltf 2.7 does not make (it skips or truncates wrong types).
 #pragma once
 
-#include "breach/assets/gltf_guard.h"
+#include "breach/assets/detail/gltf_guard.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 // Private to the glTF importer: validation of the parsed tinygltf::Model before anything is converted or trusted.
 #pragma once
 
-#include "breach/assets/gltf_guard.h"
+#include "breach/assets/detail/gltf_guard.h"
 
 namespace tinygltf {
 struct Accessor;

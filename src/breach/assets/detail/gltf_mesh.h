@@ -1,7 +1,7 @@
 // Private to the glTF importer: glTF primitives -> breach::Mesh, reading only accessors that validateModel accepted.
 #pragma once
 
-#include "breach/assets/gltf_guard.h"
+#include "breach/assets/detail/gltf_guard.h"
 #include "breach/scene/scene.h"
 
 #include <optional>

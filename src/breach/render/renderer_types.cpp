@@ -1,5 +1,5 @@
 // Names of debug views.
-#include "breach/render/renderer.h"
+#include "breach/render/renderer_types.h"
 
 namespace breach {
 

@@ -1,0 +1,29 @@
+// What one frame cost and did: CPU milliseconds per stage and the counters a frame report carries. Renderers add
+// into these (a frame with several views sums its passes); the frame loop fills the totals.
+#pragma once
+
+#include <cstdint>
+
+namespace breach {
+
+// Counters of one frame, as the frame report carries them.
+struct FrameCounters {
+    uint64_t glCalls = 0;     // GL entry points called while rendering the frame (loader-counted)
+    uint64_t drawCalls = 0;   // glDraw* / glMultiDraw* calls issued
+    uint64_t objects = 0;     // objects in the scene
+    uint64_t visible = 0;     // objects that passed culling (main view)
+    uint64_t triangles = 0;   // triangles submitted for the visible objects (main view)
+};
+
+// CPU milliseconds per stage (frame report names): package = per-view draw packages (CPU ordering of blended
+// objects), upload = the once-per-frame scene update, cull and submit summed over the frame's views.
+struct StageTimes {
+    double package = 0, upload = 0, cull = 0, submit = 0, cpuTotal = 0;
+};
+
+struct FrameStats {
+    FrameCounters counters;
+    StageTimes times;
+};
+
+} // namespace breach

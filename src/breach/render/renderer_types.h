@@ -1,0 +1,37 @@
+// Options and enums shared by renderers, views and the command line.
+#pragma once
+
+#include "shared/constants.h"
+
+#include <cstdint>
+#include <string>
+
+namespace breach {
+
+enum class CullMode { None, Frustum, Occlusion };
+enum class DrawPath { Auto, Mdic, Mdi, BaseInstance };
+
+// Debug views share the one shading path (glsl/shading.glsl): a scene is inspected with the shader that draws it.
+// A view's setting (render/view_gpu.h); the values are the shaders' (shared/constants.h).
+enum class DebugView : uint32_t {
+    None = gpu::kDebugNone,
+    Normals = gpu::kDebugNormals,
+    BaseColor = gpu::kDebugBaseColor,
+    Depth = gpu::kDebugDepth,
+    ObjectId = gpu::kDebugObjectId,
+    Uv = gpu::kDebugUv
+};
+bool parseDebugView(const std::string& name, DebugView& out);
+
+enum class VertexFormatChoice { Packed, Float32 };
+enum class TextureChoice { Auto, Arrays, Bindless };
+
+// What a renderer is created with (per scene); per-view settings live in ViewGpu.
+struct RenderOptions {
+    CullMode cull = CullMode::Frustum;
+    DrawPath path = DrawPath::Auto;
+    VertexFormatChoice vertexFormat = VertexFormatChoice::Packed; // GPU-driven renderer's mesh pool layout
+    TextureChoice textures = TextureChoice::Auto;
+};
+
+} // namespace breach
