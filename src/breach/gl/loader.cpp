@@ -3,12 +3,19 @@
 
 #include <atomic>
 #include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
 
 namespace breach::gl {
 namespace {
 std::atomic<uint64_t> g_calls{0};
 
-void countCall(const char*, GLADapiproc, int, ...) { g_calls.fetch_add(1, std::memory_order_relaxed); }
+std::atomic<bool> g_trace{false};
+
+void countCall(const char* name, GLADapiproc, int, ...) {
+    g_calls.fetch_add(1, std::memory_order_relaxed);
+    if (g_trace.load(std::memory_order_relaxed)) std::fprintf(stderr, "gl: %s\n", name);
+}
 // glad's default post hook calls glGetError after every call, a pipeline stall on real drivers; errors are
 // reported through KHR_debug instead (gl/debug.h).
 void noPostCall(void*, const char*, GLADapiproc, int, ...) {}
@@ -20,6 +27,9 @@ bool loadGL(GLADloadfunc getProc, std::string& why) {
         why = "could not load GL entry points";
         return false;
     }
+    // BREACH_GL_TRACE=1: every GL call's name on stderr, to see what a frame's gl_calls are made of.
+    const char* trace = std::getenv("BREACH_GL_TRACE");
+    g_trace = trace && std::string(trace) == "1";
     gladSetGLPreCallback(countCall);
     gladSetGLPostCallback(noPostCall);
     int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);

@@ -81,9 +81,9 @@ void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, uin
     glUniform1ui(gpu::kLocCullEnabled, cull ? 1u : 0u);
     glUniform1ui(gpu::kLocDirectWrite, directWrite_ ? 1u : 0u);
     glDispatchCompute(groups, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 
     if (!directWrite_) {
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         state.useProgram(scan_.get());
         glUniform1ui(gpu::kLocBucketCount, bucketCount);
         glDispatchCompute(1, 1, 1);

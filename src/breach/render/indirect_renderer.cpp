@@ -133,7 +133,7 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
     const bool cullOn = options_.cull != CullMode::None;
     if (source_ == CommandSource::Gpu) {
         GpuScope scope(frame_.timer, view.cullScope().c_str());
-        scene_.bind();
+        scene_.bindForCull();
         view.bindUniforms();
         culler_.dispatch(scene_, pv.gpu, cullOn, frame_.frame);
     } else {
@@ -158,7 +158,7 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
         gl::StateScope state;
         beginPass(state, target);
         setDrawState(state);
-        scene_.bind();
+        scene_.bindForDraw();
         view.bindUniforms();
         state.useProgram(program_.get());
         state.bindVertexArray(vao_.get());

@@ -18,18 +18,22 @@ void beginPass(gl::StateScope& s, const PassTarget& t) {
     s.bindDrawFramebuffer(t.framebuffer);
     s.enable(GL_FRAMEBUFFER_SRGB, t.srgbEncode);
     s.viewport(t.viewport.x, t.viewport.y, t.viewport.z, t.viewport.w);
-    GLbitfield clear = (t.color == LoadOp::Clear ? GL_COLOR_BUFFER_BIT : 0u) |
-                       (t.depth == LoadOp::Clear ? GL_DEPTH_BUFFER_BIT : 0u);
-    if (!clear) return;
-    // Clears ignore the viewport but obey the scissor: scissor to the rectangle so a view clears only its own.
-    s.enable(GL_SCISSOR_TEST, true);
-    s.scissor(t.viewport.x, t.viewport.y, t.viewport.z, t.viewport.w);
-    if (clear & GL_COLOR_BUFFER_BIT) s.clearColor(t.clearColor.r, t.clearColor.g, t.clearColor.b, t.clearColor.a);
-    if (clear & GL_DEPTH_BUFFER_BIT) {
-        s.clearDepth(0.0); // reversed Z: 0 is the far plane
-        s.depthMask(true);
+    // Clears ignore the viewport but obey the scissor: a rectangle is cleared through a scissor of its own, a
+    // whole framebuffer with the scissor off (a caller's scissor must not clip it). The draws that follow run
+    // unscissored either way.
+    if (t.coversFramebuffer()) {
+        s.enable(GL_SCISSOR_TEST, false);
+    } else {
+        s.enable(GL_SCISSOR_TEST, true);
+        s.scissor(t.viewport.x, t.viewport.y, t.viewport.z, t.viewport.w);
     }
-    glClear(clear);
+    // glClearNamedFramebuffer takes the values as arguments: no clear-colour state to save and restore.
+    if (t.depth == LoadOp::Clear) {
+        const GLfloat far = 0.0f; // reversed Z: 0 is the far plane
+        s.depthMask(true);
+        glClearNamedFramebufferfv(t.framebuffer, GL_DEPTH, 0, &far);
+    }
+    if (t.color == LoadOp::Clear) glClearNamedFramebufferfv(t.framebuffer, GL_COLOR, 0, &t.clearColor.r);
     s.enable(GL_SCISSOR_TEST, false);
 }
 

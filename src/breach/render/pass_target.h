@@ -22,12 +22,19 @@ struct PassTarget {
     // Linear shading is encoded to sRGB on write (GL_FRAMEBUFFER_SRGB). Takes effect where the colour buffer is
     // sRGB (RenderTarget's is; a window's default framebuffer is when it was created sRGB-capable).
     bool srgbEncode = true;
+    // The framebuffer's size where known (whole() sets it; 0 x 0 = unknown): a viewport that covers it all is
+    // cleared without a scissor rectangle.
+    glm::ivec2 framebufferSize{0, 0};
 
     static PassTarget whole(GLuint framebuffer, uint32_t width, uint32_t height) {
         PassTarget t;
         t.framebuffer = framebuffer;
         t.viewport = glm::ivec4(0, 0, int(width), int(height));
+        t.framebufferSize = glm::ivec2(int(width), int(height));
         return t;
+    }
+    bool coversFramebuffer() const {
+        return viewport == glm::ivec4(0, 0, framebufferSize.x, framebufferSize.y) && framebufferSize.x > 0;
     }
 };
 

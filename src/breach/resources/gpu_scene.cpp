@@ -79,12 +79,17 @@ void GpuScene::update(const World& world, uint64_t frame, const glm::dvec3& anch
     objects_.upload(world, anchor);
 }
 
-void GpuScene::bind() const {
+void GpuScene::bindForCull() const {
     objects_.bind();
-    pool_.bind();
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMeshBinding, pool_.meshTable());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kBucketBinding, bucketTable_.get());
+}
+
+void GpuScene::bindForDraw() const {
+    objects_.bind();
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, pool_.vertexBuffer());
     materials_.bind();
     frameUniforms_.bind(gpu::kFrameBinding);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kBucketBinding, bucketTable_.get());
 }
 
 const CullBucket* GpuScene::findBucket(Bucket b) const {

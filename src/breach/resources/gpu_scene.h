@@ -46,8 +46,10 @@ public:
     // the object-translation origin the caller chose for this frame from its main view).
     void update(const World& world, uint64_t frame, const glm::dvec3& anchor);
 
-    // Binds what every pass reads: vertex pool + mesh table, objects, materials + textures, frame UBO, buckets.
-    void bind() const;
+    // Binds what the cull passes read (objects, mesh table, bucket table) or what the draw pass reads (objects,
+    // vertex pool, materials + textures, frame UBO).
+    void bindForCull() const;
+    void bindForDraw() const;
 
     uint64_t frame() const { return frame_; }
     const glm::dvec3& anchor() const { return anchor_; }
