@@ -1,4 +1,4 @@
-// Argument parsing; every bad value is one line "error: <what>: <why>" and exit code 2 (DESIGN.md's contract).
+// Argument parsing; every bad value is one line "error: <what>: <why>" and exit code 2 (the CLI contract in README.md).
 #include "args.h"
 
 #include "sweep.h"

@@ -1,5 +1,5 @@
 // Guards around tinygltf 2.7: GLB chunk bounds, JSON nesting, confined file access and budgeted image decoding.
-// Each measured failure mode of tinygltf (../shared/ROBUSTNESS.md) is stopped here before the library sees the input.
+// Each measured failure mode of tinygltf 2.7 (tests/corpus/README.md) is stopped here before the library sees the input.
 #include "breach/assets/detail/gltf_guard.h"
 
 #include <tiny_gltf.h>

@@ -1,4 +1,5 @@
-// glTF 2.0 import (.gltf, .glb, embedded) through tinygltf, guarded and validated as ../shared/ROBUSTNESS.md lays out.
+// glTF 2.0 import (.gltf, .glb, embedded) through tinygltf, guarded before parsing and validated after
+// (assets/detail/gltf_guard.h, gltf_validate.h); tests/corpus/README.md lists every rule with its crafted file.
 // Untrusted input never reaches an assert: every failure is a message, "<file>: <object path>: <why>".
 #pragma once
 

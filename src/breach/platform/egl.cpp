@@ -1,5 +1,5 @@
 // EGL headless context: device platform first (first device that initialises), then Mesa's surfaceless
-// platform, then the default display (the path that worked on the NVIDIA server, ../shared/GPU.md).
+// platform, then the default display (the path that worked on the NVIDIA H100 server: bench/RESULTS.md).
 // The context is surfaceless (EGL_KHR_surfaceless_context); rendering goes to an FBO.
 #include "breach/platform/context.h"
 

@@ -98,7 +98,7 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
 
 void MaterialTable::bind() const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMaterialBinding, table_.get());
-    for (size_t i = 0; i < arrays_.size(); ++i) glBindTextureUnit(GLuint(i), arrays_[i].get());
+    for (size_t i = 0; i < arrays_.size(); ++i) glBindTextureUnit(GLuint(gpu::kBaseColorUnit) + GLuint(i), arrays_[i].get());
 }
 
 std::vector<std::pair<std::string, std::string>> MaterialTable::shaderDefines() const {
