@@ -18,9 +18,11 @@ target_compile_definitions(breach-bench PRIVATE BREACH_HAVE_COMMIT_HEADER=1)
 
 if(BREACH_TESTS)
   enable_testing() # the top level enables testing after add_subdirectory(bench): do it here too
-  # Quick sweep at a tiny size: the CSV exists and carries every column.
+  # Quick sweep at a tiny size: the columns, no error rows, GL calls flat in the object count, image error within
+  # the stated bounds (bench/check_quick.py).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME bench.quick
-    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:breach-bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/quick-test
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.cmake)
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.py $<TARGET_FILE:breach-bench>
+            ${CMAKE_CURRENT_BINARY_DIR}/quick-test)
   set_tests_properties(bench.quick PROPERTIES TIMEOUT 120 LABELS bench)
 endif()

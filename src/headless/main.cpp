@@ -36,6 +36,8 @@ struct Options {
     RenderOptions render;
     DebugView debug = DebugView::None;
     bool animate = false, quiet = false;
+    // Options given on the command line (not defaults): a renderer that cannot honour one is an error.
+    bool pathGiven = false, vertexFormatGiven = false, texturesGiven = false;
 };
 
 int fail(int code, const std::string& what, const std::string& why) {
@@ -92,6 +94,7 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--path") {
             if (!parseDrawPath(v, o.render.path))
                 return fail(2, a, "expected auto, mdic, mdi or baseinstance, got '" + v + "'");
+            o.pathGiven = true;
         } else if (a == "--debug") {
             if (!parseDebugView(v, o.debug))
                 return fail(2, a, "expected none, normals, basecolor, depth, objectid or uv, got '" + v + "'");
@@ -99,11 +102,13 @@ int parseArgs(int argc, char** argv, Options& o) {
             if (v == "packed") o.render.vertexFormat = VertexFormatChoice::Packed;
             else if (v == "float32") o.render.vertexFormat = VertexFormatChoice::Float32;
             else return fail(2, a, "expected packed or float32, got '" + v + "'");
+            o.vertexFormatGiven = true;
         } else if (a == "--textures") {
             if (v == "auto") o.render.textures = TextureChoice::Auto;
             else if (v == "arrays") o.render.textures = TextureChoice::Arrays;
             else if (v == "bindless") o.render.textures = TextureChoice::Bindless;
             else return fail(2, a, "expected auto, arrays or bindless, got '" + v + "'");
+            o.texturesGiven = true;
         } else if (a == "--out") {
             o.out = v;
         } else if (a == "--report") {
@@ -115,6 +120,22 @@ int parseArgs(int argc, char** argv, Options& o) {
     if (o.scene.empty()) {
         return fail(2, "arguments", "--scene is required");
     }
+    // Options the chosen renderer would silently ignore are refused instead.
+    if (o.renderer == "direct") {
+        if (o.pathGiven) return fail(2, "--path", "the direct renderer issues one glDrawElements per object; --path "
+                                                   "selects the GPU-driven renderer's multi-draw rung");
+        if (o.vertexFormatGiven)
+            return fail(2, "--vertex-format", "the direct renderer keeps float32 vertices per mesh; --vertex-format "
+                                              "selects the GPU-driven renderers' mesh pool layout");
+        if (o.texturesGiven)
+            return fail(2, "--textures", "the direct renderer binds one texture per draw; --textures selects the "
+                                         "GPU-driven renderers' texture path");
+    }
+    if (o.renderer == "mdi-cpu" && o.render.path == DrawPath::Mdic)
+        return fail(2, "--path", "mdi-cpu writes its commands on the CPU and knows their count: it draws with mdi or "
+                                 "baseinstance, not mdic");
+    if (o.renderer == "instanced" && o.pathGiven && o.render.path != DrawPath::Auto)
+        return fail(2, "--path", "instanced issues one instanced draw per mesh: it has no multi-draw rung to choose");
     if (o.render.cull == CullMode::Occlusion)
         return fail(2, "--cull", "occlusion culling is not part of this build yet (frustum and none are)");
     return 0;

@@ -1,4 +1,5 @@
-// breach-compare A.png B.png [--diff D.png] [--max-rmse X] [--min-psnr Y]: image metrics for goldens and benchmarks.
+// breach-compare A.png B.png [--diff D.png] [--max-rmse X] [--min-psnr Y] [--pixel-bound T:N]: image metrics for
+// goldens and benchmarks; --pixel-bound fails when more than N pixels differ by more than T (largest channel).
 // Exit: 0 within thresholds, 1 over a threshold, 2 on bad input or arguments.
 #include "breach/image/image.h"
 
@@ -9,7 +10,7 @@
 
 namespace {
 int usage(const std::string& why) {
-    std::fprintf(stderr, "error: arguments: %s\nusage: breach-compare A.png B.png [--diff D.png] [--max-rmse X] [--min-psnr Y]\n",
+    std::fprintf(stderr, "error: arguments: %s\nusage: breach-compare A.png B.png [--diff D.png] [--max-rmse X] [--min-psnr Y] [--pixel-bound T:N]\n",
                  why.c_str());
     return 2;
 }
@@ -23,6 +24,8 @@ bool parseNumber(const char* s, double& out) {
 int main(int argc, char** argv) {
     std::string a, b, diffPath;
     double maxRmse = -1.0, minPsnr = -1.0;
+    bool hasBound = false;
+    breach::PixelBound bound;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -39,6 +42,11 @@ int main(int argc, char** argv) {
             double x = 0;
             if (!v || !parseNumber(v, x) || x < 0) return usage(arg + " needs a non-negative number");
             (arg == "--max-rmse" ? maxRmse : minPsnr) = x;
+        } else if (arg == "--pixel-bound") {
+            const char* v = value("--pixel-bound");
+            if (!v || !breach::parsePixelBound(v, bound))
+                return usage("--pixel-bound needs T:N (at most N pixels may differ by more than T, T in 0..255)");
+            hasBound = true;
         } else if (!arg.empty() && arg[0] == '-') {
             return usage("unknown option " + arg);
         } else if (a.empty()) {
@@ -65,9 +73,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s\n", why.c_str());
         return 2;
     }
-    std::printf("rmse=%.6f psnr=%s max_diff=%d differing_pixels=%llu\n", d.rmse,
+    std::printf("rmse=%.6f psnr=%s max_diff=%d differing_pixels=%llu", d.rmse,
                 std::isinf(d.psnr) ? "inf" : std::to_string(d.psnr).c_str(), d.maxDiff,
                 static_cast<unsigned long long>(d.differingPixels));
-    bool over = (maxRmse >= 0 && d.rmse > maxRmse) || (minPsnr >= 0 && d.psnr < minPsnr);
+    if (hasBound)
+        std::printf(" pixels_over_%d=%llu", bound.threshold, static_cast<unsigned long long>(d.pixelsOver(bound.threshold)));
+    std::printf("\n");
+    bool over = (maxRmse >= 0 && d.rmse > maxRmse) || (minPsnr >= 0 && d.psnr < minPsnr) || (hasBound && !bound.holds(d));
     return over ? 1 : 0;
 }

@@ -105,6 +105,13 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
         {"--scene synthetic:objects=1", "error: synthetic:objects=1: objects=N and meshes=M are required"},
         {"--scene /nonexistent/x.gltf", "error: /nonexistent/x.gltf: "},
         {"--scene scene.obj", "error: scene.obj: scene: unknown scene type"},
+        // Options the chosen renderer cannot honour are refused, never ignored.
+        {"--scene synthetic:objects=1,meshes=1 --renderer direct --path mdic", "error: --path: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --path mdi", "error: --path: the direct renderer"}, // direct is the default
+        {"--scene synthetic:objects=1,meshes=1 --vertex-format float32", "error: --vertex-format: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --textures arrays", "error: --textures: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer mdi-cpu --path mdic", "error: --path: mdi-cpu writes"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer instanced --path mdi", "error: --path: instanced issues"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.args);
@@ -166,6 +173,17 @@ TEST_F(Cli, CompareReportsMetricsAndThresholds) {
     CliRun missing = run(compare() + " " + a + " /nonexistent.png");
     EXPECT_EQ(missing.code, 2);
     EXPECT_EQ(missing.err, "error: /nonexistent.png: not a readable image\n");
+    // Per-pixel bound: at most N pixels may differ by more than T. One pixel by 10: 9:0 fails, 10:0 and 9:1 hold.
+    CliRun bound = run(compare() + " " + a + " " + b + " --pixel-bound 9:0");
+    EXPECT_EQ(bound.code, 1) << bound.out;
+    EXPECT_NE(bound.out.find("pixels_over_9=1"), std::string::npos) << bound.out;
+    EXPECT_EQ(run(compare() + " " + a + " " + b + " --pixel-bound 10:0").code, 0);
+    EXPECT_EQ(run(compare() + " " + a + " " + b + " --pixel-bound 9:1").code, 0);
+    for (const char* bad : {"9", ":1", "9:", "256:0", "-1:0", "x:1", "1:y"}) {
+        CliRun r = run(compare() + " " + a + " " + b + " --pixel-bound " + bad);
+        EXPECT_EQ(r.code, 2) << bad;
+        EXPECT_EQ(lineCount(r.err), 2u) << r.err; // the error line and the usage line
+    }
 }
 
 TEST_F(Cli, UnusableBackendExitsThree) {
@@ -174,4 +192,42 @@ TEST_F(Cli, UnusableBackendExitsThree) {
                 " --backend egl --scene synthetic:objects=1,meshes=1");
     EXPECT_EQ(r.code, 3) << r.err;
     EXPECT_EQ(r.err.rfind("error: backend egl: ", 0), 0u) << r.err;
+}
+
+TEST_F(Cli, LightsThatAreNotShadedAreWarned) {
+    CliRun r = run(headless() + " --scene synthetic:objects=10,meshes=2,lights=3 --renderer indirect --quiet");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: synthetic:objects=10,meshes=2,lights=3: lights: 3 point/spot light(s) are not "
+                         "shaded by this build"),
+              std::string::npos)
+        << r.err;
+    CliRun none = run(headless() + " --scene synthetic:objects=10,meshes=2 --quiet");
+    EXPECT_EQ(none.err.find("lights:"), std::string::npos) << none.err;
+}
+
+TEST_F(Cli, OsmesaAndEglDrawTheSamePixels) {
+    // Both are Mesa's llvmpipe here, so the same frame must come out bit for bit, whatever the backend.
+    if (testBackend() != platform::Backend::OSMesa) GTEST_SKIP() << "runs both backends itself (in the .osmesa instance)";
+    const std::string exe = BREACH_HEADLESS_EXE;
+    int compared = 0;
+    for (const TestScene& c : goldenScenes()) {
+        std::string scene = c.locate(c.path);
+        if (scene.empty()) continue; // reported by the golden tests, which skip saying so
+        for (const char* renderer : {"direct", "indirect"}) {
+            SCOPED_TRACE(std::string(c.name) + " " + renderer);
+            std::string a = tempDir() + "/osmesa.png", b = tempDir() + "/egl.png";
+            std::string common = " --scene '" + scene + "' --camera '" + c.camera + "' --size 320x240 --renderer " +
+                                 renderer + " --quiet --out ";
+            CliRun ra = run(exe + " --backend osmesa" + common + a), rb = run(exe + " --backend egl" + common + b);
+            ASSERT_EQ(ra.code, 0) << ra.err;
+            ASSERT_EQ(rb.code, 0) << rb.err;
+            Image ia, ib;
+            std::string why;
+            ASSERT_TRUE(readPng(a, ia, why) && readPng(b, ib, why)) << why;
+            EXPECT_EQ(ia.rgba, ib.rgba) << "OSMesa and EGL frames differ";
+            ++compared;
+        }
+    }
+    std::printf("OSMesa == EGL: %d frames compared bit for bit\n", compared);
+    EXPECT_GE(compared, 2); // synthetic and assimp scenes are always there
 }

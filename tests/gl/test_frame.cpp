@@ -112,6 +112,7 @@ ViewsRun renderViews(const Scene& scene, const std::string& rendererName, const 
 }
 
 class Frame : public GlTest, public ::testing::WithParamInterface<const char*> {};
+class GpuDrivenFrame : public GlTest, public ::testing::WithParamInterface<const char*> {}; // renderers on a GpuScene
 class FrameState : public GlTest {};
 
 } // namespace
@@ -138,9 +139,8 @@ TEST_P(Frame, TwoViewsInOneFrameEachEqualItselfAlone) {
     }
 }
 
-TEST_P(Frame, ObjectRecordsAreUploadedOncePerFrameWhateverTheViews) {
+TEST_P(GpuDrivenFrame, ObjectRecordsAreUploadedOncePerFrameWhateverTheViews) {
     const std::string renderer = GetParam();
-    if (renderer == "direct") GTEST_SKIP() << "the direct renderer keeps no object records on the GPU";
     Scene s = bucketScene(1500);
     View a = mainCamera(s, 160, 120), b = sideCamera(s, 160, 120);
     const uint64_t all = uint64_t(s.objects.size()) * sizeof(gpu::ObjectRecord);
@@ -238,13 +238,19 @@ TEST_P(Frame, ViewDrawnIntoARectangleOfAnotherTarget) {
 
 }
 
+namespace {
+std::string rendererParamName(const ::testing::TestParamInfo<const char*>& i) {
+    std::string n = i.param;
+    for (char& c : n)
+        if (c == '-') c = '_';
+    return n;
+}
+} // namespace
 INSTANTIATE_TEST_SUITE_P(Renderers, Frame, ::testing::Values("direct", "indirect", "mdi-cpu", "instanced"),
-                         [](const ::testing::TestParamInfo<const char*>& i) {
-                             std::string n = i.param;
-                             for (char& c : n)
-                                 if (c == '-') c = '_';
-                             return n;
-                         });
+                         rendererParamName);
+// The direct renderer keeps no object records on the GPU: nothing to count there.
+INSTANTIATE_TEST_SUITE_P(Renderers, GpuDrivenFrame, ::testing::Values("indirect", "mdi-cpu", "instanced"),
+                         rendererParamName);
 
 namespace {
 // Every piece of GL state gl::StateScope promises to restore, plus the bindings readColor() touches.

@@ -8,6 +8,19 @@
 namespace breach {
 
 namespace {
+// Shading uses the first directional light only (Forward+ light culling is to come): say so where a scene has
+// lights that change nothing in the image, rather than drop them silently.
+void warnUnshadedLights(const Scene& s, const std::string& spec, ImportResult& r) {
+    size_t directional = 0, other = 0;
+    for (const Light& l : s.lights) (l.type == LightType::Directional ? directional : other) += 1;
+    if (other)
+        r.warnings.push_back(spec + ": lights: " + std::to_string(other) +
+                             " point/spot light(s) are not shaded by this build (only the first directional light is)");
+    if (directional > 1)
+        r.warnings.push_back(spec + ": lights: " + std::to_string(directional - 1) +
+                             " directional light(s) after the first are not shaded by this build");
+}
+
 bool endsWith(const std::string& s, const std::string& suffix) {
     if (s.size() < suffix.size()) return false;
     return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
@@ -28,9 +41,14 @@ ImportResult loadScene(const std::string& spec, Scene& out) {
         }
         out = makeSyntheticScene(p);
         r.ok = true;
+        warnUnshadedLights(out, spec, r);
         return r;
     }
-    if (endsWith(spec, ".gltf") || endsWith(spec, ".glb")) return importGltf(spec, out);
+    if (endsWith(spec, ".gltf") || endsWith(spec, ".glb")) {
+        r = importGltf(spec, out);
+        if (r.ok) warnUnshadedLights(out, spec, r);
+        return r;
+    }
     if (endsWith(spec, ".breach")) {
         r.error = spec + ": package: the .breach package format comes with offline conditioning and is not "
                          "readable by this build";

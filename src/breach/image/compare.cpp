@@ -8,6 +8,26 @@
 
 namespace breach {
 
+uint64_t ImageDiff::pixelsOver(int threshold) const {
+    uint64_t n = 0;
+    for (int d = std::max(0, threshold + 1); d < 256; ++d) n += histogram[size_t(d)];
+    return n;
+}
+
+bool parsePixelBound(const std::string& s, PixelBound& out) {
+    size_t colon = s.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 >= s.size()) return false;
+    std::string t = s.substr(0, colon), n = s.substr(colon + 1);
+    if (t.find_first_not_of("0123456789") != std::string::npos || n.find_first_not_of("0123456789") != std::string::npos ||
+        t.size() > 3 || n.size() > 12)
+        return false;
+    int threshold = std::atoi(t.c_str());
+    if (threshold > 255) return false;
+    out.threshold = threshold;
+    out.maxPixels = std::strtoull(n.c_str(), nullptr, 10);
+    return true;
+}
+
 bool compareImages(const Image& a, const Image& b, ImageDiff& out, Image* diff, std::string& why) {
     if (a.width != b.width || a.height != b.height) {
         why = "size differs: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
@@ -20,6 +40,7 @@ bool compareImages(const Image& a, const Image& b, ImageDiff& out, Image* diff, 
         diff->height = a.height;
         diff->rgba.assign(pixels * 4, 255);
     }
+    out.histogram.fill(0);
     double sum = 0.0;
     int maxDiff = 0;
     uint64_t differing = 0;
@@ -32,6 +53,7 @@ bool compareImages(const Image& a, const Image& b, ImageDiff& out, Image* diff, 
         }
         maxDiff = std::max(maxDiff, pd);
         if (pd) ++differing;
+        ++out.histogram[size_t(pd)];
         if (diff) {
             uint8_t grey = uint8_t((a.rgba[i * 4] + a.rgba[i * 4 + 1] + a.rgba[i * 4 + 2]) / 12);
             uint8_t* o = &diff->rgba[i * 4];

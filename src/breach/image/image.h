@@ -1,6 +1,7 @@
 // RGBA8 images, PNG I/O and comparison (the metrics breach-compare and the golden tests report).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,7 +22,22 @@ struct ImageDiff {
     double psnr = 0.0;       // dB; infinity for identical images
     int maxDiff = 0;         // largest per-channel difference
     uint64_t differingPixels = 0;
+    // histogram[d]: pixels whose largest channel difference is d.
+    std::array<uint64_t, 256> histogram{};
+    // Pixels whose largest channel difference exceeds threshold.
+    uint64_t pixelsOver(int threshold) const;
 };
+
+// A per-pixel bound: at most maxPixels pixels may differ by more than threshold (largest channel difference,
+// 0..255). Unlike RMSE it does not average a small wrong object away: a missing 3-pixel object breaks
+// {threshold, 2}.
+struct PixelBound {
+    int threshold = 0;
+    uint64_t maxPixels = 0;
+    bool holds(const ImageDiff& d) const { return d.pixelsOver(threshold) <= maxPixels; }
+};
+// "T:N" (e.g. "2:0"); false on anything else.
+bool parsePixelBound(const std::string& s, PixelBound& out);
 
 // Compares RGB (alpha is ignored: frames are opaque). Sizes must match (false + why otherwise).
 // diff, when non-null, receives a visualisation: grey of a, red where channels differ, brighter = larger.

@@ -32,6 +32,7 @@ void CpuCommands::build(const World& world, const View& view, const GpuScene& sc
         touchedMeshes_.clear();
         for (uint32_t i : order[size_t(cb.bucket)]) {
             const Object& o = s.objects[i];
+            if (!world.drawable(i)) continue; // NaN/Inf transform: nowhere to draw it (warned by the object upload)
             if (cull && !objectInFrustum(view, s.meshes[o.mesh], world.transform(i))) continue;
             const gpu::MeshRecord& m = pool.record(meshOf[i]);
             if (m.range.y == 0) continue;

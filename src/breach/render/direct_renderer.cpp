@@ -2,6 +2,7 @@
 // draw per visible object.
 #include "breach/render/direct_renderer.h"
 
+#include "breach/gl/diagnostics.h"
 #include "breach/gl/loader.h"
 #include "breach/gl/shader.h"
 #include "breach/profile/cpu_timer.h"
@@ -34,6 +35,13 @@ glm::mat3 normalMatrix(const glm::dmat4& world) {
 bool DirectRenderer::init(const World& world, const RenderOptions& options, std::string& why) {
     const Scene& scene = world.scene();
     options_ = options;
+    // Options for the GPU-driven renderer's pool and draw rungs mean nothing here: refuse them, do not ignore them.
+    if (options.path != DrawPath::Auto || options.vertexFormat != VertexFormatChoice::Packed ||
+        options.textures != TextureChoice::Auto) {
+        why = "the direct renderer takes no --path, --vertex-format or --textures (they select the GPU-driven "
+              "renderers' rung, pool layout and texture path)";
+        return false;
+    }
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, {}, why);
     if (!program_) return false;
     frameUniforms_.create();
@@ -94,6 +102,10 @@ void DirectRenderer::updateScene(const World& world, const FrameContext& frame, 
     }
     stats.times.upload += t.ms();
     stats.counters.objects = world.objectCount();
+    if (world.undrawableCount() > 0 && !warnedUndrawable_) {
+        warn(undrawableWarning(world.undrawableCount()));
+        warnedUndrawable_ = true;
+    }
 }
 
 void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) {
@@ -108,6 +120,7 @@ void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) 
         const bool blend = Bucket(b) == Bucket::Blend;
         for (uint32_t i : buckets_[b]) {
             const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
+            if (!world.drawable(i)) continue; // NaN/Inf transform: nowhere to draw it (warned in updateScene)
             if (options_.cull != CullMode::None && !objectInFrustum(view.view(), mesh, world.transform(i))) continue;
             out.push_back(i);
             if (blend) pv.distances.push_back(blendDistance(mesh, world.transform(i), view.view()));

@@ -39,6 +39,7 @@ private:
     std::vector<gl::Texture> textures_;
     std::array<std::vector<uint32_t>, kBucketCount> buckets_;
     std::vector<glm::mat3> normalMatrices_;
+    bool warnedUndrawable_ = false;
 };
 
 } // namespace breach

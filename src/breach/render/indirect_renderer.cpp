@@ -41,9 +41,17 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     bool gl46 = info.major > 4 || (info.major == 4 && info.minor >= 6);
     bool hasCount = gl46 || info.has("GL_ARB_indirect_parameters");
     bool hasDrawParams = gl46 || info.has("GL_ARB_shader_draw_parameters");
+    // The CPU variants cannot honour every rung: asking for one they lack is an error, not a silent substitute.
+    if (source_ == CommandSource::CpuInstanced && options.path != DrawPath::Auto) {
+        why = "the instanced renderer has no multi-draw rung (--path must be auto)";
+        return false;
+    }
+    if (source_ == CommandSource::CpuMdi && options.path == DrawPath::Mdic) {
+        why = "mdi-cpu knows its draw count on the CPU: --path mdic is not one of its rungs (mdi, baseinstance)";
+        return false;
+    }
     path_ = options.path == DrawPath::Auto ? defaultPath(info) : options.path;
     if (source_ == CommandSource::CpuInstanced) path_ = DrawPath::Mdi; // plain instanced draws; no count, no draw id
-    if (source_ == CommandSource::CpuMdi && path_ == DrawPath::Mdic) path_ = DrawPath::Mdi; // the CPU knows the count
     if (path_ == DrawPath::Mdic && !hasCount) {
         why = "--path mdic needs GL 4.6 or GL_ARB_indirect_parameters";
         return false;

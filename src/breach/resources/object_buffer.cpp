@@ -33,6 +33,11 @@ gpu::ObjectRecord makeObjectRecord(const glm::dmat4& world, const glm::dvec3& an
     return r;
 }
 
+std::string undrawableWarning(size_t objects) {
+    return std::to_string(objects) + " object(s) have non-finite transforms (NaN, Inf or beyond float range) and are "
+                                     "not drawn";
+}
+
 bool ObjectBuffer::create(const World& world, std::vector<uint32_t> meshOfObject,
                           std::vector<uint32_t> materialOfObject, std::string& why) {
     count_ = uint32_t(world.objectCount());
@@ -88,7 +93,7 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
     ring_.end(need);
     first_ = false;
     if (skipped_ > 0 && !warned_) {
-        warn(std::to_string(skipped_) + " object(s) have non-finite transforms (NaN or Inf) and are not drawn");
+        warn(undrawableWarning(std::max<size_t>(skipped_, world.undrawableCount())));
         warned_ = true;
     }
     return uint32_t(n);

@@ -17,6 +17,9 @@ namespace breach {
 gpu::ObjectRecord makeObjectRecord(const glm::dmat4& world, const glm::dvec3& anchor, uint32_t mesh,
                                    uint32_t material);
 
+// The one warning a renderer gives for a scene with objects it cannot draw.
+std::string undrawableWarning(size_t objects);
+
 class ObjectBuffer {
 public:
     // meshOfObject/materialOfObject: GPU ids per scene object.

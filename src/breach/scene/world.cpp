@@ -3,6 +3,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cfloat>
+#include <cmath>
 #include <numeric>
 
 namespace breach {
@@ -10,6 +12,8 @@ namespace breach {
 World::World(const Scene& scene) : scene_(&scene) {
     transforms_.reserve(scene.objects.size());
     for (const Object& o : scene.objects) transforms_.push_back(o.world);
+    finite_.assign(transforms_.size(), 1);
+    for (size_t i = 0; i < transforms_.size(); ++i) updateFinite(i);
     changed_.resize(transforms_.size());
     std::iota(changed_.begin(), changed_.end(), 0u);
 }
@@ -29,13 +33,24 @@ void World::animate(double t) {
         glm::dmat4 r = glm::translate(glm::dmat4(1.0), c) * glm::rotate(glm::dmat4(1.0), angle, axis) *
                        glm::translate(glm::dmat4(1.0), -c);
         transforms_[i] = r * o.world;
+        updateFinite(i);
         changed_[i] = uint32_t(i);
     }
     allChanged_ = true;
 }
 
+void World::updateFinite(size_t object) {
+    bool ok = true;
+    const glm::dmat4& m = transforms_[object];
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) ok = ok && std::isfinite(m[c][r]) && std::abs(m[c][r]) <= double(FLT_MAX);
+    if (bool(finite_[object]) != ok) undrawable_ += ok ? size_t(-1) : 1;
+    finite_[object] = ok ? 1 : 0;
+}
+
 void World::setTransform(size_t object, const glm::dmat4& world) {
     transforms_[object] = world;
+    updateFinite(object);
     if (!allChanged_) changed_.push_back(uint32_t(object));
 }
 

@@ -22,6 +22,11 @@ public:
     // Moves one object (an editor, a physics step); recorded as a change.
     void setTransform(size_t object, const glm::dmat4& world);
 
+    // False when the object's transform has a NaN, an Inf or a value beyond float range: every renderer skips
+    // such an object (it has no place to be drawn) and warns once per scene.
+    bool drawable(size_t object) const { return finite_[object] != 0; }
+    size_t undrawableCount() const { return undrawable_; }
+
     // Objects changed since clearChanges() (all of them right after construction).
     const std::vector<uint32_t>& changed() const { return changed_; }
     bool allChanged() const { return allChanged_; }
@@ -30,6 +35,9 @@ public:
 private:
     const Scene* scene_;
     std::vector<glm::dmat4> transforms_;
+    std::vector<uint8_t> finite_;
+    size_t undrawable_ = 0;
+    void updateFinite(size_t object);
     std::vector<uint32_t> changed_;
     bool allChanged_ = true;
 };

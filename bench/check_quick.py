@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""CTest bench.quick: runs breach-bench --quick at a tiny size and checks what the README and bench/RESULTS.md
+claim of every run, on its rows: the CSV carries exactly the documented columns; no row has an error; every
+variant of the build measured a synthetic row; the GPU-driven renderer's GL calls per frame are the same at every
+object count of the sweep (static synthetic scenes, default rung); and its frame is within the stated image error
+of the direct renderer's on every row (PSNR, packed vertices: MIN_PSNR_PACKED; float32: MIN_PSNR_FLOAT32).
+usage: check_quick.py BENCH OUTDIR"""
+import csv, json, os, shutil, subprocess, sys
+
+# The stated bounds (README, "Benchmark"): measured at 160x90 on llvmpipe and at 320x180 / 1920x1080 elsewhere
+# (bench/RESULTS.md); the lowest packed row is the 100-mesh case.
+MIN_PSNR_PACKED = 50.0
+MIN_PSNR_FLOAT32 = 70.0
+
+COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant,path,scene,objects,meshes,dynamic,"
+           "width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,cull_ms_median,"
+           "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_total_ms_median,cpu_total_ms_p95,cpu_total_ms_p99,"
+           "frame_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_draw_ms_median,gpu_frame_ms_median,"
+           "gpu_frame_ms_p95,gl_calls,draw_calls,visible,triangles,psnr,max_diff,note,error").split(",")
+
+def main():
+    bench, out = sys.argv[1], sys.argv[2]
+    shutil.rmtree(out, ignore_errors=True)
+    r = subprocess.run([bench, "--quick", "--frames", "2", "--warmup", "1", "--size", "160x90", "--out", out],
+                       capture_output=True, text=True)
+    failures = []
+    if r.returncode != 0:
+        sys.exit(f"breach-bench exited {r.returncode}\n{r.stdout}\n{r.stderr}")
+    with open(os.path.join(out, "bench.csv"), newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        rows = [dict(zip(header, line)) for line in reader]
+    json.load(open(os.path.join(out, "bench.json")))  # must parse
+    if header != COLUMNS:
+        failures.append(f"bench.csv columns differ:\n  got      {header}\n  expected {COLUMNS}")
+    for row in rows:
+        if row["error"]:
+            failures.append(f"error row: {row['variant']} {row['scene']} {row['objects']}: {row['error']}")
+    for v in ("direct", "indirect", "mdi-cpu", "instanced"):
+        if not any(row["variant"] == v and row["scene"] == "synthetic" and not row["error"] for row in rows):
+            failures.append(f"no measured synthetic row for variant {v}")
+    # GL calls flat in the object count: static synthetic scenes, one mesh count, the default rung.
+    calls = {}
+    for row in rows:
+        if (row["variant"] == "indirect" and row["scene"] == "synthetic" and row["dynamic"] == "0"
+                and row["note"] == "" and not row["error"]):
+            calls.setdefault(row["meshes"], {})[int(row["objects"])] = row["gl_calls"]
+    objects_seen = {n for by_objects in calls.values() for n in by_objects}
+    values = {v for by_objects in calls.values() for v in by_objects.values()}
+    if len(objects_seen) < 2:
+        failures.append(f"fewer than two object counts to compare: {calls}")
+    if len(values) != 1:
+        failures.append(f"indirect GL calls per frame change with the object or mesh count: {calls}")
+    # Image error against the direct renderer on every row that has one.
+    checked = 0
+    for row in rows:
+        if row["variant"] == "direct" or row["error"] or row["psnr"] == "":
+            continue
+        psnr = float("inf") if row["psnr"] == "inf" else float(row["psnr"])
+        bound = MIN_PSNR_FLOAT32 if "float32" in row["note"] else MIN_PSNR_PACKED
+        checked += 1
+        if psnr < bound:
+            failures.append(f"{row['variant']} {row['path']} {row['scene']} objects={row['objects']} "
+                            f"meshes={row['meshes']} {row['note']}: PSNR {psnr} dB < {bound} dB")
+    print(f"bench.quick: {len(rows)} rows; indirect GL calls per frame {calls}; {checked} rows within the PSNR "
+          f"bounds (packed >= {MIN_PSNR_PACKED} dB, float32 >= {MIN_PSNR_FLOAT32} dB)")
+    if failures:
+        sys.exit("\n".join(failures) + f"\n--- stdout\n{r.stdout}")
+
+main()
