@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 
 namespace breach::test {
 
@@ -149,7 +150,24 @@ ImageDiff diffImages(const Image& a, const Image& b) {
     return d;
 }
 
-void expectMatchesGolden(const std::string& name, const Image& actual, double maxRmse) {
+void expectWithin(const ImageDiff& d, PixelBound bound, const std::string& what) {
+    EXPECT_TRUE(bound.holds(d)) << what << ": " << d.pixelsOver(bound.threshold) << " pixels differ by more than "
+                                << bound.threshold << " (at most " << bound.maxPixels << " may); max_diff " << d.maxDiff
+                                << ", rmse " << d.rmse;
+}
+
+uint64_t contentPixels(const Image& img) {
+    // The clear colour as the sRGB framebuffer stores it: read it from the frame's corner would assume content
+    // is absent there, so count pixels that differ from the most frequent colour instead.
+    std::map<uint32_t, uint64_t> counts;
+    for (size_t i = 0; i + 3 < img.rgba.size(); i += 4)
+        ++counts[uint32_t(img.rgba[i]) | uint32_t(img.rgba[i + 1]) << 8 | uint32_t(img.rgba[i + 2]) << 16];
+    uint64_t most = 0;
+    for (auto& [c, n] : counts) most = std::max(most, n);
+    return uint64_t(img.width) * img.height - most;
+}
+
+void expectMatchesGolden(const std::string& name, const Image& actual, double maxRmse, PixelBound bound) {
     ASSERT_GT(actual.width, 0u);
     std::string golden = std::string(BREACH_SOURCE_DIR) + "/tests/golden/" + name + ".png";
     std::string outDir = std::string(BREACH_BINARY_DIR) + "/golden-out";
@@ -171,13 +189,17 @@ void expectMatchesGolden(const std::string& name, const Image& actual, double ma
     ImageDiff d;
     Image diff;
     ASSERT_TRUE(compareImages(expected, actual, d, &diff, why)) << why;
-    if (d.rmse > maxRmse) {
+    if (d.rmse > maxRmse || !bound.holds(d)) {
         writePng(actualPath, actual, why);
         writePng(diffPath, diff, why);
-        ADD_FAILURE() << name << ": rmse " << d.rmse << " > " << maxRmse << " (psnr " << d.psnr << ", max_diff "
-                      << d.maxDiff << ", " << d.differingPixels << " pixels differ); wrote " << actualPath << " and "
-                      << diffPath;
+        ADD_FAILURE() << name << ": rmse " << d.rmse << " (at most " << maxRmse << "), " << d.pixelsOver(bound.threshold)
+                      << " pixels differ by more than " << bound.threshold << " (at most " << bound.maxPixels
+                      << "); psnr " << d.psnr << ", max_diff " << d.maxDiff << ", " << d.differingPixels
+                      << " pixels differ; wrote " << actualPath << " and " << diffPath;
     }
+    std::printf("golden %s: %llu pixels differ, %llu by more than %d; rmse %.4f\n", name.c_str(),
+                (unsigned long long)d.differingPixels, (unsigned long long)d.pixelsOver(bound.threshold),
+                bound.threshold, d.rmse);
 }
 
 } // namespace breach::test

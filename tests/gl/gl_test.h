@@ -75,11 +75,16 @@ std::vector<TestScene> goldenScenes();
 std::string testSceneParamName(const TestScene& s);
 void PrintTo(const TestScene& s, std::ostream* os);
 
-// Compares with tests/golden/<name>.png (max RMSE as given); on failure writes <name>.actual.png and
-// <name>.diff.png under the build tree and says where. BREACH_APPROVE_GOLDENS=1 writes the golden instead.
-void expectMatchesGolden(const std::string& name, const Image& actual, double maxRmse);
+// Compares with tests/golden/<name>.png: RMSE <= maxRmse and the per-pixel bound (at most bound.maxPixels
+// pixels differ by more than bound.threshold); on failure writes <name>.actual.png and <name>.diff.png under the
+// build tree and says where. BREACH_APPROVE_GOLDENS=1 writes the golden instead.
+void expectMatchesGolden(const std::string& name, const Image& actual, double maxRmse, PixelBound bound);
 
 // Image metrics helper for invariant tests.
 ImageDiff diffImages(const Image& a, const Image& b);
+// Fails the test (naming what) when d breaks bound; says how many pixels are over it.
+void expectWithin(const ImageDiff& d, PixelBound bound, const std::string& what);
+// Pixels that are not the background clear colour: a frame with content has many.
+uint64_t contentPixels(const Image& img);
 
 } // namespace breach::test

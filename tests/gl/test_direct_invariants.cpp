@@ -9,6 +9,9 @@ using namespace breach;
 using namespace breach::test;
 
 namespace {
+// Far from the origin vs at it: measured on llvmpipe (320x240) 0 pixels differ; float rounding of the camera-relative
+// translation may move an edge pixel or two, never an object (which the bound would catch).
+constexpr PixelBound kFarBound{2, 2};
 Scene smallSynthetic(uint32_t objects = 600) {
     SyntheticParams p;
     p.objects = objects;
@@ -54,8 +57,16 @@ TEST_F(DirectInvariants, FarFromOriginRendersTheSameImage) {
                  std::to_string(40 + offset.z) + ",target=" + std::to_string(offset.x) + "," +
                  std::to_string(offset.y) + "," + std::to_string(offset.z);
     RenderResult far = render(s, req);
+    // Both frames show the scene (a blank pair would compare equal), and they agree pixel by pixel.
+    const uint64_t pixels = uint64_t(near.image.width) * near.image.height;
+    EXPECT_GT(contentPixels(near.image), pixels / 20); // measured 10%
+    EXPECT_GT(contentPixels(far.image), pixels / 20);
     ImageDiff d = diffImages(near.image, far.image);
     EXPECT_LT(d.rmse, 0.5) << "psnr " << d.psnr << " max_diff " << d.maxDiff;
+    expectWithin(d, kFarBound, "far vs near");
+    std::printf("far vs near: %llu pixels differ, max %d; content %llu / %llu pixels\n",
+                (unsigned long long)d.differingPixels, d.maxDiff, (unsigned long long)contentPixels(far.image),
+                (unsigned long long)pixels);
 }
 
 TEST_F(DirectInvariants, CountsOneDrawPerVisibleObject) {

@@ -1,7 +1,9 @@
 // Golden images of real and synthetic scenes through the direct (reference) renderer.
-// Threshold: RMSE <= 1.0 on the 0..255 scale. llvmpipe is deterministic for one Mesa build (run 1 == run 2 is
-// tested bit-exact elsewhere); the margin absorbs rasteriser/LLVM code-generation changes between Mesa point
-// releases, while any real regression (a missing object, a wrong colour, a shifted camera) costs far more.
+// Bounds (tests/README.md has the measurements): RMSE <= 1.0 and at most 2 pixels differing by more than 2
+// levels. Measured on llvmpipe: 0 pixels differ on OSMesa and EGL against goldens approved from this code. When
+// the goldens predated a shader change (explicit texture gradients) the drift was 1 level on up to 44% of the
+// pixels and more than 2 levels on 2 pixels (milk truck): T = 2 absorbs such rounding, N = 2 its outliers,
+// while a missing object of 3 pixels or more, of any contrast above 2 levels, fails (RMSE alone let it through).
 #include "gl_test.h"
 
 using namespace breach;
@@ -9,6 +11,7 @@ using namespace breach::test;
 
 namespace {
 constexpr double kGoldenRmse = 1.0;
+constexpr PixelBound kGoldenBound{2, 2};
 
 class Golden : public GlTest, public ::testing::WithParamInterface<TestScene> {};
 } // namespace
@@ -23,7 +26,7 @@ TEST_P(Golden, DirectMatchesGolden) {
     req.camera = c.camera;
     RenderResult r = render(scene, req);
     ASSERT_GT(r.counters.drawCalls, 0u);
-    expectMatchesGolden(c.name, r.image, kGoldenRmse);
+    expectMatchesGolden(c.name, r.image, kGoldenRmse, kGoldenBound);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden, ::testing::ValuesIn(goldenScenes()),
