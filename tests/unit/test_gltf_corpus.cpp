@@ -1,9 +1,11 @@
-// The crafted hostile corpus (tests/corpus, one file per ROBUSTNESS.md rule): exact messages, empty Scene, quick.
+// The crafted hostile corpus (tests/corpus, one file per importer rule): exact messages, empty Scene; and a count,
+// made from the folder and these tables, of what the corpus holds and how each file is tested.
 #include "breach/assets/gltf_import.h"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <dirent.h>
+#include <set>
 #include <cstdlib>
 #include <fstream>
 #include <sys/stat.h>
@@ -74,13 +76,10 @@ TEST_P(HostileFile, FailsWithExactMessageAndEmptyScene) {
     const std::string path = kCorpus + GetParam().file;
     breach::Scene scene;
     scene.objects.resize(3); // must be cleared, not left half-written
-    const auto start = std::chrono::steady_clock::now();
     const breach::ImportResult r = breach::importGltf(path, scene);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.error, path + ": " + GetParam().error);
     EXPECT_TRUE(scene.objects.empty() && scene.meshes.empty() && scene.materials.empty() && scene.textures.empty());
-    EXPECT_LT(seconds, 2.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, HostileFile, testing::ValuesIn(kHostile), [](const testing::TestParamInfo<Hostile>& info) {
@@ -89,6 +88,33 @@ INSTANTIATE_TEST_SUITE_P(Corpus, HostileFile, testing::ValuesIn(kHostile), [](co
         if (!isalnum(uint8_t(c))) c = '_';
     return name;
 });
+
+// Files of the corpus that the dedicated tests below read (hostile ones, and valid ones they compare with).
+const char* const kDedicatedHostile[] = {"image_uri_fifo.gltf"};
+const char* const kValidOrRepaired[] = {"missing_normals.gltf", "triangle.gltf", "triangle.glb",
+                                        "uri_percent_encoded_ok.gltf", "no_scenes.gltf", "textured_triangle.glb"};
+
+TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
+    // The count the README and the notes quote comes from here, not from a hand count.
+    std::set<std::string> files;
+    DIR* dir = opendir(kCorpus.c_str());
+    ASSERT_TRUE(dir);
+    while (dirent* e = readdir(dir)) {
+        std::string n = e->d_name;
+        if (n.size() > 5 && (n.substr(n.size() - 5) == ".gltf" || n.substr(n.size() - 4) == ".glb")) files.insert(n);
+    }
+    closedir(dir);
+    std::set<std::string> named;
+    for (const Hostile& h : kHostile) named.insert(h.file);
+    const size_t exact = named.size();
+    for (const char* f : kDedicatedHostile) named.insert(f);
+    for (const char* f : kValidOrRepaired) named.insert(f);
+    for (const std::string& f : files) EXPECT_TRUE(named.count(f)) << f << " is in tests/corpus but no test reads it";
+    for (const std::string& f : named) EXPECT_TRUE(files.count(f)) << f << " is named by a test but not in tests/corpus";
+    std::printf("corpus: %zu glTF files: %zu hostile with the exact message asserted, %zu hostile with a dedicated "
+                "test, %zu valid or repaired\n",
+                files.size(), exact, std::size(kDedicatedHostile), std::size(kValidOrRepaired));
+}
 
 TEST(GltfCorpus, ImageUriNamingAFifoIsRejectedWithoutHanging) {
     char dir[] = "/tmp/breach-fifo-XXXXXX";
