@@ -162,8 +162,9 @@ mutate('extension_required_unsupported.gltf', lambda d: d.update(extensionsUsed=
 gltf('triangle.gltf', base())
 files['triangle.glb'] = glb(glb_doc(data), data)
 
-def textured_glb():
-    image = png(2, 2, 8, 6, b'\0' + b'\xff\x00\x00\xff' * 2 + b'\0' + b'\x00\xff\x00\xff' * 2)
+TEXTURE_ROWS = b'\0' + b'\xff\x00\x00\xff' * 2 + b'\0' + b'\x00\xff\x00\xff' * 2  # 2x2 RGBA8, filter 0
+def textured_glb(image=None):
+    image = png(2, 2, 8, 6, TEXTURE_ROWS) if image is None else image
     uvs = struct.pack('<6f', 0, 0, 1, 0, 0, 1)
     blob = data + uvs + image
     blob += b'\0' * (-len(blob) % 4)
@@ -179,6 +180,22 @@ def textured_glb():
     doc['materials'][0]['pbrMetallicRoughness']['baseColorTexture'] = {'index': 0}
     return glb(doc, blob)
 files['textured_triangle.glb'] = textured_glb()
+
+# Fuzzer findings (scripts/fuzz-long, with tinygltf and stb_image instrumented): the textured triangle, its PNG changed
+# the way the fuzzer's crash input changed it.
+def png_chunks(*chunks):
+    out = b'\x89PNG\r\n\x1a\n'
+    for kind, body in chunks:
+        out += struct.pack('>I', len(body)) + kind + body + struct.pack('>I', zlib.crc32(kind + body) & 0xffffffff)
+    return out
+IHDR_2X2 = struct.pack('>IIBBBBB', 2, 2, 8, 6, 0, 0, 0)
+# An empty IDAT before the image data: stb_image 2.27 memcpy()s it into a buffer not yet allocated (UBSan: null
+# pointer passed as argument 1). Valid PNG otherwise.
+files['png_first_idat_empty.glb'] = textured_glb(png_chunks(
+    (b'IHDR', IHDR_2X2), (b'IDAT', b''), (b'IDAT', zlib.compress(TEXTURE_ROWS, 9)), (b'IEND', b'')))
+# An unknown critical chunk whose type bytes are ESC [ 2 J: stb_image quotes them raw in its failure reason.
+files['png_chunk_type_control_bytes.glb'] = textured_glb(png_chunks(
+    (b'IHDR', IHDR_2X2), (b'\x1b[2J', b''), (b'IDAT', zlib.compress(TEXTURE_ROWS, 9)), (b'IEND', b'')))
 
 for name, content in sorted(files.items()):
     with open(os.path.join(HERE, name), 'wb') as f:

@@ -68,6 +68,10 @@ const Hostile kHostile[] = {
     {"ref_texture_sampler.gltf", "textures[0].sampler: index 1 >= sampler count 0"},
     {"index_too_large_for_int.gltf", "nodes[0].mesh: expected an integer index 0..2147483647"},
     {"extension_required_unsupported.gltf", "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported"},
+    // Found by scripts/fuzz-long once stb_image was instrumented: memcpy to a null buffer inside stb_image 2.27.
+    {"png_first_idat_empty.glb", "images[0]: PNG's first IDAT chunk is empty"},
+    // stb_image quotes the raw chunk type (ESC [ 2 J) in its failure reason: escaped, not passed to the terminal.
+    {"png_chunk_type_control_bytes.glb", "images[0]: decoding failed (\\x1b[2J PNG chunk not known)"},
 };
 
 class HostileFile : public testing::TestWithParam<Hostile> {};

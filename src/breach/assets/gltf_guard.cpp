@@ -37,6 +37,20 @@ std::string tinygltfSpelling(const std::string& uri) {
     return percentDecode(plus, "");
 }
 
+// stb_image 2.27 copies an IDAT chunk into its growing buffer before that buffer exists when the first IDAT is empty:
+// memcpy(NULL, ..., 0), undefined behaviour the fuzzer found (tests/corpus/png_first_idat_empty.glb). Walks the chunks
+// as stb does (length, type, data, CRC) up to the first IDAT.
+bool pngFirstIdatIsEmpty(const unsigned char* bytes, size_t size) {
+    static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (size < 8 || std::memcmp(bytes, kSignature, 8) != 0) return false;
+    for (uint64_t at = 8; at + 8 <= size;) {
+        const uint64_t length = uint64_t(bytes[at]) << 24 | uint64_t(bytes[at + 1]) << 16 | uint64_t(bytes[at + 2]) << 8 | bytes[at + 3];
+        if (std::memcmp(bytes + at + 4, "IDAT", 4) == 0) return length == 0;
+        at += 12 + length;
+    }
+    return false;
+}
+
 std::string joinPath(const std::string& dir, const std::string& name) {
     if (dir.empty()) return name;
     return dir.back() == '/' ? dir + name : dir + "/" + name;
@@ -254,6 +268,7 @@ bool ImageGate::load(tinygltf::Image* image, int index, std::string* err, std::s
     if (self.decodedTotal_ + decoded > self.limits_.maxTotalImageBytes)
         return self.reject(path, "decoded images exceed the total budget of " + std::to_string(self.limits_.maxTotalImageBytes) +
                                      " bytes", err);
+    if (pngFirstIdatIsEmpty(bytes, size_t(size))) return self.reject(path, "PNG's first IDAT chunk is empty", err);
     self.decodedTotal_ += decoded;
     int w = 0, h = 0, c = 0;
     unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);

@@ -26,11 +26,26 @@ namespace {
 
 std::string at(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
 
+// Also escapes the other control bytes as \xNN: messages quote bytes of the file (stb_image names an unknown PNG chunk
+// by its 4 raw type bytes, tests/corpus/png_chunk_type_control_bytes.glb), and a terminal must not interpret them.
 std::string oneLine(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    for (char& c : text)
-        if (c == '\n' || c == '\r') c = ';';
-    return text;
+    std::string out;
+    out.reserve(text.size());
+    for (char c : text) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (c == '\n' || c == '\r') {
+            out += ';';
+        } else if (u < 0x20 || u == 0x7f) {
+            static const char kHex[] = "0123456789abcdef";
+            out += "\\x";
+            out += kHex[u >> 4];
+            out += kHex[u & 15];
+        } else {
+            out += c;
+        }
+    }
+    return out;
 }
 
 glm::dmat4 localTransform(const tinygltf::Node& node) {
