@@ -1,6 +1,8 @@
 // Frustum test of one object, conservative in float: the CPU double-precision reference
 // (render/cull_reference.cpp) never finds a visible object that this culls. Margins cover float rounding of the
-// camera-relative centre and of the planes (~1e-7 relative each; 1e-5 leaves a wide safety factor).
+// camera-relative centre (made from the object's and the eye's float positions relative to the anchor, so relative
+// to the larger of |c| and |eye - anchor|) and of the planes (~1e-7 relative each; 1e-5 leaves a wide safety
+// factor).
 #include "frame_block.glsl"
 #include "shared/gpu_records.h"
 
@@ -16,11 +18,16 @@ vec3 transformPoint(ObjectRecord o, vec3 p, vec3 rel) {
 bool objectVisible(ObjectRecord o, MeshRecord m) {
     vec3 rel = objectRelativeTranslation(o);
     vec3 c = transformPoint(o, m.sphere.xyz, rel);
-    // Largest axis scale: lengths of the linear part's columns.
     vec3 col0 = vec3(o.row0.x, o.row1.x, o.row2.x), col1 = vec3(o.row0.y, o.row1.y, o.row2.y),
          col2 = vec3(o.row0.z, o.row1.z, o.row2.z);
-    float s = sqrt(max(dot(col0, col0), max(dot(col1, col1), dot(col2, col2))));
-    float margin = 1e-5 * length(c);
+    // Largest singular value, bounded (Gershgorin on L^T L): the largest column length alone is too small when
+    // the columns are not orthogonal (a sheared transform).
+    float d01 = abs(dot(col0, col1)), d02 = abs(dot(col0, col2)), d12 = abs(dot(col1, col2));
+    float s = sqrt(max(dot(col0, col0) + d01 + d02, max(dot(col1, col1) + d01 + d12, dot(col2, col2) + d02 + d12)));
+    // c is rounded from two float positions relative to the anchor (the object's and the eye's): their size sets
+    // its error, not |c|.
+    float anchorTerm = length(view.eyeFromAnchor.xyz);
+    float margin = 1e-5 * (length(c) + anchorTerm);
     float r = m.sphere.w * s * (1.0 + 1e-5) + margin;
     uint planeCount = view.params.y;
     bool straddles = false;
@@ -34,7 +41,7 @@ bool objectVisible(ObjectRecord o, MeshRecord m) {
     vec3 bc = transformPoint(o, 0.5 * (m.aabbMin.xyz + m.aabbMax.xyz), rel);
     vec3 h = 0.5 * (m.aabbMax.xyz - m.aabbMin.xyz);
     vec3 e = vec3(dot(abs(o.row0.xyz), h), dot(abs(o.row1.xyz), h), dot(abs(o.row2.xyz), h)) * (1.0 + 1e-5);
-    float bmargin = 1e-5 * length(bc);
+    float bmargin = 1e-5 * (length(bc) + anchorTerm);
     for (uint i = 0u; i < planeCount; ++i) {
         vec3 n = view.planes[i].xyz;
         if (dot(n, bc) + view.planes[i].w < -(dot(abs(n), e) + bmargin)) return false;

@@ -171,9 +171,13 @@ bool sphereInFrustum(const View& view, const glm::dvec3& c, double radius) {
 
 void worldSphere(const Mesh& mesh, const glm::dmat4& world, glm::dvec3& center, double& radius) {
     center = glm::dvec3(world * glm::dvec4(glm::dvec3(mesh.sphere.center), 1.0));
-    double sx = glm::length(glm::dvec3(world[0])), sy = glm::length(glm::dvec3(world[1])),
-           sz = glm::length(glm::dvec3(world[2]));
-    radius = double(mesh.sphere.radius) * std::max(sx, std::max(sy, sz));
+    glm::dvec3 c0(world[0]), c1(world[1]), c2(world[2]);
+    double d01 = std::abs(glm::dot(c0, c1)), d02 = std::abs(glm::dot(c0, c2)), d12 = std::abs(glm::dot(c1, c2));
+    // Largest singular value of the linear part, bounded (Gershgorin on L^T L): the longest column alone is too
+    // small for a sheared transform.
+    double s2 = std::max(glm::dot(c0, c0) + d01 + d02,
+                         std::max(glm::dot(c1, c1) + d01 + d12, glm::dot(c2, c2) + d02 + d12));
+    radius = double(mesh.sphere.radius) * std::sqrt(s2);
 }
 
 } // namespace breach
