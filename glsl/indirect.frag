@@ -16,6 +16,7 @@ in vec3 v_normal;
 in vec2 v_uv;
 flat in uint v_object;
 flat in uint v_material;
+flat in uint v_uvFormat;
 layout(location = kFragColor) out vec4 o_color;
 
 // dx, dy: UV gradients taken before any branch (implicit ones are undefined in divergent control flow); the
@@ -40,7 +41,8 @@ void main() {
     uint flags = m.flags.x;
 #if VERTEX_HAS_UV
     vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
-    if ((flags & kMaterialTextured) != 0u) base *= sampleBaseColor(m, v_uv, dx, dy);
+    // A textured material on a mesh without UVs is drawn untextured (the direct renderer's rule).
+    if ((flags & kMaterialTextured) != 0u && v_uvFormat != kUvNone) base *= sampleBaseColor(m, v_uv, dx, dy);
 #endif
     if ((flags & kMaterialAlphaMask) != 0u && base.a < m.params.x) discard;
     // The blended bucket is drawn without face culling (its objects are one back-to-front sequence, whatever

@@ -1,7 +1,7 @@
 #version 450 core
 // GPU-driven renderer, vertex stage: no vertex attributes. The object comes from the draw's baseInstance (the
-// cull pass put the object index there), the vertex is pulled from the mesh pool by gl_VertexID (which already
-// includes the command's baseVertex).
+// cull pass put the object index there), its mesh record from the object record, the vertex is pulled from the
+// mesh pool by gl_VertexID (which already includes the command's baseVertex) and its UV from the mesh's UV stream.
 #if !OBJECT_FROM_ATTRIBUTE && !OBJECT_FROM_LIST
 #extension GL_ARB_shader_draw_parameters : require
 #endif
@@ -25,11 +25,13 @@ out vec3 v_normal;
 out vec2 v_uv;
 flat out uint v_object;
 flat out uint v_material;
+flat out uint v_uvFormat; // the mesh's: kUvNone is drawn untextured, as the direct renderer draws a mesh without UVs
 
 void main() {
     uint object = OBJECT_INDEX;
     ObjectRecord o = objects[object];
-    PulledVertex v = fetchVertex(uint(gl_VertexID));
+    MeshRecord m = meshes[o.ids.x];
+    PulledVertex v = fetchVertex(uint(gl_VertexID), m);
     vec3 p = transformPoint(o, v.position, objectRelativeTranslation(o));
     gl_Position = view.viewProj * vec4(p, 1.0);
     // Normals by the cofactor matrix (= inverse transpose * determinant): right for non-uniform and negative
@@ -42,4 +44,5 @@ void main() {
     v_uv = v.uv;
     v_object = object;
     v_material = o.ids.y;
+    v_uvFormat = m.uv.x;
 }

@@ -1,15 +1,17 @@
 // Programmable vertex pulling: the mesh pool's vertices are one uint[] SSBO, decoded here from gl_VertexID
-// (which already includes the draw's baseVertex). Layout per src/breach/resources/vertex_format.h.
+// (which already includes the draw's baseVertex); each mesh's UVs are a stream of their own in a second uint[]
+// SSBO, in the format its mesh record names. Layouts per src/breach/vertex/vertex_format.h.
 #include "shared/constants.h"
+#include "shared/gpu_records.h"
 
-#ifndef VERTEX_UV_UNORM
-#define VERTEX_UV_UNORM 0
-#endif
 #if !defined(VERTEX_STRIDE) || !defined(VERTEX_PACKED) || !defined(VERTEX_HAS_UV)
 #error "vertex_fetch.glsl needs VertexLayout::shaderDefines()"
 #endif
 
 layout(std430, binding = kVertexBinding) readonly buffer VertexPool { uint vertexWords[]; };
+#if VERTEX_HAS_UV
+layout(std430, binding = kUvBinding) readonly buffer UvPool { uint uvWords[]; };
+#endif
 
 struct PulledVertex {
     vec3 position;
@@ -30,30 +32,41 @@ vec3 decodeOctahedral(uint word) {
     return vec3(x * inv, y * inv, z * inv);
 }
 
-PulledVertex fetchVertex(uint vertexIndex) {
+#if VERTEX_HAS_UV
+// The UV of the mesh's vertex `local` (0-based within the mesh). Unorm16: offset + float(code) * step, as the C++
+// decodeUv; with a power-of-two step and the offset on its grid this is exact arithmetic (vertex_format.h), so no
+// driver's rounding or fma can make it differ.
+vec2 fetchUv(MeshRecord m, uint local) {
+    if (m.uv.x == kUvUnorm16) {
+        uint w = uvWords[m.uv.y + local];
+        precise vec2 scaled = vec2(float(w & 0xFFFFu), float(w >> 16u)) * m.uvDecode.zw;
+        precise vec2 uv = m.uvDecode.xy + scaled;
+        return uv;
+    }
+    if (m.uv.x == kUvFloat2) {
+        uint base = m.uv.y + 2u * local;
+        return vec2(uintBitsToFloat(uvWords[base]), uintBitsToFloat(uvWords[base + 1u]));
+    }
+    return vec2(0.0); // kUvNone
+}
+#endif
+
+// vertexIndex: the pool vertex (gl_VertexID of a draw whose baseVertex is m.range.z); m: its mesh's record.
+PulledVertex fetchVertex(uint vertexIndex, MeshRecord m) {
     uint base = vertexIndex * uint(VERTEX_STRIDE);
     PulledVertex v;
     v.position = vec3(uintBitsToFloat(vertexWords[base + 0u]), uintBitsToFloat(vertexWords[base + 1u]),
                       uintBitsToFloat(vertexWords[base + 2u]));
 #if VERTEX_PACKED
     v.normal = decodeOctahedral(vertexWords[base + 3u]);
-#if VERTEX_HAS_UV
-#if VERTEX_UV_UNORM
-    v.uv = unpackUnorm2x16(vertexWords[base + 4u]);
-#else
-    v.uv = unpackHalf2x16(vertexWords[base + 4u]);
-#endif
-#else
-    v.uv = vec2(0.0);
-#endif
 #else
     v.normal = vec3(uintBitsToFloat(vertexWords[base + 3u]), uintBitsToFloat(vertexWords[base + 4u]),
                     uintBitsToFloat(vertexWords[base + 5u]));
+#endif
 #if VERTEX_HAS_UV
-    v.uv = vec2(uintBitsToFloat(vertexWords[base + 6u]), uintBitsToFloat(vertexWords[base + 7u]));
+    v.uv = fetchUv(m, vertexIndex - m.range.z);
 #else
     v.uv = vec2(0.0);
-#endif
 #endif
     return v;
 }

@@ -24,6 +24,7 @@ BREACH_CONST uint kStatsBinding = 11u;       // SSBO CullStats
 BREACH_CONST uint kUpdateBinding = 12u;      // SSBO ObjectUpdate[]: this frame's slice of the upload ring
 BREACH_CONST uint kInstanceListBinding = 13u; // SSBO uint[]: object per instance ("instanced" comparison variant)
 BREACH_CONST uint kTestOutputBinding = 16u;  // SSBO: output of test-only shaders (glsl/tests/)
+BREACH_CONST uint kUvBinding = 17u;          // SSBO uint[]: the mesh pool's per-mesh UV streams (MeshRecord.uv)
 
 // Uniform locations (explicit, so C++ sets them without glGetUniformLocation).
 // cull.comp / cull_scan.comp / cull_write.comp
@@ -33,6 +34,7 @@ BREACH_CONST int kLocDirectWrite = 2;        // uint: 1 on the MDI rung (each sl
 BREACH_CONST int kLocBucketCount = 3;        // uint: entries of BucketRecord[] in use
 // glsl/tests/*.comp
 BREACH_CONST int kLocTestCount = 0;          // uint: items the test shader processes
+BREACH_CONST int kLocTestMesh = 1;           // uint: mesh id (fetch_vertices.comp decodes one mesh per dispatch)
 // object_scatter.comp
 BREACH_CONST int kLocUpdateCount = 0;        // uint: ObjectUpdate records in this frame's slice
 // indirect.vert, "instanced" comparison variant
@@ -62,6 +64,11 @@ BREACH_CONST uint kMaxTextureArrays = 16u;
 
 BREACH_CONST uint kNoObject = 0xFFFFFFFFu;
 BREACH_CONST uint kNoTexture = 0xFFFFFFFFu;
+
+// UV stream formats (MeshRecord.uv.x), chosen per mesh (src/breach/vertex/vertex_format.h).
+BREACH_CONST uint kUvNone = 0u;              // the mesh has no UVs: no words stored, drawn untextured
+BREACH_CONST uint kUvUnorm16 = 1u;           // one word per vertex: u, v as unorm16 codes over the mesh's UV rectangle
+BREACH_CONST uint kUvFloat2 = 2u;            // two words per vertex: u, v as float bits
 
 // Object flags (ObjectRecord.ids.z).
 BREACH_CONST uint kObjectSkip = 1u;          // non-finite transform: never drawn (warned at upload)

@@ -5,12 +5,14 @@
 
 BREACH_NAMESPACE_BEGIN
 
-// One mesh in the pool: its index range, vertex base and object-space bounds.
+// One mesh in the pool: its index range, vertex base, object-space bounds and where and how its UVs are stored.
 struct MeshRecord {
     uvec4 range;      // x firstIndex, y indexCount, z baseVertex (as uint; pools never exceed 2^31 vertices), w unused
     vec4 sphere;      // xyz centre, w radius
     vec4 aabbMin;     // xyz, w unused
     vec4 aabbMax;     // xyz, w unused
+    uvec4 uv;         // x UV format (kUvNone, kUvUnorm16, kUvFloat2), y first word of the mesh's UV stream, zw unused
+    vec4 uvDecode;    // kUvUnorm16: xy offset, zw step; uv = offset + float(code) * step per axis (else zero)
 };
 
 // One object: the 3x3 linear part in rows and the translation relative to the frame's anchor, a point the
@@ -68,7 +70,7 @@ struct ObjectUpdate {
 BREACH_NAMESPACE_END
 
 #ifndef BREACH_GLSL
-static_assert(sizeof(breach::gpu::MeshRecord) == 64, "MeshRecord std430 size");
+static_assert(sizeof(breach::gpu::MeshRecord) == 96, "MeshRecord std430 size");
 static_assert(sizeof(breach::gpu::ObjectRecord) == 80, "ObjectRecord std430 size");
 static_assert(offsetof(breach::gpu::ObjectRecord, ids) == 64, "ObjectRecord.ids offset");
 static_assert(sizeof(breach::gpu::MaterialRecord) == 64, "MaterialRecord std430 size");

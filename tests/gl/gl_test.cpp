@@ -111,6 +111,11 @@ std::string assimpModel(const std::string& relative) {
 
 namespace {
 std::string syntheticSpec(const std::string& spec) { return spec; }
+// Small generated scenes kept in the repository (tests/scenes/make_scenes.py).
+std::string repoScene(const std::string& relative) {
+    std::string p = std::string(BREACH_SOURCE_DIR) + "/tests/scenes/" + relative;
+    return exists(p) ? p : std::string();
+}
 } // namespace
 
 const std::vector<TestScene>& testScenes() {
@@ -123,6 +128,8 @@ const std::vector<TestScene>& testScenes() {
         {"fog-culling", sharedScene, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60", true},
         {"reciprocating-saw", sharedScene, "reciprocating-saw/ReciprocatingSaw.gltf", "auto", true},
         {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto", false},
+        {"tiled-uvs", repoScene, "tiled_uvs.gltf", "eye=0,1.6,0,target=-3,1.0,-30,yfov=60", false},
+        {"mixed-uvs", repoScene, "mixed_uvs.gltf", "eye=6,5,9,target=0,0.5,0,yfov=50", false},
     };
     return scenes;
 }

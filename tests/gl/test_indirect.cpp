@@ -22,12 +22,16 @@ using namespace breach::test;
 
 namespace {
 // Thresholds, RMSE on 0..255 (see tests/README.md): float32 vertices differ from the direct renderer only in
-// float rounding order (a handful of edge pixels by 1 level); packed vertices add octahedral-normal and UV
-// quantisation, whose worst case among the goldens is the milk truck's texture atlas (measured 0.14 at 320x240
-// with unorm16 UVs; 0.99 with half UVs, which scenes with repeating UVs still use).
+// float rounding order (a handful of edge pixels by 1 level); packed vertices add octahedral-normal and per-mesh UV
+// quantisation (unorm16 over the mesh's UV rectangle within 1/64 texel, else float), whose worst case among the
+// goldens is the milk truck's texture atlas sampled NEAREST_MIPMAP_LINEAR (measured 0.12 at 320x240).
 constexpr double kFloat32Rmse = 0.1;
 constexpr int kFloat32MaxDiff = 2;
 constexpr double kPackedRmse = 0.5;
+// tiled-uvs repeats its textures over UVs of up to -20..+20 with texels near a pixel, and quantises some meshes at
+// the rule's error bound: packed must stay at 60 dB PSNR or more (measured 63.6; 35.6 with the half UVs it
+// replaced, which resolve 1/64 at |u| = 16).
+constexpr double kTiledPackedMinPsnr = 60.0;
 
 Scene synthetic(uint32_t objects, uint32_t meshes = 10, uint32_t seed = 3) {
     SyntheticParams p;
@@ -70,8 +74,18 @@ TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
     RenderResult packed = render(scene, r);
     ImageDiff dp = diffImages(direct.image, packed.image);
     EXPECT_LE(dp.rmse, kPackedRmse) << "packed vs direct: psnr " << dp.psnr << " max_diff " << dp.maxDiff;
-    std::printf("%s: indirect vs direct: float32 rmse %.4f (max %d), packed rmse %.4f psnr %.1f (max %d)\n", c.name,
-                df.rmse, df.maxDiff, dp.rmse, dp.psnr, dp.maxDiff);
+    std::printf("%s: indirect vs direct: float32 rmse %.4f psnr %.1f (max %d), packed rmse %.4f psnr %.1f (max %d)\n",
+                c.name, df.rmse, df.psnr, df.maxDiff, dp.rmse, dp.psnr, dp.maxDiff);
+    const std::string name = c.name;
+    if (name == "tiled-uvs") {
+        EXPECT_GE(dp.psnr, kTiledPackedMinPsnr) << "packed vs direct on repeating UVs: rmse " << dp.rmse;
+    }
+    if (name == "mixed-uvs") {
+        // Meshes with and without UVs share a textured material: both renderers draw the UV-less ones untextured,
+        // so even packed vertices agree within the float32 thresholds (a textured one would be off by far more).
+        EXPECT_LE(dp.rmse, kFloat32Rmse) << "packed vs direct: psnr " << dp.psnr;
+        EXPECT_LE(dp.maxDiff, kFloat32MaxDiff) << "packed vs direct";
+    }
 
     // Every rung draws the same pixels (same commands, same shaders but for where the object id comes from).
     for (DrawPath p : {DrawPath::Mdic, DrawPath::BaseInstance}) {

@@ -1,5 +1,6 @@
-// Mesh pool on a real context: buffer contents read back against the CPU packing, hole and id reuse, growth that
-// keeps earlier meshes bit-exact, and the GLSL fetchVertex decode against the C++ decode.
+// Mesh pool on a real context: buffer contents (vertices, per-mesh UV streams, indices, records) read back against
+// the CPU packing, hole and id reuse, growth that keeps earlier meshes bit-exact, and the GLSL fetchVertex decode
+// against the C++ decode on every UV format.
 #include "gl_test.h"
 
 #include "breach/assets/synthetic.h"
@@ -16,6 +17,8 @@ using namespace breach::test;
 namespace {
 
 // The synthetic meshes have no UVs; give every other one UVs in [-4, 4] (glTF UVs repeat) so both cases occur.
+// Mesh 4's are halved (to stay under the packed rule's bound at 256 texels) and moved far from 0, where the float
+// UVs are coarser than the unorm16 step.
 Scene poolScene() {
     SyntheticParams p;
     p.objects = 10;
@@ -24,8 +27,10 @@ Scene poolScene() {
     Scene s = makeSyntheticScene(p);
     for (size_t i = 0; i < s.meshes.size(); i += 2) {
         Mesh& m = s.meshes[i];
+        const glm::vec2 shift = i == 4 ? glm::vec2(5000.37f, -3000.11f) : glm::vec2(0.0f);
+        const float scale = i == 4 ? 0.5f : 1.0f;
         for (const glm::vec3& q : m.positions)
-            m.uvs.push_back(glm::clamp(glm::vec2(q.x, q.y) * 1.7f, glm::vec2(-4.0f), glm::vec2(4.0f)));
+            m.uvs.push_back(glm::clamp(glm::vec2(q.x, q.y) * 1.7f, glm::vec2(-4.0f), glm::vec2(4.0f)) * scale + shift);
     }
     return s;
 }
@@ -54,7 +59,22 @@ void expectMeshOnGpu(const MeshPool& pool, uint32_t id, const Mesh& mesh) {
     const uint32_t stride = pool.layout().strideWords;
     EXPECT_EQ(readBack<uint32_t>(pool.vertexBuffer(), uint64_t(r.range.z) * stride, words.size()), words);
     EXPECT_EQ(readBack<uint32_t>(pool.indexBuffer(), r.range.x, r.range.y), mesh.indices);
+
+    // Its UV stream: only where the mesh (and the layout) has UVs, in the format its record names.
+    const UvEncoding& uv = pool.uvEncoding(id);
+    EXPECT_EQ(uv.format == UvFormat::None, !(mesh.hasUvs() && pool.layout().hasUv));
+    if (pool.layout().format == VertexFormat::Float32 && mesh.hasUvs()) EXPECT_EQ(uv.format, UvFormat::Float2);
+    EXPECT_EQ(r.uv.x, uint32_t(uv.format));
+    EXPECT_EQ(glm::vec4(r.uvDecode), uv.format == UvFormat::Unorm16 ? glm::vec4(uv.offset, uv.step) : glm::vec4(0.0f));
+    std::vector<uint32_t> uvWords;
+    appendUvs(mesh, uv, uvWords);
+    EXPECT_EQ(uvWords.size(), mesh.positions.size() * uv.wordsPerVertex());
+    EXPECT_EQ(readBack<uint32_t>(pool.uvBuffer(), r.uv.y, uvWords.size()), uvWords);
 }
+
+// Texels per UV unit for add(): alternating so that packed pools hold both Unorm16 (UVs within [-4, 4] at 64 texels,
+// 256 assumed: under the rule's 2048 texels) and Float2 (at 4096 texels) streams beside meshes without UVs.
+float texelsFor(size_t i) { return i % 4 == 0 ? 64.0f : 4096.0f; }
 
 void expectRangesDisjoint(const MeshPool& pool, const std::vector<uint32_t>& ids, const Scene& s,
                           const std::vector<size_t>& meshOf) {
@@ -90,22 +110,32 @@ TEST_F(MeshPoolTest, AddedMeshesReadBackAsTheCpuPacking) {
         ASSERT_TRUE(pool.create(layout, 1 << 16, 1 << 18, why)) << why;
         std::vector<uint32_t> ids;
         std::vector<size_t> meshOf;
+        uint32_t formats[3] = {0, 0, 0};
         for (size_t i = 0; i < s.meshes.size(); ++i) {
-            ids.push_back(pool.add(s.meshes[i]));
+            ids.push_back(pool.add(s.meshes[i], texelsFor(i)));
             meshOf.push_back(i);
             EXPECT_EQ(ids.back(), i);
+            ++formats[uint32_t(pool.uvEncoding(ids.back()).format)];
         }
+        EXPECT_GT(formats[0], 0u) << "meshes without UVs";
+        EXPECT_GT(formats[2], 0u) << "float2 UV streams";
+        if (f == VertexFormat::Packed) EXPECT_GT(formats[1], 0u) << "unorm16 UV streams";
+        if (f == VertexFormat::Float32) EXPECT_EQ(formats[1], 0u) << "float32 quantises nothing";
         EXPECT_EQ(pool.meshCount(), s.meshes.size());
         EXPECT_EQ(pool.tableSize(), s.meshes.size());
         for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, ids[i], s.meshes[i]);
         expectRangesDisjoint(pool, ids, s, meshOf);
         const MeshPool::PoolStats st = pool.stats();
-        uint64_t v = 0, n = 0;
-        for (const Mesh& m : s.meshes) v += m.positions.size(), n += m.indices.size();
+        uint64_t v = 0, n = 0, uvWords = 0;
+        for (size_t i = 0; i < s.meshes.size(); ++i) {
+            v += s.meshes[i].positions.size(), n += s.meshes[i].indices.size();
+            uvWords += s.meshes[i].positions.size() * pool.uvEncoding(ids[i]).wordsPerVertex();
+        }
         EXPECT_EQ(st.vertexWordsUsed, v * layout.strideWords);
+        EXPECT_EQ(st.uvWordsUsed, uvWords);
         EXPECT_EQ(st.indicesUsed, n);
         EXPECT_EQ(st.vertexFreeBlocks, 1u);
-        EXPECT_EQ(st.bytes(), (st.vertexWordsCapacity + st.indicesCapacity) * 4 + st.tableBytes);
+        EXPECT_EQ(st.bytes(), (st.vertexWordsCapacity + st.uvWordsCapacity + st.indicesCapacity) * 4 + st.tableBytes);
     }
 }
 
@@ -165,10 +195,11 @@ TEST_F(MeshPoolTest, GrowthKeepsEarlierMeshesBitExact) {
             for (size_t i = 0; i < s.meshes.size(); ++i) {
                 const uint64_t g = pool.generation();
                 const GLuint vb = pool.vertexBuffer(), ib = pool.indexBuffer();
-                ids.push_back(pool.add(s.meshes[i]));
+                const GLuint ub = pool.uvBuffer();
+                ids.push_back(pool.add(s.meshes[i], texelsFor(i + size_t(round))));
                 meshOf.push_back(i);
                 ASSERT_NE(ids.back(), MeshPool::kNoMesh);
-                const bool replaced = pool.vertexBuffer() != vb || pool.indexBuffer() != ib;
+                const bool replaced = pool.vertexBuffer() != vb || pool.indexBuffer() != ib || pool.uvBuffer() != ub;
                 EXPECT_EQ(replaced, pool.generation() != g);
                 reallocations += pool.generation() - g;
                 for (size_t k = 0; k < before.size(); ++k) // earlier meshes keep their offsets
@@ -201,6 +232,8 @@ TEST_F(MeshPoolTest, UploadSceneAllocatesOnceAndExactly) {
     }
     const MeshPool::PoolStats st = pool.stats();
     EXPECT_EQ(st.vertexWordsUsed, st.vertexWordsCapacity);
+    EXPECT_EQ(st.uvWordsUsed, st.uvWordsCapacity);
+    EXPECT_GT(st.uvWordsUsed, 0u);
     EXPECT_EQ(st.indicesUsed, st.indicesCapacity);
     EXPECT_EQ(st.tableBytes, s.meshes.size() * sizeof(gpu::MeshRecord));
     EXPECT_EQ(st.vertexFragmentation, 0.0);
@@ -208,7 +241,7 @@ TEST_F(MeshPoolTest, UploadSceneAllocatesOnceAndExactly) {
     // A second upload into a non-empty pool grows each buffer once, then adds without further reallocation.
     const uint64_t g = pool.generation();
     ASSERT_TRUE(pool.uploadScene(s, ids, why)) << why;
-    EXPECT_LE(pool.generation() - g, 3u);
+    EXPECT_LE(pool.generation() - g, 4u); // vertices, UVs, indices, table
     for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, ids[i], s.meshes[i]);
     for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, uint32_t(i), s.meshes[i]);
 }
@@ -223,66 +256,97 @@ TEST_F(MeshPoolTest, UploadSceneRejectsUvsTheLayoutLacks) {
     EXPECT_NE(why.find("UVs"), std::string::npos) << why;
 }
 
-// fetchVertex on the GPU against the C++ decode of the same words. Positions and UVs must be bit-exact (float
-// bits and half -> float are exact conversions); normals too, on a driver that honours `precise` and rounds
-// division and sqrt correctly (llvmpipe); GLSL only promises 2.5 ulp for division, so other drivers get 3 ulp.
+// fetchVertex on the GPU against the C++ decode of the same words, on pools holding every UV format (none,
+// unorm16 with its offset and step, float2). Positions and UVs must be bit-exact (float bits; the unorm16 decode
+// offset + float(code) * step is exact arithmetic); normals too, on a driver that honours `precise`
+// and rounds division and sqrt correctly (llvmpipe); GLSL only promises 2.5 ulp for division, so other drivers get
+// 3 ulp.
 TEST_F(MeshPoolTest, GlslFetchVertexMatchesCpuDecode) {
     const Scene s = poolScene();
     for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
         for (bool uv : {true, false}) {
             SCOPED_TRACE(std::string(vertexFormatName(f)) + (uv ? " with uv" : " without uv"));
-            const VertexLayout layout = VertexLayout::make(f, uv);
             Scene scene = s;
             if (!uv)
                 for (Mesh& m : scene.meshes) m.uvs.clear();
+            const VertexLayout layout = VertexLayout::forScene(scene, f);
+            ASSERT_EQ(layout.hasUv, uv);
             MeshPool pool;
             std::string why;
             ASSERT_TRUE(pool.create(layout, 0, 0, why)) << why;
             std::vector<uint32_t> ids;
-            ASSERT_TRUE(pool.uploadScene(scene, ids, why)) << why;
+            uint32_t formats[3] = {0, 0, 0};
+            for (size_t i = 0; i < scene.meshes.size(); ++i) {
+                ids.push_back(pool.add(scene.meshes[i], texelsFor(i)));
+                ASSERT_NE(ids.back(), MeshPool::kNoMesh);
+                ++formats[uint32_t(pool.uvEncoding(ids.back()).format)];
+            }
+            if (uv && f == VertexFormat::Packed) {
+                ASSERT_GT(formats[1], 0u);
+                ASSERT_GT(formats[2], 0u);
+            }
             gl::Program program =
                 gl::buildProgram({{GL_COMPUTE_SHADER, "tests/fetch_vertices.comp"}}, layout.shaderDefines(), why);
             ASSERT_TRUE(program) << why;
 
-            std::vector<uint32_t> words;
-            for (const Mesh& m : scene.meshes) appendVertices(m, layout, words);
-            const uint32_t count = uint32_t(words.size() / layout.strideWords);
+            const uint32_t poolVertices = uint32_t(pool.stats().vertexWordsCapacity / layout.strideWords);
             gl::Buffer out = gl::createBuffer();
-            glNamedBufferStorage(out.get(), GLsizeiptr(count) * 32, nullptr, GL_DYNAMIC_STORAGE_BIT);
+            glNamedBufferStorage(out.get(), GLsizeiptr(poolVertices) * 32, nullptr, GL_DYNAMIC_STORAGE_BIT);
             pool.bind();
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kTestOutputBinding, out.get());
             glUseProgram(program.get());
-            glUniform1ui(gpu::kLocTestCount, count);
-            glDispatchCompute((count + gpu::kScatterGroupSize - 1) / gpu::kScatterGroupSize, 1, 1);
+            for (size_t i = 0; i < ids.size(); ++i) {
+                const uint32_t count = uint32_t(scene.meshes[i].positions.size());
+                glUniform1ui(gpu::kLocTestCount, count);
+                glUniform1ui(gpu::kLocTestMesh, ids[i]);
+                glDispatchCompute((count + gpu::kScatterGroupSize - 1) / gpu::kScatterGroupSize, 1, 1);
+            }
             glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
             glUseProgram(0);
-            const std::vector<float> gpu = readBack<float>(out.get(), 0, uint64_t(count) * 8);
+            const std::vector<float> gpu = readBack<float>(out.get(), 0, uint64_t(poolVertices) * 8);
 
-            uint32_t maxNormalUlp = 0, exactNormals = 0;
-            for (uint32_t v = 0; v < count; ++v) {
-                const uint32_t* w = &words[size_t(v) * layout.strideWords];
-                float cpu[8];
-                std::memcpy(cpu, w, 12);
-                glm::vec3 n;
-                glm::vec2 t(0.0f);
-                if (f == VertexFormat::Packed) {
-                    n = decodeOctahedral(w[3]);
-                    if (uv) t = unpackHalf2(w[4]);
-                } else {
-                    std::memcpy(&n, w + 3, 12);
-                    if (uv) std::memcpy(&t, w + 6, 8);
+            uint32_t maxNormalUlp = 0, exactNormals = 0, count = 0, quantisedUvs = 0, roundedUvs = 0;
+            for (size_t i = 0; i < ids.size(); ++i) {
+                const Mesh& mesh = scene.meshes[i];
+                const gpu::MeshRecord& r = pool.record(ids[i]);
+                const UvEncoding& enc = pool.uvEncoding(ids[i]);
+                std::vector<uint32_t> words, uvWords;
+                appendVertices(mesh, layout, words);
+                appendUvs(mesh, enc, uvWords);
+                for (uint32_t v = 0; v < mesh.positions.size(); ++v, ++count) {
+                    const uint32_t* w = &words[size_t(v) * layout.strideWords];
+                    float cpu[8];
+                    std::memcpy(cpu, w, 12);
+                    glm::vec3 n;
+                    if (f == VertexFormat::Packed) n = decodeOctahedral(w[3]);
+                    else std::memcpy(&n, w + 3, 12);
+                    const glm::vec2 t = enc.format == UvFormat::None
+                                            ? glm::vec2(0.0f)
+                                            : decodeUv(enc, &uvWords[size_t(v) * enc.wordsPerVertex()]);
+                    if (enc.format == UvFormat::Unorm16) {
+                        ++quantisedUvs;
+                        // offset + code * step in exact arithmetic: the float decode never rounds (power-of-two
+                        // step, offset on its grid), which is why CPU and GPU agree on any driver.
+                        const uint32_t code = uvWords[v];
+                        const double exactU = double(enc.offset.x) + double(code & 0xFFFFu) * double(enc.step.x);
+                        const double exactV = double(enc.offset.y) + double(code >> 16) * double(enc.step.y);
+                        roundedUvs += exactU != double(t.x) || exactV != double(t.y);
+                    }
+                    cpu[3] = n.x, cpu[4] = n.y, cpu[5] = n.z, cpu[6] = t.x, cpu[7] = t.y;
+                    const float* g = &gpu[(size_t(r.range.z) + v) * 8];
+                    for (int c : {0, 1, 2, 6, 7})
+                        ASSERT_EQ(ulpDistance(g[c], cpu[c]), 0u) << "mesh " << i << " vertex " << v << " c " << c;
+                    uint32_t worst = 0;
+                    for (int c : {3, 4, 5}) worst = std::max(worst, ulpDistance(g[c], cpu[c]));
+                    maxNormalUlp = std::max(maxNormalUlp, worst);
+                    exactNormals += worst == 0;
+                    ASSERT_LE(worst, 3u) << "mesh " << i << " vertex " << v;
                 }
-                cpu[3] = n.x, cpu[4] = n.y, cpu[5] = n.z, cpu[6] = t.x, cpu[7] = t.y;
-                const float* g = &gpu[size_t(v) * 8];
-                for (int c : {0, 1, 2, 6, 7}) ASSERT_EQ(ulpDistance(g[c], cpu[c]), 0u) << "vertex " << v << " c " << c;
-                uint32_t worst = 0;
-                for (int c : {3, 4, 5}) worst = std::max(worst, ulpDistance(g[c], cpu[c]));
-                maxNormalUlp = std::max(maxNormalUlp, worst);
-                exactNormals += worst == 0;
-                ASSERT_LE(worst, 3u) << "vertex " << v;
             }
-            std::printf("%s%s: %u vertices, normals bit-exact %u, max %u ulp\n", vertexFormatName(f),
-                        uv ? "+uv" : "", count, exactNormals, maxNormalUlp);
+            std::printf("%s%s: %u vertices (%u with unorm16 UVs, %u of them rounded), normals bit-exact %u, max %u ulp\n",
+                        vertexFormatName(f), uv ? "+uv" : "", count, quantisedUvs, roundedUvs, exactNormals,
+                        maxNormalUlp);
+            EXPECT_EQ(roundedUvs, 0u);
             const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
             if (renderer.find("llvmpipe") != std::string::npos) {
                 EXPECT_EQ(maxNormalUlp, 0u) << renderer;

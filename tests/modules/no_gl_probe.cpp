@@ -42,13 +42,18 @@ int main(int argc, char** argv) {
 
     for (breach::VertexFormat format : {breach::VertexFormat::Packed, breach::VertexFormat::Float32}) {
         const breach::VertexLayout layout = breach::VertexLayout::forScene(scene, format);
-        std::vector<uint32_t> words;
-        for (const breach::Mesh& m : scene.meshes) breach::appendVertices(m, layout, words);
-        std::printf("%s: %u words per vertex (uv %s), %zu words, %zu bytes\n", breach::vertexFormatName(format),
-                    layout.strideWords, !layout.hasUv ? "none"
-                    : format == breach::VertexFormat::Float32 ? "float"
-                    : layout.uvUnorm ? "unorm16" : "half", words.size(),
-                    words.size() * sizeof(uint32_t));
+        const std::vector<float> texels = breach::meshTexelsPerUv(scene);
+        std::vector<uint32_t> words, uvWords;
+        uint32_t uvStreams[3] = {0, 0, 0}; // meshes per UV format: none, unorm16, float2
+        for (size_t i = 0; i < scene.meshes.size(); ++i) {
+            breach::appendVertices(scene.meshes[i], layout, words);
+            const breach::UvEncoding uv = breach::chooseUvEncoding(scene.meshes[i], format, texels[i]);
+            ++uvStreams[uint32_t(uv.format)];
+            breach::appendUvs(scene.meshes[i], uv, uvWords);
+        }
+        std::printf("%s: %u words per vertex, %zu words; UV streams %u none, %u unorm16, %u float2, %zu words; "
+                    "%zu bytes\n", breach::vertexFormatName(format), layout.strideWords, words.size(), uvStreams[0],
+                    uvStreams[1], uvStreams[2], uvWords.size(), (words.size() + uvWords.size()) * sizeof(uint32_t));
         if (words.size() != vertices * layout.strideWords) {
             std::fprintf(stderr, "error: %s: expected %llu words\n", breach::vertexFormatName(format),
                          (unsigned long long)(vertices * layout.strideWords));

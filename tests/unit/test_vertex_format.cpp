@@ -1,4 +1,4 @@
-// Vertex packing: octahedral normal and half UV error (measured and printed), layout strides, word contents.
+// Vertex packing: octahedral normal and UV errors (measured and printed), layout strides, words, the per-mesh UV rule.
 #include "breach/vertex/vertex_format.h"
 
 #include <gtest/gtest.h>
@@ -126,10 +126,11 @@ TEST(VertexFormat, HalfConversionEdgeCases) {
 }
 
 TEST(VertexFormat, LayoutStridesAndDefines) {
+    // UVs live in per-mesh streams: the vertex stride is the same with or without them.
     EXPECT_EQ(VertexLayout::make(VertexFormat::Packed, false).strideWords, 4u);
-    EXPECT_EQ(VertexLayout::make(VertexFormat::Packed, true).strideWords, 5u);
+    EXPECT_EQ(VertexLayout::make(VertexFormat::Packed, true).strideWords, 4u);
     EXPECT_EQ(VertexLayout::make(VertexFormat::Float32, false).strideWords, 6u);
-    EXPECT_EQ(VertexLayout::make(VertexFormat::Float32, true).strideWords, 8u);
+    EXPECT_EQ(VertexLayout::make(VertexFormat::Float32, true).strideWords, 6u);
 
     Scene scene;
     scene.meshes.resize(2);
@@ -141,11 +142,11 @@ TEST(VertexFormat, LayoutStridesAndDefines) {
     scene.meshes[1].uvs = {{0.5f, 0.5f}};
     l = VertexLayout::forScene(scene, VertexFormat::Float32);
     EXPECT_TRUE(l.hasUv);
-    EXPECT_EQ(l.strideWords, 8u);
+    EXPECT_EQ(l.strideWords, 6u);
     using Defines = std::vector<std::pair<std::string, std::string>>;
-    EXPECT_EQ(l.shaderDefines(), (Defines{{"VERTEX_STRIDE", "8"}, {"VERTEX_PACKED", "0"}, {"VERTEX_HAS_UV", "1"}, {"VERTEX_UV_UNORM", "0"}}));
+    EXPECT_EQ(l.shaderDefines(), (Defines{{"VERTEX_STRIDE", "6"}, {"VERTEX_PACKED", "0"}, {"VERTEX_HAS_UV", "1"}}));
     EXPECT_EQ(VertexLayout::make(VertexFormat::Packed, false).shaderDefines(),
-              (Defines{{"VERTEX_STRIDE", "4"}, {"VERTEX_PACKED", "1"}, {"VERTEX_HAS_UV", "0"}, {"VERTEX_UV_UNORM", "0"}}));
+              (Defines{{"VERTEX_STRIDE", "4"}, {"VERTEX_PACKED", "1"}, {"VERTEX_HAS_UV", "0"}}));
 }
 
 TEST(VertexFormat, AppendVerticesWordContents) {
@@ -157,34 +158,58 @@ TEST(VertexFormat, AppendVerticesWordContents) {
 
     std::vector<uint32_t> w = {0xDEADBEEFu}; // appends, keeps what was there
     appendVertices(m, VertexLayout::make(VertexFormat::Packed, true), w);
-    ASSERT_EQ(w.size(), 1u + 2 * 5);
+    ASSERT_EQ(w.size(), 1u + 2 * 4);
     EXPECT_EQ(w[0], 0xDEADBEEFu);
     for (int v = 0; v < 2; ++v) {
-        const uint32_t* x = &w[1 + 5 * v];
+        const uint32_t* x = &w[1 + 4 * v];
         for (int c = 0; c < 3; ++c) EXPECT_EQ(x[c], bits(p[v][c]));
         EXPECT_EQ(x[3], encodeOctahedral(m.normals[v]));
-        EXPECT_EQ(x[4], packHalf2(m.uvs[v]));
     }
 
     w.clear();
     appendVertices(m, VertexLayout::make(VertexFormat::Float32, true), w);
-    ASSERT_EQ(w.size(), 2u * 8);
+    ASSERT_EQ(w.size(), 2u * 6);
     for (int v = 0; v < 2; ++v) {
-        const uint32_t* x = &w[8 * v];
+        const uint32_t* x = &w[6 * v];
         for (int c = 0; c < 3; ++c) EXPECT_EQ(x[c], bits(p[v][c]));
         for (int c = 0; c < 3; ++c) EXPECT_EQ(x[3 + c], bits(m.normals[v][c]));
-        EXPECT_EQ(x[6], bits(m.uvs[v].x));
-        EXPECT_EQ(x[7], bits(m.uvs[v].y));
     }
 
-    // Without UVs in a layout that has them: zero UVs. Without normals: +Z. Without UVs in the layout: none stored.
+    // The UV stream: float bits for Float2, one word of two codes for Unorm16, nothing for None.
+    w.clear();
+    const UvEncoding f2 = chooseUvEncoding(m, VertexFormat::Float32, 64.0f);
+    ASSERT_EQ(f2.format, UvFormat::Float2);
+    appendUvs(m, f2, w);
+    EXPECT_EQ(w, (std::vector<uint32_t>{bits(0.25f), bits(3.5f), bits(-1.0f), bits(0.0f)}));
+    EXPECT_EQ(decodeUv(f2, &w[2]), m.uvs[1]);
+    w.clear();
+    const UvEncoding q = chooseUvEncoding(m, VertexFormat::Packed, 64.0f);
+    ASSERT_EQ(q.format, UvFormat::Unorm16);
+    // u spans 1.25: 2^-15 is the smallest power of two with 65535 steps >= 1.25; v spans 3.5: 2^-14.
+    EXPECT_EQ(q.offset, glm::vec2(-1.0f, 0.0f));
+    EXPECT_EQ(q.step, glm::vec2(std::ldexp(1.0f, -15), std::ldexp(1.0f, -14)));
+    appendUvs(m, q, w);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_EQ(w[0], 40960u | (57344u << 16)); // 1.25 / 2^-15, 3.5 / 2^-14
+    EXPECT_EQ(w[1], 0u);
+    // UVs on the step's grid decode to themselves.
+    EXPECT_EQ(decodeUv(q, &w[0]), m.uvs[0]);
+    EXPECT_EQ(decodeUv(q, &w[1]), m.uvs[1]);
+    w.clear();
+    Mesh noUv = m;
+    noUv.uvs.clear();
+    EXPECT_EQ(chooseUvEncoding(noUv, VertexFormat::Packed, 64.0f).format, UvFormat::None);
+    EXPECT_EQ(chooseUvEncoding(noUv, VertexFormat::Float32, 64.0f).format, UvFormat::None);
+    appendUvs(noUv, UvEncoding{}, w);
+    EXPECT_TRUE(w.empty());
+
+    // Without normals: +Z.
     Mesh bare;
     bare.positions = {{1, 2, 3}};
     w.clear();
     appendVertices(bare, VertexLayout::make(VertexFormat::Packed, true), w);
-    ASSERT_EQ(w.size(), 5u);
+    ASSERT_EQ(w.size(), 4u);
     EXPECT_EQ(decodeOctahedral(w[3]), glm::vec3(0, 0, 1));
-    EXPECT_EQ(w[4], 0u);
     w.clear();
     appendVertices(bare, VertexLayout::make(VertexFormat::Float32, false), w);
     EXPECT_EQ(w, (std::vector<uint32_t>{bits(1), bits(2), bits(3), bits(0), bits(0), bits(1)}));
@@ -192,22 +217,122 @@ TEST(VertexFormat, AppendVerticesWordContents) {
 
 } // namespace
 
-TEST(VertexFormat, UnormUvsWhenEveryUvIsInTheUnitSquare) {
-    Scene s;
-    Mesh m;
-    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    m.uvs = {{0.0f, 1.0f}, {0.5f, 0.25f}, {1.0f, 0.123457f}};
-    m.indices = {0, 1, 2};
-    s.meshes.push_back(m);
-    VertexLayout l = VertexLayout::forScene(s, VertexFormat::Packed);
-    EXPECT_TRUE(l.uvUnorm);
-    double maxErr = 0;
-    for (const glm::vec2& uv : m.uvs) {
-        glm::vec2 back = unpackUnorm2(packUnorm2(uv));
-        maxErr = std::max(maxErr, double(glm::length(back - uv)));
+// The per-mesh rule: Unorm16 over the mesh's own UV rectangle where step / 2 * texels <= 1/64 texel, else Float2;
+// and the measured error of the codes stays within that bound.
+TEST(VertexFormat, PerMeshUvQuantisationAndItsErrorBound) {
+    std::mt19937 rng(11);
+    struct Case {
+        glm::vec2 lo, hi;
+        float texels;
+        UvFormat expected;
+    };
+    // With power-of-two textures, range * texels <= 65535 * 2 / 64 = 2048 quantises.
+    const Case cases[] = {
+        {{0.0f, 0.0f}, {1.0f, 1.0f}, 1024.0f, UvFormat::Unorm16},        // an atlas: step 2^-15
+        {{0.0f, 0.0f}, {1.0f, 1.0f}, 2048.0f, UvFormat::Float2},         // 65535 steps of 2^-16 miss 1.0 by one
+        {{0.02f, 0.0f}, {0.98f, 1.0f}, 2048.0f, UvFormat::Float2},       // v still spans 1
+        {{0.02f, 0.01f}, {0.98f, 0.99f}, 2048.0f, UvFormat::Unorm16},    // step 2^-16
+        {{0.137f, 0.042f}, {2.087f, 1.987f}, 1024.0f, UvFormat::Unorm16}, // 1.95 x 1024 = 1997
+        {{-3.97f, 0.06f}, {3.93f, 2.96f}, 256.0f, UvFormat::Unorm16},    // 7.9 x 256 = 2022
+        {{-3.97f, 0.06f}, {3.93f, 2.96f}, 64.0f, UvFormat::Unorm16},     // at least 256 texels assumed
+        {{-4.1f, 0.0f}, {4.1f, 1.0f}, 64.0f, UvFormat::Float2},          // 8.2 x 256 = 2099
+        {{-17.0f, -3.0f}, {10.0f, 4.0f}, 256.0f, UvFormat::Float2},      // 27 x 256 = 6912
+        {{-20.0f, -20.0f}, {20.0f, 20.0f}, 1024.0f, UvFormat::Float2},
+        {{-3.9f, 0.0f}, {3.9f, 1.0f}, 0.0f, UvFormat::Unorm16},          // untextured: 256 assumed (UV debug view)
+        {{-20.0f, 0.0f}, {20.0f, 1.0f}, 0.0f, UvFormat::Float2},         // 40 x 256 = 10240
+        {{3.0f, -2.0f}, {3.0f, 5.0f}, 4096.0f, UvFormat::Float2},        // flat u, but v needs 7 x 4096
+        {{3.0f, 0.25f}, {3.0f, 0.25f}, 4096.0f, UvFormat::Unorm16},      // one UV: exact
+        {{-7.93f, 3.01f}, {-7.13f, 3.97f}, 1024.0f, UvFormat::Unorm16},  // its rectangle away from 0
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(std::to_string(c.lo.x) + ".." + std::to_string(c.hi.x) + " x " + std::to_string(c.lo.y) + ".." +
+                     std::to_string(c.hi.y) + " at " + std::to_string(c.texels) + " texels");
+        Mesh m;
+        std::uniform_real_distribution<float> du(c.lo.x, c.hi.x), dv(c.lo.y, c.hi.y);
+        m.uvs = {c.lo, c.hi};
+        for (int i = 0; i < 5000; ++i) m.uvs.emplace_back(du(rng), dv(rng));
+        m.positions.assign(m.uvs.size(), glm::vec3(0.0f));
+        EXPECT_EQ(chooseUvEncoding(m, VertexFormat::Float32, c.texels).format,
+                  UvFormat::Float2); // the unquantised reference
+        const UvEncoding e = chooseUvEncoding(m, VertexFormat::Packed, c.texels);
+        ASSERT_EQ(e.format, c.expected);
+        std::vector<uint32_t> w;
+        appendUvs(m, e, w);
+        ASSERT_EQ(w.size(), m.uvs.size() * e.wordsPerVertex());
+        double worst[2] = {0.0, 0.0};
+        for (size_t i = 0; i < m.uvs.size(); ++i) {
+            const glm::vec2 back = decodeUv(e, &w[i * e.wordsPerVertex()]);
+            for (int a = 0; a < 2; ++a) worst[a] = std::max(worst[a], std::fabs(double(back[a]) - double(m.uvs[i][a])));
+        }
+        if (e.format == UvFormat::Float2) {
+            EXPECT_EQ(worst[0] + worst[1], 0.0);
+            continue;
+        }
+        // step / 2: the decode offset + code * step is exact arithmetic (a power-of-two step, the offset on its grid).
+        const float texels = std::max(c.texels, kMinTexelsPerUv);
+        for (int a = 0; a < 2; ++a) {
+            const double range = double(c.hi[a]) - double(c.lo[a]);
+            int exponent = 0;
+            EXPECT_EQ(std::frexp(double(e.step[a]), &exponent), 0.5) << "a power of two";
+            EXPECT_LE(double(e.offset[a]), double(c.lo[a]));
+            EXPECT_GE(double(e.offset[a]) + 65535.0 * double(e.step[a]), double(c.hi[a]));
+            if (range > 0) {
+                EXPECT_LT(double(e.step[a]), 2.0 * range / 65535.0 * 1.0001); // at most one bit lost
+            }
+            const double bound = double(e.step[a]) / 2;
+            EXPECT_LE(worst[a], bound) << "axis " << a;
+            EXPECT_LE(worst[a] * texels, double(kUvMaxErrorTexels) * 1.001) << "axis " << a;
+            std::printf("uv %6.1f..%5.1f at %5.0f texels: axis %d max error %.3g uv = %.4f texel (bound %.4f)\n",
+                        c.lo[a], c.hi[a], texels, a, worst[a], worst[a] * texels, bound * texels);
+        }
     }
-    EXPECT_LE(maxErr, 0.5 / 65535.0 * 1.5);
-    s.meshes[0].uvs[1].x = 1.5f; // a repeating UV: half precision keeps the range
-    EXPECT_FALSE(VertexLayout::forScene(s, VertexFormat::Packed).uvUnorm);
-    EXPECT_FALSE(VertexLayout::forScene(s, VertexFormat::Float32).uvUnorm);
+    // UVs on a grid the step divides (texel corners of a 1024 texture here: step 2^-15 for a range of 1.5) come back
+    // exactly, whatever the offset.
+    {
+        Mesh grid;
+        for (int i = 0; i < 4000; ++i)
+            grid.uvs.emplace_back(float(int(rng() % 1536u)) / 1024.0f - 5.0f, float(i % 7) * 0.125f);
+        grid.uvs.emplace_back(-5.0f, 0.0f);
+        grid.uvs.emplace_back(-3.5f, 0.75f);
+        grid.positions.assign(grid.uvs.size(), glm::vec3(0.0f));
+        const UvEncoding e = chooseUvEncoding(grid, VertexFormat::Packed, 1024.0f);
+        ASSERT_EQ(e.format, UvFormat::Unorm16);
+        EXPECT_EQ(e.step.x, std::ldexp(1.0f, -15));
+        std::vector<uint32_t> w;
+        appendUvs(grid, e, w);
+        for (size_t i = 0; i < grid.uvs.size(); ++i) ASSERT_EQ(decodeUv(e, &w[i]), grid.uvs[i]) << i;
+    }
+    // Non-finite UVs stay float (as they are).
+    Mesh bad;
+    bad.uvs = {{0.0f, 0.0f}, {NAN, 1.0f}};
+    bad.positions.assign(2, glm::vec3(0.0f));
+    EXPECT_EQ(chooseUvEncoding(bad, VertexFormat::Packed, 64.0f).format, UvFormat::Float2);
+}
+
+TEST(VertexFormat, TexelsPerUvAreTheLargestTextureEachMeshIsSampledWith) {
+    Scene s;
+    s.meshes.resize(4);
+    for (Mesh& m : s.meshes) m.positions = {{0, 0, 0}};
+    s.meshes[0].uvs = {{0, 0}};
+    s.meshes[1].uvs = {{0, 0}};
+    s.meshes[3].uvs = {{0, 0}}; // mesh 2 has no UVs: it samples nothing
+    s.textures.resize(2);
+    s.textures[0].width = 64, s.textures[0].height = 512;
+    s.textures[1].width = 1024, s.textures[1].height = 256;
+    s.materials.resize(3);
+    s.materials[0].baseColorTexture = 0;
+    s.materials[1].baseColorTexture = 1;
+    s.materials[2].baseColorTexture = -1;
+    auto object = [&](uint32_t mesh, uint32_t material) {
+        Object o;
+        o.mesh = mesh;
+        o.material = material;
+        s.objects.push_back(o);
+    };
+    object(0, 0);
+    object(0, 1); // the same mesh with a larger texture
+    object(1, 0);
+    object(2, 1);
+    object(3, 2);
+    EXPECT_EQ(meshTexelsPerUv(s), (std::vector<float>{1024.0f, 512.0f, 0.0f, 0.0f}));
 }

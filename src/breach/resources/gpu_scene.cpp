@@ -87,7 +87,8 @@ void GpuScene::bindForCull() const {
 
 void GpuScene::bindForDraw() const {
     objects_.bind();
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, pool_.vertexBuffer());
+    // Vertex pool, UV streams and the mesh table: the vertex shader finds a mesh's UV stream through its record.
+    pool_.bind();
     materials_.bind();
     frameUniforms_.bind(gpu::kFrameBinding);
 }

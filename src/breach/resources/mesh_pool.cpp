@@ -37,19 +37,24 @@ uint64_t grownCapacity(uint64_t capacity, uint64_t need, uint64_t limit) {
 
 } // namespace
 
-uint64_t MeshPool::PoolStats::bytes() const { return (vertexWordsCapacity + indicesCapacity) * 4 + tableBytes; }
+uint64_t MeshPool::PoolStats::bytes() const {
+    return (vertexWordsCapacity + uvWordsCapacity + indicesCapacity) * 4 + tableBytes;
+}
 
 bool MeshPool::create(const VertexLayout& layout, uint64_t initialVertexCapacity, uint64_t initialIndexCapacity,
-                      std::string& why) {
+                      std::string& why, uint64_t initialUvWordCapacity) {
     GLint64 maxBlock = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
     const uint64_t vertexBytes = uint64_t(layout.strideWords) * 4;
     const uint64_t maxVertices = std::min<uint64_t>(uint64_t(maxBlock) / vertexBytes, kMaxElements);
-    if (initialVertexCapacity > maxVertices || initialIndexCapacity > kMaxElements) {
+    const uint64_t maxUvWords = std::min<uint64_t>(uint64_t(maxBlock) / 4, kMaxElements);
+    if (initialVertexCapacity > maxVertices || initialIndexCapacity > kMaxElements ||
+        initialUvWordCapacity > maxUvWords) {
         why = "mesh pool: " + std::to_string(initialVertexCapacity) + " vertices / " +
-              std::to_string(initialIndexCapacity) + " indices exceed the limit of " + std::to_string(maxVertices) +
+              std::to_string(initialIndexCapacity) + " indices / " + std::to_string(initialUvWordCapacity) +
+              " UV words exceed the limit of " + std::to_string(maxVertices) +
               " vertices (GL_MAX_SHADER_STORAGE_BLOCK_SIZE " + std::to_string(maxBlock) + " bytes) / " +
-              std::to_string(kMaxElements) + " indices";
+              std::to_string(kMaxElements) + " indices / " + std::to_string(maxUvWords) + " UV words";
         return false;
     }
     const uint64_t generation = generation_; // survives re-creation: the buffers are new either way
@@ -57,33 +62,42 @@ bool MeshPool::create(const VertexLayout& layout, uint64_t initialVertexCapacity
     generation_ = generation;
     layout_ = layout;
     maxVertices_ = maxVertices;
+    maxUvWords_ = maxUvWords;
     maxIndices_ = kMaxElements;
     maxRecords_ = std::max<uint64_t>(uint64_t(maxBlock) / kRecordBytes, 1);
     vertexRanges_ = RangeAllocator(initialVertexCapacity);
+    uvRanges_ = RangeAllocator(initialUvWordCapacity);
     indexRanges_ = RangeAllocator(initialIndexCapacity);
     tableCapacity_ = std::min(kInitialRecords, maxRecords_);
     // GL rejects zero-sized storage, so an empty part still gets one element.
     vertices_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialVertexCapacity, 1) * vertexBytes);
+    uvs_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialUvWordCapacity, 1) * 4);
     indices_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialIndexCapacity, 1) * 4);
     table_ = reallocate(gl::Buffer(), 0, tableCapacity_ * kRecordBytes);
     ++generation_;
     return true;
 }
 
-bool MeshPool::fits(uint64_t vertices, uint64_t indices, uint64_t records) const {
+bool MeshPool::fits(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records) const {
     auto partFits = [](const RangeAllocator& r, uint64_t need, uint64_t limit) {
         return need == 0 || r.largestFreeBlock() >= need || (need <= limit && r.capacity() <= limit - need);
     };
     return partFits(vertexRanges_, vertices, maxVertices_) && partFits(indexRanges_, indices, maxIndices_) &&
-           records <= maxRecords_;
+           partFits(uvRanges_, uvWords, maxUvWords_) && records <= maxRecords_;
 }
 
-void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t records) {
+void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records) {
     const uint64_t vertexBytes = uint64_t(layout_.strideWords) * 4;
     if (vertices && vertexRanges_.largestFreeBlock() < vertices) {
         const uint64_t cap = grownCapacity(vertexRanges_.capacity(), vertices, maxVertices_);
         vertices_ = reallocate(vertices_, vertexRanges_.capacity() * vertexBytes, cap * vertexBytes);
         vertexRanges_.grow(cap);
+        ++generation_;
+    }
+    if (uvWords && uvRanges_.largestFreeBlock() < uvWords) {
+        const uint64_t cap = grownCapacity(uvRanges_.capacity(), uvWords, maxUvWords_);
+        uvs_ = reallocate(uvs_, uvRanges_.capacity() * 4, cap * 4);
+        uvRanges_.grow(cap);
         ++generation_;
     }
     if (indices && indexRanges_.largestFreeBlock() < indices) {
@@ -100,23 +114,38 @@ void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t records) {
     }
 }
 
-uint32_t MeshPool::add(const Mesh& mesh) {
+UvEncoding MeshPool::encodingFor(const Mesh& mesh, float texelsPerUv) const {
+    // A layout without UVs has shaders that decode none: store none rather than words nothing reads.
+    return layout_.hasUv ? chooseUvEncoding(mesh, layout_.format, texelsPerUv) : UvEncoding{};
+}
+
+uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     require(bool(vertices_), "add before create", 0);
     const uint64_t vcount = mesh.positions.size(), icount = mesh.indices.size();
+    const UvEncoding uv = encodingFor(mesh, texelsPerUv);
+    const uint64_t uvcount = vcount * uv.wordsPerVertex();
     const uint32_t id = freeIds_.empty() ? uint32_t(records_.size()) : *freeIds_.begin();
-    if (!fits(vcount, icount, uint64_t(id) + 1)) return kNoMesh;
-    reserve(vcount, icount, uint64_t(id) + 1);
+    if (!fits(vcount, icount, uvcount, uint64_t(id) + 1)) return kNoMesh;
+    reserve(vcount, icount, uvcount, uint64_t(id) + 1);
 
     Slot slot;
     slot.live = true;
     slot.vertexCount = vcount;
+    slot.uvCount = uvcount;
     slot.indexCount = icount;
+    slot.uv = uv;
     if (vcount) {
         slot.vertexOffset = *vertexRanges_.allocate(vcount);
         std::vector<uint32_t> words;
         appendVertices(mesh, layout_, words);
         glNamedBufferSubData(vertices_.get(), GLintptr(slot.vertexOffset * layout_.strideWords * 4),
                              GLsizeiptr(words.size() * 4), words.data());
+    }
+    if (uvcount) {
+        slot.uvOffset = *uvRanges_.allocate(uvcount);
+        std::vector<uint32_t> words;
+        appendUvs(mesh, uv, words);
+        glNamedBufferSubData(uvs_.get(), GLintptr(slot.uvOffset * 4), GLsizeiptr(words.size() * 4), words.data());
     }
     if (icount) {
         slot.indexOffset = *indexRanges_.allocate(icount);
@@ -130,6 +159,8 @@ uint32_t MeshPool::add(const Mesh& mesh) {
     r.sphere = glm::vec4(mesh.sphere.center, mesh.sphere.radius);
     r.aabbMin = glm::vec4(mesh.bounds.min, 0.0f);
     r.aabbMax = glm::vec4(mesh.bounds.max, 0.0f);
+    r.uv = glm::uvec4(uint32_t(uv.format), uint32_t(slot.uvOffset), 0u, 0u);
+    if (uv.format == UvFormat::Unorm16) r.uvDecode = glm::vec4(uv.offset, uv.step);
     if (id == records_.size()) {
         records_.push_back(r);
         slots_.push_back(slot);
@@ -147,6 +178,7 @@ void MeshPool::remove(uint32_t id) {
     require(id < slots_.size() && slots_[id].live, "remove of a mesh that is not live", id);
     Slot& s = slots_[id];
     if (s.vertexCount) vertexRanges_.release(s.vertexOffset, s.vertexCount);
+    if (s.uvCount) uvRanges_.release(s.uvOffset, s.uvCount);
     if (s.indexCount) indexRanges_.release(s.indexOffset, s.indexCount);
     s = Slot();
     records_[id] = gpu::MeshRecord{};
@@ -165,44 +197,49 @@ bool MeshPool::uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, s
         why = "mesh pool: uploadScene before create";
         return false;
     }
-    uint64_t totalV = 0, totalI = 0;
     bool uvs = false;
-    for (const Mesh& m : scene.meshes) {
-        totalV += m.positions.size();
-        totalI += m.indices.size();
-        uvs = uvs || m.hasUvs();
-    }
+    for (const Mesh& m : scene.meshes) uvs = uvs || m.hasUvs();
     if (uvs && !layout_.hasUv) {
         why = "mesh pool: the scene has UVs but the vertex layout stores none (use VertexLayout::forScene)";
         return false;
     }
+    const std::vector<float> texels = meshTexelsPerUv(scene);
+    uint64_t totalV = 0, totalI = 0, totalUv = 0;
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        const Mesh& m = scene.meshes[i];
+        totalV += m.positions.size();
+        totalI += m.indices.size();
+        totalUv += m.positions.size() * encodingFor(m, texels[i]).wordsPerVertex();
+    }
     const uint64_t records = records_.size() + scene.meshes.size();
-    const bool ok = records_.empty() ? totalV <= maxVertices_ && totalI <= maxIndices_ && records <= maxRecords_
-                                     : fits(totalV, totalI, records);
+    const bool ok = records_.empty() ? totalV <= maxVertices_ && totalI <= maxIndices_ && totalUv <= maxUvWords_ &&
+                                           records <= maxRecords_
+                                     : fits(totalV, totalI, totalUv, records);
     if (!ok) {
         why = "mesh pool: scene needs " + std::to_string(totalV) + " vertices, " + std::to_string(totalI) +
-              " indices and " + std::to_string(records) + " mesh records; the limits are " +
-              std::to_string(maxVertices_) + ", " + std::to_string(maxIndices_) + " and " +
-              std::to_string(maxRecords_) + " (GL_MAX_SHADER_STORAGE_BLOCK_SIZE)";
+              " indices, " + std::to_string(totalUv) + " UV words and " + std::to_string(records) +
+              " mesh records; the limits are " + std::to_string(maxVertices_) + ", " + std::to_string(maxIndices_) +
+              ", " + std::to_string(maxUvWords_) + " and " + std::to_string(maxRecords_) +
+              " (GL_MAX_SHADER_STORAGE_BLOCK_SIZE)";
         return false;
     }
     if (records_.empty()) {
         // Empty pool: replace the buffers by exactly sized ones instead of growing (and copying) them.
         const VertexLayout layout = layout_;
-        if (!create(layout, totalV, totalI, why)) return false;
+        if (!create(layout, totalV, totalI, why, totalUv)) return false;
         const uint64_t cap = std::max<uint64_t>(scene.meshes.size(), 1);
         if (cap != tableCapacity_) {
             table_ = reallocate(gl::Buffer(), 0, cap * kRecordBytes);
             tableCapacity_ = cap;
         }
     } else {
-        reserve(totalV, totalI, records);
+        reserve(totalV, totalI, totalUv, records);
     }
     const uint64_t generation = generation_;
     meshIds.clear();
     meshIds.reserve(scene.meshes.size());
-    for (const Mesh& m : scene.meshes) {
-        meshIds.push_back(add(m));
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        meshIds.push_back(add(scene.meshes[i], texels[i]));
         require(meshIds.back() != kNoMesh && generation_ == generation, "uploadScene did not reserve enough",
                 uint32_t(meshIds.size() - 1));
     }
@@ -214,8 +251,14 @@ const gpu::MeshRecord& MeshPool::record(uint32_t id) const {
     return records_[id];
 }
 
+const UvEncoding& MeshPool::uvEncoding(uint32_t id) const {
+    require(id < slots_.size() && slots_[id].live, "uvEncoding of a mesh that is not live", id);
+    return slots_[id].uv;
+}
+
 void MeshPool::bind() const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, vertices_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kUvBinding, uvs_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMeshBinding, table_.get());
 }
 
@@ -223,6 +266,8 @@ MeshPool::PoolStats MeshPool::stats() const {
     PoolStats s;
     s.vertexWordsUsed = vertexRanges_.used() * layout_.strideWords;
     s.vertexWordsCapacity = vertexRanges_.capacity() * layout_.strideWords;
+    s.uvWordsUsed = uvRanges_.used();
+    s.uvWordsCapacity = uvRanges_.capacity();
     s.indicesUsed = indexRanges_.used();
     s.indicesCapacity = indexRanges_.capacity();
     s.vertexFreeBlocks = vertexRanges_.freeBlockCount();

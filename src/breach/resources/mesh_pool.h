@@ -1,5 +1,6 @@
-// Every mesh of a scene in one vertex SSBO (pulled by vertex_fetch.glsl) and one index buffer, sub-allocated,
-// plus the mesh table SSBO of gpu::MeshRecord. Work happens at load time or on change, never per frame.
+// Every mesh of a scene in one vertex SSBO (pulled by vertex_fetch.glsl), one UV SSBO (each mesh's UV stream, in
+// the format chosen for that mesh: vertex/vertex_format.h) and one index buffer, sub-allocated, plus the mesh table
+// SSBO of gpu::MeshRecord. Work happens at load time or on change, never per frame.
 #pragma once
 
 #include "breach/gl/handles.h"
@@ -21,11 +22,12 @@ public:
 
     struct PoolStats {
         uint64_t vertexWordsUsed = 0, vertexWordsCapacity = 0;
+        uint64_t uvWordsUsed = 0, uvWordsCapacity = 0;
         uint64_t indicesUsed = 0, indicesCapacity = 0;
         uint32_t vertexFreeBlocks = 0, indexFreeBlocks = 0;
         double vertexFragmentation = 0.0, indexFragmentation = 0.0;
         uint64_t tableBytes = 0;  // mesh table capacity in bytes
-        uint64_t bytes() const;   // GPU memory of all three buffers
+        uint64_t bytes() const;   // GPU memory of all four buffers
     };
 
     MeshPool() = default;
@@ -34,35 +36,41 @@ public:
     MeshPool(const MeshPool&) = delete;
     MeshPool& operator=(const MeshPool&) = delete;
 
-    // Capacities in vertices and indices (0 is allowed: the buffers then start at one element). false + why when
-    // they exceed what the context can bind as one SSBO (GL_MAX_SHADER_STORAGE_BLOCK_SIZE) or 2^31 elements.
+    // Capacities in vertices, indices and UV words (0 is allowed: the buffers then start at one element). false +
+    // why when they exceed what the context can bind as one SSBO (GL_MAX_SHADER_STORAGE_BLOCK_SIZE) or 2^31 elements.
     bool create(const VertexLayout& layout, uint64_t initialVertexCapacity, uint64_t initialIndexCapacity,
-                std::string& why);
+                std::string& why, uint64_t initialUvWordCapacity = 0);
 
     // Sizes the buffers for the whole scene in one allocation (no growth while adding) and adds every mesh in
-    // order: meshIds[i] is the id of scene.meshes[i]. false + why when the scene does not fit the limits above or
-    // has UVs the layout lacks.
+    // order: meshIds[i] is the id of scene.meshes[i], its UVs encoded for the textures the scene's objects draw it
+    // with (meshTexelsPerUv). false + why when the scene does not fit the limits above or has UVs the layout lacks.
     bool uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, std::string& why);
 
     // Uploads one mesh and returns its id (the lowest free one: ids of removed meshes are reused). A full buffer
     // is reallocated at about twice the size with its contents copied, so earlier meshes keep their offsets.
-    // kNoMesh when the mesh cannot fit under the limits above (nothing changes then).
-    uint32_t add(const Mesh& mesh);
+    // texelsPerUv: the largest texture dimension the mesh is drawn with, which chooses its UV format
+    // (chooseUvEncoding); a layout without UVs stores none. kNoMesh when the mesh cannot fit under the limits
+    // above (nothing changes then).
+    uint32_t add(const Mesh& mesh, float texelsPerUv = kDefaultTexelsPerUv);
     // Frees the mesh's ranges and zeroes its record (indexCount 0), so a stale draw draws nothing. The id must be
     // live: anything else is a caller bug and aborts.
     void remove(uint32_t id);
 
     const gpu::MeshRecord& record(uint32_t id) const;
+    // The UV stream format of a live mesh (also in its record: uv.x, uvDecode).
+    const UvEncoding& uvEncoding(uint32_t id) const;
     uint32_t meshCount() const { return liveCount_; }
     uint32_t tableSize() const { return uint32_t(records_.size()); }
     const VertexLayout& layout() const { return layout_; }
 
-    // Vertex SSBO at kVertexBinding, mesh table at kMeshBinding. The index buffer goes on the renderer's VAO.
+    // Vertex SSBO at kVertexBinding, UV SSBO at kUvBinding, mesh table at kMeshBinding. The index buffer goes on
+    // the renderer's VAO.
     void bind() const;
     GLuint indexBuffer() const { return indices_.get(); }
     GLuint vertexBuffer() const { return vertices_.get(); }
+    GLuint uvBuffer() const { return uvs_.get(); }
     GLuint meshTable() const { return table_.get(); }
-    // Bumped whenever any of the three buffers is replaced: the renderer then re-attaches the element buffer.
+    // Bumped whenever any of the four buffers is replaced: the renderer then re-attaches the element buffer.
     uint64_t generation() const { return generation_; }
 
     PoolStats stats() const;
@@ -70,20 +78,23 @@ public:
 private:
     struct Slot {
         uint64_t vertexOffset = 0, vertexCount = 0;
+        uint64_t uvOffset = 0, uvCount = 0; // in words
         uint64_t indexOffset = 0, indexCount = 0;
+        UvEncoding uv;
         bool live = false;
     };
 
     // Grows each part so that the given extra counts fit without another reallocation; false if over a limit.
-    bool fits(uint64_t vertices, uint64_t indices, uint64_t records) const;
-    void reserve(uint64_t vertices, uint64_t indices, uint64_t records);
+    bool fits(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records) const;
+    void reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records);
+    UvEncoding encodingFor(const Mesh& mesh, float texelsPerUv) const;
     void writeRecord(uint32_t id);
 
     VertexLayout layout_;
-    gl::Buffer vertices_, indices_, table_;
-    RangeAllocator vertexRanges_, indexRanges_; // in vertices and indices
+    gl::Buffer vertices_, uvs_, indices_, table_;
+    RangeAllocator vertexRanges_, uvRanges_, indexRanges_; // in vertices, words and indices
     uint64_t tableCapacity_ = 0;                // records
-    uint64_t maxVertices_ = 0, maxIndices_ = 0, maxRecords_ = 0;
+    uint64_t maxVertices_ = 0, maxUvWords_ = 0, maxIndices_ = 0, maxRecords_ = 0;
     std::vector<gpu::MeshRecord> records_;      // CPU copy of the table, one per id
     std::vector<Slot> slots_;
     std::set<uint32_t> freeIds_;

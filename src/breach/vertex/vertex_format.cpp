@@ -1,9 +1,17 @@
-// Vertex packing for the mesh pool: octahedral normals, half UVs, and the word layout vertex_fetch.glsl reads.
+// Vertex packing for the mesh pool: octahedral normals, per-mesh UV streams, and the word layouts
+// vertex_fetch.glsl reads.
 #include "breach/vertex/vertex_format.h"
+
+#include "shared/constants.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+
+static_assert(uint32_t(breach::UvFormat::None) == breach::gpu::kUvNone, "UvFormat::None == kUvNone");
+static_assert(uint32_t(breach::UvFormat::Unorm16) == breach::gpu::kUvUnorm16, "UvFormat::Unorm16 == kUvUnorm16");
+static_assert(uint32_t(breach::UvFormat::Float2) == breach::gpu::kUvFloat2, "UvFormat::Float2 == kUvFloat2");
 
 namespace breach {
 
@@ -54,6 +62,28 @@ uint32_t packSnorm2(int x, int y) { return (uint32_t(uint16_t(int16_t(x)))) | (u
 
 float signNotZero(float v) { return v >= 0.0f ? 1.0f : -1.0f; }
 
+// offset + float(code) * step, as fetchUv in vertex_fetch.glsl. The product is exact (step is a power of two) and
+// so is the sum for every code the encoder writes (see chooseUvEncoding), so fusing into an fma changes nothing.
+float decodeUvAxis(uint32_t code, float offset, float step) { return offset + float(code) * step; }
+
+// The code whose decode is nearest to u: the rounded quotient and its two neighbours, judged by their decode.
+uint32_t encodeUvAxis(float u, float offset, float step) {
+    if (!(step > 0.0f)) return 0; // a flat axis: offset is every value
+    const double q = std::nearbyint((double(u) - double(offset)) / double(step));
+    const int q0 = int(std::clamp(q, 0.0, 65535.0));
+    uint32_t best = uint32_t(q0);
+    float bestErr = std::fabs(decodeUvAxis(best, offset, step) - u);
+    for (int c : {q0 - 1, q0 + 1}) {
+        if (c < 0 || c > 65535) continue;
+        const float err = std::fabs(decodeUvAxis(uint32_t(c), offset, step) - u);
+        if (err < bestErr) {
+            bestErr = err;
+            best = uint32_t(c);
+        }
+    }
+    return best;
+}
+
 } // namespace
 
 bool parseVertexFormat(const std::string& name, VertexFormat& out) {
@@ -67,30 +97,100 @@ const char* vertexFormatName(VertexFormat format) {
     return format == VertexFormat::Packed ? "packed" : "float32";
 }
 
-VertexLayout VertexLayout::make(VertexFormat format, bool hasUv, bool uvUnorm) {
+VertexLayout VertexLayout::make(VertexFormat format, bool hasUv) {
     VertexLayout l;
     l.format = format;
     l.hasUv = hasUv;
-    l.uvUnorm = format == VertexFormat::Packed && hasUv && uvUnorm;
-    l.strideWords = format == VertexFormat::Packed ? (hasUv ? 5u : 4u) : (hasUv ? 8u : 6u);
+    l.strideWords = format == VertexFormat::Packed ? 4u : 6u;
     return l;
 }
 
 VertexLayout VertexLayout::forScene(const Scene& scene, VertexFormat format) {
     bool uv = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasUvs(); });
-    bool unitRange = std::all_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) {
-        return std::all_of(m.uvs.begin(), m.uvs.end(), [](const glm::vec2& t) {
-            return t.x >= 0.0f && t.x <= 1.0f && t.y >= 0.0f && t.y <= 1.0f;
-        });
-    });
-    return make(format, uv, unitRange);
+    return make(format, uv);
 }
 
 std::vector<std::pair<std::string, std::string>> VertexLayout::shaderDefines() const {
     return {{"VERTEX_STRIDE", std::to_string(strideWords)},
             {"VERTEX_PACKED", format == VertexFormat::Packed ? "1" : "0"},
-            {"VERTEX_HAS_UV", hasUv ? "1" : "0"},
-            {"VERTEX_UV_UNORM", uvUnorm ? "1" : "0"}};
+            {"VERTEX_HAS_UV", hasUv ? "1" : "0"}};
+}
+
+UvEncoding chooseUvEncoding(const Mesh& mesh, VertexFormat format, float texelsPerUv) {
+    UvEncoding e;
+    if (!mesh.hasUvs()) return e;
+    e.format = UvFormat::Float2;
+    if (format != VertexFormat::Packed) return e;
+    glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (const glm::vec2& t : mesh.uvs) {
+        if (!std::isfinite(t.x) || !std::isfinite(t.y)) return e; // float keeps them as they are
+        lo = glm::min(lo, t);
+        hi = glm::max(hi, t);
+    }
+    // Per axis a power-of-two step and an offset on the step's grid, at most twice the smallest step 16 bits allow.
+    // Every decode offset + code * step is then a multiple of step, and the encoder's nearest one (within step / 2
+    // of the UV) is a float: it is the UV itself where the UV's ulp is >= step, and needs no bits below step where
+    // it is finer. So the float decode is exact arithmetic on CPU and GPU alike, and UVs on the grid (integers,
+    // texel corners of power-of-two textures) decode to themselves.
+    glm::vec2 offset, step;
+    for (int a = 0; a < 2; ++a) {
+        const double lowest = double(lo[a]), range = double(hi[a]) - lowest;
+        double s = kMinUvStep;
+        while (s * 65535.0 < range) s *= 2.0;
+        double off = std::floor(lowest / s) * s;
+        if (double(hi[a]) - off > s * 65535.0) { // the grid-aligned offset cost the top code
+            s *= 2.0;
+            off = std::floor(lowest / s) * s;
+        }
+        offset[a] = float(off); // exact: lo itself when its ulp is >= s, else lo cut to fewer significant bits
+        step[a] = float(s);
+    }
+    const float texels = texelsPerUv > kMinTexelsPerUv ? texelsPerUv : kMinTexelsPerUv; // NaN too
+    if (!(std::max(step.x, step.y) * 0.5f * texels <= kUvMaxErrorTexels)) return e;
+    e.format = UvFormat::Unorm16;
+    e.offset = offset;
+    e.step = step;
+    return e;
+}
+
+std::vector<float> meshTexelsPerUv(const Scene& scene) {
+    std::vector<float> out(scene.meshes.size(), 0.0f);
+    for (const Object& o : scene.objects) {
+        if (o.mesh >= scene.meshes.size() || o.material >= scene.materials.size()) continue;
+        if (!scene.meshes[o.mesh].hasUvs()) continue;
+        const int tex = scene.materials[o.material].baseColorTexture;
+        if (tex < 0 || size_t(tex) >= scene.textures.size()) continue;
+        const Texture& t = scene.textures[size_t(tex)];
+        out[o.mesh] = std::max(out[o.mesh], float(std::max(t.width, t.height)));
+    }
+    return out;
+}
+
+void appendUvs(const Mesh& mesh, const UvEncoding& encoding, std::vector<uint32_t>& out) {
+    if (encoding.format == UvFormat::None) return;
+    // One entry per vertex, so the shader never reads past the stream (Mesh promises uvs.size() == positions.size()).
+    const size_t n = mesh.positions.size();
+    out.reserve(out.size() + n * encoding.wordsPerVertex());
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec2 t = i < mesh.uvs.size() ? mesh.uvs[i] : glm::vec2(0.0f);
+        if (encoding.format == UvFormat::Unorm16) {
+            out.push_back(encodeUvAxis(t.x, encoding.offset.x, encoding.step.x) |
+                          (encodeUvAxis(t.y, encoding.offset.y, encoding.step.y) << 16));
+        } else {
+            out.push_back(floatBits(t.x));
+            out.push_back(floatBits(t.y));
+        }
+    }
+}
+
+glm::vec2 decodeUv(const UvEncoding& encoding, const uint32_t* w) {
+    switch (encoding.format) {
+    case UvFormat::Unorm16:
+        return {decodeUvAxis(w[0] & 0xFFFFu, encoding.offset.x, encoding.step.x),
+                decodeUvAxis(w[0] >> 16, encoding.offset.y, encoding.step.y)};
+    case UvFormat::Float2: return {bitsFloat(w[0]), bitsFloat(w[1])};
+    default: return glm::vec2(0.0f);
+    }
 }
 
 glm::vec3 decodeOctahedral(uint32_t word) {
@@ -160,25 +260,19 @@ glm::vec2 unpackUnorm2(uint32_t word) {
 void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<uint32_t>& out) {
     const size_t n = mesh.positions.size();
     out.reserve(out.size() + n * layout.strideWords);
-    const bool normals = mesh.normals.size() == n, uvs = mesh.uvs.size() == n;
+    const bool normals = mesh.normals.size() == n;
     for (size_t i = 0; i < n; ++i) {
         const glm::vec3& p = mesh.positions[i];
         const glm::vec3 nrm = normals ? mesh.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
-        const glm::vec2 uv = uvs ? mesh.uvs[i] : glm::vec2(0.0f);
         out.push_back(floatBits(p.x));
         out.push_back(floatBits(p.y));
         out.push_back(floatBits(p.z));
         if (layout.format == VertexFormat::Packed) {
             out.push_back(encodeOctahedral(nrm));
-            if (layout.hasUv) out.push_back(layout.uvUnorm ? packUnorm2(uv) : packHalf2(uv));
         } else {
             out.push_back(floatBits(nrm.x));
             out.push_back(floatBits(nrm.y));
             out.push_back(floatBits(nrm.z));
-            if (layout.hasUv) {
-                out.push_back(floatBits(uv.x));
-                out.push_back(floatBits(uv.y));
-            }
         }
     }
 }

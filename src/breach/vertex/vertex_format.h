@@ -1,5 +1,7 @@
 // Vertex formats of the mesh pool: how one vertex becomes 32-bit words in the vertex SSBO that vertex_fetch.glsl
-// pulls from. Packed quantizes normals (octahedral snorm16) and UVs (half); Float32 is the unquantized reference.
+// pulls from, and how a mesh's UVs become its own stream of words in the UV SSBO. Packed quantizes normals
+// (octahedral snorm16) and, per mesh, UVs (unorm16 over the mesh's UV rectangle, where that is precise enough for
+// the textures the mesh is drawn with); Float32 is the unquantized reference.
 #pragma once
 
 #include "breach/scene/scene.h"
@@ -19,24 +21,62 @@ enum class VertexFormat { Packed, Float32 };
 bool parseVertexFormat(const std::string& name, VertexFormat& out);
 const char* vertexFormatName(VertexFormat format);
 
-// Words per vertex, in order:
-//   Packed:  pos.x pos.y pos.z (float bits), octahedral normal (snorm16x2), [uv]           = 4 or 5 words
-//            uv is unorm16x2 (1/65535 steps) when every UV of the scene lies in [0, 1], else half2 (UVs that
-//            repeat need the range; half resolves 1/2048 near 1, which shifted texels in the milk truck's atlas)
-//   Float32: px py pz nx ny nz [u v]                                                        = 6 or 8 words
+// Words per vertex of the vertex stream, in order:
+//   Packed:  pos.x pos.y pos.z (float bits), octahedral normal (snorm16x2)   = 4 words
+//   Float32: px py pz nx ny nz                                               = 6 words
 // Positions stay float in both: quantizing them needs per-mesh ranges and cracks shared edges between meshes.
+// UVs are not in this stream: each mesh that has them gets its own UV stream (UvEncoding), found through its mesh
+// record, so a mesh without UVs stores none and every mesh gets the precision its own UVs and textures need.
 struct VertexLayout {
     VertexFormat format = VertexFormat::Packed;
-    bool hasUv = false;
-    bool uvUnorm = false; // Packed only: UVs as unorm16x2 instead of half2
+    bool hasUv = false; // some mesh has UVs: the shaders decode UV streams (else every UV is zero)
     uint32_t strideWords = 4;
 
-    static VertexLayout make(VertexFormat format, bool hasUv, bool uvUnorm = false);
-    // Only attributes the scene has are stored: UVs when any mesh has them (the others then get zero UVs).
+    static VertexLayout make(VertexFormat format, bool hasUv);
+    // Only attributes the scene has: UVs when any mesh has them.
     static VertexLayout forScene(const Scene& scene, VertexFormat format);
-    // VERTEX_STRIDE, VERTEX_PACKED, VERTEX_HAS_UV, VERTEX_UV_UNORM for vertex_fetch.glsl.
+    // VERTEX_STRIDE, VERTEX_PACKED, VERTEX_HAS_UV for vertex_fetch.glsl.
     std::vector<std::pair<std::string, std::string>> shaderDefines() const;
 };
+
+// One mesh's UV stream (values are gpu::kUv* of glsl/shared/constants.h, stored in MeshRecord.uv.x).
+enum class UvFormat : uint32_t {
+    None = 0,    // no UVs: no words
+    Unorm16 = 1, // 1 word per vertex: codes qu | qv << 16; uv = offset + float(q) * step, per axis
+    Float2 = 2,  // 2 words per vertex: u, v float bits (exact)
+};
+
+struct UvEncoding {
+    UvFormat format = UvFormat::None;
+    glm::vec2 offset{0.0f}; // Unorm16: the mesh's lowest UV, rounded down to a multiple of step
+    glm::vec2 step{0.0f};   // Unorm16: a power of two, the smallest whose 65536 codes cover the mesh's UV range
+    uint32_t wordsPerVertex() const { return format == UvFormat::Unorm16 ? 1u : format == UvFormat::Float2 ? 2u : 0u; }
+};
+
+// The per-mesh rule. Unorm16 codes over the mesh's own UV rectangle decode to offset + code * step, exactly (step is
+// a power of two and the offset on its grid: no float rounding on either side), so a UV is at most step / 2 from
+// its decode, and a UV on the step's grid (an integer, a texel corner of a power-of-two texture of up to 1 / step
+// texels) decodes to itself. step < 2 * range / 65535; the error in texels is step / 2 * texelsPerUv.
+// Packed stores Unorm16 when that is <= kUvMaxErrorTexels on both axes, else Float2: with power-of-two textures,
+// Unorm16 exactly when (UV range) x texelsPerUv <= 65535 * 2 * kUvMaxErrorTexels.
+// Float32 stores Float2 for every mesh with UVs.
+// texelsPerUv: the largest texture dimension (width or height) the mesh is sampled with (meshTexelsPerUv); at
+// least kMinTexelsPerUv is assumed, because the UV debug view writes fract(uv) to 8-bit colour.
+constexpr float kUvMaxErrorTexels = 1.0f / 64.0f;
+constexpr float kMinTexelsPerUv = 256.0f;
+constexpr double kMinUvStep = 1.0 / 1099511627776.0; // 2^-40: decodes stay clear of float denormals
+// What MeshPool::add assumes when the caller does not say: a 4096-texel texture.
+constexpr float kDefaultTexelsPerUv = 4096.0f;
+UvEncoding chooseUvEncoding(const Mesh& mesh, VertexFormat format, float texelsPerUv);
+
+// Per scene mesh: the largest base-colour texture dimension over the materials of the objects that draw it
+// (0 when no object samples a texture with it: no UVs, or untextured materials only).
+std::vector<float> meshTexelsPerUv(const Scene& scene);
+
+// Appends mesh.positions.size() * encoding.wordsPerVertex() words (nothing for UvFormat::None or a mesh without UVs).
+void appendUvs(const Mesh& mesh, const UvEncoding& encoding, std::vector<uint32_t>& out);
+// Decodes one vertex's UV from its first UV word, operation for operation as fetchUv in vertex_fetch.glsl.
+glm::vec2 decodeUv(const UvEncoding& encoding, const uint32_t* vertexWords);
 
 // Octahedral normal in two snorm16 (x in the low half, GLSL packSnorm2x16/unpackSnorm2x16 convention). The encode
 // tries the 4 neighbouring codes and keeps the one whose decode is closest in angle; zero or non-finite input
@@ -45,6 +85,7 @@ uint32_t encodeOctahedral(glm::vec3 n);
 glm::vec3 decodeOctahedral(uint32_t word);
 
 // Two IEEE halves, x in the low half (GLSL packHalf2x16 convention), round to nearest even; overflow gives inf.
+// (No longer a pool format: half UVs resolved 1/64 at |u| = 16, a texel or more of common textures.)
 uint32_t packHalf2(glm::vec2 v);
 glm::vec2 unpackHalf2(uint32_t word); // exact, as GLSL unpackHalf2x16
 
@@ -52,8 +93,8 @@ glm::vec2 unpackHalf2(uint32_t word); // exact, as GLSL unpackHalf2x16
 uint32_t packUnorm2(glm::vec2 v);
 glm::vec2 unpackUnorm2(uint32_t word);
 
-// Appends mesh.positions.size() * layout.strideWords words. A mesh without normals gets +Z (as the direct
-// renderer does); without UVs, zero UVs when the layout has them.
+// Appends mesh.positions.size() * layout.strideWords words (positions and normals). A mesh without normals gets
+// +Z (as the direct renderer does). UVs go to the mesh's UV stream (appendUvs).
 void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<uint32_t>& out);
 
 } // namespace breach
