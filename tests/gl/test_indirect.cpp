@@ -26,8 +26,16 @@ namespace {
 // quantisation (unorm16 over the mesh's UV rectangle within 1/64 texel, else float), whose worst case among the
 // goldens is the milk truck's texture atlas sampled NEAREST_MIPMAP_LINEAR (measured 0.12 at 320x240).
 constexpr double kFloat32Rmse = 0.1;
-constexpr int kFloat32MaxDiff = 2;
 constexpr double kPackedRmse = 0.5;
+// Per-pixel bounds (at most N pixels may differ by more than T levels), from llvmpipe at 320x240 over the ten
+// scenes of testScenes(), identical on OSMesa and EGL. float32: at most 24 pixels differ and none by more than
+// 1 (synthetic); T = 2, N = 0 keeps a level of margin and fails any missing object. Packed: most scenes differ
+// by at most 1; the milk truck's atlas seams put 2 pixels over 4 levels and 1 over 8 (54 levels), tiled-uvs 4
+// over 4 and none over 8: T = 8, N = 2.
+constexpr PixelBound kFloat32Bound{2, 0};
+constexpr PixelBound kPackedBound{8, 2};
+// Far from the origin vs at it (the anchor keeps float positions small): measured 0 pixels differ.
+constexpr PixelBound kFarBound{2, 2};
 // tiled-uvs repeats its textures over UVs of up to -20..+20 with texels near a pixel, and quantises some meshes at
 // the rule's error bound: packed must stay at 60 dB PSNR or more (measured 63.6; 35.6 with the half UVs it
 // replaced, which resolve 1/64 at |u| = 16).
@@ -67,15 +75,23 @@ TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
     RenderResult f32 = render(scene, r);
     ImageDiff df = diffImages(direct.image, f32.image);
     EXPECT_LE(df.rmse, kFloat32Rmse) << "float32 vs direct: psnr " << df.psnr;
-    EXPECT_LE(df.maxDiff, kFloat32MaxDiff);
+    expectWithin(df, kFloat32Bound, "float32 vs direct");
     EXPECT_EQ(f32.counters.visible >= direct.counters.visible, true) << "GPU culling must be conservative";
 
     r.options.vertexFormat = VertexFormatChoice::Packed;
     RenderResult packed = render(scene, r);
     ImageDiff dp = diffImages(direct.image, packed.image);
     EXPECT_LE(dp.rmse, kPackedRmse) << "packed vs direct: psnr " << dp.psnr << " max_diff " << dp.maxDiff;
+    expectWithin(dp, kPackedBound, "packed vs direct");
     std::printf("%s: indirect vs direct: float32 rmse %.4f psnr %.1f (max %d), packed rmse %.4f psnr %.1f (max %d)\n",
                 c.name, df.rmse, df.psnr, df.maxDiff, dp.rmse, dp.psnr, dp.maxDiff);
+    std::printf("%s: pixels over 0/1/2/4/8/16: float32 %llu/%llu/%llu/%llu/%llu/%llu packed %llu/%llu/%llu/%llu/%llu/%llu\n",
+                c.name, (unsigned long long)df.pixelsOver(0), (unsigned long long)df.pixelsOver(1),
+                (unsigned long long)df.pixelsOver(2), (unsigned long long)df.pixelsOver(4),
+                (unsigned long long)df.pixelsOver(8), (unsigned long long)df.pixelsOver(16),
+                (unsigned long long)dp.pixelsOver(0), (unsigned long long)dp.pixelsOver(1),
+                (unsigned long long)dp.pixelsOver(2), (unsigned long long)dp.pixelsOver(4),
+                (unsigned long long)dp.pixelsOver(8), (unsigned long long)dp.pixelsOver(16));
     const std::string name = c.name;
     if (name == "tiled-uvs") {
         EXPECT_GE(dp.psnr, kTiledPackedMinPsnr) << "packed vs direct on repeating UVs: rmse " << dp.rmse;
@@ -84,7 +100,7 @@ TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
         // Meshes with and without UVs share a textured material: both renderers draw the UV-less ones untextured,
         // so even packed vertices agree within the float32 thresholds (a textured one would be off by far more).
         EXPECT_LE(dp.rmse, kFloat32Rmse) << "packed vs direct: psnr " << dp.psnr;
-        EXPECT_LE(dp.maxDiff, kFloat32MaxDiff) << "packed vs direct";
+        expectWithin(dp, kFloat32Bound, "packed vs direct, mixed UVs");
     }
 
     // Every rung draws the same pixels (same commands, same shaders but for where the object id comes from).
@@ -101,6 +117,7 @@ TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
         RenderResult other = render(scene, v);
         ImageDiff dv = diffImages(packed.image, other.image);
         EXPECT_LE(dv.rmse, kFloat32Rmse) << variant;
+        expectWithin(dv, kFloat32Bound, std::string(variant) + " vs indirect");
         EXPECT_EQ(other.counters.visible, direct.counters.visible) << variant << " culls with the CPU reference";
     }
     // Culling changes no pixel.
@@ -210,9 +227,16 @@ TEST_F(Indirect, FarFromOriginRendersTheSameImage) {
                std::to_string(40 + offset.z) + ",target=" + std::to_string(offset.x) + "," + std::to_string(offset.y) +
                "," + std::to_string(offset.z);
     RenderResult far = render(s, r);
-    
+    // Both frames show the scene (two blank frames would compare equal), and they agree pixel by pixel.
+    const uint64_t pixels = uint64_t(near.image.width) * near.image.height;
+    EXPECT_GT(contentPixels(near.image), pixels / 20); // measured 10%
+    EXPECT_GT(contentPixels(far.image), pixels / 20);
     ImageDiff d = diffImages(near.image, far.image);
     EXPECT_LT(d.rmse, 0.5) << "psnr " << d.psnr << " max_diff " << d.maxDiff;
+    expectWithin(d, kFarBound, "far vs near");
+    std::printf("far vs near: %llu pixels differ, max %d; content %llu / %llu pixels\n",
+                (unsigned long long)d.differingPixels, d.maxDiff, (unsigned long long)contentPixels(far.image),
+                (unsigned long long)pixels);
 }
 
 TEST_F(Indirect, NonFiniteTransformsAreNeverDrawn) {
