@@ -62,6 +62,7 @@ View sideCamera(const Scene& s, uint32_t w, uint32_t h) {
 struct ViewsRun {
     std::vector<Image> images; // one per view, after the last frame
     std::vector<uint64_t> uploadBytes; // object-ring bytes written in each frame (GPU-driven renderers)
+    uint64_t glCalls = 0;              // of the last frame
 };
 
 // Renders `frames` frames of scene with one renderer; each frame culls and draws every camera into its own
@@ -104,6 +105,7 @@ ViewsRun renderViews(const Scene& scene, const std::string& rendererName, const 
             bytes = now;
         }
     }
+    out.glCalls = report.frames().back().counters.glCalls;
     for (auto& t : targets) out.images.push_back(t->readColor());
     std::vector<ViewGpu*> vs;
     for (auto& v : views) vs.push_back(v.get());
@@ -148,6 +150,8 @@ TEST_P(GpuDrivenFrame, ObjectRecordsAreUploadedOncePerFrameWhateverTheViews) {
     ViewsRun one = renderViews(s, renderer, {a}, 4, true), two = renderViews(s, renderer, {a, b}, 4, true);
     EXPECT_EQ(one.uploadBytes, two.uploadBytes);
     for (uint64_t bytes : two.uploadBytes) EXPECT_EQ(bytes, all);
+    std::printf("%s: GL calls per animated frame, one view %llu, two views %llu\n", renderer.c_str(),
+                (unsigned long long)one.glCalls, (unsigned long long)two.glCalls);
     // Static: the first frame writes everything, later frames nothing, although the side view's eye is far
     // beyond the rebase distance from the anchor (a view that moved the anchor would rewrite every record).
     ViewsRun still = renderViews(s, renderer, {a, b}, 4, false);
