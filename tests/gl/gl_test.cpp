@@ -52,6 +52,23 @@ void GlTest::TearDown() {
     }
 }
 
+void assignEveryPipelineBucket(Scene& s) {
+    for (size_t m = 0; m < s.materials.size(); ++m) {
+        Material& mat = s.materials[m];
+        if (m % 4 == 1) mat.doubleSided = true;
+        if (m % 4 == 2) {
+            mat.alphaMode = AlphaMode::Blend;
+            mat.baseColor.a = 0.45f;
+            mat.doubleSided = m % 8 == 2;
+        }
+        if (m % 4 == 3) {
+            mat.alphaMode = AlphaMode::Mask;
+            mat.baseColor.a = m % 8 == 3 ? 0.2f : 0.9f;
+            mat.alphaCutoff = 0.5f;
+        }
+    }
+}
+
 Scene loadOrFail(const std::string& spec) {
     Scene s;
     ImportResult r = loadScene(spec, s);

@@ -53,6 +53,11 @@ struct RenderResult {
 // image) on any error.
 RenderResult render(const Scene& scene, const RenderRequest& req);
 
+// Gives the scene's materials every pipeline bucket in turn: opaque, double-sided, blended (half of them
+// double-sided) and alpha-masked (half of them discarded entirely), so buckets, face culling and back-to-front
+// order are all exercised.
+void assignEveryPipelineBucket(Scene& s);
+
 // Loads a scene from a spec (file or synthetic:); fails the test on error.
 Scene loadOrFail(const std::string& spec);
 

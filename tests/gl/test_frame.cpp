@@ -26,19 +26,7 @@ Scene bucketScene(uint32_t objects) {
     p.meshes = 10;
     p.seed = 5;
     Scene s = makeSyntheticScene(p);
-    for (size_t m = 0; m < s.materials.size(); ++m) {
-        Material& mat = s.materials[m];
-        if (m % 4 == 1) mat.doubleSided = true;
-        if (m % 4 == 2) {
-            mat.alphaMode = AlphaMode::Blend;
-            mat.baseColor.a = 0.45f;
-        }
-        if (m % 4 == 3) {
-            mat.alphaMode = AlphaMode::Mask;
-            mat.baseColor.a = 0.9f;
-            mat.alphaCutoff = 0.5f;
-        }
-    }
+    assignEveryPipelineBucket(s);
     return s;
 }
 

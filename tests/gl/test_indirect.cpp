@@ -291,20 +291,7 @@ TEST_F(Indirect, AnimatedMatchesDirect) {
 TEST_F(Indirect, EveryPipelineBucketMatchesDirect) {
     // Opaque, double-sided, alpha-masked and blended objects in one scene: buckets, face culling, back-to-front.
     Scene s = synthetic(1200);
-    for (size_t m = 0; m < s.materials.size(); ++m) {
-        Material& mat = s.materials[m];
-        if (m % 4 == 1) mat.doubleSided = true;
-        if (m % 4 == 2) {
-            mat.alphaMode = AlphaMode::Blend;
-            mat.baseColor.a = 0.45f;
-            mat.doubleSided = m % 8 == 2;
-        }
-        if (m % 4 == 3) {
-            mat.alphaMode = AlphaMode::Mask;
-            mat.baseColor.a = m % 8 == 3 ? 0.2f : 0.9f; // half of them discarded entirely
-            mat.alphaCutoff = 0.5f;
-        }
-    }
+    assignEveryPipelineBucket(s);
     RenderRequest d;
     d.camera = "gltf";
     RenderResult direct = render(s, d);
