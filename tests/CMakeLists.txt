@@ -49,3 +49,14 @@ add_test(NAME modules.no_gl_probe_links
 set_tests_properties(modules.no_gl_probe PROPERTIES SKIP_RETURN_CODE 77 LABELS modules
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 set_tests_properties(modules.no_gl_probe_links PROPERTIES LABELS modules)
+
+# The viewer in a real window under Xvfb (started by the test), against breach-headless (tests/viewer).
+if(TARGET breach-viewer)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME viewer.xvfb
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.py $<TARGET_FILE:breach-viewer>
+            $<TARGET_FILE:breach-headless> $<TARGET_FILE:breach-compare> ${CMAKE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/viewer-test)
+  set_tests_properties(viewer.xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS viewer
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()

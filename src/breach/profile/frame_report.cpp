@@ -65,6 +65,13 @@ nlohmann::json statJson(const Stat& s) {
 }
 } // namespace
 
+void FrameReport::keepLast(size_t n) {
+    if (frames_.size() <= n) return;
+    frames_.erase(frames_.begin(), frames_.end() - long(n));
+    index_.clear();
+    for (size_t i = 0; i < frames_.size(); ++i) index_[frames_[i].frame] = i;
+}
+
 void FrameReport::setGpu(uint64_t frame, const std::map<std::string, double>& passes) {
     auto it = index_.find(frame);
     if (it == index_.end()) return;

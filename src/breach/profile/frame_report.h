@@ -40,6 +40,8 @@ public:
         index_[r.frame] = frames_.size();
         frames_.push_back(r);
     }
+    // Drops all but the newest n frames (a viewer keeps a window of them, not the whole session).
+    void keepLast(size_t n);
     // GPU pass times of an earlier frame; passes of one frame may arrive in several batches: merged.
     void setGpu(uint64_t frame, const std::map<std::string, double>& passes);
     // Counters the GPU produced for an earlier frame of one view (GPU-driven renderer), merged in when they arrive.

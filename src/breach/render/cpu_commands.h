@@ -37,6 +37,7 @@ public:
     // Call after the draws that read this frame's slice were issued.
     void finish() { ring_.end(written_); }
     const BucketDraws& bucket(size_t k) const { return draws_[k]; }
+    bool built() const { return !draws_.empty(); }
     GLuint buffer() const { return ring_.buffer(); }
     size_t sliceOffset() const { return ring_.sliceOffset(); }
     size_t sliceBytes() const { return ring_.sliceBytes(); }

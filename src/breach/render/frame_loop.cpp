@@ -56,7 +56,7 @@ FrameRecord FrameLoop::render(World& world, uint64_t frame, const std::vector<Vi
     world.clearChanges(); // uploaded: the next frame starts from no changes
     for (size_t k = 0; k < views.size(); ++k) {
         FrameStats viewStats; // counters per view; times add up over the frame
-        renderer_.cull(world, *views[k].view, viewStats);
+        if (views[k].cull) renderer_.cull(world, *views[k].view, viewStats);
         renderer_.draw(world, *views[k].view, views[k].target, views[k].buckets, viewStats);
         frameStats.times.package += viewStats.times.package;
         frameStats.times.cull += viewStats.times.cull;

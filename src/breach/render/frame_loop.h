@@ -13,11 +13,13 @@
 
 namespace breach {
 
-// One view's work in a frame: cull it, then draw the buckets of mask into target.
+// One view's work in a frame: cull it, then draw the buckets of mask into target. cull = false draws what the
+// view's last cull kept, seen from its current camera ("freeze culling" in the viewer: what was culled shows).
 struct ViewPass {
     ViewGpu* view = nullptr;
     PassTarget target;
     BucketMask buckets = BucketMask::all();
+    bool cull = true;
 };
 
 // The object-translation origin of a frame: follows an eye in steps. Once the eye is kRebaseDistance from it,

@@ -155,6 +155,8 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
                             FrameStats& stats) {
     (void)world;
     PerView& pv = perView(view);
+    // A view drawn before it was ever culled has nothing to draw (its outputs do not exist yet).
+    if (source_ == CommandSource::Gpu ? !pv.gpu.commandBuffer() : !pv.cpu.built()) return;
     CpuTimer t;
     if (scene_.pool().generation() != poolGeneration_) {
         glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());

@@ -1,0 +1,469 @@
+// breach-viewer: the interactive front end. A GLFW window with a GL 4.5 core context, the library's frame loop
+// drawing the scene into an offscreen target (the same sRGB target breach-headless reads back, so a screenshot
+// is the headless frame), a blit to the window, and a Dear ImGui panel on top. Exit codes as breach-headless:
+// 0 success, 2 bad input or arguments, 3 no usable window or GL context.
+#include "camera_control.h"
+#include "viewer_ui.h"
+
+#include "breach/assets/scene_source.h"
+#include "breach/gl/debug.h"
+#include "breach/gl/diagnostics.h"
+#include "breach/gl/loader.h"
+#include "breach/image/image.h"
+#include "breach/profile/gpu_timer.h"
+#include "breach/render/frame_loop.h"
+#include "breach/render/make_renderer.h"
+#include "breach/render/target.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <future>
+#include <memory>
+#include <string>
+
+using namespace breach;
+using namespace breach::viewer;
+
+namespace {
+
+const char* kUsage =
+    "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
+    "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
+    "         [--screenshot out.png --frames N] [--hide-ui] [--drop FILE]\n"
+    "  SCENE: file.gltf, file.glb or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
+    "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit\n"
+    "  --drop FILE: open FILE after the first frame as a dropped file would be (scripted tests of drops)\n";
+
+const char* kDefaultScene = "synthetic:objects=32000,meshes=10,seed=1";
+
+struct Args {
+    std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop;
+    uint32_t width = 1280, height = 720, frames = 0;
+    bool vsync = true, hideUi = false, cameraGiven = false;
+};
+
+int fail(int code, const std::string& what, const std::string& why) {
+    std::fprintf(stderr, "error: %s: %s\n", what.c_str(), why.c_str());
+    return code;
+}
+
+bool parseUint(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& out) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    unsigned long v = std::strtoul(s.c_str(), nullptr, 10);
+    if (v < lo || v > hi) return false;
+    out = uint32_t(v);
+    return true;
+}
+
+int parseArgs(int argc, char** argv, Args& a) {
+    bool sceneGiven = false;
+    for (int i = 1; i < argc; ++i) {
+        std::string k = argv[i], v;
+        auto value = [&]() {
+            if (i + 1 >= argc) return false;
+            v = argv[++i];
+            return true;
+        };
+        if (k == "--help" || k == "-h") {
+            std::fputs(kUsage, stdout);
+            std::exit(0);
+        } else if (k == "--hide-ui") {
+            a.hideUi = true;
+        } else if (k.rfind("--", 0) != 0) {
+            if (sceneGiven) return fail(2, "arguments", "more than one scene: '" + k + "'");
+            a.scene = k;
+            sceneGiven = true;
+        } else if (!value()) {
+            return fail(2, k, "needs a value");
+        } else if (k == "--scene") {
+            a.scene = v;
+            sceneGiven = true;
+        } else if (k == "--renderer") {
+            if (v != "direct" && v != "indirect" && v != "mdi-cpu" && v != "instanced")
+                return fail(2, k, "expected direct, indirect, mdi-cpu or instanced, got '" + v + "'");
+            a.renderer = v;
+        } else if (k == "--camera") {
+            a.camera = v;
+            a.cameraGiven = true;
+        } else if (k == "--size") {
+            size_t x = v.find('x');
+            if (x == std::string::npos || !parseUint(v.substr(0, x), 16, 16384, a.width) ||
+                !parseUint(v.substr(x + 1), 16, 16384, a.height))
+                return fail(2, k, "expected WxH with each side 16..16384, got '" + v + "'");
+        } else if (k == "--vsync") {
+            if (v != "on" && v != "off") return fail(2, k, "expected on or off, got '" + v + "'");
+            a.vsync = v == "on";
+        } else if (k == "--screenshot") {
+            a.screenshot = v;
+        } else if (k == "--frames") {
+            if (!parseUint(v, 1, 1000000, a.frames)) return fail(2, k, "expected a whole number 1..1000000, got '" + v + "'");
+        } else if (k == "--drop") {
+            a.drop = v;
+        } else {
+            return fail(2, "arguments", "unknown argument '" + k + "'");
+        }
+    }
+    if (!a.screenshot.empty() && a.frames == 0) a.frames = 1;
+    if (a.frames && a.screenshot.empty()) return fail(2, "--frames", "is for scripted runs: give --screenshot too");
+    return 0;
+}
+
+// Input gathered by the GLFW callbacks between two frames.
+struct WindowInput {
+    double wheel = 0.0;
+    bool pressF = false, pressP = false, pressH = false;
+    std::vector<std::string> dropped;
+};
+
+WindowInput* inputOf(GLFWwindow* w) { return static_cast<WindowInput*>(glfwGetWindowUserPointer(w)); }
+
+// The scene, its world and the renderer drawing it: replaced together when a file is opened or the synthetic
+// parameters change; the renderer alone when a switch changes.
+struct Loaded {
+    std::unique_ptr<Scene> scene;
+    std::unique_ptr<World> world;
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<ViewGpu> view;
+    std::unique_ptr<FrameLoop> loop;
+    FrameReport report;
+};
+
+bool makeRenderer(Loaded& l, UiState& ui, GpuTimer& timer, std::string& why) {
+    auto r = breach::makeRenderer(ui.renderer, why);
+    if (!r || !r->init(*l.world, ui.options, why)) return false;
+    l.renderer = std::move(r);
+    l.view = std::make_unique<ViewGpu>("main", ui.debug);
+    l.loop = std::make_unique<FrameLoop>(*l.renderer, &timer);
+    l.report = FrameReport{};
+    ui.pathName = l.renderer->pathName();
+    return true;
+}
+
+ImportResult loadInto(const std::string& spec, Scene& scene) { return loadScene(spec, scene); }
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Args args;
+    if (int rc = parseArgs(argc, argv, args)) return rc;
+
+    auto scene = std::make_unique<Scene>();
+    ImportResult imported = loadScene(args.scene, *scene);
+    for (const std::string& w : imported.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (!imported.ok) {
+        std::fprintf(stderr, "error: %s\n", imported.error.c_str());
+        return 2;
+    }
+    if (scene->objects.empty()) return fail(2, args.scene, "the scene has no drawable objects");
+
+    glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "warning: GLFW %d: %s\n", code, text); });
+    if (!glfwInit()) return fail(3, "window", "GLFW could not initialise (no display?)");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, GLFW_TRUE); // KHR_debug messages go to the panel's log
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);     // high-DPI: window size in screen units, framebuffer in pixels
+    glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(int(args.width), int(args.height), "breach", nullptr, nullptr);
+    if (!window) {
+        glfwTerminate();
+        return fail(3, "window", "no GL 4.5 core window could be created");
+    }
+    glfwMakeContextCurrent(window);
+    std::string why;
+    if (!gl::loadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress), why)) {
+        glfwTerminate();
+        return fail(3, "GL", why);
+    }
+    glfwSwapInterval(args.vsync ? 1 : 0);
+    gl::ContextInfo info = gl::queryContextInfo();
+
+    UiState ui;
+    ui.renderer = args.renderer;
+    ui.vsync = args.vsync;
+    ui.gpuName = info.renderer;
+    gl::installDebugOutput([&ui](const gl::DebugMessage& m) {
+        addLog(ui, std::string(m.isError ? "GL error: " : "GL: ") + m.text);
+        if (m.isError) std::fprintf(stderr, "error: GL: %s\n", m.text.c_str());
+    });
+    setWarningHandler([&ui](const std::string& w) {
+        addLog(ui, "warning: " + w);
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
+    });
+    for (const std::string& w : imported.warnings) addLog(ui, "warning: " + w);
+
+    WindowInput input;
+    glfwSetWindowUserPointer(window, &input);
+    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) { inputOf(w)->wheel += dy; });
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+        if (action != GLFW_PRESS) return;
+        if (key == GLFW_KEY_F) inputOf(w)->pressF = true;
+        if (key == GLFW_KEY_P) inputOf(w)->pressP = true;
+        if (key == GLFW_KEY_H) inputOf(w)->pressH = true;
+    });
+    glfwSetDropCallback(window, [](GLFWwindow* w, int n, const char** paths) {
+        for (int i = 0; i < n; ++i) inputOf(w)->dropped.push_back(paths[i]);
+    });
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr; // no imgui.ini next to whatever the user runs from
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true); // chains to our callbacks installed above
+    ImGui_ImplOpenGL3_Init("#version 450");
+
+    GpuTimer timer;
+    timer.create();
+    Loaded cur;
+    cur.scene = std::move(scene);
+    cur.world = std::make_unique<World>(*cur.scene);
+    auto describeScene = [&](const std::string& spec) {
+        ui.sceneName = spec;
+        ui.objects = cur.scene->objects.size();
+        ui.meshes = cur.scene->meshes.size();
+        ui.isSynthetic = spec.rfind("synthetic:", 0) == 0;
+        if (ui.isSynthetic) parseSyntheticSpec(spec.substr(10), ui.synthetic, why);
+    };
+    describeScene(args.scene);
+    if (!makeRenderer(cur, ui, timer, why)) return fail(3, "renderer " + ui.renderer, why);
+
+    // Until the user moves it, the camera is exactly the View breach-headless makes from the same --camera (so
+    // a scripted screenshot equals the headless frame); the controller takes over from there.
+    CameraController camera;
+    View initialView;
+    bool cameraMoved = false;
+    glm::dvec3 mn, mx;
+    auto placeCamera = [&](const std::string& cameraArg) {
+        cur.scene->worldBounds(mn, mx);
+        camera.setSceneRadius(0.5 * glm::length(mx - mn));
+        camera.setBounds(mn, mx);
+        std::string w;
+        if (!makeViewFromArgument(cameraArg, *cur.scene, args.width, args.height, initialView, w)) {
+            if (args.cameraGiven) addLog(ui, "warning: --camera " + cameraArg + ": " + w + "; framing the scene");
+            makeViewFromArgument("auto", *cur.scene, args.width, args.height, initialView, w);
+        }
+        camera.setFromView(initialView);
+        cameraMoved = false;
+    };
+    placeCamera(args.camera);
+
+    RenderTarget target;
+    int fbw = 0, fbh = 0;
+    std::future<std::pair<ImportResult, std::unique_ptr<Scene>>> loading;
+    std::string loadingName;
+    auto startLoad = [&](const std::string& spec) {
+        loadingName = spec;
+        ui.status = "loading " + spec + " ...";
+        loading = std::async(std::launch::async, [spec] {
+            auto s = std::make_unique<Scene>();
+            ImportResult r = loadInto(spec, *s);
+            return std::make_pair(std::move(r), std::move(s));
+        });
+    };
+
+    bool showUi = !args.hideUi;
+    uint64_t frame = 0;
+    auto last = std::chrono::steady_clock::now(), fpsStart = last;
+    uint32_t fpsFrames = 0;
+    double fps = 0.0;
+    int exitCode = 0;
+    while (!glfwWindowShouldClose(window)) {
+        glfwPollEvents();
+        auto now = std::chrono::steady_clock::now();
+        double dt = std::chrono::duration<double>(now - last).count();
+        last = now;
+
+        // A scene finished loading (dropped file or rebuilt synthetic scene): swap it in, or say why not.
+        if (loading.valid() && loading.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+            auto [result, s] = loading.get();
+            for (const std::string& w : result.warnings) addLog(ui, "warning: " + w);
+            if (!result.ok || s->objects.empty()) {
+                std::string e = result.ok ? loadingName + ": the scene has no drawable objects" : result.error;
+                ui.status = "error: " + e + " (the previous scene stays)";
+                addLog(ui, "error: " + e);
+                std::fprintf(stderr, "error: %s\n", e.c_str());
+            } else {
+                Loaded next;
+                next.scene = std::move(s);
+                next.world = std::make_unique<World>(*next.scene);
+                std::swap(cur.scene, next.scene);
+                std::swap(cur.world, next.world);
+                if (makeRenderer(cur, ui, timer, why)) {
+                    describeScene(loadingName);
+                    placeCamera("auto");
+                    ui.status.clear();
+                    next.renderer.reset(); // the old scene's renderer goes with the old scene
+                } else {
+                    std::swap(cur.scene, next.scene); // keep the previous scene and its renderer
+                    std::swap(cur.world, next.world);
+                    ui.status = "error: renderer " + ui.renderer + ": " + why;
+                    addLog(ui, ui.status);
+                }
+            }
+        }
+        for (const std::string& path : input.dropped) startLoad(path);
+        input.dropped.clear();
+        if (frame == 1 && !args.drop.empty()) startLoad(args.drop);
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+
+        // Input -> camera and commands.
+        InputFrame in;
+        double cx = 0, cy = 0;
+        glfwGetCursorPos(window, &cx, &cy);
+        static glm::dvec2 lastCursor(cx, cy);
+        in.cursor = glm::dvec2(cx, cy);
+        in.cursorDelta = in.cursor - lastCursor;
+        lastCursor = in.cursor;
+        in.wheel = input.wheel;
+        in.left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        in.middle = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+        in.right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+        in.shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+        in.forward = glfwGetKey(window, GLFW_KEY_W) == GLFW_PRESS;
+        in.back = glfwGetKey(window, GLFW_KEY_S) == GLFW_PRESS;
+        in.leftKey = glfwGetKey(window, GLFW_KEY_A) == GLFW_PRESS;
+        in.rightKey = glfwGetKey(window, GLFW_KEY_D) == GLFW_PRESS;
+        in.up = glfwGetKey(window, GLFW_KEY_E) == GLFW_PRESS;
+        in.down = glfwGetKey(window, GLFW_KEY_Q) == GLFW_PRESS;
+        in.pressedFrame = input.pressF || ui.frameScene;
+        in.pressedScreenshot = input.pressP;
+        in.pressedToggleUi = input.pressH;
+        in.dt = dt;
+        in.uiWantsMouse = showUi && ImGui::GetIO().WantCaptureMouse;
+        in.uiWantsKeyboard = showUi && ImGui::GetIO().WantCaptureKeyboard;
+        input = WindowInput{};
+        ui.frameScene = false;
+        int ww = 0, wh = 0;
+        glfwGetWindowSize(window, &ww, &wh);
+        const glm::dvec3 eyeBefore = camera.eye(), targetBefore = camera.target();
+        Commands cmd = camera.update(in, glm::uvec2(std::max(ww, 1), std::max(wh, 1)));
+        cameraMoved = cameraMoved || camera.eye() != eyeBefore || camera.target() != targetBefore;
+        if (cmd.toggleUi) showUi = !showUi;
+
+        // The target follows the framebuffer (pixels, not screen units: high-DPI).
+        int nw = 0, nh = 0;
+        glfwGetFramebufferSize(window, &nw, &nh);
+        nw = std::max(nw, 1);
+        nh = std::max(nh, 1);
+        if (nw != fbw || nh != fbh) {
+            fbw = nw;
+            fbh = nh;
+            if (!target.create(uint32_t(fbw), uint32_t(fbh), why)) {
+                exitCode = fail(3, "target", why);
+                break;
+            }
+        }
+
+        if (showUi) drawPanel(ui, cur.report, fps);
+        if (ui.rebuildRenderer) {
+            ui.rebuildRenderer = false;
+            auto previous = std::move(cur.renderer);
+            auto previousView = std::move(cur.view);
+            auto previousLoop = std::move(cur.loop);
+            if (!makeRenderer(cur, ui, timer, why)) {
+                ui.status = "error: " + ui.renderer + ": " + why;
+                addLog(ui, ui.status);
+                cur.renderer = std::move(previous);
+                cur.view = std::move(previousView);
+                cur.loop = std::move(previousLoop);
+            } else {
+                ui.status.clear();
+            }
+        }
+        if (ui.rebuildScene) {
+            ui.rebuildScene = false;
+            startLoad("synthetic:objects=" + std::to_string(ui.synthetic.objects) +
+                      ",meshes=" + std::to_string(ui.synthetic.meshes) + ",seed=" + std::to_string(ui.synthetic.seed));
+        }
+        glfwSwapInterval(ui.vsync ? 1 : 0);
+
+        // The frame: the library's loop into our target, then the target onto the window.
+        if (ui.animate) cur.world->animate(double(frame) / 60.0);
+        cur.view->setDebugView(ui.debug);
+        cur.view->setView(cameraMoved ? camera.view(uint32_t(fbw), uint32_t(fbh))
+                                      : resizeView(initialView, uint32_t(fbw), uint32_t(fbh)));
+        const bool cull = !ui.freezeCulling || cur.report.frames().empty();
+        cur.report.add(cur.loop->render(*cur.world, frame, {{cur.view.get(), target.passTarget(), BucketMask::all(), cull}}));
+        cur.loop->collect(cur.report, {cur.view.get()}, false);
+        cur.report.keepLast(1000); // the graphs show the last 240, a written report the last 1000
+        glBlitNamedFramebuffer(target.framebuffer(), 0, 0, 0, fbw, fbh, 0, 0, fbw, fbh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+
+        ImGui::Render();
+        if (showUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+        if (ui.writeReport) {
+            ui.writeReport = false;
+            RunInfo run;
+            run.scene = ui.sceneName;
+            run.renderer = cur.renderer->name();
+            run.backend = "GLFW window";
+            run.glVersion = info.version;
+            run.glRenderer = info.renderer;
+            run.path = cur.renderer->pathName();
+            run.width = uint32_t(fbw);
+            run.height = uint32_t(fbh);
+            run.animate = ui.animate;
+            std::string path = "breach-report-" + std::to_string(frame) + ".json";
+            addLog(ui, writeFileAtomically(path, cur.report.toJson(run), why) ? "wrote " + path : "error: " + why);
+        }
+        const bool lastScripted = args.frames && frame + 1 >= args.frames && !loading.valid();
+        if (cmd.screenshot || lastScripted) {
+            std::string base = args.screenshot.empty() ? "breach-" + std::to_string(frame) + ".png" : args.screenshot;
+            std::string uiPath = base.size() > 4 && base.substr(base.size() - 4) == ".png"
+                                     ? base.substr(0, base.size() - 4) + ".ui.png"
+                                     : base + ".ui.png";
+            // The scene alone is the target (as breach-headless reads it); the window is what the user sees.
+            Image sceneImg = target.readColor(), windowImg;
+            windowImg.width = uint32_t(fbw);
+            windowImg.height = uint32_t(fbh);
+            std::vector<uint8_t> raw(size_t(fbw) * size_t(fbh) * 4);
+            glPixelStorei(GL_PACK_ALIGNMENT, 1);
+            glReadBuffer(GL_BACK);
+            glReadPixels(0, 0, fbw, fbh, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+            glPixelStorei(GL_PACK_ALIGNMENT, 4);
+            windowImg.rgba.resize(raw.size());
+            const size_t row = size_t(fbw) * 4;
+            for (int y = 0; y < fbh; ++y) std::copy_n(&raw[size_t(fbh - 1 - y) * row], row, &windowImg.rgba[size_t(y) * row]);
+            for (size_t i = 3; i < windowImg.rgba.size(); i += 4) windowImg.rgba[i] = 255;
+            bool ok = writePng(base, sceneImg, why) && writePng(uiPath, windowImg, why);
+            addLog(ui, ok ? "wrote " + base + " and " + uiPath : "error: " + why);
+            if (!ok) std::fprintf(stderr, "error: screenshot: %s\n", why.c_str());
+            if (lastScripted) {
+                exitCode = ok ? 0 : 2;
+                glfwSwapBuffers(window);
+                break;
+            }
+        }
+        glfwSwapBuffers(window);
+        ++frame;
+        ++fpsFrames;
+        double since = std::chrono::duration<double>(now - fpsStart).count();
+        if (since >= 1.0) {
+            fps = fpsFrames / since;
+            fpsFrames = 0;
+            fpsStart = now;
+        }
+    }
+    if (loading.valid()) loading.wait();
+    cur.loop.reset();
+    cur.view.reset();
+    cur.renderer.reset();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    if (exitCode == 0 && gl::debugErrorCount() > 0) return fail(3, "GL", gl::lastDebugError());
+    return exitCode;
+}

@@ -1,0 +1,159 @@
+// The viewer's ImGui panel.
+#include "viewer_ui.h"
+
+#include "breach/render/make_renderer.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace breach::viewer {
+
+namespace {
+
+constexpr size_t kGraphFrames = 240;
+
+// The last kGraphFrames values of a report field, for a scrolling graph.
+std::vector<float> lastValues(const FrameReport& report, const std::string& field) {
+    std::vector<double> all = report.series(field);
+    size_t first = all.size() > kGraphFrames ? all.size() - kGraphFrames : 0;
+    return std::vector<float>(all.begin() + long(first), all.end());
+}
+
+void graph(const char* label, const std::vector<float>& v) {
+    if (v.empty()) return;
+    float mx = *std::max_element(v.begin(), v.end());
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "%.3f ms (max %.3f)", v.back(), mx);
+    ImGui::PlotLines(label, v.data(), int(v.size()), 0, overlay, 0.0f, std::max(mx * 1.1f, 1e-3f), ImVec2(0, 40));
+}
+
+template <class T>
+bool combo(const char* label, T& value, const std::vector<std::pair<const char*, T>>& items) {
+    bool changed = false;
+    const char* current = "?";
+    for (auto& [n, v] : items)
+        if (v == value) current = n;
+    if (ImGui::BeginCombo(label, current)) {
+        for (auto& [n, v] : items) {
+            bool selected = v == value;
+            if (ImGui::Selectable(n, selected) && !selected) {
+                value = v;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+} // namespace
+
+void addLog(UiState& ui, const std::string& line) {
+    ui.log.push_back(line);
+    if (ui.log.size() > 200) ui.log.erase(ui.log.begin());
+}
+
+void drawPanel(UiState& ui, const FrameReport& report, double fps) {
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("breach");
+    ImGui::TextWrapped("%s", ui.sceneName.c_str());
+    ImGui::Text("%zu objects, %zu meshes | %s", ui.objects, ui.meshes, ui.gpuName.c_str());
+    if (!ui.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s", ui.status.c_str());
+
+    if (ImGui::CollapsingHeader("Renderer", ImGuiTreeNodeFlags_DefaultOpen)) {
+        std::string r = ui.renderer;
+        if (combo<std::string>("renderer", r, {{"direct", "direct"}, {"indirect", "indirect"}, {"mdi-cpu", "mdi-cpu"},
+                                               {"instanced", "instanced"}})) {
+            ui.renderer = r;
+            // Options the new renderer does not take go back to their defaults (they would be refused).
+            if (r == "direct" || r == "instanced") ui.options.path = DrawPath::Auto;
+            if (r == "direct") {
+                ui.options.vertexFormat = VertexFormatChoice::Packed;
+                ui.options.textures = TextureChoice::Auto;
+            }
+            if (r == "mdi-cpu" && ui.options.path == DrawPath::Mdic) ui.options.path = DrawPath::Auto;
+            ui.rebuildRenderer = true;
+        }
+        const bool gpuDriven = ui.renderer != "direct";
+        ImGui::BeginDisabled(!gpuDriven || ui.renderer == "instanced");
+        std::vector<std::pair<const char*, DrawPath>> paths = {{"auto", DrawPath::Auto}, {"mdi", DrawPath::Mdi},
+                                                               {"baseinstance", DrawPath::BaseInstance}};
+        if (ui.renderer == "indirect") paths.insert(paths.begin() + 1, {"mdic", DrawPath::Mdic});
+        ui.rebuildRenderer |= combo<DrawPath>("draw path", ui.options.path, paths);
+        ImGui::EndDisabled();
+        ImGui::BeginDisabled(!gpuDriven);
+        ui.rebuildRenderer |= combo<VertexFormatChoice>(
+            "vertex format", ui.options.vertexFormat,
+            {{"packed", VertexFormatChoice::Packed}, {"float32", VertexFormatChoice::Float32}});
+        ui.rebuildRenderer |= combo<TextureChoice>("textures", ui.options.textures,
+                                                   {{"auto", TextureChoice::Auto}, {"arrays", TextureChoice::Arrays},
+                                                    {"bindless", TextureChoice::Bindless}});
+        ImGui::EndDisabled();
+        ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
+                                              {{"none", CullMode::None}, {"frustum", CullMode::Frustum}});
+        ImGui::Checkbox("freeze culling", &ui.freezeCulling);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("keep the last cull while the camera moves: what was culled shows");
+        combo<DebugView>("debug view", ui.debug,
+                         {{"none", DebugView::None}, {"normals", DebugView::Normals}, {"basecolor", DebugView::BaseColor},
+                          {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv}});
+        ImGui::Text("path in use: %s", ui.pathName.c_str());
+        ImGui::Checkbox("animate", &ui.animate);
+        ImGui::SameLine();
+        ImGui::Checkbox("vsync", &ui.vsync);
+        if (ImGui::Button("frame scene (F)")) ui.frameScene = true;
+    }
+
+    if (ui.isSynthetic && ImGui::CollapsingHeader("Synthetic scene")) {
+        int objects = int(ui.synthetic.objects), meshes = int(ui.synthetic.meshes), seed = int(ui.synthetic.seed);
+        bool changed = ImGui::InputInt("objects", &objects, 1000, 10000);
+        changed |= ImGui::InputInt("meshes", &meshes, 1, 10);
+        changed |= ImGui::InputInt("seed", &seed);
+        if (changed) {
+            ui.synthetic.objects = uint32_t(std::clamp(objects, 1, 10000000));
+            ui.synthetic.meshes = uint32_t(std::clamp(meshes, 1, 100000));
+            ui.synthetic.seed = uint32_t(std::max(seed, 0));
+        }
+        if (ImGui::Button("rebuild scene")) ui.rebuildScene = true;
+    }
+
+    if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::Text("%.1f fps", fps);
+        if (!report.frames().empty()) {
+            const FrameRecord& last = report.frames().back();
+            const FrameCounters& c = last.counters;
+            ImGui::Text("gl calls %llu  draw calls %llu", (unsigned long long)c.glCalls,
+                        (unsigned long long)c.drawCalls);
+            // visible/triangles of the GPU-driven renderer arrive a few frames late: show the newest known.
+            uint64_t visible = 0, triangles = 0;
+            for (auto it = report.frames().rbegin(); it != report.frames().rend(); ++it)
+                if (it->counters.visible || it->counters.triangles) {
+                    visible = it->counters.visible;
+                    triangles = it->counters.triangles;
+                    break;
+                }
+            ImGui::Text("visible %llu / %llu objects, %llu triangles", (unsigned long long)visible,
+                        (unsigned long long)c.objects, (unsigned long long)triangles);
+        }
+        graph("cpu total", lastValues(report, "cpu_total"));
+        graph("cpu upload", lastValues(report, "upload"));
+        graph("cpu cull", lastValues(report, "cull"));
+        graph("cpu submit", lastValues(report, "submit"));
+        for (const char* pass : {"frame", "upload", "cull.main", "draw.main"})
+            graph((std::string("gpu ") + pass).c_str(), lastValues(report, std::string("gpu.") + pass));
+        if (ImGui::Button("write frame report")) ui.writeReport = true;
+    }
+
+    if (ImGui::CollapsingHeader("Log")) {
+        ImGui::BeginChild("log", ImVec2(0, 120), true);
+        for (const std::string& l : ui.log) ImGui::TextWrapped("%s", l.c_str());
+        ImGui::EndChild();
+    }
+    ImGui::TextDisabled("orbit: left drag | pan: middle or shift+left | zoom: wheel | fly: right drag + WASD/QE,");
+    ImGui::TextDisabled("speed: right + wheel | F frame | P screenshot | H hide panel | drop a glTF to open it");
+    ImGui::End();
+}
+
+} // namespace breach::viewer
