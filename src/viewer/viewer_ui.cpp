@@ -57,7 +57,8 @@ void addLog(UiState& ui, const std::string& line) {
 
 void drawPanel(UiState& ui, const FrameReport& report, double fps) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, ImGui::GetIO().DisplaySize.y - 16.0f)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
     ImGui::Begin("breach");
     ImGui::TextWrapped("%s", ui.sceneName.c_str());
     ImGui::Text("%zu objects, %zu meshes | %s", ui.objects, ui.meshes, ui.gpuName.c_str());
@@ -151,8 +152,11 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
         for (const std::string& l : ui.log) ImGui::TextWrapped("%s", l.c_str());
         ImGui::EndChild();
     }
-    ImGui::TextDisabled("orbit: left drag | pan: middle or shift+left | zoom: wheel | fly: right drag + WASD/QE,");
-    ImGui::TextDisabled("speed: right + wheel | F frame | P screenshot | H hide panel | drop a glTF to open it");
+    if (ImGui::CollapsingHeader("Keys and mouse", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextWrapped("orbit: left drag | pan: middle or shift + left drag | zoom: wheel | fly: right drag to "
+                           "look, W/S A/D E/Q to move, wheel with right held for speed | F frame the scene | "
+                           "P screenshot | H hide this panel | drop a glTF/GLB on the window to open it");
+    }
     ImGui::End();
 }
 
