@@ -23,6 +23,7 @@ BREACH_CONST uint kDrawCountBinding = 10u;   // SSBO uint[]: draws per bucket (t
 BREACH_CONST uint kStatsBinding = 11u;       // SSBO CullStats
 BREACH_CONST uint kUpdateBinding = 12u;      // SSBO ObjectUpdate[]: this frame's slice of the upload ring
 BREACH_CONST uint kInstanceListBinding = 13u; // SSBO uint[]: object per instance ("instanced" comparison variant)
+BREACH_CONST uint kDebugLineBinding = 18u;   // SSBO vec4[]: camera-relative line end points (render/debug_lines.h)
 BREACH_CONST uint kTestOutputBinding = 16u;  // SSBO: output of test-only shaders (glsl/tests/)
 BREACH_CONST uint kUvBinding = 17u;          // SSBO uint[]: the mesh pool's per-mesh UV streams (MeshRecord.uv)
 
@@ -32,6 +33,9 @@ BREACH_CONST int kLocSlotCount = 0;          // uint: cull slots (all buckets, p
 BREACH_CONST int kLocCullEnabled = 1;        // uint: 0 keeps every object (culling off), still compacts
 BREACH_CONST int kLocDirectWrite = 2;        // uint: 1 on the MDI rung (each slot writes its own command)
 BREACH_CONST int kLocBucketCount = 3;        // uint: entries of BucketRecord[] in use
+// debug_lines.vert / .frag
+BREACH_CONST int kLocLineViewProj = 0;       // mat4: the view's viewProj (camera-relative world -> clip)
+BREACH_CONST int kLocLineColor = 1;          // vec4: linear colour
 // glsl/tests/*.comp
 BREACH_CONST int kLocTestCount = 0;          // uint: items the test shader processes
 BREACH_CONST int kLocTestMesh = 1;           // uint: mesh id (fetch_vertices.comp decodes one mesh per dispatch)

@@ -11,6 +11,7 @@
 #include "breach/gl/loader.h"
 #include "breach/image/image.h"
 #include "breach/profile/gpu_timer.h"
+#include "breach/render/debug_lines.h"
 #include "breach/render/frame_loop.h"
 #include "breach/render/make_renderer.h"
 #include "breach/render/target.h"
@@ -23,6 +24,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 #include <cstdlib>
 #include <future>
 #include <memory>
@@ -255,6 +258,32 @@ int main(int argc, char** argv) {
     };
     placeCamera(args.camera);
 
+    DebugLines lines;
+    if (!lines.create(why)) addLog(ui, "warning: debug lines: " + why);
+    View frozenView;
+    bool wasFrozen = false;
+
+    // Shader hot reload: with BREACH_GLSL_DIR set, a change under it re-creates the renderer from the files; when
+    // they do not compile the running renderer stays and the error shows in the panel.
+    const char* glslDir = std::getenv("BREACH_GLSL_DIR");
+    std::map<std::string, std::filesystem::file_time_type> glslTimes;
+    auto glslChanged = [&]() {
+        if (!glslDir || !*glslDir) return false;
+        bool changed = false;
+        std::error_code ec;
+        for (auto it = std::filesystem::recursive_directory_iterator(glslDir, ec);
+             !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+            if (!it->is_regular_file(ec)) continue;
+            auto t = it->last_write_time(ec);
+            auto& known = glslTimes[it->path().string()];
+            if (known != std::filesystem::file_time_type{} && known != t) changed = true;
+            known = t;
+        }
+        return changed;
+    };
+    glslChanged();
+    auto lastGlslCheck = std::chrono::steady_clock::now();
+
     RenderTarget target;
     int fbw = 0, fbh = 0;
     std::future<std::pair<ImportResult, std::unique_ptr<Scene>>> loading;
@@ -365,7 +394,21 @@ int main(int argc, char** argv) {
             }
         }
 
+        if (std::chrono::duration<double>(now - lastGlslCheck).count() > 0.5) {
+            lastGlslCheck = now;
+            if (glslChanged()) {
+                addLog(ui, "shaders changed under BREACH_GLSL_DIR: reloading");
+                ui.rebuildRenderer = true;
+            }
+        }
+        ui.cameraNames.clear();
+        for (const Camera& c : cur.scene->cameras) ui.cameraNames.push_back(c.name.empty() ? "camera" : c.name);
         if (showUi) drawPanel(ui, cur.report, fps);
+        if (ui.selectCamera >= 0 && size_t(ui.selectCamera) < cur.scene->cameras.size()) {
+            camera.setFromView(makeView(cur.scene->cameras[size_t(ui.selectCamera)], uint32_t(fbw), uint32_t(fbh)));
+            cameraMoved = true;
+        }
+        ui.selectCamera = -1;
         if (ui.rebuildRenderer) {
             ui.rebuildRenderer = false;
             auto previous = std::move(cur.renderer);
@@ -397,6 +440,12 @@ int main(int argc, char** argv) {
         cur.report.add(cur.loop->render(*cur.world, frame, {{cur.view.get(), target.passTarget(), BucketMask::all(), cull}}));
         cur.loop->collect(cur.report, {cur.view.get()}, false);
         cur.report.keepLast(1000); // the graphs show the last 240, a written report the last 1000
+        // Freeze culling: the frustum the frozen cull used, drawn from the moving camera.
+        if (ui.freezeCulling && !wasFrozen) frozenView = cur.view->view();
+        wasFrozen = ui.freezeCulling;
+        if (ui.freezeCulling)
+            lines.draw(cur.view->view(), frustumEdges(frozenView, 0.5 * glm::length(mx - mn) + glm::length(frozenView.eye - 0.5 * (mn + mx))),
+                       glm::vec4(1.0f, 0.85f, 0.1f, 1.0f), target.passTarget());
         glBlitNamedFramebuffer(target.framebuffer(), 0, 0, 0, fbw, fbh, 0, 0, fbw, fbh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 
         ImGui::Render();

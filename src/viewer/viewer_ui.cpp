@@ -105,6 +105,10 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
         ImGui::SameLine();
         ImGui::Checkbox("vsync", &ui.vsync);
         if (ImGui::Button("frame scene (F)")) ui.frameScene = true;
+        for (size_t i = 0; i < ui.cameraNames.size(); ++i) {
+            ImGui::SameLine();
+            if (ImGui::Button((ui.cameraNames[i] + "##cam" + std::to_string(i)).c_str())) ui.selectCamera = int(i);
+        }
     }
 
     if (ui.isSynthetic && ImGui::CollapsingHeader("Synthetic scene")) {

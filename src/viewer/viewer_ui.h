@@ -34,6 +34,8 @@ struct UiState {
     std::vector<std::string> log; // newest last; warnings, errors, GL debug messages
     size_t objects = 0, meshes = 0;
     std::string pathName;
+    std::vector<std::string> cameraNames; // the scene's glTF cameras
+    int selectCamera = -1;                // set by the panel: look through that camera
 };
 
 // Draws the panel (between ImGui::NewFrame and ImGui::Render). report: the frames so far (the last ones are

@@ -5,7 +5,9 @@
 #include <stb_image_write.h>
 
 #include <cstdio>
-#include <unistd.h>
+#include <chrono>
+#include <functional>
+#include <thread>
 
 namespace breach {
 
@@ -14,7 +16,9 @@ bool writePng(const std::string& path, const Image& img, std::string& why) {
         why = path + ": image is empty or its size does not match its pixels";
         return false;
     }
-    std::string tmp = path + ".tmp-" + std::to_string(getpid());
+    // A name no other writer picks (portable: no process id API needed): clock ticks and this thread's id.
+    std::string tmp = path + ".tmp-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
+                      "-" + std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
     if (!stbi_write_png(tmp.c_str(), int(img.width), int(img.height), 4, img.rgba.data(), int(img.width * 4))) {
         std::remove(tmp.c_str());
         why = path + ": cannot write PNG";

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
-#include <unistd.h>
+#include <chrono>
+#include <functional>
+#include <thread>
 
 namespace breach {
 
@@ -156,7 +158,9 @@ std::string FrameReport::toText(const RunInfo& info) const {
 }
 
 bool writeFileAtomically(const std::string& path, const std::string& text, std::string& why) {
-    std::string tmp = path + ".tmp-" + std::to_string(getpid());
+    // A name no other writer picks (portable: no process id API needed): clock ticks and this thread's id.
+    std::string tmp = path + ".tmp-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
+                      "-" + std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
     {
         std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
         if (!o || !(o << text) || !(o.flush())) {
