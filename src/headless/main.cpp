@@ -1,5 +1,7 @@
 // breach-headless: renders a scene without a window (OSMesa or EGL), writes the frame as PNG and a frame report.
 // Exit codes: 0 success, 2 bad input or arguments ("error: <what>: <why>"), 3 no usable GL context.
+#include "common/cli.h"
+
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/gl/loader.h"
@@ -40,18 +42,8 @@ struct Options {
     bool pathGiven = false, vertexFormatGiven = false, texturesGiven = false;
 };
 
-int fail(int code, const std::string& what, const std::string& why) {
-    std::fprintf(stderr, "error: %s: %s\n", what.c_str(), why.c_str());
-    return code;
-}
-
-bool parseUint(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& out) {
-    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-    unsigned long v = std::strtoul(s.c_str(), nullptr, 10);
-    if (v < lo || v > hi) return false;
-    out = uint32_t(v);
-    return true;
-}
+using cli::fail;
+using cli::parseUint;
 
 // Returns 0 when parsed, else the exit code (after printing the error).
 int parseArgs(int argc, char** argv, Options& o) {
@@ -81,9 +73,7 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--backend") {
             if (!platform::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
         } else if (a == "--size") {
-            size_t x = v.find('x');
-            if (x == std::string::npos || !parseUint(v.substr(0, x), 1, 16384, o.width) ||
-                !parseUint(v.substr(x + 1), 1, 16384, o.height))
+            if (!cli::parseSize(v, 1, 16384, o.width, o.height))
                 return fail(2, a, "expected WxH with each side 1..16384, got '" + v + "'");
         } else if (a == "--camera") {
             o.camera = v;

@@ -3,6 +3,7 @@
 // is the headless frame), a blit to the window, and a Dear ImGui panel on top. Exit codes as breach-headless:
 // 0 success, 2 bad input or arguments, 3 no usable window or GL context.
 #include "camera_control.h"
+#include "common/cli.h"
 #include "viewer_ui.h"
 
 #include "breach/assets/scene_source.h"
@@ -52,18 +53,8 @@ struct Args {
     bool vsync = true, hideUi = false, cameraGiven = false;
 };
 
-int fail(int code, const std::string& what, const std::string& why) {
-    std::fprintf(stderr, "error: %s: %s\n", what.c_str(), why.c_str());
-    return code;
-}
-
-bool parseUint(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& out) {
-    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-    unsigned long v = std::strtoul(s.c_str(), nullptr, 10);
-    if (v < lo || v > hi) return false;
-    out = uint32_t(v);
-    return true;
-}
+using cli::fail;
+using cli::parseUint;
 
 int parseArgs(int argc, char** argv, Args& a) {
     bool sceneGiven = false;
@@ -96,9 +87,7 @@ int parseArgs(int argc, char** argv, Args& a) {
             a.camera = v;
             a.cameraGiven = true;
         } else if (k == "--size") {
-            size_t x = v.find('x');
-            if (x == std::string::npos || !parseUint(v.substr(0, x), 16, 16384, a.width) ||
-                !parseUint(v.substr(x + 1), 16, 16384, a.height))
+            if (!cli::parseSize(v, 16, 16384, a.width, a.height))
                 return fail(2, k, "expected WxH with each side 16..16384, got '" + v + "'");
         } else if (k == "--vsync") {
             if (v != "on" && v != "off") return fail(2, k, "expected on or off, got '" + v + "'");

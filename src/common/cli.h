@@ -1,0 +1,32 @@
+// Command-line helpers the programs share (breach-headless, breach-viewer): the one-line error of the CLI
+// contract ("error: <what>: <why>", returning the exit code) and strict number parsing. Header-only, no library.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace breach::cli {
+
+inline int fail(int code, const std::string& what, const std::string& why) {
+    std::fprintf(stderr, "error: %s: %s\n", what.c_str(), why.c_str());
+    return code;
+}
+
+// Digits only (no sign, no spaces), lo <= value <= hi.
+inline bool parseUint(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& out) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    unsigned long v = std::strtoul(s.c_str(), nullptr, 10);
+    if (v < lo || v > hi) return false;
+    out = uint32_t(v);
+    return true;
+}
+
+// "WxH" with each side in lo..hi.
+inline bool parseSize(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& w, uint32_t& h) {
+    size_t x = s.find('x');
+    return x != std::string::npos && parseUint(s.substr(0, x), lo, hi, w) && parseUint(s.substr(x + 1), lo, hi, h);
+}
+
+} // namespace breach::cli
