@@ -40,17 +40,19 @@ namespace {
 const char* kUsage =
     "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
-    "         [--screenshot out.png --frames N] [--hide-ui] [--drop FILE]\n"
+    "         [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze] [--then-camera CAMERA]\n"
     "  SCENE: file.gltf, file.glb or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit\n"
-    "  --drop FILE: open FILE after the first frame as a dropped file would be (scripted tests of drops)\n";
+    "  --drop FILE: open FILE after the first frame as a dropped file would be (scripted tests of drops)\n"
+    "  --freeze: freeze culling after the first frame; --then-camera: look through CAMERA from the second frame\n"
+    "    (scripted runs of freeze culling: the frozen frustum and what it kept, seen from elsewhere)\n";
 
 const char* kDefaultScene = "synthetic:objects=32000,meshes=10,seed=1";
 
 struct Args {
-    std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop;
+    std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera;
     uint32_t width = 1280, height = 720, frames = 0;
-    bool vsync = true, hideUi = false, cameraGiven = false;
+    bool vsync = true, hideUi = false, cameraGiven = false, freeze = false;
 };
 
 using cli::fail;
@@ -70,6 +72,8 @@ int parseArgs(int argc, char** argv, Args& a) {
             std::exit(0);
         } else if (k == "--hide-ui") {
             a.hideUi = true;
+        } else if (k == "--freeze") {
+            a.freeze = true;
         } else if (k.rfind("--", 0) != 0) {
             if (sceneGiven) return fail(2, "arguments", "more than one scene: '" + k + "'");
             a.scene = k;
@@ -98,6 +102,8 @@ int parseArgs(int argc, char** argv, Args& a) {
             if (!parseUint(v, 1, 1000000, a.frames)) return fail(2, k, "expected a whole number 1..1000000, got '" + v + "'");
         } else if (k == "--drop") {
             a.drop = v;
+        } else if (k == "--then-camera") {
+            a.thenCamera = v;
         } else {
             return fail(2, "arguments", "unknown argument '" + k + "'");
         }
@@ -250,7 +256,6 @@ int main(int argc, char** argv) {
     DebugLines lines;
     if (!lines.create(why)) addLog(ui, "warning: debug lines: " + why);
     View frozenView;
-    bool wasFrozen = false;
 
     // Shader hot reload: with BREACH_GLSL_DIR set, a change under it re-creates the renderer from the files; when
     // they do not compile the running renderer stays and the error shows in the panel.
@@ -330,6 +335,17 @@ int main(int argc, char** argv) {
         for (const std::string& path : input.dropped) startLoad(path);
         input.dropped.clear();
         if (frame == 1 && !args.drop.empty()) startLoad(args.drop);
+        if (frame == 1 && args.freeze) ui.freezeCulling = true;
+        if (frame == 1 && !args.thenCamera.empty()) {
+            View v;
+            if (makeViewFromArgument(args.thenCamera, *cur.scene, uint32_t(fbw), uint32_t(fbh), v, why)) {
+                camera.setFromView(v);
+                initialView = v;
+            } else {
+                addLog(ui, "error: --then-camera: " + why);
+                std::fprintf(stderr, "error: --then-camera: %s\n", why.c_str());
+            }
+        }
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -426,12 +442,11 @@ int main(int argc, char** argv) {
         cur.view->setView(cameraMoved ? camera.view(uint32_t(fbw), uint32_t(fbh))
                                       : resizeView(initialView, uint32_t(fbw), uint32_t(fbh)));
         const bool cull = !ui.freezeCulling || cur.report.frames().empty();
+        if (cull) frozenView = cur.view->view(); // the view of the last cull: what freeze culling keeps
         cur.report.add(cur.loop->render(*cur.world, frame, {{cur.view.get(), target.passTarget(), BucketMask::all(), cull}}));
         cur.loop->collect(cur.report, {cur.view.get()}, false);
         cur.report.keepLast(1000); // the graphs show the last 240, a written report the last 1000
-        // Freeze culling: the frustum the frozen cull used, drawn from the moving camera.
-        if (ui.freezeCulling && !wasFrozen) frozenView = cur.view->view();
-        wasFrozen = ui.freezeCulling;
+        // Freeze culling: the frustum of the last cull, drawn from the moving camera.
         if (ui.freezeCulling)
             lines.draw(cur.view->view(), frustumEdges(frozenView, 0.5 * glm::length(mx - mn) + glm::length(frozenView.eye - 0.5 * (mn + mx))),
                        glm::vec4(1.0f, 0.85f, 0.1f, 1.0f), target.passTarget());

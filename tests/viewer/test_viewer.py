@@ -135,6 +135,40 @@ try:
         if outside:
             failures.append(f"panel: {outside} pixels outside the panel differ from the scene shot")
 
+    # Freeze culling: cull from the first camera, then look from far behind it. The frozen frustum is drawn (its
+    # yellow edges, sRGB (255, 239, 89) for linear (1, 0.85, 0.1)), and only what the first view kept is drawn.
+    # The first camera stands in the slab and looks along +x (it keeps a wedge); the second looks down from above.
+    scene, cam = "synthetic:objects=2000,meshes=6,seed=2", "eye=0,3,0,target=100,3,0,yfov=40"
+    back = "eye=0,250,1,target=0,0,0"
+    runs = {}
+    for name, extra in (("frozen", ["--freeze"]), ("live", [])):
+        shot = f"{out}/freeze-{name}.png"
+        rc, o, e = run([viewer, scene, "--camera", cam, "--then-camera", back, "--size", "320x240", "--frames", "4",
+                        "--hide-ui", "--vsync", "off", "--screenshot", shot] + extra, env)
+        if rc != 0:
+            failures.append(f"freeze {name}: exit {rc}: {e.strip()}")
+        else:
+            runs[name] = read_png(shot)
+    if len(runs) == 2:
+        def yellow(img):
+            w, h, bpp, rows = img
+            return sum(1 for y in range(h) for x in range(w)
+                       if abs(rows[y][x * bpp] - 255) <= 10 and abs(rows[y][x * bpp + 1] - 239) <= 16
+                       and abs(rows[y][x * bpp + 2] - 89) <= 24)
+        def background(img):
+            w, h, bpp, rows = img
+            bg = rows[0][0:3]
+            return sum(1 for y in range(h) for x in range(w) if rows[y][x * bpp:x * bpp + 3] == bg)
+        yf, yl = yellow(runs["frozen"]), yellow(runs["live"])
+        bf, bl = background(runs["frozen"]), background(runs["live"])
+        print(f"viewer.xvfb: freeze: frustum-yellow pixels frozen {yf} / live {yl}; background pixels frozen {bf} / "
+              f"live {bl}")
+        if yf < 100 or yl > yf // 10:
+            failures.append(f"freeze: the frozen frustum is not drawn (yellow pixels frozen {yf}, live {yl})")
+        if bf <= bl:
+            failures.append(f"freeze: the frozen cull should draw fewer objects than culling from the camera "
+                            f"(background pixels frozen {bf}, live {bl})")
+
     # A hostile file through the drop path: the viewer keeps running, says why, and keeps the previous scene.
     hostile = os.path.join(source, "tests", "corpus", "index_past_vertex_count.gltf")
     before, after = f"{out}/drop-before.png", f"{out}/drop-after.png"
