@@ -68,7 +68,7 @@ int parseArgs(int argc, char** argv, BenchOptions& o) {
         } else if (!value(v)) {
             return fail(a, "needs a value");
         } else if (a == "--backend") {
-            if (!breach::platform::parseBackend(v, o.backend))
+            if (!breach::context::parseBackend(v, o.backend))
                 return fail(a, "expected auto, osmesa or egl, got '" + v + "'");
         } else if (a == "--size") {
             size_t x = v.find('x');

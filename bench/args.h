@@ -1,7 +1,7 @@
 // breach-bench command line.
 #pragma once
 
-#include "breach/platform/context.h"
+#include "breach/context/context.h"
 
 #include <cstdint>
 #include <string>
@@ -11,7 +11,7 @@ namespace bench {
 
 struct BenchOptions {
     bool quick = false, profileOverhead = false, glDebug = false, images = false;
-    breach::platform::Backend backend = breach::platform::Backend::Auto;
+    breach::context::Backend backend = breach::context::Backend::Auto;
     uint32_t width = 0, height = 0;          // 0: chosen from the device (see main.cpp)
     int64_t frames = -1, warmup = -1, bigFrames = -1; // -1: chosen from the device
     std::string out = "out/bench", machine, scenesDir, assimpDir;

@@ -2,9 +2,10 @@
 // draw-path and vertex-format sub-sweeps, and every real scene the tests use.
 #include "sweep.h"
 
+#include "breach/platform/files.h"
+
 #include <algorithm>
 #include <cstdio>
-#include <sys/stat.h>
 
 namespace bench {
 
@@ -25,8 +26,7 @@ std::string CaseSpec::label() const {
 namespace {
 
 bool fileExists(const std::string& p) {
-    struct stat st;
-    return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+    return breach::platform::fileInfo(p).kind == breach::platform::FileKind::Regular;
 }
 
 class Builder {

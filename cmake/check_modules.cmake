@@ -1,7 +1,10 @@
 # Checks that code under src/breach includes only what the module graph allows:
 #   - src/breach/<m>/... may include "breach/<o>/..." only when <o> is <m> or one of <m>'s transitive dependencies;
 #   - "breach/<o>/detail/..." is private to <o>: no other module includes it;
-#   - every folder under src/breach is a declared module.
+#   - every folder under src/breach is a declared module;
+#   - operating-system headers (POSIX: <unistd.h>, <fcntl.h>, <dlfcn.h>, <sys/...> ...; <windows.h>) are included
+#     only under src/breach/platform/: the library, the programs (src/) and the bench (bench/) are portable C++ and
+#     ask platform/ for what the system must do. (Tests may use POSIX to build their fixtures, e.g. mkfifo.)
 # The link graph cannot catch these: every module shares the include dir src/, so a wrong-way include compiles.
 # Files outside src/breach (tests, tools, bench) may include anything. gl/glad (generated) is not scanned.
 #
@@ -121,14 +124,48 @@ function(_breach_check_modules source_dir graph_file)
     endforeach()
   endforeach()
 
+  # Operating-system headers outside platform/.
+  file(GLOB_RECURSE os_files LIST_DIRECTORIES FALSE RELATIVE "${source_dir}"
+       "${source_dir}/src/*.h" "${source_dir}/src/*.hpp" "${source_dir}/src/*.cpp" "${source_dir}/src/*.c"
+       "${source_dir}/bench/*.h" "${source_dir}/bench/*.hpp" "${source_dir}/bench/*.cpp")
+  list(FILTER os_files EXCLUDE REGEX "^src/breach/gl/glad/|^src/breach/platform/")
+  list(SORT os_files)
+  set(os_header_regex
+      "^[ \t]*#[ \t]*include[ \t]*<((unistd|fcntl|dlfcn|link|dirent|pthread|poll|termios|pwd|grp|spawn|syslog|libgen|sched|semaphore|netdb|strings)\\.h|sys/[^>]*|arpa/[^>]*|netinet/[^>]*|windows\\.h|Windows\\.h|io\\.h|direct\\.h)>")
+  foreach(file IN LISTS os_files)
+    file(STRINGS "${source_dir}/${file}" hits REGEX "${os_header_regex}")
+    if(NOT hits)
+      continue()
+    endif()
+    # The line number as for the include checks above: find the line in the file, count the newlines before it.
+    file(READ "${source_dir}/${file}" content)
+    set(content "\n${content}")
+    foreach(line IN LISTS hits)
+      string(REGEX MATCH "${os_header_regex}" _ "${line}")
+      set(header "${CMAKE_MATCH_1}")
+      string(FIND "${content}" "\n${line}" pos)
+      set(lineno "?")
+      if(pos GREATER_EQUAL 0)
+        math(EXPR len "${pos} + 1")
+        string(SUBSTRING "${content}" 0 ${len} before)
+        string(REGEX REPLACE "[^\n]" "" before "${before}")
+        string(LENGTH "${before}" lineno)
+      endif()
+      list(APPEND violations "${file}:${lineno}: includes <${header}>, an operating-system header: "
+                             "only src/breach/platform/ may (ask it for what you need)")
+    endforeach()
+  endforeach()
+
   list(LENGTH files nfiles)
+  list(LENGTH os_files nos)
   if(violations)
     list(LENGTH violations n)
     string(REPLACE ";" "\n  " text "${violations}")
     message(FATAL_ERROR "breach module graph: ${n} violation(s) (graph: src/breach/CMakeLists.txt, "
                         "docs/ARCHITECTURE.md):\n  ${text}")
   endif()
-  message(STATUS "breach module graph: ${nfiles} files, ${checked} breach/ includes, no violations")
+  message(STATUS "breach module graph: ${nfiles} files, ${checked} breach/ includes, no violations; "
+                 "${nos} files outside platform/ without operating-system headers")
 endfunction()
 
 _breach_check_modules("${SOURCE_DIR}" "${GRAPH_FILE}")

@@ -49,12 +49,13 @@ endfunction()
 
 # The graph, lowest layer first. Changing a DEPS list changes what the checker allows: say why in
 # docs/ARCHITECTURE.md.
+breach_module(platform NO_GL PRIVATE_LIBS ${CMAKE_DL_LIBS})
 breach_module(gl LIBS breach_glad)
-breach_module(platform DEPS gl PRIVATE_LIBS PkgConfig::OSMESA)
+breach_module(context DEPS gl platform PRIVATE_LIBS PkgConfig::OSMESA)
 breach_module(image NO_GL PRIVATE_LIBS PkgConfig::STB)
 breach_module(scene NO_GL LIBS glm::glm)
 breach_module(vertex NO_GL DEPS scene)
-breach_module(assets NO_GL DEPS scene
+breach_module(assets NO_GL DEPS scene platform
   PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
 breach_module(resources DEPS gl scene vertex)

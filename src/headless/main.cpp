@@ -6,7 +6,7 @@
 #include "breach/gl/debug.h"
 #include "breach/gl/loader.h"
 #include "breach/image/image.h"
-#include "breach/platform/context.h"
+#include "breach/context/context.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/frame_report.h"
 #include "breach/profile/gpu_timer.h"
@@ -33,7 +33,7 @@ const char* kUsage =
 
 struct Options {
     std::string scene, renderer = "direct", camera = "auto", out, report;
-    platform::Backend backend = platform::Backend::Auto;
+    context::Backend backend = context::Backend::Auto;
     uint32_t width = 1280, height = 720, frames = 1;
     RenderOptions render;
     DebugView debug = DebugView::None;
@@ -71,7 +71,7 @@ int parseArgs(int argc, char** argv, Options& o) {
                 return fail(2, a, "expected direct, indirect, mdi-cpu or instanced, got '" + v + "'");
             o.renderer = v;
         } else if (a == "--backend") {
-            if (!platform::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
+            if (!context::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
         } else if (a == "--size") {
             if (!cli::parseSize(v, 1, 16384, o.width, o.height))
                 return fail(2, a, "expected WxH with each side 1..16384, got '" + v + "'");
@@ -150,8 +150,8 @@ int main(int argc, char** argv) {
     std::string why;
     if (!makeViewFromArgument(o.camera, scene, o.width, o.height, view, why)) return fail(2, "--camera", why);
 
-    auto context = platform::createHeadlessContext(o.backend, /*debug=*/true, why);
-    if (!context) return fail(3, std::string("backend ") + platform::backendName(o.backend), why);
+    auto glContext = context::createHeadlessContext(o.backend, /*debug=*/true, why);
+    if (!glContext) return fail(3, std::string("backend ") + context::backendName(o.backend), why);
     gl::ContextInfo info = gl::queryContextInfo();
     gl::installDebugOutput([&](const gl::DebugMessage& m) {
         std::fprintf(stderr, "%s: GL: %s\n", m.isError ? "error" : "warning", m.text.c_str());
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
     RunInfo run;
     run.scene = o.scene;
     run.renderer = renderer->name();
-    run.backend = context->description();
+    run.backend = glContext->description();
     run.glVersion = info.version;
     run.glRenderer = info.renderer;
     run.cull = cullModeName(o.render.cull);
@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
     if (!o.out.empty() && !writePng(o.out, frame, why)) return fail(2, "--out", why);
     if (!o.report.empty() && !writeFileAtomically(o.report, report.toJson(run), why)) return fail(2, "--report", why);
     if (!o.quiet) {
-        std::printf("GL %s | %s | %s\n", info.version.c_str(), info.renderer.c_str(), context->description().c_str());
+        std::printf("GL %s | %s | %s\n", info.version.c_str(), info.renderer.c_str(), glContext->description().c_str());
         std::printf("scene %s: %zu objects, %zu meshes, %zu materials, %zu textures, %llu triangles\n",
                     o.scene.c_str(), scene.objects.size(), scene.meshes.size(), scene.materials.size(),
                     scene.textures.size(), (unsigned long long)scene.triangleCount());

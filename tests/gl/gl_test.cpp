@@ -8,16 +8,16 @@
 #include "breach/render/target.h"
 #include "breach/scene/world.h"
 
-#include <sys/stat.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
 namespace breach::test {
 
 namespace {
-std::unique_ptr<platform::HeadlessContext> g_context;
+std::unique_ptr<context::HeadlessContext> g_context;
 std::string g_contextError;
 
 bool exists(const std::string& p) {
@@ -26,23 +26,23 @@ bool exists(const std::string& p) {
 }
 } // namespace
 
-platform::Backend testBackend() {
+context::Backend testBackend() {
     const char* b = std::getenv("BREACH_TEST_BACKEND");
-    platform::Backend out = platform::Backend::OSMesa;
-    if (b && *b) platform::parseBackend(b, out);
+    context::Backend out = context::Backend::OSMesa;
+    if (b && *b) context::parseBackend(b, out);
     return out;
 }
 
 void GlTest::SetUp() {
     if (!g_context && g_contextError.empty()) {
-        g_context = platform::createHeadlessContext(backend(), true, g_contextError);
+        g_context = context::createHeadlessContext(backend(), true, g_contextError);
         if (g_context) {
             gl::installDebugOutput([](const gl::DebugMessage& m) {
                 if (m.isError) ADD_FAILURE() << "GL error: " << m.text;
             });
         }
     }
-    ASSERT_TRUE(g_context) << "no " << platform::backendName(backend()) << " context: " << g_contextError;
+    ASSERT_TRUE(g_context) << "no " << context::backendName(backend()) << " context: " << g_contextError;
     errorsAtStart_ = gl::debugErrorCount();
 }
 
@@ -195,7 +195,7 @@ void expectMatchesGolden(const std::string& name, const Image& actual, double ma
     ASSERT_GT(actual.width, 0u);
     std::string golden = std::string(BREACH_SOURCE_DIR) + "/tests/golden/" + name + ".png";
     std::string outDir = std::string(BREACH_BINARY_DIR) + "/golden-out";
-    mkdir(outDir.c_str(), 0755);
+    std::filesystem::create_directories(outDir);
     std::string why;
     const char* approve = std::getenv("BREACH_APPROVE_GOLDENS");
     if (approve && std::string(approve) == "1") {

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "breach/image/image.h"
-#include "breach/platform/context.h"
+#include "breach/context/context.h"
 #include "breach/render/renderer.h"
 #include "breach/scene/world.h"
 #include "breach/scene/scene.h"
@@ -18,13 +18,13 @@
 namespace breach::test {
 
 // BREACH_TEST_BACKEND: osmesa (default) or egl.
-platform::Backend testBackend();
+context::Backend testBackend();
 
 class GlTest : public ::testing::Test {
 protected:
     void SetUp() override;
     void TearDown() override;
-    static platform::Backend backend() { return testBackend(); }
+    static context::Backend backend() { return testBackend(); }
 
     uint64_t errorsAtStart_ = 0;
 };

@@ -53,7 +53,7 @@ CliRun run(const std::string& args) {
 }
 
 std::string headless() {
-    return std::string(BREACH_HEADLESS_EXE) + " --backend " + platform::backendName(testBackend());
+    return std::string(BREACH_HEADLESS_EXE) + " --backend " + context::backendName(testBackend());
 }
 std::string compare() { return BREACH_COMPARE_EXE; }
 
@@ -207,7 +207,7 @@ TEST_F(Cli, LightsThatAreNotShadedAreWarned) {
 
 TEST_F(Cli, OsmesaAndEglDrawTheSamePixels) {
     // Both are Mesa's llvmpipe here, so the same frame must come out bit for bit, whatever the backend.
-    if (testBackend() != platform::Backend::OSMesa) GTEST_SKIP() << "runs both backends itself (in the .osmesa instance)";
+    if (testBackend() != context::Backend::OSMesa) GTEST_SKIP() << "runs both backends itself (in the .osmesa instance)";
     const std::string exe = BREACH_HEADLESS_EXE;
     int compared = 0;
     for (const TestScene& c : goldenScenes()) {

@@ -68,6 +68,19 @@ file(WRITE ${WORK_DIR}/cycle/graph.cmake
   "set(BREACH_MODULES \"a;b\")\nset(BREACH_MODULE_DEPS_a \"b\")\nset(BREACH_MODULE_DEPS_b \"a\")\n")
 expect(cycle ${WORK_DIR}/cycle/graph.cmake "'a' depends on itself")
 
+# Operating-system headers belong to platform/ alone: in the library, a program or the bench they are a violation.
+write_tree(${WORK_DIR}/os_clean
+  src/breach/platform/p.cpp "#include <unistd.h>\n#include <sys/stat.h>\n"
+  src/breach/scene/s.cpp "#include <cstdio>\n#include <filesystem>\n"
+  tests/t.cpp "#include <sys/stat.h>\n")
+expect(os_clean ${GRAPH_FILE} PASS)
+write_tree(${WORK_DIR}/os_library src/breach/assets/a.cpp "#include <cstring>\n#include <sys/stat.h>\n")
+expect(os_library ${GRAPH_FILE} "src/breach/assets/a\\.cpp:2: includes <sys/stat\\.h>, an operating-system header")
+write_tree(${WORK_DIR}/os_program src/viewer/main.cpp "  #  include <unistd.h>\n")
+expect(os_program ${GRAPH_FILE} "src/viewer/main\\.cpp:1: includes <unistd\\.h>")
+write_tree(${WORK_DIR}/os_bench bench/b.cpp "\n#include <windows.h>\n")
+expect(os_bench ${GRAPH_FILE} "bench/b\\.cpp:2: includes <windows\\.h>")
+
 if(failures)
   message(FATAL_ERROR "check_modules.cmake misbehaved:${failures}")
 endif()

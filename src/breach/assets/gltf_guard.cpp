@@ -1,18 +1,15 @@
 // Guards around tinygltf 2.7: GLB chunk bounds, JSON nesting, confined file access and budgeted image decoding.
 // Each measured failure mode of tinygltf 2.7 (tests/corpus/README.md) is stopped here before the library sees the input.
 #include "breach/assets/detail/gltf_guard.h"
+#include "breach/platform/files.h"
 
 #include <tiny_gltf.h>
 #include <stb/stb_image.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <climits>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace breach::gltf {
 
@@ -152,19 +149,14 @@ void FileGate::approve(const std::string& uri, const std::string& objectPath) {
     }
     if (baseDir_.empty()) throw ImportFailure(objectPath, "external file '" + name + "' is not allowed for in-memory input");
     const std::string onDisk = joinPath(baseDir_, name);
-    struct stat st {};
-    if (::stat(onDisk.c_str(), &st) != 0) throw ImportFailure(objectPath, "cannot open '" + name + "': " + std::strerror(errno));
-    if (!S_ISREG(st.st_mode)) throw ImportFailure(objectPath, "'" + name + "' is not a regular file");
-    if (uint64_t(st.st_size) > maxBytes_)
-        throw ImportFailure(objectPath, "'" + name + "' has " + std::to_string(st.st_size) + " bytes, over the limit of " +
+    const platform::FileInfo info = platform::fileInfo(onDisk);
+    if (info.kind == platform::FileKind::Missing) throw ImportFailure(objectPath, "cannot open '" + name + "': " + info.error);
+    if (info.kind != platform::FileKind::Regular) throw ImportFailure(objectPath, "'" + name + "' is not a regular file");
+    if (info.size > maxBytes_)
+        throw ImportFailure(objectPath, "'" + name + "' has " + std::to_string(info.size) + " bytes, over the limit of " +
                                             std::to_string(maxBytes_));
     // A symlink may point anywhere: the resolved file must still lie below the asset's folder.
-    char* realFile = ::realpath(onDisk.c_str(), nullptr);
-    char* realBase = ::realpath(baseDir_.c_str(), nullptr);
-    const std::string file = realFile ? realFile : "", base = realBase ? realBase : "";
-    std::free(realFile);
-    std::free(realBase);
-    if (file.empty() || base.empty() || file.compare(0, base.size() + 1, base + "/") != 0)
+    if (!platform::isBelow(platform::canonicalPath(onDisk), platform::canonicalPath(baseDir_)))
         throw ImportFailure(objectPath, "'" + name + "' resolves outside the asset's folder");
     approved_[joinPath(baseDir_, tinygltfSpelling(uri))] = onDisk;
 }
@@ -192,26 +184,12 @@ bool FileGate::readFile(std::vector<unsigned char>* out, std::string* err, const
         *err = "not approved";
         return false;
     }
-    // O_NONBLOCK: if the file was swapped for a FIFO since approval, open must not hang.
-    const int fd = ::open(found->second.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) {
-        *err = std::strerror(errno);
-        return false;
-    }
-    struct stat st {};
-    bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && uint64_t(st.st_size) <= self.maxBytes_;
-    if (ok) {
-        out->resize(size_t(st.st_size));
-        size_t done = 0;
-        while (ok && done < out->size()) {
-            const ssize_t n = ::read(fd, out->data() + done, out->size() - done);
-            if (n <= 0) ok = false;
-            else done += size_t(n);
-        }
-    }
-    ::close(fd);
-    if (!ok) *err = "changed or unreadable since it was checked";
-    return ok;
+    // The file may have been swapped for a FIFO or grown since approval: readRegularFile checks the opened file.
+    const platform::ReadResult read = platform::readRegularFile(found->second, self.maxBytes_, *out);
+    if (read.status == platform::ReadStatus::Ok) return true;
+    out->clear();
+    *err = read.status == platform::ReadStatus::CannotOpen ? read.error : "changed or unreadable since it was checked";
+    return false;
 }
 
 bool FileGate::writeFile(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {

@@ -6,6 +6,7 @@
 #include "breach/assets/detail/gltf_mesh.h"
 #include "breach/assets/detail/gltf_schema.h"
 #include "breach/assets/detail/gltf_validate.h"
+#include "breach/platform/files.h"
 
 #include <tiny_gltf.h>
 
@@ -14,10 +15,7 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fcntl.h>
 #include <map>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace breach {
 
@@ -354,28 +352,22 @@ ImportResult importGltf(const std::string& path, Scene& out, const ImportLimits&
         r.error = path + ": file: " + why;
         return r;
     };
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) return fail(std::string("cannot open: ") + std::strerror(errno));
-    if (!S_ISREG(st.st_mode)) return fail("not a regular file");
-    if (uint64_t(st.st_size) > limits.maxFileBytes)
-        return fail(std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) return fail(std::string("cannot open: ") + std::strerror(errno));
+    const platform::FileInfo info = platform::fileInfo(path);
+    if (info.kind == platform::FileKind::Missing) return fail("cannot open: " + info.error);
+    if (info.kind != platform::FileKind::Regular) return fail("not a regular file");
+    if (info.size > limits.maxFileBytes)
+        return fail(std::to_string(info.size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
     std::vector<uint8_t> bytes;
-    try {
-        bytes.resize(size_t(st.st_size));
-    } catch (const std::bad_alloc&) {
-        ::close(fd);
-        return fail("out of memory");
+    const platform::ReadResult read = platform::readRegularFile(path, limits.maxFileBytes, bytes);
+    switch (read.status) {
+    case platform::ReadStatus::Ok: break;
+    case platform::ReadStatus::CannotOpen: return fail("cannot open: " + read.error);
+    case platform::ReadStatus::NotRegular: return fail("not a regular file");
+    case platform::ReadStatus::TooLarge:
+        return fail(std::to_string(read.size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
+    case platform::ReadStatus::OutOfMemory: return fail("out of memory");
+    case platform::ReadStatus::ShortRead: return fail("short read");
     }
-    size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
-        if (n <= 0) break;
-        done += size_t(n);
-    }
-    ::close(fd);
-    if (done != bytes.size()) return fail("short read");
     const size_t slash = path.find_last_of('/');
     const std::string baseDir = slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;

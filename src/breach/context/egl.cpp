@@ -1,7 +1,7 @@
 // EGL headless context: device platform first (first device that initialises), then Mesa's surfaceless
 // platform, then the default display (the path that worked on the NVIDIA H100 server: bench/RESULTS.md).
 // The context is surfaceless (EGL_KHR_surfaceless_context); rendering goes to an FBO.
-#include "breach/platform/context.h"
+#include "breach/context/context.h"
 
 #include "breach/gl/loader.h"
 
@@ -10,12 +10,9 @@
 #include <cstring>
 #include <vector>
 
-#if defined(__SANITIZE_ADDRESS__)
-#include <dlfcn.h>
-#include <link.h>
-#endif
+#include "breach/platform/libraries.h"
 
-namespace breach::platform {
+namespace breach::context {
 namespace {
 class EGLContextImpl final : public HeadlessContext {
 public:
@@ -43,23 +40,14 @@ bool hasExtension(const char* list, const char* name) {
     return false;
 }
 
-#if defined(__SANITIZE_ADDRESS__)
 // Sanitizer builds only: glvnd unloads Mesa's EGL vendor and DRI driver at exit, before LeakSanitizer reports,
-// so Mesa's own small exit-time leaks show up with unresolvable frames that no suppression can name. Pinning the
-// already-loaded Mesa objects (RTLD_NOLOAD | RTLD_NODELETE) keeps their symbols, and tests/lsan.supp names them.
+// so Mesa's own small exit-time leaks show up with unresolvable frames that no suppression can name. Keeping the
+// already-loaded Mesa objects mapped keeps their symbols, and tests/lsan.supp names them.
 void pinDriverLibraries() {
-    dl_iterate_phdr(
-        [](dl_phdr_info* info, size_t, void*) {
-            const char* n = info->dlpi_name;
-            if (n && (std::strstr(n, "mesa") || std::strstr(n, "_dri.so") || std::strstr(n, "gallium")))
-                dlopen(n, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
-            return 0;
-        },
-        nullptr);
-}
-#else
-void pinDriverLibraries() {}
+#if defined(__SANITIZE_ADDRESS__)
+    platform::keepLoadedLibrariesMapped({"mesa", "_dri.so", "gallium"});
 #endif
+}
 
 // Returns true with a current context on display d.
 bool makeContext(EGLContextImpl& c, EGLDisplay d, bool debug, std::string& why) {
@@ -155,4 +143,4 @@ std::unique_ptr<HeadlessContext> createEGLContext(bool debug, std::string& why) 
     return c;
 }
 
-} // namespace breach::platform
+} // namespace breach::context

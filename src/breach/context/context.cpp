@@ -1,7 +1,7 @@
 // Backend choice for headless contexts.
-#include "breach/platform/context.h"
+#include "breach/context/context.h"
 
-namespace breach::platform {
+namespace breach::context {
 
 bool parseBackend(const std::string& name, Backend& out) {
     if (name == "auto") out = Backend::Auto;
@@ -29,4 +29,4 @@ std::unique_ptr<HeadlessContext> createHeadlessContext(Backend backend, bool deb
     return nullptr;
 }
 
-} // namespace breach::platform
+} // namespace breach::context

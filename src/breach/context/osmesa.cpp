@@ -1,6 +1,6 @@
 // OSMesa core-profile context (Mesa's software rasteriser); rendering goes to the renderer's FBO, so the
 // OSMesa colour buffer is a 1x1 placeholder that only satisfies OSMesaMakeCurrent.
-#include "breach/platform/context.h"
+#include "breach/context/context.h"
 
 #include "breach/gl/loader.h"
 
@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace breach::platform {
+namespace breach::context {
 namespace {
 class OSMesaContextImpl final : public HeadlessContext {
 public:
@@ -52,4 +52,4 @@ std::unique_ptr<HeadlessContext> createOSMesaContext(bool debug, std::string& wh
     return c;
 }
 
-} // namespace breach::platform
+} // namespace breach::context

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-namespace breach::platform {
+namespace breach::context {
 
 enum class Backend { Auto, OSMesa, EGL };
 
@@ -27,4 +27,4 @@ std::unique_ptr<HeadlessContext> createHeadlessContext(Backend backend, bool deb
 std::unique_ptr<HeadlessContext> createOSMesaContext(bool debug, std::string& why);
 std::unique_ptr<HeadlessContext> createEGLContext(bool debug, std::string& why);
 
-} // namespace breach::platform
+} // namespace breach::context

@@ -1,0 +1,143 @@
+// POSIX: open(O_NONBLOCK) + fstat on the descriptor, so the type check and the read see the same file. Elsewhere
+// (Windows) std::filesystem + streams: there a named pipe is not a path in the file tree, so the check-then-read
+// race that O_NONBLOCK closes on POSIX does not arise.
+#include "breach/platform/files.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <new>
+#include <system_error>
+
+#if defined(__unix__) || defined(__APPLE__)
+#define BREACH_POSIX_FILES 1
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#else
+#include <cstdlib>
+#include <fstream>
+#endif
+
+namespace breach::platform {
+
+namespace fs = std::filesystem;
+
+FileInfo fileInfo(const std::string& path) {
+    FileInfo info;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (ec || st.type() == fs::file_type::not_found) {
+        info.error = ec ? ec.message() : std::make_error_code(std::errc::no_such_file_or_directory).message();
+        return info;
+    }
+    if (st.type() != fs::file_type::regular) {
+        info.kind = FileKind::Other;
+        return info;
+    }
+    info.kind = FileKind::Regular;
+    info.size = uint64_t(fs::file_size(path, ec));
+    if (ec) info.size = 0;
+    return info;
+}
+
+#if BREACH_POSIX_FILES
+ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out) {
+    ReadResult r;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        r.error = std::strerror(errno);
+        return r;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        r.status = ReadStatus::NotRegular;
+        return r;
+    }
+    r.size = uint64_t(st.st_size);
+    if (r.size > maxBytes) {
+        ::close(fd);
+        r.status = ReadStatus::TooLarge;
+        return r;
+    }
+    try {
+        out.resize(size_t(r.size));
+    } catch (const std::bad_alloc&) {
+        ::close(fd);
+        r.status = ReadStatus::OutOfMemory;
+        return r;
+    }
+    size_t done = 0;
+    while (done < out.size()) {
+        const ssize_t n = ::read(fd, out.data() + done, out.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        done += size_t(n);
+    }
+    ::close(fd);
+    r.status = done == out.size() ? ReadStatus::Ok : ReadStatus::ShortRead;
+    return r;
+}
+
+std::string hostName() {
+    char b[256] = {};
+    if (gethostname(b, sizeof b - 1) != 0 || !*b) return "unknown";
+    return b;
+}
+#else
+ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out) {
+    ReadResult r;
+    const FileInfo info = fileInfo(path);
+    if (info.kind == FileKind::Missing) {
+        r.error = info.error;
+        return r;
+    }
+    if (info.kind != FileKind::Regular) {
+        r.status = ReadStatus::NotRegular;
+        return r;
+    }
+    r.size = info.size;
+    if (r.size > maxBytes) {
+        r.status = ReadStatus::TooLarge;
+        return r;
+    }
+    std::ifstream in(fs::path(path), std::ios::binary);
+    if (!in) {
+        r.error = "cannot open";
+        return r;
+    }
+    try {
+        out.resize(size_t(r.size));
+    } catch (const std::bad_alloc&) {
+        r.status = ReadStatus::OutOfMemory;
+        return r;
+    }
+    in.read(reinterpret_cast<char*>(out.data()), std::streamsize(out.size()));
+    r.status = size_t(in.gcount()) == out.size() ? ReadStatus::Ok : ReadStatus::ShortRead;
+    return r;
+}
+
+std::string hostName() {
+    const char* name = std::getenv("COMPUTERNAME");
+    return name && *name ? name : "unknown";
+}
+#endif
+
+std::string canonicalPath(const std::string& path) {
+    std::error_code ec;
+    const fs::path p = fs::canonical(path, ec);
+    return ec ? std::string() : p.string();
+}
+
+bool isBelow(const std::string& file, const std::string& dir) {
+    if (file.empty() || dir.empty()) return false;
+    const fs::path f(file);
+    fs::path d(dir);
+    if (!d.has_filename() && d.has_relative_path()) d = d.parent_path(); // "/a/b/" is "/a/b"
+    const auto [dIt, fIt] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
+    return dIt == d.end() && fIt != f.end();
+}
+
+} // namespace breach::platform

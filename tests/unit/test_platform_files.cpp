@@ -1,0 +1,91 @@
+// platform/files: what the importers rely on (type checks that never block, size limits, confinement below a folder).
+#include "breach/platform/files.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <sys/stat.h> // mkfifo: the test makes a FIFO; the code under test does not need POSIX for it
+
+using namespace breach::platform;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() / ("breach-files-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+    std::string file(const std::string& name, const std::string& bytes) const {
+        std::ofstream(path / name, std::ios::binary) << bytes;
+        return (path / name).string();
+    }
+};
+
+} // namespace
+
+TEST(PlatformFiles, InfoTellsRegularFilesFromEverythingElse) {
+    TempDir d;
+    const std::string f = d.file("a.bin", "12345");
+    EXPECT_EQ(fileInfo(f).kind, FileKind::Regular);
+    EXPECT_EQ(fileInfo(f).size, 5u);
+    EXPECT_EQ(fileInfo(d.path.string()).kind, FileKind::Other);
+    const FileInfo missing = fileInfo((d.path / "nope").string());
+    EXPECT_EQ(missing.kind, FileKind::Missing);
+    EXPECT_EQ(missing.error, "No such file or directory");
+    const std::string fifo = (d.path / "fifo").string();
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(fileInfo(fifo).kind, FileKind::Other);
+}
+
+TEST(PlatformFiles, ReadsWholeFilesAndRefusesWhatItMustNotWaitOn) {
+    TempDir d;
+    std::vector<uint8_t> out;
+    const std::string f = d.file("a.bin", std::string("ab\0cd", 5));
+    ReadResult r = readRegularFile(f, 5, out);
+    EXPECT_EQ(r.status, ReadStatus::Ok);
+    EXPECT_EQ(out, (std::vector<uint8_t>{'a', 'b', 0, 'c', 'd'}));
+    r = readRegularFile(f, 4, out);
+    EXPECT_EQ(r.status, ReadStatus::TooLarge);
+    EXPECT_EQ(r.size, 5u);
+    // A FIFO with no writer: a blocking open would hang this test forever.
+    const std::string fifo = (d.path / "fifo").string();
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(readRegularFile(fifo, 100, out).status, ReadStatus::NotRegular);
+    EXPECT_EQ(readRegularFile(d.path.string(), 100, out).status, ReadStatus::NotRegular);
+    r = readRegularFile((d.path / "nope").string(), 100, out);
+    EXPECT_EQ(r.status, ReadStatus::CannotOpen);
+    EXPECT_EQ(r.error, "No such file or directory");
+    EXPECT_EQ(readRegularFile(d.file("empty", ""), 0, out).status, ReadStatus::Ok);
+    EXPECT_TRUE(out.empty());
+}
+
+TEST(PlatformFiles, BelowMeansStrictlyInsideAfterResolvingLinks) {
+    TempDir d;
+    fs::create_directories(d.path / "assets" / "sub");
+    fs::create_directories(d.path / "assets-other");
+    const std::string inside = d.file("assets/sub/t.png", "x");
+    const std::string sibling = d.file("assets-other/t.png", "x");
+    const std::string base = canonicalPath((d.path / "assets").string());
+    ASSERT_FALSE(base.empty());
+    EXPECT_TRUE(isBelow(canonicalPath(inside), base));
+    EXPECT_TRUE(isBelow(canonicalPath(inside), base + "/"));
+    EXPECT_FALSE(isBelow(canonicalPath(sibling), base)); // a shared name prefix is not a parent folder
+    EXPECT_FALSE(isBelow(base, base));
+    EXPECT_FALSE(isBelow("", base));
+    EXPECT_FALSE(isBelow(canonicalPath(inside), ""));
+    // A link inside the folder that points out of it resolves outside.
+    fs::create_symlink(sibling, d.path / "assets" / "link.png");
+    EXPECT_FALSE(isBelow(canonicalPath((d.path / "assets" / "link.png").string()), base));
+    EXPECT_EQ(canonicalPath((d.path / "assets" / "sub" / ".." / "sub" / "t.png").string()), canonicalPath(inside));
+    EXPECT_TRUE(canonicalPath((d.path / "nope").string()).empty());
+    EXPECT_TRUE(isBelow("/x", "/"));
+}
+
+TEST(PlatformFiles, HostNameIsNeverEmpty) { EXPECT_FALSE(hostName().empty()); }
