@@ -26,6 +26,11 @@ BREACH_CONST uint kInstanceListBinding = 13u; // SSBO uint[]: object per instanc
 BREACH_CONST uint kDebugLineBinding = 18u;   // SSBO vec4[]: camera-relative line end points (render/debug_lines.h)
 BREACH_CONST uint kTestOutputBinding = 16u;  // SSBO: output of test-only shaders (glsl/tests/)
 BREACH_CONST uint kUvBinding = 17u;          // SSBO uint[]: the mesh pool's per-mesh UV streams (MeshRecord.uv)
+// Forward+ (render/light_grid.h): the scene's point/spot lights and each view's per-tile light lists.
+BREACH_CONST uint kLightBinding = 19u;       // SSBO LightRecord[]: point and spot lights, written by the scene update
+BREACH_CONST uint kLightTileBinding = 20u;   // SSBO uvec2[]: per screen tile (offset into the index list, count)
+BREACH_CONST uint kLightIndexBinding = 21u;  // SSBO uint[]: the tiles' light indices, ascending within a tile
+BREACH_CONST uint kLightStatsBinding = 22u;  // SSBO LightGridStats: index-list use and what did not fit
 
 // Uniform locations (explicit, so C++ sets them without glGetUniformLocation).
 // cull.comp / cull_scan.comp / cull_write.comp
@@ -62,6 +67,11 @@ BREACH_CONST int kBaseColorUnit = 0;
 // Compute workgroup sizes. Each pipeline bucket's cull slots are padded to a multiple of kCullGroupSize so a
 // workgroup never straddles two buckets (the deterministic prefix-sum compaction relies on it).
 BREACH_CONST uint kCullGroupSize = 256u;
+// Forward+ tiles: kLightTileSize x kLightTileSize pixels, one workgroup of that many invocations each.
+BREACH_CONST uint kLightTileSize = 16u;
+// The most lights one tile's list holds; past it the tile's extra lights are dropped and counted
+// (LightGridStats.droppedLights), never silently.
+BREACH_CONST uint kMaxLightsPerTile = 256u;
 BREACH_CONST uint kScatterGroupSize = 64u;
 BREACH_CONST uint kMaxBuckets = 8u;
 BREACH_CONST uint kMaxTextureArrays = 16u;
@@ -90,5 +100,11 @@ BREACH_CONST uint kDebugBaseColor = 2u;
 BREACH_CONST uint kDebugDepth = 3u;
 BREACH_CONST uint kDebugObjectId = 4u;
 BREACH_CONST uint kDebugUv = 5u;
+BREACH_CONST uint kDebugLightTiles = 6u;     // heat map of the lights in each Forward+ tile
+
+// Light types (LightRecord.params.x).
+BREACH_CONST uint kLightPoint = 0u;
+BREACH_CONST uint kLightSpot = 1u;
+BREACH_CONST uint kNoShadow = 0xFFFFFFFFu;   // LightRecord.params.y of a light without a shadow map
 
 BREACH_NAMESPACE_END

@@ -10,7 +10,7 @@ struct FrameData {       // kFrameBinding
     vec4 sunDirection;   // xyz: unit direction the light travels (world); w unused
     vec4 sunRadiance;    // rgb: colour * intensity
     vec4 ambient;        // rgb: ambient radiance
-    uvec4 params;        // x: object count, yzw: unused
+    uvec4 params;        // x: object count, y: point/spot light count (LightRecord[]), zw: unused
 };
 
 struct ViewData {        // kViewBinding

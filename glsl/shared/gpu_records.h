@@ -61,6 +61,25 @@ struct CullStats {
     uint unused;
 };
 
+// One point or spot light (kLightBinding). Positions are relative to the frame's anchor, as object translations
+// are. Attenuation as KHR_lights_punctual: intensity / d^2 windowed to zero at the range; a light without a range
+// gets one where its intensity has fallen below the cutoff (resources/light_table.h), so every light is a sphere the
+// tile culling can test and nothing outside it changes a pixel.
+struct LightRecord {
+    vec4 positionRange;  // xyz: position - anchor; w: range (> 0)
+    vec4 colorSpotScale; // rgb: colour * intensity (candela); w: spot cone scale 1 / (cos inner - cos outer), 0 = point
+    vec4 directionSpotOffset; // xyz: unit direction the spot points; w: -cos(outer) * scale, 1 = point
+    uvec4 params;        // x: kLightPoint / kLightSpot, y: shadow slot or kNoShadow, zw unused
+};
+
+// What the light culling of one view used and what did not fit (read back late, like CullStats).
+struct LightGridStats {
+    uint indexCount;     // light indices written (all tiles)
+    uint droppedLights;  // (tile, light) pairs that touched but were not listed: the index budget or the tile limit
+    uint tilesOverLimit; // tiles that touched more than kMaxLightsPerTile lights
+    uint maxTileLights;  // the most lights one tile touched (before any limit)
+};
+
 // A changed object on its way from the upload ring into the object buffer (object_scatter.comp).
 struct ObjectUpdate {
     uvec4 target;     // x object index
@@ -78,4 +97,6 @@ static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL
 static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");
 static_assert(sizeof(breach::gpu::CullStats) == 16, "CullStats std430 size");
 static_assert(sizeof(breach::gpu::ObjectUpdate) == 96, "ObjectUpdate std430 size");
+static_assert(sizeof(breach::gpu::LightRecord) == 64, "LightRecord std430 size");
+static_assert(sizeof(breach::gpu::LightGridStats) == 16, "LightGridStats std430 size");
 #endif
