@@ -51,6 +51,12 @@ bool combo(const char* label, T& value, const std::vector<std::pair<const char*,
 } // namespace
 
 void addLog(UiState& ui, const std::string& line) {
+    // Each line of a multi-line entry (a shader compiler's log) gets the prefix.
+    for (size_t at = 0; ui.echoLog && at <= line.size();) {
+        size_t nl = std::min(line.find('\n', at), line.size());
+        std::fprintf(stderr, "breach-viewer: %.*s\n", int(nl - at), line.c_str() + at);
+        at = nl + 1;
+    }
     ui.log.push_back(line);
     if (ui.log.size() > 200) ui.log.erase(ui.log.begin());
 }

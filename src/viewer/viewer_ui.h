@@ -32,6 +32,7 @@ struct UiState {
     // What the panel shows.
     std::string sceneName, gpuName, status;
     std::vector<std::string> log; // newest last; warnings, errors, GL debug messages
+    bool echoLog = true;          // addLog also prints each line to stderr as "breach-viewer: <line>" (--quiet: not)
     size_t objects = 0, meshes = 0;
     std::string pathName;
     std::vector<std::string> cameraNames; // the scene's glTF cameras
@@ -42,7 +43,8 @@ struct UiState {
 // graphed); fps: frames per second over the last second.
 void drawPanel(UiState& ui, const FrameReport& report, double fps);
 
-// Adds a line to the log, keeping the last 200.
+// Adds a line to the log, keeping the last 200, and prints it to stderr as "breach-viewer: <line>" (each line of
+// a multi-line entry) unless ui.echoLog is off, so scripted runs and tests see what the panel shows.
 void addLog(UiState& ui, const std::string& line);
 
 } // namespace breach::viewer
