@@ -1,7 +1,8 @@
 // breach-viewer: the interactive front end. A GLFW window with a GL 4.5 core context, the library's frame loop
 // drawing the scene into an offscreen target (the same sRGB target breach-headless reads back, so a screenshot
 // is the headless frame), a blit to the window, and a Dear ImGui panel on top. Exit codes as breach-headless:
-// 0 success, 2 bad input or arguments, 3 no usable window or GL context.
+// 0 success (also after SIGINT/SIGTERM, which close the window), 2 bad input or arguments, 3 no usable window or
+// GL context, or a GL error reported by the debug output.
 #include "camera_control.h"
 #include "common/cli.h"
 #include "viewer_ui.h"
@@ -23,7 +24,9 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <cctype>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -35,14 +38,39 @@
 using namespace breach;
 using namespace breach::viewer;
 
+// SIGINT/SIGTERM: the handler only records the signal; the loop then closes the window as its close button does.
 namespace {
+volatile std::sig_atomic_t g_stopSignal = 0;
+}
+extern "C" void breachViewerOnStopSignal(int sig) { g_stopSignal = sig; }
+
+namespace {
+
+// GL debug output by default in Debug and sanitizer builds (src/viewer/CMakeLists.txt), off in others.
+#if defined(BREACH_VIEWER_DEBUG_BUILD)
+constexpr bool kGlDebugDefault = true;
+#define BREACH_VIEWER_BUILD_KIND "debug build"
+#elif defined(BREACH_VIEWER_SANITIZE_BUILD)
+constexpr bool kGlDebugDefault = true;
+#define BREACH_VIEWER_BUILD_KIND "sanitizer build"
+#else
+constexpr bool kGlDebugDefault = false;
+#define BREACH_VIEWER_BUILD_KIND "release build"
+#endif
+const char* kBuildKind = BREACH_VIEWER_BUILD_KIND;
 
 const char* kUsage =
     "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
-    "         [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze] [--then-camera CAMERA]\n"
+    "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
+    "         [--then-camera CAMERA] [--quiet]\n"
     "  SCENE: file.gltf, file.glb or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
-    "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit\n"
+    "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
+    "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
+    "  --gl-debug: a GL debug context, its KHR_debug messages in the log and exit code 3 after a GL error\n"
+    "    (default: on in debug and sanitizer builds, off in release builds; this one is a " BREACH_VIEWER_BUILD_KIND ")\n"
+    "  --quiet: the log's lines are not printed to stderr (by default each is, as 'breach-viewer: <line>')\n"
+    "  SIGINT, SIGTERM: close the window as its close button does (exit code 0)\n"
     "  --drop FILE: open FILE after the first frame as a dropped file would be (scripted tests of drops)\n"
     "  --freeze: freeze culling after the first frame; --then-camera: look through CAMERA from the second frame\n"
     "    (scripted runs of freeze culling: the frozen frustum and what it kept, seen from elsewhere)\n";
@@ -52,7 +80,8 @@ const char* kDefaultScene = "synthetic:objects=32000,meshes=10,seed=1";
 struct Args {
     std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera;
     uint32_t width = 1280, height = 720, frames = 0;
-    bool vsync = true, hideUi = false, cameraGiven = false, freeze = false;
+    bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false;
+    int glDebug = -1; // -1: the build's default, 0 off, 1 on
 };
 
 using cli::fail;
@@ -74,6 +103,8 @@ int parseArgs(int argc, char** argv, Args& a) {
             a.hideUi = true;
         } else if (k == "--freeze") {
             a.freeze = true;
+        } else if (k == "--quiet") {
+            a.quiet = true;
         } else if (k.rfind("--", 0) != 0) {
             if (sceneGiven) return fail(2, "arguments", "more than one scene: '" + k + "'");
             a.scene = k;
@@ -96,6 +127,9 @@ int parseArgs(int argc, char** argv, Args& a) {
         } else if (k == "--vsync") {
             if (v != "on" && v != "off") return fail(2, k, "expected on or off, got '" + v + "'");
             a.vsync = v == "on";
+        } else if (k == "--gl-debug") {
+            if (v != "on" && v != "off") return fail(2, k, "expected on or off, got '" + v + "'");
+            a.glDebug = v == "on" ? 1 : 0;
         } else if (k == "--screenshot") {
             a.screenshot = v;
         } else if (k == "--frames") {
@@ -149,8 +183,11 @@ ImportResult loadInto(const std::string& spec, Scene& scene) { return loadScene(
 } // namespace
 
 int main(int argc, char** argv) {
+    const auto started = std::chrono::steady_clock::now();
     Args args;
     if (int rc = parseArgs(argc, argv, args)) return rc;
+    std::signal(SIGINT, breachViewerOnStopSignal);
+    std::signal(SIGTERM, breachViewerOnStopSignal);
 
     auto scene = std::make_unique<Scene>();
     ImportResult imported = loadScene(args.scene, *scene);
@@ -167,7 +204,8 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, GLFW_TRUE); // KHR_debug messages go to the panel's log
+    const bool glDebugAsked = args.glDebug < 0 ? kGlDebugDefault : args.glDebug == 1;
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, glDebugAsked ? GLFW_TRUE : GLFW_FALSE); // KHR_debug -> the log
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);     // high-DPI: window size in screen units, framebuffer in pixels
     glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
     GLFWwindow* window = glfwCreateWindow(int(args.width), int(args.height), "breach", nullptr, nullptr);
@@ -185,13 +223,39 @@ int main(int argc, char** argv) {
     gl::ContextInfo info = gl::queryContextInfo();
 
     UiState ui;
+    ui.echoLog = !args.quiet;
     ui.renderer = args.renderer;
     ui.vsync = args.vsync;
     ui.gpuName = info.renderer;
-    gl::installDebugOutput([&ui](const gl::DebugMessage& m) {
-        addLog(ui, std::string(m.isError ? "GL error: " : "GL: ") + m.text);
-        if (m.isError) std::fprintf(stderr, "error: GL: %s\n", m.text.c_str());
-    });
+    // The callback goes in whenever the context has debug output (a debug context): its errors make exit code 3.
+    // Errors raised while the renderer is re-created wait in pendingGlErrors: if that build fails (a shader under
+    // BREACH_GLSL_DIR that does not compile, which Mesa also reports as a GL error), they are its failure, shown
+    // in the log while the previous renderer stays; if it succeeds they count as any other.
+    uint64_t glErrors = 0;
+    std::string lastGlError;
+    bool rebuilding = false;
+    std::vector<std::string> pendingGlErrors;
+    auto countGlError = [&](const std::string& text) {
+        ++glErrors;
+        lastGlError = text;
+        std::fprintf(stderr, "error: GL: %s\n", text.c_str());
+    };
+    GLint contextFlags = 0;
+    glGetIntegerv(GL_CONTEXT_FLAGS, &contextFlags);
+    const bool glDebug = (contextFlags & GL_CONTEXT_FLAG_DEBUG_BIT) != 0 &&
+                         gl::installDebugOutput([&](const gl::DebugMessage& m) {
+                             addLog(ui, std::string(m.isError ? "GL error: " : "GL: ") + m.text);
+                             if (!m.isError) return;
+                             if (rebuilding) pendingGlErrors.push_back(m.text);
+                             else countGlError(m.text);
+                         });
+    std::string debugWhy = args.glDebug == 1   ? "--gl-debug on"
+                           : args.glDebug == 0 ? "--gl-debug off"
+                           : kGlDebugDefault   ? kBuildKind
+                                               : std::string(kBuildKind) + "; --gl-debug on turns it on";
+    if (glDebug != glDebugAsked)
+        debugWhy = glDebugAsked ? "asked for, but the context has no debug output" : "the driver's context has it anyway";
+    addLog(ui, std::string("GL debug output: ") + (glDebug ? "on" : "off") + " (" + debugWhy + ")");
     setWarningHandler([&ui](const std::string& w) {
         addLog(ui, "warning: " + w);
         std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -229,6 +293,8 @@ int main(int argc, char** argv) {
         ui.meshes = cur.scene->meshes.size();
         ui.isSynthetic = spec.rfind("synthetic:", 0) == 0;
         if (ui.isSynthetic) parseSyntheticSpec(spec.substr(10), ui.synthetic, why);
+        ui.cameraNames.clear(); // the panel's camera buttons: rebuilt here, when the scene changes, not per frame
+        for (const Camera& c : cur.scene->cameras) ui.cameraNames.push_back(c.name.empty() ? "camera" : c.name);
     };
     describeScene(args.scene);
     if (!makeRenderer(cur, ui, timer, why)) return fail(3, "renderer " + ui.renderer, why);
@@ -277,6 +343,7 @@ int main(int argc, char** argv) {
     };
     glslChanged();
     auto lastGlslCheck = std::chrono::steady_clock::now();
+    bool shaderReload = false; // this rebuild is for changed shaders: say how it went
 
     RenderTarget target;
     int fbw = 0, fbh = 0;
@@ -292,7 +359,32 @@ int main(int argc, char** argv) {
         });
     };
 
+    // Screenshot: the scene alone is the target (as breach-headless reads it); the window (back buffer, read before
+    // the swap) is what the user sees.
+    auto writeScreenshots = [&](const std::string& base) {
+        std::string uiPath = base.size() > 4 && base.substr(base.size() - 4) == ".png"
+                                 ? base.substr(0, base.size() - 4) + ".ui.png"
+                                 : base + ".ui.png";
+        Image sceneImg = target.readColor(), windowImg;
+        windowImg.width = uint32_t(fbw);
+        windowImg.height = uint32_t(fbh);
+        std::vector<uint8_t> raw(size_t(fbw) * size_t(fbh) * 4);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadBuffer(GL_BACK);
+        glReadPixels(0, 0, fbw, fbh, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        windowImg.rgba.resize(raw.size());
+        const size_t row = size_t(fbw) * 4;
+        for (int y = 0; y < fbh; ++y) std::copy_n(&raw[size_t(fbh - 1 - y) * row], row, &windowImg.rgba[size_t(y) * row]);
+        for (size_t i = 3; i < windowImg.rgba.size(); i += 4) windowImg.rgba[i] = 255;
+        bool ok = writePng(base, sceneImg, why) && writePng(uiPath, windowImg, why);
+        addLog(ui, ok ? "wrote " + base + " and " + uiPath : "error: " + why);
+        if (!ok) std::fprintf(stderr, "error: screenshot: %s\n", why.c_str());
+        return ok;
+    };
+
     bool showUi = !args.hideUi;
+    bool screenshotWritten = false; // the scripted --screenshot
     uint64_t frame = 0;
     auto last = std::chrono::steady_clock::now(), fpsStart = last;
     uint32_t fpsFrames = 0;
@@ -300,6 +392,12 @@ int main(int argc, char** argv) {
     int exitCode = 0;
     while (!glfwWindowShouldClose(window)) {
         glfwPollEvents();
+        // Closed (its button, or SIGINT/SIGTERM): stop before drawing, so the target still holds the last shown frame.
+        if (g_stopSignal) {
+            addLog(ui, std::string(g_stopSignal == SIGINT ? "SIGINT" : "SIGTERM") + ": closing the window");
+            glfwSetWindowShouldClose(window, GLFW_TRUE);
+        }
+        if (glfwWindowShouldClose(window)) break;
         auto now = std::chrono::steady_clock::now();
         double dt = std::chrono::duration<double>(now - last).count();
         last = now;
@@ -402,12 +500,11 @@ int main(int argc, char** argv) {
         if (std::chrono::duration<double>(now - lastGlslCheck).count() > 0.5) {
             lastGlslCheck = now;
             if (glslChanged()) {
-                addLog(ui, "shaders changed under BREACH_GLSL_DIR: reloading");
+                addLog(ui, "shaders changed under BREACH_GLSL_DIR: reloading at frame " + std::to_string(frame));
                 ui.rebuildRenderer = true;
+                shaderReload = true;
             }
         }
-        ui.cameraNames.clear();
-        for (const Camera& c : cur.scene->cameras) ui.cameraNames.push_back(c.name.empty() ? "camera" : c.name);
         if (showUi) drawPanel(ui, cur.report, fps);
         if (ui.selectCamera >= 0 && size_t(ui.selectCamera) < cur.scene->cameras.size()) {
             camera.setFromView(makeView(cur.scene->cameras[size_t(ui.selectCamera)], uint32_t(fbw), uint32_t(fbh)));
@@ -419,15 +516,24 @@ int main(int argc, char** argv) {
             auto previous = std::move(cur.renderer);
             auto previousView = std::move(cur.view);
             auto previousLoop = std::move(cur.loop);
-            if (!makeRenderer(cur, ui, timer, why)) {
-                ui.status = "error: " + ui.renderer + ": " + why;
+            rebuilding = true;
+            const bool built = makeRenderer(cur, ui, timer, why);
+            rebuilding = false;
+            if (built)
+                for (const std::string& e : pendingGlErrors) countGlError(e);
+            pendingGlErrors.clear();
+            if (!built) {
+                while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
+                ui.status = "error: " + ui.renderer + " (the previous renderer stays): " + why;
                 addLog(ui, ui.status);
                 cur.renderer = std::move(previous);
                 cur.view = std::move(previousView);
                 cur.loop = std::move(previousLoop);
             } else {
                 ui.status.clear();
+                if (shaderReload) addLog(ui, "shaders reloaded: the " + ui.renderer + " renderer was re-created");
             }
+            shaderReload = false;
         }
         if (ui.rebuildScene) {
             ui.rebuildScene = false;
@@ -472,33 +578,21 @@ int main(int argc, char** argv) {
         }
         const bool lastScripted = args.frames && frame + 1 >= args.frames && !loading.valid();
         if (cmd.screenshot || lastScripted) {
-            std::string base = args.screenshot.empty() ? "breach-" + std::to_string(frame) + ".png" : args.screenshot;
-            std::string uiPath = base.size() > 4 && base.substr(base.size() - 4) == ".png"
-                                     ? base.substr(0, base.size() - 4) + ".ui.png"
-                                     : base + ".ui.png";
-            // The scene alone is the target (as breach-headless reads it); the window is what the user sees.
-            Image sceneImg = target.readColor(), windowImg;
-            windowImg.width = uint32_t(fbw);
-            windowImg.height = uint32_t(fbh);
-            std::vector<uint8_t> raw(size_t(fbw) * size_t(fbh) * 4);
-            glPixelStorei(GL_PACK_ALIGNMENT, 1);
-            glReadBuffer(GL_BACK);
-            glReadPixels(0, 0, fbw, fbh, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-            glPixelStorei(GL_PACK_ALIGNMENT, 4);
-            windowImg.rgba.resize(raw.size());
-            const size_t row = size_t(fbw) * 4;
-            for (int y = 0; y < fbh; ++y) std::copy_n(&raw[size_t(fbh - 1 - y) * row], row, &windowImg.rgba[size_t(y) * row]);
-            for (size_t i = 3; i < windowImg.rgba.size(); i += 4) windowImg.rgba[i] = 255;
-            bool ok = writePng(base, sceneImg, why) && writePng(uiPath, windowImg, why);
-            addLog(ui, ok ? "wrote " + base + " and " + uiPath : "error: " + why);
-            if (!ok) std::fprintf(stderr, "error: screenshot: %s\n", why.c_str());
+            bool ok = writeScreenshots(args.screenshot.empty() ? "breach-" + std::to_string(frame) + ".png"
+                                                               : args.screenshot);
             if (lastScripted) {
                 exitCode = ok ? 0 : 2;
-                glfwSwapBuffers(window);
-                break;
+                screenshotWritten = true;
             }
         }
         glfwSwapBuffers(window);
+        if (frame == 0) {
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+            char line[96];
+            std::snprintf(line, sizeof line, "first frame shown, %.0f ms after start", ms);
+            addLog(ui, line);
+        }
+        if (screenshotWritten) break;
         ++frame;
         ++fpsFrames;
         double since = std::chrono::duration<double>(now - fpsStart).count();
@@ -506,6 +600,20 @@ int main(int argc, char** argv) {
             fps = fpsFrames / since;
             fpsFrames = 0;
             fpsStart = now;
+        }
+    }
+    // --screenshot --frames N closed early (window closed, SIGINT/SIGTERM): the last shown frame is the screenshot.
+    // The target still holds its scene (the loop stops before drawing); the window is drawn again from the target
+    // and the panel's last draw data, as it was shown.
+    if (!args.screenshot.empty() && !screenshotWritten && exitCode == 0) {
+        if (frame == 0) {
+            addLog(ui, "warning: closed before the first frame was shown: no screenshot written");
+        } else {
+            addLog(ui, "closed after " + std::to_string(frame) + " of " + std::to_string(args.frames) +
+                           " frames: the screenshot is the last shown frame");
+            glBlitNamedFramebuffer(target.framebuffer(), 0, 0, 0, fbw, fbh, 0, 0, fbw, fbh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            if (showUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            exitCode = writeScreenshots(args.screenshot) ? 0 : 2;
         }
     }
     if (loading.valid()) loading.wait();
@@ -517,6 +625,6 @@ int main(int argc, char** argv) {
     ImGui::DestroyContext();
     glfwDestroyWindow(window);
     glfwTerminate();
-    if (exitCode == 0 && gl::debugErrorCount() > 0) return fail(3, "GL", gl::lastDebugError());
+    if (exitCode == 0 && glErrors > 0) return fail(3, "GL", lastGlError);
     return exitCode;
 }
