@@ -67,7 +67,7 @@ const char* kUsage =
     "  SCENE: file.gltf, file.glb or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
     "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
-    "  --gl-debug: a GL debug context, its KHR_debug messages in the log and exit code 3 after a GL error\n"
+    "  --gl-debug: a GL debug context, its KHR_debug messages in the log, exit code 3 if one was a GL error\n"
     "    (default: on in debug and sanitizer builds, off in release builds; this one is a " BREACH_VIEWER_BUILD_KIND ")\n"
     "  --quiet: the log's lines are not printed to stderr (by default each is, as 'breach-viewer: <line>')\n"
     "  SIGINT, SIGTERM: close the window as its close button does (exit code 0)\n"
