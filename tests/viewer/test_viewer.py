@@ -6,7 +6,7 @@
 - a hostile file opened through the drop path (--drop) leaves the viewer running, says the one-line error, and the
   previous scene stays on screen;
 - the log says whether GL debug output is on and why (the build's default, --gl-debug on|off), each log line is on
-  stderr as "breach-viewer: <line>" and --quiet stops that;
+  stderr as "breach-viewer: <line>" and --quiet stops that; a GL error exits 3 with --gl-debug on, 0 with off;
 - early close of --screenshot --frames N (run with Popen, stderr read on a thread): the window closed (WM_DELETE_WINDOW
   through libX11) after its first frame exits 0 with the screenshot of the last shown frame, equal to a scripted
   run's, and its window shot with the panel;
@@ -368,6 +368,25 @@ try:
         if rc is None or isinstance(rc, str):
             return f"did not exit after {how}: {rc or 'killed'}"
         return None
+
+    # A GL error at draw time (two active samplers of different types on one unit: GL_INVALID_OPERATION on the
+    # draw): exit code 3 with GL debug output on; with --gl-debug off nothing sees it (exit 0).
+    shutil.rmtree(glsl, ignore_errors=True)
+    shutil.copytree(os.path.join(source, "glsl"), glsl)
+    main_at = original.index("void main()")
+    mixed = (original[:main_at] + "layout(binding = 15) uniform sampler2D u_testA;\n"
+             "layout(binding = 15) uniform sampler3D u_testB;\n" + original[main_at:end] +
+             "    if (texture(u_testA, vec2(0.5)).r + texture(u_testB, vec3(0.5)).r > 100.0) o_color = vec4(0.0);\n" +
+             original[end:])
+    write_shader(mixed)
+    codes = {}
+    for mode in ("on", "off"):
+        rc, o, e = run([viewer, scene] + small + ["--frames", "2", "--screenshot", f"{out}/gl-error-{mode}.png",
+                                                  "--gl-debug", mode], reload_env)
+        codes[mode] = (rc, [l for l in e.splitlines() if l.startswith("error: GL: ")][-1:])
+    print(f"viewer.xvfb: a GL error: exit code and last error line with --gl-debug on {codes['on']}, off {codes['off']}")
+    if codes["on"][0] != 3 or codes["off"][0] != 0:
+        failures.append(f"GL error: expected exit codes 3 (--gl-debug on) and 0 (off), got {codes}")
 
     results = {}
     # "closed": the window closed after its first frame (the shaders unchanged); "kept": a shader that does not
