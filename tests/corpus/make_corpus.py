@@ -197,6 +197,71 @@ files['png_first_idat_empty.glb'] = textured_glb(png_chunks(
 files['png_chunk_type_control_bytes.glb'] = textured_glb(png_chunks(
     (b'IHDR', IHDR_2X2), (b'\x1b[2J', b''), (b'IDAT', zlib.compress(TEXTURE_ROWS, 9)), (b'IEND', b'')))
 
+# Metallic-roughness materials: factors in 0..1, finite normal scale, emissive strength >= 0 (gltf_validate.cpp,
+# gltf_import.cpp).
+mutate('metallic_factor_out_of_range.gltf', lambda d: d['materials'][0]['pbrMetallicRoughness'].update(metallicFactor=1.5))
+mutate('roughness_factor_negative.gltf', lambda d: d['materials'][0]['pbrMetallicRoughness'].update(roughnessFactor=-0.25))
+def normal_scale_1e39(d):
+    d['textures'] = [{}]
+    d['materials'][0]['normalTexture'] = {'index': 0, 'scale': 1e39}
+mutate('normal_scale_1e39.gltf', normal_scale_1e39)
+def emissive_strength_negative(d):
+    d['extensionsUsed'] = ['KHR_materials_emissive_strength']
+    d['materials'][0]['extensions'] = {'KHR_materials_emissive_strength': {'emissiveStrength': -2}}
+mutate('emissive_strength_negative.gltf', emissive_strength_negative)
+
+# Valid: every texture slot of a metallic-roughness material. Image 0 is both colour and data (glTF texture 0 is the
+# base colour and the metallic-roughness texture of material 0, texture 3 repeats its (image, sampler) pair as an
+# emissive texture), image 1 a normal map, image 2 an emissive map; material 1 says nothing (the spec's defaults),
+# material 2 asks for TEXCOORD_1 twice (both dropped with one warning per slot).
+PBR_ROWS = [TEXTURE_ROWS,
+            b'\0' + b'\x80\x80\xff\xff' * 2 + b'\0' + b'\x80\x80\xff\xff' * 2,  # flat normal map
+            b'\0' + b'\xff\xff\x00\xff' * 2 + b'\0' + b'\x00\x00\xff\xff' * 2]
+def pbr_textures_glb():
+    images = [png(2, 2, 8, 6, rows) for rows in PBR_ROWS]
+    uvs = struct.pack('<6f', 0, 0, 1, 0, 0, 1)
+    blob = data + uvs
+    views = [{'buffer': 0, 'byteOffset': 44, 'byteLength': 24}]
+    for image in images:
+        blob += b'\0' * (-len(blob) % 4)
+        views.append({'buffer': 0, 'byteOffset': len(blob), 'byteLength': len(image)})
+        blob += image
+    blob += b'\0' * (-len(blob) % 4)
+    doc = glb_doc(blob)
+    doc['buffers'][0]['byteLength'] = len(blob)
+    doc['bufferViews'] += views
+    doc['accessors'].append({'bufferView': 3, 'componentType': 5126, 'count': 3, 'type': 'VEC2'})
+    doc['meshes'][0]['primitives'][0]['attributes']['TEXCOORD_0'] = 3
+    doc['images'] = [{'bufferView': 4 + i, 'mimeType': 'image/png'} for i in range(3)]
+    doc['samplers'] = [{'magFilter': 9728, 'wrapS': 33071}]
+    doc['textures'] = [{'source': 0, 'sampler': 0}, {'source': 1}, {'source': 2, 'sampler': 0}, {'source': 0, 'sampler': 0}]
+    doc['extensionsUsed'] = ['KHR_materials_emissive_strength']
+    doc['materials'] = [
+        {'name': 'every-slot',
+         'pbrMetallicRoughness': {'baseColorFactor': [1, 0.5, 0.25, 1], 'baseColorTexture': {'index': 0},
+                                  'metallicFactor': 0.25, 'roughnessFactor': 0.75,
+                                  'metallicRoughnessTexture': {'index': 0}},
+         'normalTexture': {'index': 1, 'scale': 0.5},
+         'emissiveTexture': {'index': 2}, 'emissiveFactor': [1, 0.5, 0],
+         'extensions': {'KHR_materials_emissive_strength': {'emissiveStrength': 4}}},
+        {'name': 'defaults'},
+        {'name': 'second-uv-set', 'pbrMetallicRoughness': {'metallicRoughnessTexture': {'index': 0, 'texCoord': 1}},
+         'normalTexture': {'index': 1, 'texCoord': 1}, 'emissiveTexture': {'index': 3}},
+    ]
+    return glb(doc, blob)
+files['pbr_textures.glb'] = pbr_textures_glb()
+
+# Valid: KHR_lights_punctual, one light of each type on its own node (castShadows: directional only, docs/lights.md).
+def lights_punctual(d):
+    d['extensionsUsed'] = ['KHR_lights_punctual']
+    d['extensions'] = {'KHR_lights_punctual': {'lights': [
+        {'name': 'sun', 'type': 'directional', 'intensity': 3},
+        {'name': 'bulb', 'type': 'point', 'color': [1, 0.5, 0.25], 'intensity': 20, 'range': 5},
+        {'type': 'spot', 'intensity': 50, 'spot': {'innerConeAngle': 0.2, 'outerConeAngle': 0.4}}]}}
+    d['nodes'] += [{'extensions': {'KHR_lights_punctual': {'light': i}}, 'translation': [0, 2 + i, 0]} for i in range(3)]
+    d['scenes'][0]['nodes'] += [1, 2, 3]
+mutate('lights_punctual.gltf', lights_punctual)
+
 for name, content in sorted(files.items()):
     with open(os.path.join(HERE, name), 'wb') as f:
         f.write(content)

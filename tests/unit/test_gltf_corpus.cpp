@@ -72,6 +72,11 @@ const Hostile kHostile[] = {
     {"png_first_idat_empty.glb", "images[0]: PNG's first IDAT chunk is empty"},
     // stb_image quotes the raw chunk type (ESC [ 2 J) in its failure reason: escaped, not passed to the terminal.
     {"png_chunk_type_control_bytes.glb", "images[0]: decoding failed (\\x1b[2J PNG chunk not known)"},
+    {"metallic_factor_out_of_range.gltf", "materials[0].pbrMetallicRoughness.metallicFactor: must be in 0..1"},
+    {"roughness_factor_negative.gltf", "materials[0].pbrMetallicRoughness.roughnessFactor: must be in 0..1"},
+    {"normal_scale_1e39.gltf", "materials[0].normalTexture.scale: value 0 is not finite as a float"},
+    {"emissive_strength_negative.gltf",
+     "materials[0].extensions.KHR_materials_emissive_strength.emissiveStrength: must be a finite number >= 0"},
 };
 
 class HostileFile : public testing::TestWithParam<Hostile> {};
@@ -96,7 +101,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, HostileFile, testing::ValuesIn(kHostile), [](co
 // Files of the corpus that the dedicated tests below read (hostile ones, and valid ones they compare with).
 const char* const kDedicatedHostile[] = {"image_uri_fifo.gltf"};
 const char* const kValidOrRepaired[] = {"missing_normals.gltf", "triangle.gltf", "triangle.glb",
-                                        "uri_percent_encoded_ok.gltf", "no_scenes.gltf", "textured_triangle.glb"};
+                                        "uri_percent_encoded_ok.gltf", "no_scenes.gltf", "textured_triangle.glb",
+                                        "pbr_textures.glb", "lights_punctual.gltf"}; // the last two: test_gltf_materials.cpp
 
 TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
     // The count the README and the notes quote comes from here, not from a hand count.

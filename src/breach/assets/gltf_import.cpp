@@ -16,6 +16,7 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <tuple>
 
 namespace breach {
 
@@ -73,7 +74,8 @@ glm::dvec3 unitOr(glm::dvec3 v, glm::dvec3 fallback) {
 
 class SceneBuilder {
 public:
-    SceneBuilder(tinygltf::Model& model, Warnings& warnings, Scene& scene) : model_(model), warnings_(warnings), scene_(scene) {}
+    SceneBuilder(tinygltf::Model& model, const ImportLimits& limits, Warnings& warnings, Scene& scene)
+        : model_(model), limits_(limits), warnings_(warnings), scene_(scene) {}
 
     void build(int sceneIndex) {
         convertMaterials();
@@ -128,38 +130,56 @@ private:
     void convertMaterials() {
         for (size_t i = 0; i < model_.materials.size(); ++i) {
             const tinygltf::Material& src = model_.materials[i];
+            const std::string path = at("materials", i);
+            const auto& pbr = src.pbrMetallicRoughness;
             Material m;
-            m.name = src.name.empty() ? at("materials", i) : src.name;
-            const auto& f = src.pbrMetallicRoughness.baseColorFactor;
+            m.name = src.name.empty() ? path : src.name;
+            const auto& f = pbr.baseColorFactor;
             m.baseColor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
-            const auto& info = src.pbrMetallicRoughness.baseColorTexture;
-            if (info.index >= 0) {
-                if (info.texCoord != 0)
-                    warnings_.once("texcoord", at("materials", i) + ".pbrMetallicRoughness.baseColorTexture.texCoord",
-                                   "only TEXCOORD_0 is supported; texture ignored");
-                else
-                    m.baseColorTexture = texture(size_t(info.index));
-            }
+            m.baseColorTexture = textureSlot(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                             path + ".pbrMetallicRoughness.baseColorTexture", true);
+            // Factors were checked finite and in 0..1 by validateMaterials; tinygltf fills the spec defaults (1, 1).
+            m.metallic = float(pbr.metallicFactor);
+            m.roughness = float(pbr.roughnessFactor);
+            m.metallicRoughnessTexture = textureSlot(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                                     path + ".pbrMetallicRoughness.metallicRoughnessTexture", false);
+            m.normalTexture = textureSlot(src.normalTexture.index, src.normalTexture.texCoord, path + ".normalTexture", false);
+            m.normalScale = float(src.normalTexture.scale);
+            m.emissiveTexture = textureSlot(src.emissiveTexture.index, src.emissiveTexture.texCoord, path + ".emissiveTexture", true);
             m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
             m.alphaCutoff = float(src.alphaCutoff);
             m.doubleSided = src.doubleSided;
             m.emissive = glm::vec3(float(src.emissiveFactor[0]), float(src.emissiveFactor[1]), float(src.emissiveFactor[2]));
-            if (const auto ext = src.extensions.find("KHR_materials_emissive_strength"); ext != src.extensions.end()) {
+            if (const auto ext = src.extensions.find("KHR_materials_emissive_strength"); ext != src.extensions.end() &&
+                                                                                        ext->second.Has("emissiveStrength")) {
                 const tinygltf::Value& strength = ext->second.Get("emissiveStrength");
-                const double s = strength.IsNumber() ? strength.GetNumberAsDouble() : 1.0;
+                const double s = strength.IsNumber() || strength.IsInt() ? strength.GetNumberAsDouble() : -1.0;
                 if (!finiteAsFloat(s) || s < 0)
-                    throw ImportFailure(at("materials", i) + ".extensions.KHR_materials_emissive_strength.emissiveStrength",
+                    throw ImportFailure(path + ".extensions.KHR_materials_emissive_strength.emissiveStrength",
                                         "must be a finite number >= 0");
-                m.emissive *= float(s);
+                m.emissiveStrength = float(s);
             }
             scene_.materials.push_back(m);
         }
     }
 
-    // One Scene texture per (image, sampler) pair: glTF textures that repeat a pair share it.
-    int texture(size_t gltfTexture) {
+    // A material's texture reference: only TEXCOORD_0 is supported (another set drops the texture with a warning,
+    // once per kind of slot and file). srgb: colour (base colour, emissive) or data (metallic-roughness, normal).
+    int textureSlot(int index, int texCoord, const std::string& path, bool srgb) {
+        if (index < 0) return -1;
+        if (texCoord != 0) {
+            const std::string slot = path.substr(path.find('.') + 1); // "normalTexture", "pbrMetallicRoughness...."
+            warnings_.once("texcoord:" + slot, path + ".texCoord", "only TEXCOORD_0 is supported; texture ignored");
+            return -1;
+        }
+        return texture(size_t(index), srgb);
+    }
+
+    // One Scene texture per (image, sampler, encoding): glTF textures that repeat a pair share it, and one image
+    // used both as colour (sRGB) and as data (linear) becomes two textures with the same pixels, decoded once.
+    int texture(size_t gltfTexture, bool srgb) {
         const tinygltf::Texture& src = model_.textures[gltfTexture];
-        const std::pair<int, int> key(src.source, src.sampler);
+        const std::tuple<int, int, bool> key(src.source, src.sampler, srgb);
         if (const auto found = textures_.find(key); found != textures_.end()) return found->second;
         int result = -1;
         if (src.source < 0) {
@@ -170,14 +190,20 @@ private:
             t.name = image.name.empty() ? at("images", size_t(src.source)) : image.name;
             t.width = uint32_t(image.width);
             t.height = uint32_t(image.height);
-            // The image gate decoded it to RGBA8. Another (image, sampler) pair may need the same pixels later.
+            // The image gate decoded it to RGBA8 once, within the budget; copies for other (sampler, encoding)
+            // pairs count against the same budget, or a few hundred small textures could share one large image.
+            const uint64_t bytes = uint64_t(t.width) * t.height * 4;
+            if (textureBytes_ + bytes > limits_.maxTotalImageBytes)
+                throw ImportFailure(at("textures", gltfTexture), "scene textures take " + std::to_string(textureBytes_ + bytes) +
+                                                                     " bytes, over the limit of " + std::to_string(limits_.maxTotalImageBytes));
+            textureBytes_ += bytes;
             if (const auto first = imageTexture_.find(src.source); first != imageTexture_.end()) {
                 t.rgba8 = scene_.textures[first->second].rgba8;
             } else {
                 t.rgba8 = std::move(image.image);
                 imageTexture_[src.source] = scene_.textures.size();
             }
-            t.srgb = true;
+            t.srgb = srgb;
             if (src.sampler >= 0) {
                 const tinygltf::Sampler& s = model_.samplers[size_t(src.sampler)];
                 t.wrapS = uint32_t(s.wrapS);
@@ -247,6 +273,7 @@ private:
             l.direction = glm::vec3(forward);
             l.innerCone = float(src.spot.innerConeAngle);
             l.outerCone = float(src.spot.outerConeAngle);
+            l.castShadows = l.type == LightType::Directional; // KHR_lights_punctual says nothing; docs/lights.md
             scene_.lights.push_back(l);
         }
     }
@@ -261,13 +288,15 @@ private:
     }
 
     tinygltf::Model& model_; // not const: decoded pixels are moved out, not copied
+    const ImportLimits& limits_;
     Warnings& warnings_;
     Scene& scene_;
     int defaultMaterial_ = -1;
     std::vector<std::vector<Mesh>> converted_;
     std::vector<int> sceneMeshes_;
-    std::map<std::pair<int, int>, int> textures_;
+    std::map<std::tuple<int, int, bool>, int> textures_; // (image, sampler, srgb) -> Scene texture, -1 = none
     std::map<int, size_t> imageTexture_; // image -> first Scene texture holding its pixels
+    uint64_t textureBytes_ = 0;          // RGBA8 bytes of every Scene texture so far
 };
 
 void importDocument(const uint8_t* data, size_t size, const std::string& baseDir, bool binary, const ImportLimits& limits,
@@ -310,7 +339,7 @@ void importDocument(const uint8_t* data, size_t size, const std::string& baseDir
     if (!ok || !err.empty()) throw ImportFailure("document", "tinygltf: " + oneLine(err.empty() ? "load failed" : err));
     if (!warn.empty()) warnings.add("document", "tinygltf: " + oneLine(warn));
     const int sceneIndex = validateModel(model, warnings);
-    SceneBuilder(model, warnings, scene).build(sceneIndex);
+    SceneBuilder(model, limits, warnings, scene).build(sceneIndex);
 }
 
 } // namespace

@@ -223,6 +223,12 @@ void validateMaterials(const tinygltf::Model& model) {
         checkArity(m.emissiveFactor, {3}, path + ".emissiveFactor");
         checkFinite({m.alphaCutoff, m.pbrMetallicRoughness.metallicFactor, m.pbrMetallicRoughness.roughnessFactor}, path);
         if (m.alphaCutoff < 0) throw ImportFailure(path + ".alphaCutoff", "is negative");
+        // glTF 2.0 material.pbrMetallicRoughness.schema.json: both factors are in 0..1.
+        if (m.pbrMetallicRoughness.metallicFactor < 0 || m.pbrMetallicRoughness.metallicFactor > 1)
+            throw ImportFailure(path + ".pbrMetallicRoughness.metallicFactor", "must be in 0..1");
+        if (m.pbrMetallicRoughness.roughnessFactor < 0 || m.pbrMetallicRoughness.roughnessFactor > 1)
+            throw ImportFailure(path + ".pbrMetallicRoughness.roughnessFactor", "must be in 0..1");
+        checkFinite({m.normalTexture.scale}, path + ".normalTexture.scale");
         if (m.alphaMode != "OPAQUE" && m.alphaMode != "MASK" && m.alphaMode != "BLEND")
             throw ImportFailure(path + ".alphaMode", "'" + m.alphaMode + "' is not OPAQUE, MASK or BLEND");
         validateTextureRef(model, m.pbrMetallicRoughness.baseColorTexture.index, path + ".pbrMetallicRoughness.baseColorTexture");

@@ -222,6 +222,9 @@ Scene makeSyntheticScene(const SyntheticParams& params) {
         mat.name = "synthetic.materials[" + std::to_string(i) + "]";
         glm::vec3 c = hsv(float(i) / kMaterials, 0.7f, 0.9f);
         mat.baseColor = glm::vec4(glm::pow(c, glm::vec3(2.2f)), 1.0f); // sRGB-ish -> linear
+        // Dielectrics (the glTF default would make them fully metallic), roughness 0.35..0.9 over the materials.
+        mat.metallic = 0.0f;
+        mat.roughness = 0.35f + 0.55f * float(i) / float(kMaterials - 1);
         s.materials.push_back(mat);
     }
 
@@ -266,6 +269,7 @@ Scene makeSyntheticScene(const SyntheticParams& params) {
     sun.type = LightType::Directional;
     sun.direction = glm::normalize(glm::vec3(-0.4f, -0.8f, -0.45f));
     sun.intensity = 2.5f;
+    sun.castShadows = true;
     s.lights.push_back(sun);
     double extent = width * 0.5;
     for (uint32_t i = 0; i < params.lights; ++i) {
@@ -275,6 +279,7 @@ Scene makeSyntheticScene(const SyntheticParams& params) {
         l.color = hsv(float(rng.uniform()), 0.6f, 1.0f);
         l.intensity = 20.0f;
         l.range = float(spacing * 4.0);
+        l.castShadows = false;
         l.position = glm::dvec3(rng.range(-extent, extent), rng.range(-extent, extent) * sideY / side,
                                 rng.range(-extent, extent));
         s.lights.push_back(l);

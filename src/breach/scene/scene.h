@@ -53,14 +53,23 @@ struct Texture {
     uint32_t minFilter = 9987, magFilter = 9729;      // LINEAR_MIPMAP_LINEAR, LINEAR
 };
 
+// glTF 2.0 metallic-roughness material; defaults are the spec's (a material that says nothing is fully metallic
+// and fully rough). Texture fields index Scene::textures, -1 = none; every texture is sampled with TEXCOORD_0.
 struct Material {
     std::string name;
     glm::vec4 baseColor{1.0f};        // linear RGBA factor
-    int baseColorTexture = -1;        // index into Scene::textures, -1 = none
+    int baseColorTexture = -1;        // sRGB texture (Texture::srgb true), multiplies baseColor
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
-    glm::vec3 emissive{0.0f};
+    glm::vec3 emissive{0.0f};         // linear emissiveFactor (0..1 each); emitted = emissive * emissiveStrength * texture
+    float emissiveStrength = 1.0f;    // KHR_materials_emissive_strength, >= 0
+    int emissiveTexture = -1;         // sRGB texture, multiplies emissive
+    float metallic = 1.0f;            // metallicFactor, 0..1
+    float roughness = 1.0f;           // roughnessFactor (perceptual), 0..1
+    int metallicRoughnessTexture = -1; // linear texture (srgb false): B = metallic, G = roughness, multiplying the factors
+    int normalTexture = -1;           // linear tangent-space normal map (srgb false), RGB = XYZ * 0.5 + 0.5
+    float normalScale = 1.0f;         // normalTexture.scale: scales the map's X and Y
 };
 
 // One mesh instance placed in the world.
@@ -82,6 +91,10 @@ struct Light {
     glm::dvec3 position{0.0};         // world
     glm::vec3 direction{0.0f, 0.0f, -1.0f}; // world, unit, where the light points
     float innerCone = 0.0f, outerCone = 0.7853982f; // radians, spot lights
+    // Whether the light gets a shadow map. Every importer sets it: glTF and synthetic directional lights true, point
+    // and spot lights false; a lights file says per light (docs/lights.md). false here: a light made in code that
+    // forgets it costs no shadow pass.
+    bool castShadows = false;
 };
 
 struct Camera {
