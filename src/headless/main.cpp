@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 2 bad input or arguments ("error: <what>: <why>"), 3 no usable GL context.
 #include "common/cli.h"
 
+#include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/gl/loader.h"
@@ -28,11 +29,11 @@ const char* kUsage =
     "         [--renderer direct|indirect|mdi-cpu|instanced] [--backend auto|osmesa|egl] [--size WxH]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
     "         [--path auto|mdic|mdi|baseinstance] [--animate] [--debug none|normals|basecolor|depth|objectid|uv]\n"
-    "         [--vertex-format packed|float32] [--textures auto|arrays|bindless]\n"
+    "         [--vertex-format packed|float32] [--textures auto|arrays|bindless] [--lights lights.json]\n"
     "         [--out frame.png] [--report report.json] [--quiet]\n";
 
 struct Options {
-    std::string scene, renderer = "direct", camera = "auto", out, report;
+    std::string scene, renderer = "direct", camera = "auto", out, report, lights;
     context::Backend backend = context::Backend::Auto;
     uint32_t width = 1280, height = 720, frames = 1;
     RenderOptions render;
@@ -99,6 +100,8 @@ int parseArgs(int argc, char** argv, Options& o) {
             else if (v == "bindless") o.render.textures = TextureChoice::Bindless;
             else return fail(2, a, "expected auto, arrays or bindless, got '" + v + "'");
             o.texturesGiven = true;
+        } else if (a == "--lights") {
+            o.lights = v; // docs/lights.md; read after the scene, before any GL
         } else if (a == "--out") {
             o.out = v;
         } else if (a == "--report") {
@@ -145,6 +148,15 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (scene.objects.empty()) return fail(2, o.scene, "the scene has no drawable objects");
+    if (!o.lights.empty()) {
+        LightsFile lights;
+        ImportResult read = parseLightsFile(o.lights, lights);
+        if (read.ok) read = applyLights(lights, scene);
+        if (!read.ok) {
+            std::fprintf(stderr, "error: %s\n", read.error.c_str());
+            return 2;
+        }
+    }
 
     View view;
     std::string why;
