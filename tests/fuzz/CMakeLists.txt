@@ -1,4 +1,5 @@
-# libFuzzer targets for the glTF importer (clang only). The library code needs coverage instrumentation too.
+# libFuzzer targets for the glTF importer and the scene-lights parser (clang only). The library code needs coverage
+# instrumentation too.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "BREACH_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
 endif()
@@ -46,7 +47,8 @@ if(NOT "breach_assets" IN_LIST replaced)
 endif()
 message(STATUS "fuzz build: instrumented tinygltf/stb replace the Debian .so in: ${replaced}")
 
-foreach(target fuzz_gltf_text fuzz_glb)
+# fuzz_lights_json: the scene-lights parser (docs/lights.md), nlohmann::json compiled into the target itself.
+foreach(target fuzz_gltf_text fuzz_glb fuzz_lights_json)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
