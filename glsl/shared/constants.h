@@ -31,6 +31,15 @@ BREACH_CONST uint kLightBinding = 19u;       // SSBO LightRecord[]: point and sp
 BREACH_CONST uint kLightTileBinding = 20u;   // SSBO uvec2[]: per screen tile (offset into the index list, count)
 BREACH_CONST uint kLightIndexBinding = 21u;  // SSBO uint[]: the tiles' light indices, ascending within a tile
 BREACH_CONST uint kLightStatsBinding = 22u;  // SSBO LightGridStats: index-list use and what did not fit
+// light_cull.comp (render/light_grid.h): its uniform locations, and the texture unit the view's depth is read
+// from (a library unit like the bindings above: the pass binds it and does not restore a caller's texture there).
+BREACH_CONST int kLocLightCount = 0;         // uint: lights in LightRecord[] to test
+BREACH_CONST int kLocLightNearToFar = 1;     // uint: 1 = a tile's near bound is the camera near plane (blending)
+BREACH_CONST int kLocLightBudget = 2;        // uint: entries the index list holds (the global budget)
+BREACH_CONST int kLocLightDepthOrigin = 3;   // ivec2: the view's lower-left pixel in the depth texture
+BREACH_CONST int kLocLightViewFromClip = 4;  // mat4 (locations 4-7): inverse projection, clip -> view space
+BREACH_CONST int kLocLightViewFromWorld = 8; // mat4 (locations 8-11): rotation, camera-relative world -> view space
+BREACH_CONST int kLightDepthUnit = 24;       // texture unit of the view's depth, above every material unit
 
 // Uniform locations (explicit, so C++ sets them without glGetUniformLocation).
 // cull.comp / cull_scan.comp / cull_write.comp
