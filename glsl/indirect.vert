@@ -21,6 +21,7 @@ layout(location = kLocListOffset) uniform uint u_listOffset;
 #include "cull_common.glsl"
 #include "vertex_fetch.glsl"
 
+out vec3 v_position; // camera-relative world (the eye at the origin)
 out vec3 v_normal;
 out vec2 v_uv;
 flat out uint v_object;
@@ -34,6 +35,7 @@ void main() {
     PulledVertex v = fetchVertex(uint(gl_VertexID), m);
     vec3 p = transformPoint(o, v.position, objectRelativeTranslation(o));
     gl_Position = view.viewProj * vec4(p, 1.0);
+    v_position = p;
     // Normals by the cofactor matrix (= inverse transpose * determinant): right for non-uniform and negative
     // scale, and no per-object inverse to store. The sign keeps mirrored objects' normals pointing outwards.
     vec3 c0 = vec3(o.row0.x, o.row1.x, o.row2.x), c1 = vec3(o.row0.y, o.row1.y, o.row2.y),

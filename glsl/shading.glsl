@@ -1,5 +1,33 @@
 // Surface shading shared by every renderer, so that direct and indirect draw the same image.
-// Lambert with base colour (factor * texture), ambient, one directional light; debug views on the same path.
+// Metallic-roughness as glTF defines it: Lambert diffuse + GGX specular (Smith height-correlated visibility,
+// Schlick Fresnel), lit by the sun (FrameData), a uniform ambient (diffuse + the analytic environment BRDF) and the
+// scene's point and spot lights (LightRecord[], KHR_lights_punctual attenuation). Debug views on the same path.
+//
+// The includer defines:
+//   SCENE_LIGHTS   1 when the scene has point/spot lights (else no light code is compiled in: the sun only)
+//   LIGHTS_TILED   1: the lights of the pixel's Forward+ tile (light_grid.glsl); 0: every light, in index order.
+//                  The tile lists are ascending and hold every light that reaches the tile, so both sum the
+//                  same non-zero terms in the same order.
+
+#include "brdf.glsl"
+
+#ifndef SCENE_LIGHTS
+#define SCENE_LIGHTS 0
+#endif
+#ifndef LIGHTS_TILED
+#define LIGHTS_TILED 0
+#endif
+
+#if SCENE_LIGHTS
+#if LIGHTS_TILED
+#include "light_grid.glsl" // the LightRecords, the view's tile records and index list
+layout(location = kLocViewportOrigin) uniform ivec2 u_viewportOrigin;
+ivec2 breachPixelInView() { return ivec2(gl_FragCoord.xy) - u_viewportOrigin; }
+uint breachTileLightIndex(uint k) { return lightIndices[k]; }
+#else
+layout(std430, binding = kLightBinding) readonly buffer Lights { LightRecord lights[]; };
+#endif
+#endif
 
 vec3 breachObjectColor(uint id) {
     uint h = id * 2654435761u;
@@ -14,17 +42,50 @@ vec3 breachToneMap(vec3 x) {
     return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
 }
 
-// baseColor: linear, factor * texture. N: interpolated normal (not yet normalised). Returns linear RGBA.
-vec4 breachShade(vec4 baseColor, vec3 N, vec2 uv, uint flags, uint objectId) {
-    vec3 n = normalize(N);
+
+// Returns linear RGBA (tone mapped). N: interpolated normal, not yet normalised (normal maps already applied by
+// the caller pass their result in s.normal; this function only flips it for double-sided back faces).
+vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
+    vec3 n = s.normal;
     if ((flags & kMaterialDoubleSided) != 0u && !gl_FrontFacing) n = -n;
     uint debugView = view.params.x;
     if (debugView == kDebugNormals) return vec4(n * 0.5 + 0.5, 1.0);
-    if (debugView == kDebugBaseColor) return vec4(baseColor.rgb, 1.0);
+    if (debugView == kDebugBaseColor) return vec4(s.baseColor.rgb, 1.0);
     if (debugView == kDebugDepth) return vec4(vec3(pow(gl_FragCoord.z, 0.25)), 1.0);
     if (debugView == kDebugObjectId) return vec4(breachObjectColor(objectId), 1.0);
     if (debugView == kDebugUv) return vec4(fract(uv), 0.0, 1.0);
-    float ndl = max(dot(n, -frame.sunDirection.xyz), 0.0);
-    vec3 c = baseColor.rgb * (frame.ambient.rgb + frame.sunRadiance.rgb * ndl);
-    return vec4(breachToneMap(c), baseColor.a);
+#if SCENE_LIGHTS && LIGHTS_TILED
+    if (debugView == kDebugLightTiles) return vec4(breachHeatColor(breachTileLights(breachPixelInView()).y), 1.0);
+#elif SCENE_LIGHTS
+    if (debugView == kDebugLightTiles) { // no tiles here: how many lights reach this pixel, white at 64
+        uint reach = 0u;
+        for (uint i = 0u; i < frame.params.y; ++i) {
+            vec3 l;
+            vec3 E = breachLightIrradiance(lights[i], lights[i].positionRange.xyz - view.eyeFromAnchor.xyz, s.position, l);
+            reach += E.r + E.g + E.b > 0.0 ? 1u : 0u;
+        }
+        return vec4(vec3(min(float(reach) / 64.0, 1.0)), 1.0);
+    }
+#else
+    if (debugView == kDebugLightTiles) return vec4(0.0, 0.0, 0.0, 1.0); // no point or spot lights
+#endif
+    vec3 v = -s.position * inversesqrt(max(dot(s.position, s.position), 1e-20));
+    BreachBrdf b = breachBrdf(s);
+    vec3 c = s.emissive + breachAmbient(b, s.roughness, max(dot(n, v), 1e-4), frame.ambient.rgb);
+    c += breachDirect(b, n, v, -frame.sunDirection.xyz, frame.sunRadiance.rgb);
+#if SCENE_LIGHTS
+#if LIGHTS_TILED
+    uvec2 tile = breachTileLights(breachPixelInView());
+    for (uint i = 0u; i < tile.y; ++i) {
+        LightRecord L = lights[breachTileLightIndex(tile.x + i)];
+#else
+    for (uint i = 0u; i < frame.params.y; ++i) {
+        LightRecord L = lights[i];
+#endif
+        vec3 l;
+        vec3 E = breachLightIrradiance(L, L.positionRange.xyz - view.eyeFromAnchor.xyz, s.position, l);
+        if (E.r + E.g + E.b > 0.0) c += breachDirect(b, n, v, l, E);
+    }
+#endif
+    return vec4(breachToneMap(c), s.baseColor.a);
 }

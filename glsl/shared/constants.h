@@ -64,6 +64,10 @@ BREACH_CONST int kLocBaseColor = 4;          // vec4
 BREACH_CONST int kLocAlphaCutoff = 5;        // float
 BREACH_CONST int kLocMaterialFlags = 6;      // uint: kMaterial* flags
 BREACH_CONST int kLocObjectId = 7;           // uint: scene object index (debug view objectid)
+BREACH_CONST int kLocMetalRough = 8;         // vec4: metallic, roughness, normal scale, unused
+BREACH_CONST int kLocEmissive = 9;           // vec3: emissive factor * strength (linear)
+// direct.frag and indirect.frag with Forward+: the view's viewport origin in the framebuffer (tiles count from it)
+BREACH_CONST int kLocViewportOrigin = 10;    // ivec2
 // Vertex attributes and fragment outputs.
 BREACH_CONST int kAttribPosition = 0;        // direct renderer: vec3
 BREACH_CONST int kAttribNormal = 1;          // direct renderer: vec3
@@ -72,6 +76,10 @@ BREACH_CONST int kAttribObject = 0;          // GPU-driven renderer, baseinstanc
 BREACH_CONST int kFragColor = 0;             // colour output of every draw shader
 // Texture units: the direct renderer's base colour texture, or the first of the GPU-driven renderer's arrays.
 BREACH_CONST int kBaseColorUnit = 0;
+// The direct renderer's other material textures (the GPU-driven renderer keeps every texture in its arrays).
+BREACH_CONST int kMetalRoughUnit = 1;
+BREACH_CONST int kNormalMapUnit = 2;
+BREACH_CONST int kEmissiveUnit = 3;
 
 // Compute workgroup sizes. Each pipeline bucket's cull slots are padded to a multiple of kCullGroupSize so a
 // workgroup never straddles two buckets (the deterministic prefix-sum compaction relies on it).
@@ -101,6 +109,9 @@ BREACH_CONST uint kMaterialTextured = 1u;    // base colour texture bound and th
 BREACH_CONST uint kMaterialAlphaMask = 2u;
 BREACH_CONST uint kMaterialAlphaBlend = 4u;
 BREACH_CONST uint kMaterialDoubleSided = 8u;
+BREACH_CONST uint kMaterialHasMetalRough = 16u; // metallic-roughness texture resident and the mesh has UVs
+BREACH_CONST uint kMaterialHasNormalMap = 32u;
+BREACH_CONST uint kMaterialHasEmissiveMap = 64u;
 
 // Debug views (ViewData.params.x); render/renderer.h DebugView takes its values from these.
 BREACH_CONST uint kDebugNone = 0u;

@@ -28,10 +28,14 @@ struct ObjectRecord {
     uvec4 ids;        // x mesh, y material, z flags (kObject*), w unused
 };
 
+// Textures as a uvec2 each: (array slot, layer) on the arrays path, the bindless handle (lo, hi) on the bindless one;
+// the kMaterialHas* flags say which a material has (a flag is set only where the texture is resident).
 struct MaterialRecord {
     vec4 baseColor;   // linear RGBA factor
-    uvec4 texture;    // x texture array slot (kNoTexture = none), y layer, zw bindless handle (lo, hi) or 0
-    vec4 params;      // x alpha cutoff, yzw unused
+    uvec4 textures0;  // xy: base colour, zw: metallic-roughness (B metallic, G roughness)
+    uvec4 textures1;  // xy: normal map, zw: emissive
+    vec4 params;      // x alpha cutoff, y metallic factor, z roughness factor, w normal scale
+    vec4 emissive;    // rgb: emissive factor * strength (linear), w unused
     uvec4 flags;      // x kMaterial* flags, yzw unused
 };
 
@@ -92,7 +96,7 @@ BREACH_NAMESPACE_END
 static_assert(sizeof(breach::gpu::MeshRecord) == 96, "MeshRecord std430 size");
 static_assert(sizeof(breach::gpu::ObjectRecord) == 80, "ObjectRecord std430 size");
 static_assert(offsetof(breach::gpu::ObjectRecord, ids) == 64, "ObjectRecord.ids offset");
-static_assert(sizeof(breach::gpu::MaterialRecord) == 64, "MaterialRecord std430 size");
+static_assert(sizeof(breach::gpu::MaterialRecord) == 96, "MaterialRecord std430 size");
 static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
 static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");
 static_assert(sizeof(breach::gpu::CullStats) == 16, "CullStats std430 size");

@@ -28,7 +28,7 @@ const char* kUsage =
     "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
     "         [--renderer direct|indirect|mdi-cpu|instanced] [--backend auto|osmesa|egl] [--size WxH]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
-    "         [--path auto|mdic|mdi|baseinstance] [--animate] [--debug none|normals|basecolor|depth|objectid|uv]\n"
+    "         [--path auto|mdic|mdi|baseinstance] [--animate] [--debug none|normals|basecolor|depth|objectid|uv|light-tiles]\n"
     "         [--vertex-format packed|float32] [--textures auto|arrays|bindless] [--lights lights.json]\n"
     "         [--out frame.png] [--report report.json] [--quiet]\n";
 
@@ -88,7 +88,7 @@ int parseArgs(int argc, char** argv, Options& o) {
             o.pathGiven = true;
         } else if (a == "--debug") {
             if (!parseDebugView(v, o.debug))
-                return fail(2, a, "expected none, normals, basecolor, depth, objectid or uv, got '" + v + "'");
+                return fail(2, a, "expected none, normals, basecolor, depth, objectid, uv or light-tiles, got '" + v + "'");
         } else if (a == "--vertex-format") {
             if (v == "packed") o.render.vertexFormat = VertexFormatChoice::Packed;
             else if (v == "float32") o.render.vertexFormat = VertexFormatChoice::Float32;
@@ -149,9 +149,7 @@ int main(int argc, char** argv) {
     }
     if (scene.objects.empty()) return fail(2, o.scene, "the scene has no drawable objects");
     if (!o.lights.empty()) {
-        LightsFile lights;
-        ImportResult read = parseLightsFile(o.lights, lights);
-        if (read.ok) read = applyLights(lights, scene);
+        ImportResult read = addLightsFile(o.lights, scene);
         if (!read.ok) {
             std::fprintf(stderr, "error: %s\n", read.error.c_str());
             return 2;

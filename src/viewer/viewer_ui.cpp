@@ -105,7 +105,8 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("keep the last cull while the camera moves: what was culled shows");
         combo<DebugView>("debug view", ui.debug,
                          {{"none", DebugView::None}, {"normals", DebugView::Normals}, {"basecolor", DebugView::BaseColor},
-                          {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv}});
+                          {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv},
+                          {"light tiles", DebugView::LightTiles}});
         ImGui::Text("path in use: %s", ui.pathName.c_str());
         ImGui::Checkbox("animate", &ui.animate);
         ImGui::SameLine();

@@ -8,14 +8,11 @@
 namespace breach {
 
 namespace {
-// Shading uses the first directional light only (Forward+ light culling is to come): say so where a scene has
-// lights that change nothing in the image, rather than drop them silently.
+// Shading uses every point and spot light and the first directional light: say so where a scene has more
+// directional lights, which change nothing in the image, rather than drop them silently.
 void warnUnshadedLights(const Scene& s, const std::string& spec, ImportResult& r) {
-    size_t directional = 0, other = 0;
-    for (const Light& l : s.lights) (l.type == LightType::Directional ? directional : other) += 1;
-    if (other)
-        r.warnings.push_back(spec + ": lights: " + std::to_string(other) +
-                             " point/spot light(s) are not shaded by this build (only the first directional light is)");
+    size_t directional = 0;
+    for (const Light& l : s.lights) directional += l.type == LightType::Directional;
     if (directional > 1)
         r.warnings.push_back(spec + ": lights: " + std::to_string(directional - 1) +
                              " directional light(s) after the first are not shaded by this build");

@@ -268,7 +268,9 @@ Scene makeSyntheticScene(const SyntheticParams& params) {
     sun.name = "synthetic.sun";
     sun.type = LightType::Directional;
     sun.direction = glm::normalize(glm::vec3(-0.4f, -0.8f, -0.45f));
-    sun.intensity = 2.5f;
+    // lux: a white Lambert surface facing it reflects radiance 2.5; with point lights the scene is at dusk (a fifth
+    // of that: the ambient follows the sun), so that what the lights add shows.
+    sun.intensity = 2.5f * 3.14159265f * (params.lights ? 0.2f : 1.0f);
     sun.castShadows = true;
     s.lights.push_back(sun);
     double extent = width * 0.5;

@@ -10,6 +10,7 @@
 #include "breach/render/cull_reference.h"
 #include "breach/render/draw_order.h"
 #include "breach/resources/gpu_scene.h"
+#include "breach/resources/light_table.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
 
@@ -42,7 +43,22 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
               "renderers' rung, pool layout and texture path)";
         return false;
     }
-    program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, {}, why);
+    // Only what the scene has is compiled in: the light loop where it has point/spot lights, each texture kind
+    // where a drawn mesh with UVs has a material that uses it.
+    bool metalRough = false, normalMaps = false, emissiveMaps = false;
+    for (const Object& o : scene.objects) {
+        if (!scene.meshes[o.mesh].hasUvs()) continue;
+        const Material& m = scene.materials[o.material];
+        metalRough |= m.metallicRoughnessTexture >= 0;
+        normalMaps |= m.normalTexture >= 0;
+        emissiveMaps |= m.emissiveTexture >= 0;
+    }
+    lights_.create(scene);
+    const std::vector<std::pair<std::string, std::string>> defines = {{"SCENE_LIGHTS", lights_.count() ? "1" : "0"},
+                                 {"MATERIAL_METAL_ROUGH_MAPS", metalRough ? "1" : "0"},
+                                 {"MATERIAL_NORMAL_MAPS", normalMaps ? "1" : "0"},
+                                 {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"}};
+    program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, defines, why);
     if (!program_) return false;
     frameUniforms_.create();
     frameUniforms_.write(makeFrameData(scene)); // the scene's lighting: written once
@@ -132,6 +148,7 @@ void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) 
     stats.counters.visible = visible;
     stats.counters.triangles = triangles;
     stats.times.cull += t.ms();
+    stats.passes.push_back(view.cullScope() + " (cpu)");
 }
 
 void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask mask,
@@ -141,15 +158,24 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
     CpuTimer t;
     GpuScope drawScope(frame_.timer, view.drawScope().c_str());
     view.updateUniforms(frame_.frame, view.view().eye); // draws camera-relative to its own eye, in double
+    lights_.update(view.view().eye);                     // lights too (rewritten only when the eye moved)
     gl::StateScope state;
     beginPass(state, target);
     setDrawState(state);
     frameUniforms_.bind(gpu::kFrameBinding);
     view.bindUniforms();
+    if (lights_.count()) lights_.bind();
     state.useProgram(program_.get());
 
     uint64_t draws = 0;
-    GLuint boundTexture = 0, boundVao = 0;
+    GLuint boundTextures[4] = {0, 0, 0, 0}, boundVao = 0;
+    auto bindTexture = [&](int slot, int unit, int texture) {
+        GLuint tex = textures_[size_t(texture)].get();
+        if (tex != boundTextures[slot]) {
+            glBindTextureUnit(GLuint(unit), tex);
+            boundTextures[slot] = tex;
+        }
+    };
     for (size_t b = 0; b < kBucketCount; ++b) {
         Bucket bucket = Bucket(b);
         const std::vector<uint32_t>& visible = pv.visible[b];
@@ -173,8 +199,14 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
             glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
             glUniformMatrix3fv(gpu::kLocNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
             uint32_t flags = 0;
-            bool textured = mat.baseColorTexture >= 0 && gm.hasUvs;
+            const bool textured = mat.baseColorTexture >= 0 && gm.hasUvs;
+            const bool metalRough = mat.metallicRoughnessTexture >= 0 && gm.hasUvs;
+            const bool normalMap = mat.normalTexture >= 0 && gm.hasUvs;
+            const bool emissiveMap = mat.emissiveTexture >= 0 && gm.hasUvs;
             if (textured) flags |= gpu::kMaterialTextured;
+            if (metalRough) flags |= gpu::kMaterialHasMetalRough;
+            if (normalMap) flags |= gpu::kMaterialHasNormalMap;
+            if (emissiveMap) flags |= gpu::kMaterialHasEmissiveMap;
             if (mat.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
             if (mat.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
             if (mat.doubleSided) flags |= gpu::kMaterialDoubleSided;
@@ -182,13 +214,13 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
             glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
             glUniform1ui(gpu::kLocMaterialFlags, flags);
             glUniform1ui(gpu::kLocObjectId, i);
-            if (textured) {
-                GLuint tex = textures_[size_t(mat.baseColorTexture)].get();
-                if (tex != boundTexture) {
-                    glBindTextureUnit(GLuint(gpu::kBaseColorUnit), tex);
-                    boundTexture = tex;
-                }
-            }
+            glUniform4f(gpu::kLocMetalRough, mat.metallic, mat.roughness, mat.normalScale, 0.0f);
+            const glm::vec3 emissive = mat.emissive * mat.emissiveStrength;
+            glUniform3fv(gpu::kLocEmissive, 1, glm::value_ptr(emissive));
+            if (textured) bindTexture(0, gpu::kBaseColorUnit, mat.baseColorTexture);
+            if (metalRough) bindTexture(1, gpu::kMetalRoughUnit, mat.metallicRoughnessTexture);
+            if (normalMap) bindTexture(2, gpu::kNormalMapUnit, mat.normalTexture);
+            if (emissiveMap) bindTexture(3, gpu::kEmissiveUnit, mat.emissiveTexture);
             if (gm.vao.get() != boundVao) {
                 state.bindVertexArray(gm.vao.get());
                 boundVao = gm.vao.get();
@@ -203,6 +235,7 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
     }
     stats.counters.drawCalls += draws;
     drawScope.end();
+    stats.passes.push_back(view.drawScope());
     stats.times.submit += t.ms();
 }
 

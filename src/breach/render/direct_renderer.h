@@ -7,6 +7,7 @@
 
 #include "breach/gl/handles.h"
 #include "breach/render/renderer.h"
+#include "breach/resources/light_table.h"
 #include "breach/resources/uniform_buffer.h"
 #include "shared/frame.h"
 
@@ -35,6 +36,7 @@ private:
     RenderOptions options_;
     gl::Program program_;
     UniformBuffer<gpu::FrameData> frameUniforms_;
+    LightTable lights_; // relative to the eye of the view being drawn
     std::vector<GpuMesh> meshes_;
     std::vector<gl::Texture> textures_;
     std::array<std::vector<uint32_t>, kBucketCount> buckets_;

@@ -5,7 +5,12 @@
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/gpu_timer.h"
 #include "breach/render/draw_order.h"
+#include "breach/gl/diagnostics.h"
+#include "breach/render/light_grid.h"
 #include "shared/constants.h"
+
+#include <algorithm>
+#include <stdexcept>
 
 namespace breach {
 
@@ -15,6 +20,14 @@ struct IndirectRenderer::PerView : ViewState {
     std::array<std::vector<uint32_t>, kBucketCount> order; // slot order per bucket (blended: back to front)
     std::vector<double> blendDistances;
     bool ordered = false;
+    // Forward+: the view's depth pre-pass target and light grid (created on first use, sized to the viewport).
+    struct Lighting {
+        LightGrid grid;
+        gl::Texture depth;
+        gl::Framebuffer fbo;
+        glm::ivec2 size{0, 0};
+    };
+    std::unique_ptr<Lighting> lighting;
 };
 
 DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
@@ -75,9 +88,20 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     for (auto& d : scene_.materials().shaderDefines()) defines.push_back(d);
     defines.push_back({"OBJECT_FROM_ATTRIBUTE", path_ == DrawPath::BaseInstance ? "1" : "0"});
     defines.push_back({"OBJECT_FROM_LIST", source_ == CommandSource::CpuInstanced ? "1" : "0"});
+    // Forward+ only where the scene has point/spot lights: no pre-pass, no light grid, no light code otherwise.
+    lightsTiled_ = scene_.lights().count() > 0;
+    defines.push_back({"SCENE_LIGHTS", lightsTiled_ ? "1" : "0"});
+    defines.push_back({"LIGHTS_TILED", lightsTiled_ ? "1" : "0"});
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "indirect.vert"}, {GL_FRAGMENT_SHADER, "indirect.frag"}},
                                 defines, why);
     if (!program_) return false;
+    if (lightsTiled_) {
+        depthProgram_ = gl::buildProgram(
+            {{GL_VERTEX_SHADER, "indirect.vert"}, {GL_FRAGMENT_SHADER, "indirect_depth.frag"}}, defines, why);
+        if (!depthProgram_) return false;
+        LightGrid probe; // each view builds its own; a shader that does not build is an init error, not a frame's
+        if (!probe.create(why)) return false;
+    }
 
     vao_ = gl::createVertexArray();
     glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());
@@ -111,6 +135,7 @@ void IndirectRenderer::updateScene(const World& world, const FrameContext& frame
     GpuScope scope(frame.timer, "upload");
     scene_.update(world, frame.frame, frame.anchor);
     scope.end();
+    stats.passes.push_back("upload");
     stats.times.upload += t.ms();
     stats.counters.objects = world.objectCount();
 }
@@ -144,6 +169,7 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
         scene_.bindForCull();
         view.bindUniforms();
         culler_.dispatch(scene_, pv.gpu, cullOn, frame_.frame);
+        stats.passes.push_back(view.cullScope());
     } else {
         pv.cpu.build(world, view.view(), scene_, pv.order, source_ == CommandSource::CpuInstanced, cullOn,
                      stats.counters.visible, stats.counters.triangles);
@@ -162,8 +188,9 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
         glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());
         poolGeneration_ = scene_.pool().generation();
     }
-    GpuScope scope(frame_.timer, view.drawScope().c_str());
     view.updateUniforms(frame_.frame, frame_.anchor);
+    if (lightsTiled_) lightPrepass(pv, view, target, buckets, stats);
+    GpuScope scope(frame_.timer, view.drawScope().c_str());
     {
         gl::StateScope state;
         beginPass(state, target);
@@ -171,12 +198,67 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
         scene_.bindForDraw();
         view.bindUniforms();
         state.useProgram(program_.get());
+        if (lightsTiled_) {
+            pv.lighting->grid.bindForDraw();
+            glUniform2i(gpu::kLocViewportOrigin, target.viewport.x, target.viewport.y);
+        }
         state.bindVertexArray(vao_.get());
         if (source_ == CommandSource::Gpu) submitGpu(state, pv, buckets, stats.counters.drawCalls);
-        else submitCpu(state, pv, buckets, stats.counters.drawCalls);
+        else submitCpu(state, pv, buckets, stats.counters.drawCalls, true);
     }
     scope.end();
+    stats.passes.push_back(view.drawScope());
     stats.times.submit += t.ms();
+}
+
+void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask,
+                                    FrameStats& stats) {
+    if (!pv.lighting) {
+        pv.lighting = std::make_unique<PerView::Lighting>();
+        std::string why;
+        if (!pv.lighting->grid.create(why)) throw std::runtime_error("light grid: " + why); // built at init
+    }
+    PerView::Lighting& L = *pv.lighting;
+    const glm::ivec2 size(std::max(1, target.viewport.z), std::max(1, target.viewport.w));
+    if (L.size != size) {
+        L.depth = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(L.depth.get(), 1, GL_DEPTH_COMPONENT32F, size.x, size.y);
+        glTextureParameteri(L.depth.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(L.depth.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        L.fbo = gl::createFramebuffer();
+        glNamedFramebufferTexture(L.fbo.get(), GL_DEPTH_ATTACHMENT, L.depth.get(), 0);
+        glNamedFramebufferDrawBuffer(L.fbo.get(), GL_NONE);
+        L.size = size;
+    }
+    {
+        GpuScope scope(frame_.timer, view.depthScope().c_str());
+        gl::StateScope state;
+        PassTarget depthTarget = PassTarget::whole(L.fbo.get(), uint32_t(size.x), uint32_t(size.y));
+        beginPass(state, depthTarget);
+        setDrawState(state);
+        scene_.bindForDraw();
+        view.bindUniforms();
+        state.useProgram(depthProgram_.get());
+        state.bindVertexArray(vao_.get());
+        // Blended objects are not in the depth: they are drawn over what is behind them.
+        BucketMask solid;
+        for (Bucket b : {Bucket::Opaque, Bucket::OpaqueDoubleSided, Bucket::Mask, Bucket::MaskDoubleSided})
+            if (mask.has(b)) solid = solid | BucketMask::of(b);
+        uint64_t draws = 0;
+        if (source_ == CommandSource::Gpu) submitGpu(state, pv, solid, draws);
+        else submitCpu(state, pv, solid, draws, false);
+        stats.counters.drawCalls += draws;
+        stats.passes.push_back(view.depthScope());
+    }
+    {
+        GpuScope scope(frame_.timer, view.lightScope().c_str());
+        gl::StateScope state;
+        scene_.bindForDraw(); // the LightRecords
+        view.bindUniforms();
+        const bool hasBlend = scene_.findBucket(Bucket::Blend) != nullptr && mask.has(Bucket::Blend);
+        L.grid.build(L.depth.get(), scene_.lights().count(), hasBlend, view.view(), frame_.frame);
+        stats.passes.push_back(view.lightScope());
+    }
 }
 
 namespace {
@@ -218,7 +300,8 @@ void IndirectRenderer::submitGpu(gl::StateScope& state, const PerView& pv, Bucke
     }
 }
 
-void IndirectRenderer::submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws) const {
+void IndirectRenderer::submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws,
+                                 bool finish) const {
     const auto& buckets = scene_.buckets();
     const CpuCommands& cpu = pv.cpu;
     if (source_ == CommandSource::CpuMdi) state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, cpu.buffer());
@@ -247,14 +330,33 @@ void IndirectRenderer::submitCpu(gl::StateScope& state, PerView& pv, BucketMask 
         }
         endBucket(state, buckets[k].bucket);
     }
-    pv.cpu.finish();
+    if (finish) pv.cpu.finish();
 }
 
 std::vector<LateCounters> IndirectRenderer::collectLateCounters(ViewGpu& view, bool wait) {
     std::vector<LateCounters> out;
-    if (source_ != CommandSource::Gpu) return out; // counted on the CPU, reported with the frame
-    for (const CullCounters& c : GpuCuller::collect(perView(view).gpu, wait))
-        out.push_back({c.frame, view.name(), c.stats.visible, c.stats.triangles, c.stats.overflow});
+    PerView& pv = perView(view);
+    // CPU sources count their culling on the CPU and report it with the frame.
+    if (source_ == CommandSource::Gpu)
+        for (const CullCounters& c : GpuCuller::collect(pv.gpu, wait))
+            out.push_back({c.frame, view.name(), c.stats.visible, c.stats.triangles, c.stats.overflow, true, false, {}});
+    if (pv.lighting)
+        for (const LightGridCounters& g : pv.lighting->grid.collect(wait)) {
+            LateCounters c;
+            c.frame = g.frame;
+            c.view = view.name();
+            // Cull counts of the same frame come in their own entry above; this one only carries the light grid.
+            auto same = std::find_if(out.begin(), out.end(), [&](const LateCounters& o) { return o.frame == g.frame; });
+            if (same != out.end()) {
+                same->hasLightGrid = true;
+                same->lights = {g.stats.indexCount, g.stats.droppedLights, g.stats.tilesOverLimit, g.stats.maxTileLights};
+                continue;
+            }
+            c.hasCull = false;
+            c.hasLightGrid = true;
+            c.lights = {g.stats.indexCount, g.stats.droppedLights, g.stats.tilesOverLimit, g.stats.maxTileLights};
+            out.push_back(c);
+        }
     return out;
 }
 

@@ -54,7 +54,11 @@ private:
     struct PerView; // this renderer's state in a ViewGpu
     PerView& perView(ViewGpu& view);
     void submitGpu(gl::StateScope& state, const PerView& pv, BucketMask mask, uint64_t& draws) const;
-    void submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws) const;
+    // finish: the last submission of this view's CPU commands in the frame (releases their ring slice).
+    void submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws, bool finish) const;
+    // Forward+ (scenes with point/spot lights): depth of the opaque and masked buckets into the view's own depth
+    // texture, then the light grid from it. The colour pass then reads the tiles.
+    void lightPrepass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask, FrameStats& stats);
 
     CommandSource source_;
     RenderOptions options_;
@@ -62,6 +66,8 @@ private:
     GpuScene scene_;
     GpuCuller culler_;
     gl::Program program_;
+    gl::Program depthProgram_; // the depth pre-pass; only with point/spot lights
+    bool lightsTiled_ = false;
     gl::VertexArray vao_;
     gl::Buffer objectIds_; // baseinstance rung: 0..N-1
     uint64_t poolGeneration_ = 0;

@@ -19,7 +19,8 @@ enum class DebugView : uint32_t {
     BaseColor = gpu::kDebugBaseColor,
     Depth = gpu::kDebugDepth,
     ObjectId = gpu::kDebugObjectId,
-    Uv = gpu::kDebugUv
+    Uv = gpu::kDebugUv,
+    LightTiles = gpu::kDebugLightTiles // Forward+ lights per tile (indirect); lights reaching each pixel (direct)
 };
 bool parseDebugView(const std::string& name, DebugView& out);
 

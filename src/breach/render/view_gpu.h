@@ -36,6 +36,9 @@ public:
     const std::string& name() const { return name_; }
     const std::string& cullScope() const { return cullScope_; }
     const std::string& drawScope() const { return drawScope_; }
+    // Forward+ passes of this view: "depth.<name>" (the depth pre-pass), "lights.<name>" (the light grid).
+    const std::string& depthScope() const { return depthScope_; }
+    const std::string& lightScope() const { return lightScope_; }
 
     // The camera for the coming frames; a new size regrows the renderer's size-dependent state.
     void setView(const View& view);
@@ -65,7 +68,7 @@ public:
     }
 
 private:
-    std::string name_, cullScope_, drawScope_;
+    std::string name_, cullScope_, drawScope_, depthScope_, lightScope_;
     View view_;
     DebugView debug_;
     UniformBuffer<gpu::ViewData> ubo_;

@@ -1,6 +1,7 @@
 // GPU scene: upload at creation, object records once per frame.
 #include "breach/resources/gpu_scene.h"
 
+#include "breach/resources/light_table.h"
 #include "shared/constants.h"
 
 namespace breach {
@@ -12,7 +13,9 @@ uint32_t padToGroup(uint32_t n) { return (n + gpu::kCullGroupSize - 1) / gpu::kC
 gpu::FrameData makeFrameData(const Scene& scene) {
     gpu::FrameData f{};
     glm::vec3 dir = glm::normalize(glm::vec3(-0.35f, -0.8f, -0.5f));
-    glm::vec3 radiance(2.6f);
+    // The default sun: 2.6 pi lux, so that a white Lambert surface facing it reflects radiance 2.6 (the brightness
+    // of the Lambert-only shading before metallic-roughness). A scene's own directional light is taken as it says.
+    glm::vec3 radiance(2.6f * 3.14159265f);
     for (const Light& l : scene.lights)
         if (l.type == LightType::Directional) {
             dir = glm::normalize(l.direction);
@@ -21,8 +24,11 @@ gpu::FrameData makeFrameData(const Scene& scene) {
         }
     f.sunDirection = glm::vec4(dir, 0.0f);
     f.sunRadiance = glm::vec4(radiance, 0.0f);
-    f.ambient = glm::vec4(0.30f, 0.31f, 0.35f, 0.0f);
-    f.params = glm::uvec4(uint32_t(scene.objects.size()), 0u, 0u, 0u);
+    // Ambient: a sky term that follows the sun (the default sun gives the ambient radiance (0.30, 0.31, 0.35) the
+    // shading always had), so a scene lit at dusk by its own lamps is not flattened by a fixed ambient.
+    const float sky = (radiance.r + radiance.g + radiance.b) / 3.0f / (2.6f * 3.14159265f);
+    f.ambient = glm::vec4(glm::vec3(0.30f, 0.31f, 0.35f) * sky, 0.0f);
+    f.params = glm::uvec4(uint32_t(scene.objects.size()), uint32_t(makeLightRecords(scene, glm::dvec3(0.0)).size()), 0u, 0u);
     return f;
 }
 
@@ -42,6 +48,7 @@ bool GpuScene::create(const World& world, const GpuSceneOptions& options, std::s
 
     frameUniforms_.create();
     frameUniforms_.write(makeFrameData(scene)); // lights are part of the scene: written once
+    lights_.create(scene);
 
     // Cull layout: only buckets the scene has get slots, passes and draws.
     bucketLists_ = breach::bucketObjects(scene);
@@ -77,6 +84,7 @@ void GpuScene::update(const World& world, uint64_t frame, const glm::dvec3& anch
     frame_ = frame;
     anchor_ = anchor;
     objects_.upload(world, anchor);
+    lights_.update(anchor);
 }
 
 void GpuScene::bindForCull() const {
@@ -91,6 +99,7 @@ void GpuScene::bindForDraw() const {
     pool_.bind();
     materials_.bind();
     frameUniforms_.bind(gpu::kFrameBinding);
+    if (lights_.count()) lights_.bind();
 }
 
 const CullBucket* GpuScene::findBucket(Bucket b) const {

@@ -4,6 +4,7 @@
 // drawn; views (render/view_gpu.h) only read it, so any number of views share one upload.
 #pragma once
 
+#include "breach/resources/light_table.h"
 #include "breach/resources/material_table.h"
 #include "breach/resources/mesh_pool.h"
 #include "breach/resources/object_buffer.h"
@@ -56,6 +57,7 @@ public:
     const MeshPool& pool() const { return pool_; }
     const MaterialTable& materials() const { return materials_; }
     const ObjectBuffer& objects() const { return objects_; }
+    const LightTable& lights() const { return lights_; }
     // Pool mesh id of every scene object.
     const std::vector<uint32_t>& meshOfObject() const { return meshOf_; }
 
@@ -71,6 +73,7 @@ private:
     MeshPool pool_;
     MaterialTable materials_;
     ObjectBuffer objects_;
+    LightTable lights_;
     UniformBuffer<gpu::FrameData> frameUniforms_;
     std::vector<uint32_t> meshOf_;
     std::vector<CullBucket> buckets_;

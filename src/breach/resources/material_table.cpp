@@ -23,7 +23,9 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
     std::vector<bool> used(scene.textures.size(), false);
     for (const Object& o : scene.objects) {
         const Material& m = scene.materials[o.material];
-        if (m.baseColorTexture >= 0 && scene.meshes[o.mesh].hasUvs()) used[size_t(m.baseColorTexture)] = true;
+        if (!scene.meshes[o.mesh].hasUvs()) continue;
+        for (int t : {m.baseColorTexture, m.metallicRoughnessTexture, m.normalTexture, m.emissiveTexture})
+            if (t >= 0 && size_t(t) < used.size()) used[size_t(t)] = true;
     }
     struct Slot {
         uint32_t array = gpu::kNoTexture, layer = 0;
@@ -76,14 +78,27 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         }
     }
     records_.clear();
+    auto slotOf = [&](int t) { return t >= 0 && size_t(t) < slots.size() ? slots[size_t(t)] : Slot{}; };
+    auto resident = [&](const Slot& sl) { return bindless_ ? sl.handle != 0 : sl.array != gpu::kNoTexture; };
+    auto pack = [&](const Slot& sl) {
+        return bindless_ ? glm::uvec2(uint32_t(sl.handle & 0xFFFFFFFFu), uint32_t(sl.handle >> 32))
+                         : glm::uvec2(sl.array, sl.layer);
+    };
     for (const Material& m : scene.materials) {
         gpu::MaterialRecord r{};
         r.baseColor = m.baseColor;
-        Slot s = m.baseColorTexture >= 0 ? slots[size_t(m.baseColorTexture)] : Slot{};
-        r.texture = glm::uvec4(s.array, s.layer, uint32_t(s.handle & 0xFFFFFFFFu), uint32_t(s.handle >> 32));
-        r.params = glm::vec4(m.alphaCutoff, 0, 0, 0);
+        const Slot base = slotOf(m.baseColorTexture), mr = slotOf(m.metallicRoughnessTexture),
+                   normal = slotOf(m.normalTexture), emissive = slotOf(m.emissiveTexture);
+        r.textures0 = glm::uvec4(pack(base), pack(mr));
+        r.textures1 = glm::uvec4(pack(normal), pack(emissive));
+        r.params = glm::vec4(m.alphaCutoff, m.metallic, m.roughness, m.normalScale);
+        r.emissive = glm::vec4(m.emissive * m.emissiveStrength, 0.0f);
         uint32_t flags = 0;
-        if (s.array != gpu::kNoTexture) flags |= gpu::kMaterialTextured; // cleared per mesh without UVs in the shader
+        // Texture flags are cleared per mesh without UVs in the shader.
+        if (resident(base)) flags |= gpu::kMaterialTextured;
+        if (resident(mr)) flags |= gpu::kMaterialHasMetalRough;
+        if (resident(normal)) flags |= gpu::kMaterialHasNormalMap;
+        if (resident(emissive)) flags |= gpu::kMaterialHasEmissiveMap;
         if (m.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
         if (m.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
         if (m.doubleSided) flags |= gpu::kMaterialDoubleSided;
@@ -102,7 +117,15 @@ void MaterialTable::bind() const {
 }
 
 std::vector<std::pair<std::string, std::string>> MaterialTable::shaderDefines() const {
-    return {{"TEXTURE_ARRAY_COUNT", std::to_string(arrays_.size())}, {"TEXTURE_BINDLESS", bindless_ ? "1" : "0"}};
+    // Only the texture kinds some material has are compiled in (no normal-map path without normal maps).
+    uint32_t any = 0;
+    for (const gpu::MaterialRecord& r : records_) any |= r.flags.x;
+    auto has = [&](uint32_t flag) { return (any & flag) != 0 ? "1" : "0"; };
+    return {{"TEXTURE_ARRAY_COUNT", std::to_string(arrays_.size())},
+            {"TEXTURE_BINDLESS", bindless_ ? "1" : "0"},
+            {"MATERIAL_METAL_ROUGH_MAPS", has(gpu::kMaterialHasMetalRough)},
+            {"MATERIAL_NORMAL_MAPS", has(gpu::kMaterialHasNormalMap)},
+            {"MATERIAL_EMISSIVE_MAPS", has(gpu::kMaterialHasEmissiveMap)}};
 }
 
 } // namespace breach

@@ -1,0 +1,89 @@
+// The BRDF and light attenuation, as pure functions (no stage-specific inputs), so that shading.glsl and the
+// tests' compute shaders (glsl/tests/shade_points.comp) run the same code. Needs shared/gpu_records.h.
+
+const float kPi = 3.14159265358979;
+
+struct BreachSurface {
+    vec4 baseColor;  // linear RGBA: factor * texture
+    vec3 normal;     // unit, on the side the viewer sees
+    float metallic;
+    float roughness; // perceptual; alpha = roughness^2
+    vec3 emissive;   // linear radiance
+    vec3 position;   // camera-relative world (eye at the origin)
+};
+
+// Normal map without stored tangents: the cotangent frame from screen-space derivatives of position and UV
+// (Schüler 2013). dpdx/dpdy/duvdx/duvdy are taken before any branch. mapN: the texel decoded to [-1, 1], xy
+// already scaled by the material's normal scale. glTF's +Y points up the image, towards decreasing v.
+vec3 breachPerturbNormal(vec3 n, vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy, vec3 mapN) {
+    vec3 dp2perp = cross(dpdy, n), dp1perp = cross(n, dpdx);
+    vec3 t = dp2perp * duvdx.x + dp1perp * duvdy.x;
+    vec3 b = dp2perp * duvdx.y + dp1perp * duvdy.y;
+    float len2 = max(dot(t, t), dot(b, b));
+    if (!(len2 > 0.0)) return n; // no UV variation (degenerate mapping): keep the geometric normal
+    float inv = inversesqrt(len2);
+    vec3 p = mat3(t * inv, -b * inv, n) * mapN;
+    float l = length(p);
+    return l > 0.0 ? p / l : n;
+}
+
+struct BreachBrdf {
+    vec3 diffuse; // (1 - metallic) * base
+    vec3 f0;      // specular reflectance at normal incidence
+    float alpha;
+};
+
+BreachBrdf breachBrdf(BreachSurface s) {
+    BreachBrdf b;
+    b.diffuse = s.baseColor.rgb * (1.0 - s.metallic);
+    b.f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
+    float r = clamp(s.roughness, 0.045, 1.0); // below it GGX highlights alias to single pixels
+    b.alpha = r * r;
+    return b;
+}
+
+// Outgoing radiance for irradiance E arriving from unit direction l (towards the light).
+vec3 breachDirect(BreachBrdf b, vec3 n, vec3 v, vec3 l, vec3 E) {
+    float ndl = dot(n, l);
+    if (ndl <= 0.0) return vec3(0.0);
+    float ndv = max(dot(n, v), 1e-4);
+    vec3 h = normalize(l + v);
+    float ndh = max(dot(n, h), 0.0), vdh = max(dot(v, h), 0.0);
+    float a2 = b.alpha * b.alpha;
+    float d = ndh * ndh * (a2 - 1.0) + 1.0;
+    float D = a2 / (kPi * d * d);
+    float gv = ndl * sqrt(ndv * ndv * (1.0 - a2) + a2);
+    float gl = ndv * sqrt(ndl * ndl * (1.0 - a2) + a2);
+    float V = 0.5 / max(gv + gl, 1e-7);
+    vec3 F = b.f0 + (1.0 - b.f0) * pow(1.0 - vdh, 5.0);
+    vec3 spec = D * V * F;
+    vec3 diff = (1.0 - F) * b.diffuse / kPi;
+    return (diff + spec) * E * ndl;
+}
+
+// Uniform ambient radiance La: Lambert gives diffuse * La; specular through Karis' analytic environment BRDF.
+vec3 breachAmbient(BreachBrdf b, float roughness, float ndv, vec3 La) {
+    const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+    const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+    vec4 r = clamp(roughness, 0.045, 1.0) * c0 + c1;
+    float a004 = min(r.x * r.x, exp2(-9.28 * ndv)) * r.x + r.y;
+    vec2 ab = vec2(-1.04, 1.04) * a004 + r.zw;
+    return La * (b.diffuse + b.f0 * ab.x + ab.y);
+}
+
+// KHR_lights_punctual: I / d^2, windowed smoothly to 0 at the range (every record has a finite one), times the
+// spot cone's smooth step. Returns the irradiance at the surface and l.
+// lightPos: the light's position in the same space as p.
+vec3 breachLightIrradiance(LightRecord L, vec3 lightPos, vec3 p, out vec3 l) {
+    vec3 toLight = lightPos - p;
+    float d2 = dot(toLight, toLight);
+    float range = L.positionRange.w;
+    l = toLight * inversesqrt(max(d2, 1e-12));
+    if (d2 >= range * range) return vec3(0.0);
+    float q = d2 / (range * range);
+    float window = clamp(1.0 - q * q, 0.0, 1.0);
+    float att = window * window / max(d2, 1e-4);
+    float cone = clamp(dot(L.directionSpotOffset.xyz, -l) * L.colorSpotScale.w + L.directionSpotOffset.w, 0.0, 1.0);
+    return L.colorSpotScale.rgb * (att * cone * cone);
+}
+

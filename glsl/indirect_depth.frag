@@ -1,0 +1,39 @@
+#version 450 core
+#if TEXTURE_BINDLESS
+#extension GL_ARB_bindless_texture : require
+#endif
+// GPU-driven renderer, depth pre-pass (Forward+): the same vertex stage and commands as the colour pass, no
+// shading. Only alpha-masked materials run code here (their cut-out must be in the depth the light grid reads).
+#include "shared/constants.h"
+#include "shared/gpu_records.h"
+
+layout(std430, binding = kMaterialBinding) readonly buffer Materials { MaterialRecord materials[]; };
+#if !TEXTURE_BINDLESS && TEXTURE_ARRAY_COUNT > 0
+layout(binding = kBaseColorUnit) uniform sampler2DArray u_arrays[TEXTURE_ARRAY_COUNT];
+#endif
+
+in vec3 v_position;
+in vec3 v_normal;
+in vec2 v_uv;
+flat in uint v_object;
+flat in uint v_material;
+flat in uint v_uvFormat;
+
+void main() {
+    MaterialRecord m = materials[v_material];
+    uint flags = m.flags.x;
+    if ((flags & kMaterialAlphaMask) == 0u) return;
+    float alpha = m.baseColor.a;
+#if VERTEX_HAS_UV
+    vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
+    if ((flags & kMaterialTextured) != 0u && v_uvFormat != kUvNone) {
+#if TEXTURE_BINDLESS
+        alpha *= textureGrad(sampler2D(m.textures0.xy), v_uv, dx, dy).a;
+#elif TEXTURE_ARRAY_COUNT > 0
+        for (int i = 0; i < TEXTURE_ARRAY_COUNT; ++i)
+            if (uint(i) == m.textures0.x) alpha *= textureGrad(u_arrays[i], vec3(v_uv, float(m.textures0.y)), dx, dy).a;
+#endif
+    }
+#endif
+    if (alpha < m.params.x) discard;
+}
