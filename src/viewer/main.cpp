@@ -7,6 +7,7 @@
 #include "common/cli.h"
 #include "viewer_ui.h"
 
+#include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/gl/diagnostics.h"
@@ -63,7 +64,7 @@ const char* kUsage =
     "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
     "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
-    "         [--then-camera CAMERA] [--quiet]\n"
+    "         [--then-camera CAMERA] [--lights lights.json] [--quiet]\n"
     "  SCENE: file.gltf, file.glb or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
     "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
@@ -72,13 +73,14 @@ const char* kUsage =
     "  --quiet: the log's lines are not printed to stderr (by default each is, as 'breach-viewer: <line>')\n"
     "  SIGINT, SIGTERM: close the window as its close button does (exit code 0)\n"
     "  --drop FILE: open FILE after the first frame as a dropped file would be (scripted tests of drops)\n"
+    "  --lights FILE: point/spot lights (and a sun) added to every scene opened (docs/lights.md)\n"
     "  --freeze: freeze culling after the first frame; --then-camera: look through CAMERA from the second frame\n"
     "    (scripted runs of freeze culling: the frozen frustum and what it kept, seen from elsewhere)\n";
 
 const char* kDefaultScene = "synthetic:objects=32000,meshes=10,seed=1";
 
 struct Args {
-    std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera;
+    std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera, lights;
     uint32_t width = 1280, height = 720, frames = 0;
     bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false;
     int glDebug = -1; // -1: the build's default, 0 off, 1 on
@@ -136,6 +138,8 @@ int parseArgs(int argc, char** argv, Args& a) {
             if (!parseUint(v, 1, 1000000, a.frames)) return fail(2, k, "expected a whole number 1..1000000, got '" + v + "'");
         } else if (k == "--drop") {
             a.drop = v;
+        } else if (k == "--lights") {
+            a.lights = v;
         } else if (k == "--then-camera") {
             a.thenCamera = v;
         } else {
@@ -178,7 +182,19 @@ bool makeRenderer(Loaded& l, UiState& ui, GpuTimer& timer, std::string& why) {
     return true;
 }
 
-ImportResult loadInto(const std::string& spec, Scene& scene) { return loadScene(spec, scene); }
+// A scene, with the --lights file added (to every scene the viewer opens, dropped ones included).
+ImportResult loadInto(const std::string& spec, const std::string& lights, Scene& scene) {
+    ImportResult r = loadScene(spec, scene);
+    if (r.ok && !lights.empty()) {
+        ImportResult l = addLightsFile(lights, scene);
+        if (!l.ok) {
+            l.warnings.insert(l.warnings.begin(), r.warnings.begin(), r.warnings.end());
+            scene = Scene{};
+            return l;
+        }
+    }
+    return r;
+}
 
 } // namespace
 
@@ -190,7 +206,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, breachViewerOnStopSignal);
 
     auto scene = std::make_unique<Scene>();
-    ImportResult imported = loadScene(args.scene, *scene);
+    ImportResult imported = loadInto(args.scene, args.lights, *scene);
     for (const std::string& w : imported.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!imported.ok) {
         std::fprintf(stderr, "error: %s\n", imported.error.c_str());
@@ -352,9 +368,9 @@ int main(int argc, char** argv) {
     auto startLoad = [&](const std::string& spec) {
         loadingName = spec;
         ui.status = "loading " + spec + " ...";
-        loading = std::async(std::launch::async, [spec] {
+        loading = std::async(std::launch::async, [spec, lightsFile = args.lights] {
             auto s = std::make_unique<Scene>();
-            ImportResult r = loadInto(spec, *s);
+            ImportResult r = loadInto(spec, lightsFile, *s);
             return std::make_pair(std::move(r), std::move(s));
         });
     };

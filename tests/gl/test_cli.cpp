@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace breach;
@@ -194,15 +196,67 @@ TEST_F(Cli, UnusableBackendExitsThree) {
     EXPECT_EQ(r.err.rfind("error: backend egl: ", 0), 0u) << r.err;
 }
 
-TEST_F(Cli, LightsThatAreNotShadedAreWarned) {
-    CliRun r = run(headless() + " --scene synthetic:objects=10,meshes=2,lights=3 --renderer indirect --quiet");
-    EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find("warning: synthetic:objects=10,meshes=2,lights=3: lights: 3 point/spot light(s) are not "
-                         "shaded by this build"),
+TEST_F(Cli, PointLightsAreShadedAndExtraSunsAreWarned) {
+    // Point lights change the frame, the same way in both renderers, and raise no warning.
+    const std::string scene = " --scene synthetic:objects=300,meshes=6,seed=2";
+    const std::string common = " --camera gltf --size 160x120 --quiet --out ";
+    std::map<std::string, Image> frames;
+    for (const char* lights : {"", ",lights=40"})
+        for (const char* renderer : {"direct", "indirect"}) {
+            const std::string key = std::string(renderer) + lights, png = tempDir() + "/lights.png";
+            CliRun r = run(headless() + scene + lights + " --renderer " + renderer + common + png);
+            ASSERT_EQ(r.code, 0) << r.err;
+            EXPECT_EQ(r.err.find("lights:"), std::string::npos) << r.err;
+            std::string why;
+            ASSERT_TRUE(readPng(png, frames[key], why)) << why;
+        }
+    ImageDiff lit, agree;
+    std::string why;
+    ASSERT_TRUE(compareImages(frames["direct"], frames["direct,lights=40"], lit, nullptr, why)) << why;
+    ASSERT_TRUE(compareImages(frames["direct,lights=40"], frames["indirect,lights=40"], agree, nullptr, why)) << why;
+    EXPECT_GT(lit.pixelsOver(8), uint64_t(160 * 120 / 20)) << "40 point lights changed too few pixels";
+    EXPECT_TRUE((PixelBound{2, 2}.holds(agree))) << agree.pixelsOver(2) << " pixels differ by more than 2";
+
+    // Two directional lights: the second changes nothing, and the warning says so.
+    const std::string dir = tempDir() + "/two-suns";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/two_suns.gltf") << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_lights_punctual"],
+      "extensions":{"KHR_lights_punctual":{"lights":[{"type":"directional"},{"type":"directional","intensity":2}]}},
+      "scenes":[{"nodes":[0,1,2]}],"scene":0,"nodes":[{"extensions":{"KHR_lights_punctual":{"light":0}}},
+      {"extensions":{"KHR_lights_punctual":{"light":1}}},{"mesh":0}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+      "bufferViews":[{"buffer":0,"byteLength":36}],
+      "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+    CliRun two = run(headless() + " --scene " + dir + "/two_suns.gltf --quiet --out " + dir + "/f.png");
+    EXPECT_EQ(two.code, 0) << two.err;
+    EXPECT_NE(two.err.find("two_suns.gltf: lights: 1 directional light(s) after the first are not shaded by this build"),
               std::string::npos)
-        << r.err;
-    CliRun none = run(headless() + " --scene synthetic:objects=10,meshes=2 --quiet");
-    EXPECT_EQ(none.err.find("lights:"), std::string::npos) << none.err;
+        << two.err;
+}
+
+TEST_F(Cli, ReportListsThePassesThatRanAndTheLightGrid) {
+    auto passesOf = [&](const std::string& spec, nlohmann::json& frame) {
+        const std::string json = tempDir() + "/passes.json";
+        CliRun r = run(headless() + " --scene " + spec + " --renderer indirect --camera gltf --size 160x120 --frames 3 "
+                       "--quiet --report " + json);
+        EXPECT_EQ(r.code, 0) << r.err;
+        frame = nlohmann::json::parse(slurp(json))["frames"].back();
+        std::vector<std::string> passes;
+        for (auto& p : frame["passes"]) passes.push_back(p.get<std::string>());
+        return passes;
+    };
+    nlohmann::json lit, unlit;
+    EXPECT_EQ(passesOf("synthetic:objects=300,meshes=6,seed=2,lights=40", lit),
+              (std::vector<std::string>{"upload", "cull.main", "depth.main", "lights.main", "draw.main"}));
+    // No point or spot lights: no pre-pass, no light grid.
+    EXPECT_EQ(passesOf("synthetic:objects=300,meshes=6,seed=2", unlit),
+              (std::vector<std::string>{"upload", "cull.main", "draw.main"}));
+    ASSERT_TRUE(lit["views"]["main"].contains("light_grid")) << lit.dump();
+    EXPECT_GT(lit["views"]["main"]["light_grid"]["listed"].get<uint64_t>(), 0u);
+    EXPECT_EQ(lit["views"]["main"]["light_grid"]["dropped"].get<uint64_t>(), 0u);
+    EXPECT_LE(lit["views"]["main"]["light_grid"]["max_per_tile"].get<uint64_t>(), 40u);
+    EXPECT_FALSE(unlit["views"]["main"].contains("light_grid"));
 }
 
 TEST_F(Cli, OsmesaAndEglDrawTheSamePixels) {
@@ -218,6 +272,7 @@ TEST_F(Cli, OsmesaAndEglDrawTheSamePixels) {
             std::string a = tempDir() + "/osmesa.png", b = tempDir() + "/egl.png";
             std::string common = " --scene '" + scene + "' --camera '" + c.camera + "' --size 320x240 --renderer " +
                                  renderer + " --quiet --out ";
+            if (c.lights) common = " --lights '" + testSceneLights(c) + "'" + common;
             CliRun ra = run(exe + " --backend osmesa" + common + a), rb = run(exe + " --backend egl" + common + b);
             ASSERT_EQ(ra.code, 0) << ra.err;
             ASSERT_EQ(rb.code, 0) << rb.err;

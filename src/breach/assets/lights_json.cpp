@@ -404,4 +404,10 @@ ImportResult applyLights(const LightsFile& file, Scene& scene, const LightsLimit
     return ok;
 }
 
+ImportResult addLightsFile(const std::string& path, Scene& scene, const LightsLimits& limits) {
+    LightsFile file;
+    ImportResult r = parseLightsFile(path, file, limits);
+    return r.ok ? applyLights(file, scene, limits) : r;
+}
+
 } // namespace breach

@@ -40,4 +40,7 @@ ImportResult parseLightsJson(const uint8_t* data, size_t size, const std::string
 // was, when the scene would hold more than limits.maxLights point and spot lights.
 ImportResult applyLights(const LightsFile& file, Scene& scene, const LightsLimits& limits = {});
 
+// parseLightsFile + applyLights: what breach-headless and breach-viewer do with --lights after loading a scene.
+ImportResult addLightsFile(const std::string& path, Scene& scene, const LightsLimits& limits = {});
+
 } // namespace breach

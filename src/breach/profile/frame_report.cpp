@@ -84,11 +84,21 @@ void FrameReport::setLate(uint64_t frame, const std::string& view, uint64_t visi
     auto it = index_.find(frame);
     if (it == index_.end()) return;
     FrameRecord& r = frames_[it->second];
-    r.views[view] = ViewCounts{visible, triangles};
+    ViewCounts& v = r.views[view];
+    v.visible = visible;
+    v.triangles = triangles;
     if (view == r.mainView) {
         r.counters.visible = visible;
         r.counters.triangles = triangles;
     }
+}
+
+void FrameReport::setLateLights(uint64_t frame, const std::string& view, const LightGridCounts& lights) {
+    auto it = index_.find(frame);
+    if (it == index_.end()) return;
+    ViewCounts& v = frames_[it->second].views[view];
+    v.hasLightGrid = true;
+    v.lights = lights;
 }
 
 std::vector<double> FrameReport::series(const std::string& f) const {
@@ -112,8 +122,14 @@ std::string FrameReport::toJson(const RunInfo& info) const {
         for (const char* f : kCpuFields) cpu[f] = field(r, f);
         for (auto& [k, v] : r.gpuMs) gpu[k] = v;
         nlohmann::json views = nlohmann::json::object();
-        for (auto& [name, c] : r.views) views[name] = {{"visible", c.visible}, {"triangles", c.triangles}};
-        nlohmann::json fr = {{"frame", r.frame}, {"cpu_ms", cpu}, {"gpu_ms", gpu}, {"views", views}};
+        for (auto& [name, c] : r.views) {
+            views[name] = {{"visible", c.visible}, {"triangles", c.triangles}};
+            if (c.hasLightGrid)
+                views[name]["light_grid"] = {{"listed", c.lights.listed}, {"dropped", c.lights.dropped},
+                                             {"tiles_over_limit", c.lights.tilesOverLimit},
+                                             {"max_per_tile", c.lights.maxPerTile}};
+        }
+        nlohmann::json fr = {{"frame", r.frame}, {"passes", r.passes}, {"cpu_ms", cpu}, {"gpu_ms", gpu}, {"views", views}};
         for (const char* f : kCounterFields) fr[f] = uint64_t(field(r, f));
         frames.push_back(fr);
     }

@@ -9,8 +9,18 @@
 
 namespace breach {
 
+// Forward+ light grid of one view (GPU counters, late like the cull counts); absent without point/spot lights.
+struct LightGridCounts {
+    uint64_t listed = 0;         // light indices written over all tiles
+    uint64_t dropped = 0;        // (tile, light) pairs that reached a tile but did not fit its list or the budget
+    uint64_t tilesOverLimit = 0; // tiles reached by more lights than one tile's list holds
+    uint64_t maxPerTile = 0;     // the most lights that reached one tile
+};
+
 struct ViewCounts {
     uint64_t visible = 0, triangles = 0;
+    bool hasLightGrid = false;
+    LightGridCounts lights;
 };
 
 struct FrameRecord {
@@ -20,6 +30,7 @@ struct FrameRecord {
     FrameCounters counters;              // visible/triangles: the main view's
     std::string mainView = "main";
     std::map<std::string, ViewCounts> views; // every view of the frame
+    std::vector<std::string> passes;         // the passes that ran, in order
 };
 
 struct Stat {
@@ -46,6 +57,7 @@ public:
     void setGpu(uint64_t frame, const std::map<std::string, double>& passes);
     // Counters the GPU produced for an earlier frame of one view (GPU-driven renderer), merged in when they arrive.
     void setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles);
+    void setLateLights(uint64_t frame, const std::string& view, const LightGridCounts& lights);
     const std::vector<FrameRecord>& frames() const { return frames_; }
     // Field by report name: "package", "upload", "cull", "submit", "cpu_total", "gpu.<pass>", "gl_calls", ...
     std::vector<double> series(const std::string& field) const;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace breach {
 
@@ -24,6 +26,7 @@ struct StageTimes {
 struct FrameStats {
     FrameCounters counters;
     StageTimes times;
+    std::vector<std::string> passes; // the passes that ran, in order (GPU timer scope names: "cull.main", ...)
 };
 
 } // namespace breach

@@ -5,6 +5,7 @@
 #include "breach/gl/loader.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/resources/stream_ring.h"
+#include "shared/constants.h"
 
 namespace breach {
 
@@ -62,7 +63,10 @@ FrameRecord FrameLoop::render(World& world, uint64_t frame, const std::vector<Vi
         frameStats.times.cull += viewStats.times.cull;
         frameStats.times.submit += viewStats.times.submit;
         frameStats.counters.drawCalls += viewStats.counters.drawCalls;
-        rec.views[views[k].view->name()] = ViewCounts{viewStats.counters.visible, viewStats.counters.triangles};
+        frameStats.passes.insert(frameStats.passes.end(), viewStats.passes.begin(), viewStats.passes.end());
+        ViewCounts& vc = rec.views[views[k].view->name()];
+        vc.visible = viewStats.counters.visible;
+        vc.triangles = viewStats.counters.triangles;
         if (k == 0) {
             rec.mainView = views[k].view->name();
             frameStats.counters.visible = viewStats.counters.visible;
@@ -75,6 +79,7 @@ FrameRecord FrameLoop::render(World& world, uint64_t frame, const std::vector<Vi
     if (timer_) timer_->end("frame");
     pacer_.endFrame();
     rec.counters = frameStats.counters;
+    rec.passes = std::move(frameStats.passes);
     return rec;
 }
 
@@ -84,7 +89,16 @@ uint64_t FrameLoop::collect(FrameReport& report, const std::vector<ViewGpu*>& vi
         for (auto& [frame, passes] : timer_->collect(wait)) report.setGpu(frame, passes);
     for (ViewGpu* v : views)
         for (const LateCounters& c : renderer_.collectLateCounters(*v, wait)) {
-            report.setLate(c.frame, c.view, c.visible, c.triangles);
+            if (c.hasCull) report.setLate(c.frame, c.view, c.visible, c.triangles);
+            if (c.hasLightGrid) {
+                report.setLateLights(c.frame, c.view, c.lights);
+                // Once per view: a scene whose lights crowd some tiles does so every frame (the report counts each).
+                if (c.lights.dropped && warnedLightDrops_.insert(c.view).second)
+                    warn("frame " + std::to_string(c.frame) + ", view " + c.view + ": " +
+                         std::to_string(c.lights.dropped) + " light(s) reaching a tile were dropped (" +
+                         std::to_string(c.lights.tilesOverLimit) + " tiles over the limit of " +
+                         std::to_string(gpu::kMaxLightsPerTile) + "; the frame report counts them every frame)");
+            }
             if (c.overflow) {
                 warn("frame " + std::to_string(c.frame) + ", view " + c.view + ": " + std::to_string(c.overflow) +
                      " draw commands overflowed their bucket");

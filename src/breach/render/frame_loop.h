@@ -9,6 +9,7 @@
 #include "breach/render/renderer.h"
 
 #include <deque>
+#include <set>
 #include <vector>
 
 namespace breach {
@@ -69,6 +70,7 @@ public:
 private:
     Renderer& renderer_;
     GpuTimer* timer_;
+    std::set<std::string> warnedLightDrops_;
     FramePacer pacer_;
     AnchorTracker anchor_;
 };

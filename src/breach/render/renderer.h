@@ -7,6 +7,7 @@
 // state behind (gl/state_scope.h).
 #pragma once
 
+#include "breach/profile/frame_report.h"
 #include "breach/profile/frame_stats.h"
 #include "breach/render/pass_target.h"
 #include "breach/render/renderer_types.h"
@@ -34,6 +35,9 @@ struct LateCounters {
     uint64_t frame = 0;
     std::string view;
     uint64_t visible = 0, triangles = 0, overflow = 0;
+    bool hasCull = true;       // false: an entry with only the light grid's counters
+    bool hasLightGrid = false; // lights: the view's Forward+ light grid counters of that frame
+    LightGridCounts lights;
 };
 
 class Renderer {
