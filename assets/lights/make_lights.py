@@ -45,18 +45,20 @@ def point(name, pos, color, intensity, rng):
 lights = []
 for side, z, color in (('north', 5.25, (1.0, 0.7, 0.4)), ('south', -5.25, (1.0, 0.85, 0.6))):
     for i, x in enumerate((-10.0, -5.0, 0.0, 5.0, 10.0)):
-        lights.append(point('arcade.%s[%d]' % (side, i), (x, 3.2, z), color, 12, 10))
+        lights.append(point('arcade.%s[%d]' % (side, i), (x, 3.2, z), color, 3.6, 10))
 for side, z in (('north', 5.25), ('south', -5.25)):
     for i, x in enumerate((-8.0, 0.0, 8.0)):
-        lights.append(point('gallery.%s[%d]' % (side, i), (x, 7.2, z), (0.6, 0.75, 1.0), 6, 8))
+        lights.append(point('gallery.%s[%d]' % (side, i), (x, 7.2, z), (0.6, 0.75, 1.0), 1.8, 8))
 for i, x in enumerate((-9.0, -3.0, 3.0, 9.0)):
     color = colorsys.hsv_to_rgb(i / 4.0 + 0.1, 0.5, 1.0)
-    lights.append(point('atrium[%d]' % i, (x, 3.0, 0.0), color, 12, 12))
+    lights.append(point('atrium[%d]' % i, (x, 3.0, 0.0), color, 3.6, 12))
 assert len(lights) == 20
 write('dabrovic-sponza.json', {
     'version': 1,
-    'description': 'Dabrovic Sponza: 20 coloured point lights, 10 along the ground-floor arcades, 6 in the upper '
-                   'galleries, 4 in the atrium; the scene keeps its sun (docs/lights.md)',
+    'description': 'Dabrovic Sponza at dusk: 20 coloured point lights, 10 along the ground-floor arcades, 6 in the '
+                   'upper galleries, 4 in the atrium, under a dim sun (the ambient follows the sun) so that the '
+                   'lamps show (docs/lights.md)',
+    'sun': {'direction': [0.3, -0.9, 0.3], 'color': [0.9, 0.95, 1.0], 'intensity': 0.6, 'castShadows': True},
     'lights': lights,
 })
 

@@ -1,6 +1,7 @@
 // GL test fixture implementation.
 #include "gl_test.h"
 
+#include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/render/frame_loop.h"
@@ -69,10 +70,14 @@ void assignEveryPipelineBucket(Scene& s) {
     }
 }
 
-Scene loadOrFail(const std::string& spec) {
+Scene loadOrFail(const std::string& spec, const std::string& lights) {
     Scene s;
     ImportResult r = loadScene(spec, s);
     EXPECT_TRUE(r.ok) << r.error;
+    if (r.ok && !lights.empty()) {
+        ImportResult l = addLightsFile(lights, s);
+        EXPECT_TRUE(l.ok) << l.error;
+    }
     return s;
 }
 
@@ -138,10 +143,13 @@ std::string repoScene(const std::string& relative) {
 const std::vector<TestScene>& testScenes() {
     static const std::vector<TestScene> scenes = {
         {"synthetic-2000x10", syntheticSpec, "synthetic:objects=2000,meshes=10,seed=1", "gltf", true},
+        {"synthetic-20-lights", syntheticSpec, "synthetic:objects=2000,meshes=10,seed=1,lights=20", "gltf", true},
         {"box-textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0", true},
         {"2cylinder-engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto", true},
         {"cesium-milk-truck", sharedScene, "cesium-milk-truck/CesiumMilkTruck.gltf", "eye=4,2.2,6,target=0,1,0", true},
         {"sponza-atrium", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60", true},
+        {"sponza-20-lights", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60", true,
+         "dabrovic-sponza.json"},
         {"fog-culling", sharedScene, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60", true},
         {"reciprocating-saw", sharedScene, "reciprocating-saw/ReciprocatingSaw.gltf", "auto", true},
         {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto", false},
@@ -156,6 +164,10 @@ std::vector<TestScene> goldenScenes() {
     for (const TestScene& s : testScenes())
         if (s.golden) out.push_back(s);
     return out;
+}
+
+std::string testSceneLights(const TestScene& s) {
+    return s.lights ? std::string(BREACH_SOURCE_DIR) + "/assets/lights/" + s.lights : std::string();
 }
 
 std::string testSceneParamName(const TestScene& s) {

@@ -59,7 +59,7 @@ RenderResult render(const Scene& scene, const RenderRequest& req);
 void assignEveryPipelineBucket(Scene& s);
 
 // Loads a scene from a spec (file or synthetic:); fails the test on error.
-Scene loadOrFail(const std::string& spec);
+Scene loadOrFail(const std::string& spec, const std::string& lights = "");
 
 // Path of a file in ../shared/scenes/ beside the checkout, or "" when absent (the test then skips, saying so).
 std::string sharedScene(const std::string& relative);
@@ -73,11 +73,14 @@ struct TestScene {
     const char* path; // relative to its collection, or a synthetic: spec
     const char* camera;
     bool golden;
+    const char* lights = nullptr; // a scene-lights file under assets/lights/ added to the scene, or none
 };
 const std::vector<TestScene>& testScenes();
 std::vector<TestScene> goldenScenes();
 // gtest parameter name: the scene name with every non-alphanumeric character replaced by '_'.
 std::string testSceneParamName(const TestScene& s);
+// The scene-lights file of s (absolute path under assets/lights/), or "" when it has none.
+std::string testSceneLights(const TestScene& s);
 void PrintTo(const TestScene& s, std::ostream* os);
 
 // Compares with tests/golden/<name>.png: RMSE <= maxRmse and the per-pixel bound (at most bound.maxPixels

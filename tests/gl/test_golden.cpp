@@ -20,7 +20,7 @@ TEST_P(Golden, DirectMatchesGolden) {
     const TestScene& c = GetParam();
     std::string spec = c.locate(c.path);
     if (spec.empty()) GTEST_SKIP() << c.path << " is not on this machine (../shared/scenes or assimp-testmodels)";
-    Scene scene = loadOrFail(spec);
+    Scene scene = loadOrFail(spec, testSceneLights(c));
     ASSERT_FALSE(scene.objects.empty());
     RenderRequest req;
     req.camera = c.camera;

@@ -64,7 +64,7 @@ TEST_P(IndirectScenes, MatchesDirectOnEveryRungAndLayout) {
     const TestScene& c = GetParam();
     std::string s = c.locate(c.path);
     if (s.empty()) GTEST_SKIP() << c.path << " is not on this machine";
-    Scene scene = loadOrFail(s);
+    Scene scene = loadOrFail(s, testSceneLights(c));
     RenderRequest d;
     d.camera = c.camera;
     RenderResult direct = render(scene, d);

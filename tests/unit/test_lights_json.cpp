@@ -388,7 +388,9 @@ size_t count(const breach::LightsFile& f, breach::LightType type) {
 
 TEST(LightsAssets, DabrovicSponzaHas20PointLightsWithFiniteRangesInsideTheBuilding) {
     const breach::LightsFile f = parse(kAssets + "dabrovic-sponza.json");
-    EXPECT_FALSE(f.sun);
+    // Dusk: a dim sun replaces the default one (and the ambient follows it), so the lamps show.
+    ASSERT_TRUE(f.sun);
+    EXPECT_FLOAT_EQ(f.sun->intensity, 0.6f);
     EXPECT_FALSE(f.replace);
     ASSERT_EQ(f.lights.size(), 20u);
     EXPECT_EQ(count(f, breach::LightType::Point), 20u);
