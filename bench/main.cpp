@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
         if (c.objects) {
             base["objects"] = std::to_string(c.objects);
             base["meshes"] = std::to_string(c.meshes);
+            base["lights"] = std::to_string(c.lights);
         }
         std::string caseSkip;
         bool anyToRun = false;
@@ -184,6 +185,9 @@ int main(int argc, char** argv) {
         if (anyToRun && caseSkip.empty()) {
             base["objects"] = std::to_string(scene->objects.size());
             base["meshes"] = std::to_string(scene->meshes.size());
+            size_t punctual = 0;
+            for (const Light& l : scene->lights) punctual += l.type != LightType::Directional;
+            base["lights"] = std::to_string(punctual);
             if (o.maxObjects && scene->objects.size() > o.maxObjects)
                 caseSkip = "skipped: above --max-objects " + std::to_string(o.maxObjects);
             else if (!makeViewFromArgument(c.camera, *scene, o.width, o.height, view, why))

@@ -105,7 +105,8 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     row["frame_ms_median"] = formatMs(summarize(std::vector<double>(wall.begin() + counts.warmup, wall.end())).median);
     // Timer scopes of the one view, "main"; the columns keep the pass names.
     const std::pair<const char*, const char*> passes[] = {
-        {"upload", "upload"}, {"cull", "cull.main"}, {"draw", "draw.main"}, {"frame", "frame"}};
+        {"upload", "upload"}, {"cull", "cull.main"}, {"depth", "depth.main"}, {"lights", "lights.main"},
+        {"draw", "draw.main"}, {"frame", "frame"}};
     for (const auto& [column, pass] : passes) {
         std::vector<double> g = gpuSeries(report, pass, counts.warmup);
         if (g.empty()) continue;

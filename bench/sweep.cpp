@@ -20,6 +20,7 @@ const std::vector<std::string>& allVariants() {
 std::string CaseSpec::label() const {
     std::string s = sceneName;
     if (objects) s += " objects=" + std::to_string(objects) + " meshes=" + std::to_string(meshes);
+    if (lights) s += " lights=" + std::to_string(lights);
     return s + (dynamic ? " dynamic" : " static");
 }
 
@@ -80,6 +81,21 @@ public:
             for (VariantSpec& v : c.variants)
                 if (v.skip.empty()) v.skip = "skipped: above --max-objects " + std::to_string(c_.maxObjects);
         return c;
+    }
+
+    // Forward+: the same scene with more and more point lights (direct, the reference, only where it is affordable:
+    // it shades every light at every pixel).
+    void lightSweep(std::vector<CaseSpec>& out, uint64_t objects, std::initializer_list<uint32_t> counts) const {
+        for (uint32_t n : counts) {
+            std::vector<VariantSpec> vs;
+            if (wanted("direct") && n <= 256) vs.push_back(variant("direct"));
+            if (wanted("indirect")) vs.push_back(variant("indirect", "lights=" + std::to_string(n)));
+            if (vs.empty()) continue;
+            CaseSpec c = synthetic(objects, 10, false, vs);
+            c.scene += ",lights=" + std::to_string(n);
+            c.lights = n;
+            out.push_back(c);
+        }
     }
 
     // Static then dynamic of one synthetic scene (consecutive, so the scene is generated once).
@@ -173,6 +189,7 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         b.staticAndDynamic(out, 4000, 100, false, false);
         // (the path sweep runs at 1000 only: at 10000 objects llvmpipe needs seconds per frame)
         b.realScenes(out, true);
+        b.lightSweep(out, 1000, {20});
         if (config.profileOverhead) b.profileOverhead(out, 1000);
         return out;
     }
@@ -181,6 +198,8 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         if (n == 16000) b.pathsOnly(out, 10000);
         b.staticAndDynamic(out, n, 10, n == 1000 || n == 64000);
     }
+    // 1b. Forward+: light culling and shading against the light count.
+    b.lightSweep(out, 16000, {20, 256, 4096});
     // 2. Indirect-only extension (what the GPU-driven path is for).
     for (uint64_t n : {250000u, 1000000u}) b.staticAndDynamic(out, n, 10, true);
     // 3. Real scenes, with the vertex-format sub-case.
