@@ -15,8 +15,16 @@ namespace {
 constexpr size_t kGraphFrames = 240;
 
 // The last kGraphFrames values of a report field, for a scrolling graph.
+// GPU fields: the newest frames whose timer queries have not come back yet are left out (not drawn as 0 ms).
 std::vector<float> lastValues(const FrameReport& report, const std::string& field) {
     std::vector<double> all = report.series(field);
+    if (field.rfind("gpu.", 0) == 0) {
+        const std::string pass = field.substr(4);
+        size_t n = all.size();
+        const auto& frames = report.frames();
+        while (n > 0 && frames[n - 1].gpuMs.count(pass) == 0) --n;
+        all.resize(n);
+    }
     size_t first = all.size() > kGraphFrames ? all.size() - kGraphFrames : 0;
     return std::vector<float>(all.begin() + long(first), all.end());
 }
