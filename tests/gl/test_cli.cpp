@@ -1,5 +1,6 @@
 // breach-headless and breach-compare as a user runs them: exit codes, one-line errors, files written or not.
 #include "gl_test.h"
+#include "cli_run.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,43 +18,6 @@ using namespace breach;
 using namespace breach::test;
 
 namespace {
-struct CliRun {
-    int code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-bool fileExists(const std::string& p) {
-    struct stat st{};
-    return stat(p.c_str(), &st) == 0;
-}
-
-const std::string& tempDir() {
-    static std::string dir = [] {
-        std::string t = std::string(BREACH_BINARY_DIR) + "/cli-test-XXXXXX";
-        char* d = mkdtemp(t.data());
-        return d ? std::string(d) : std::string("/tmp");
-    }();
-    return dir;
-}
-
-CliRun run(const std::string& args) {
-    std::string o = tempDir() + "/stdout", e = tempDir() + "/stderr";
-    std::string cmd = args + " >" + o + " 2>" + e + " </dev/null";
-    int st = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    r.out = slurp(o);
-    r.err = slurp(e);
-    return r;
-}
-
 std::string headless() {
     return std::string(BREACH_HEADLESS_EXE) + " --backend " + context::backendName(testBackend());
 }

@@ -1,6 +1,7 @@
 // breach-headless --lights (docs/lights.md) as a user runs it: a bad lights file exits 2 with one line naming the file
 // and the object at fault and writes nothing; a good one is applied to the scene that is drawn.
 #include "gl_test.h"
+#include "cli_run.h"
 
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -14,42 +15,6 @@ using namespace breach;
 using namespace breach::test;
 
 namespace {
-
-struct CliRun {
-    int code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-bool fileExists(const std::string& p) {
-    struct stat st{};
-    return stat(p.c_str(), &st) == 0;
-}
-
-const std::string& tempDir() {
-    static std::string dir = [] {
-        std::string t = std::string(BREACH_BINARY_DIR) + "/lights-cli-test-XXXXXX";
-        char* d = mkdtemp(t.data());
-        return d ? std::string(d) : std::string("/tmp");
-    }();
-    return dir;
-}
-
-CliRun run(const std::string& args) {
-    const std::string o = tempDir() + "/stdout", e = tempDir() + "/stderr";
-    const int st = std::system((args + " >" + o + " 2>" + e + " </dev/null").c_str());
-    CliRun r;
-    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    r.out = slurp(o);
-    r.err = slurp(e);
-    return r;
-}
 
 std::string headless() {
     return std::string(BREACH_HEADLESS_EXE) + " --backend " + context::backendName(testBackend()) + " --size 64x48";

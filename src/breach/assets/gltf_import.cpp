@@ -381,22 +381,9 @@ ImportResult importGltf(const std::string& path, Scene& out, const ImportLimits&
         r.error = path + ": file: " + why;
         return r;
     };
-    const platform::FileInfo info = platform::fileInfo(path);
-    if (info.kind == platform::FileKind::Missing) return fail("cannot open: " + info.error);
-    if (info.kind != platform::FileKind::Regular) return fail("not a regular file");
-    if (info.size > limits.maxFileBytes)
-        return fail(std::to_string(info.size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
     std::vector<uint8_t> bytes;
-    const platform::ReadResult read = platform::readRegularFile(path, limits.maxFileBytes, bytes);
-    switch (read.status) {
-    case platform::ReadStatus::Ok: break;
-    case platform::ReadStatus::CannotOpen: return fail("cannot open: " + read.error);
-    case platform::ReadStatus::NotRegular: return fail("not a regular file");
-    case platform::ReadStatus::TooLarge:
-        return fail(std::to_string(read.size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
-    case platform::ReadStatus::OutOfMemory: return fail("out of memory");
-    case platform::ReadStatus::ShortRead: return fail("short read");
-    }
+    std::string why;
+    if (!platform::readWholeFile(path, limits.maxFileBytes, bytes, why)) return fail(why);
     const size_t slash = path.find_last_of('/');
     const std::string baseDir = slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;

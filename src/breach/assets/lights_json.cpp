@@ -364,22 +364,9 @@ ImportResult parseLightsJson(const uint8_t* data, size_t size, const std::string
 
 ImportResult parseLightsFile(const std::string& path, LightsFile& out, const LightsLimits& limits) {
     out = LightsFile{};
-    const platform::FileInfo info = platform::fileInfo(path);
-    if (info.kind == platform::FileKind::Missing) return fail(path, "file", "cannot open: " + info.error);
-    if (info.kind != platform::FileKind::Regular) return fail(path, "file", "not a regular file");
-    if (info.size > limits.maxFileBytes)
-        return fail(path, "file", std::to_string(info.size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
     std::vector<uint8_t> bytes;
-    const platform::ReadResult read = platform::readRegularFile(path, limits.maxFileBytes, bytes);
-    switch (read.status) {
-    case platform::ReadStatus::Ok: break;
-    case platform::ReadStatus::CannotOpen: return fail(path, "file", "cannot open: " + read.error);
-    case platform::ReadStatus::NotRegular: return fail(path, "file", "not a regular file");
-    case platform::ReadStatus::TooLarge:
-        return fail(path, "file", std::to_string(read.size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
-    case platform::ReadStatus::OutOfMemory: return fail(path, "file", "out of memory");
-    case platform::ReadStatus::ShortRead: return fail(path, "file", "short read");
-    }
+    std::string why;
+    if (!platform::readWholeFile(path, limits.maxFileBytes, bytes, why)) return fail(path, "file", why);
     return parseLightsJson(bytes.data(), bytes.size(), path, out, limits);
 }
 

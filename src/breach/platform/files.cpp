@@ -125,6 +125,29 @@ std::string hostName() {
 }
 #endif
 
+bool readWholeFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out, std::string& why) {
+    auto tooLarge = [&](uint64_t size) {
+        return std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes);
+    };
+    // The size and type first (no open), then the read, which checks them again on the opened file.
+    const FileInfo info = fileInfo(path);
+    if (info.kind == FileKind::Missing) why = "cannot open: " + info.error;
+    else if (info.kind != FileKind::Regular) why = "not a regular file";
+    else if (info.size > maxBytes) why = tooLarge(info.size);
+    if (!why.empty()) return false;
+    const ReadResult read = readRegularFile(path, maxBytes, out);
+    switch (read.status) {
+    case ReadStatus::Ok: return true;
+    case ReadStatus::CannotOpen: why = "cannot open: " + read.error; break;
+    case ReadStatus::NotRegular: why = "not a regular file"; break;
+    case ReadStatus::TooLarge: why = tooLarge(read.size); break;
+    case ReadStatus::OutOfMemory: why = "out of memory"; break;
+    case ReadStatus::ShortRead: why = "short read"; break;
+    }
+    out.clear();
+    return false;
+}
+
 std::string canonicalPath(const std::string& path) {
     std::error_code ec;
     const fs::path p = fs::canonical(path, ec);

@@ -31,6 +31,10 @@ struct ReadResult {
 // never blocks: a path that was swapped for a FIFO or a device after an earlier check is refused, not waited on.
 ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out);
 
+// fileInfo, then readRegularFile, with the reason as the importers' messages say it: "cannot open: <system message>",
+// "not a regular file", "<n> bytes, over the limit of <max>", "out of memory", "short read". false + why.
+bool readWholeFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out, std::string& why);
+
 // The absolute path with every symbolic link, "." and ".." resolved; empty when the path does not exist.
 std::string canonicalPath(const std::string& path);
 
