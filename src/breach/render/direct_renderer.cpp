@@ -157,8 +157,11 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
     PerView& pv = view.state<PerView>(this);
     CpuTimer t;
     GpuScope drawScope(frame_.timer, view.drawScope().c_str());
-    view.updateUniforms(frame_.frame, view.view().eye); // draws camera-relative to its own eye, in double
-    lights_.update(view.view().eye);                     // lights too (rewritten only when the eye moved)
+    // Objects are drawn camera-relative to the view's eye, in double (u_model); lights relative to the frame's anchor,
+    // as the GPU-driven renderer keeps them, so they are rewritten only when the anchor moves, not every time the
+    // camera does, and the shader's light - eye is the same float arithmetic in both renderers.
+    view.updateUniforms(frame_.frame, frame_.anchor);
+    lights_.update(frame_.anchor);
     gl::StateScope state;
     beginPass(state, target);
     setDrawState(state);

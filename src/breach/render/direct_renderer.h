@@ -36,7 +36,7 @@ private:
     RenderOptions options_;
     gl::Program program_;
     UniformBuffer<gpu::FrameData> frameUniforms_;
-    LightTable lights_; // relative to the eye of the view being drawn
+    LightTable lights_; // relative to the frame's anchor
     std::vector<GpuMesh> meshes_;
     std::vector<gl::Texture> textures_;
     std::array<std::vector<uint32_t>, kBucketCount> buckets_;
