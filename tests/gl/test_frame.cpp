@@ -257,7 +257,8 @@ struct GlSnapshot {
         GlSnapshot s;
         for (auto [name, cap] : {std::pair{"DEPTH_TEST", GL_DEPTH_TEST}, {"BLEND", GL_BLEND},
                                  {"CULL_FACE", GL_CULL_FACE}, {"SCISSOR_TEST", GL_SCISSOR_TEST},
-                                 {"FRAMEBUFFER_SRGB", GL_FRAMEBUFFER_SRGB}})
+                                 {"FRAMEBUFFER_SRGB", GL_FRAMEBUFFER_SRGB},
+                                 {"POLYGON_OFFSET_FILL", GL_POLYGON_OFFSET_FILL}, {"DEPTH_CLAMP", GL_DEPTH_CLAMP}})
             s.add(name, glIsEnabled(cap));
         auto ints = [&](const char* name, GLenum pname, int n) {
             GLint v[4] = {};
@@ -288,6 +289,11 @@ struct GlSnapshot {
         GLfloat c[4] = {};
         glGetFloatv(GL_COLOR_CLEAR_VALUE, c);
         for (float v : c) s.add("COLOR_CLEAR_VALUE", v);
+        GLfloat po[2] = {};
+        glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &po[0]);
+        glGetFloatv(GL_POLYGON_OFFSET_UNITS, &po[1]);
+        s.add("POLYGON_OFFSET_FACTOR", po[0]);
+        s.add("POLYGON_OFFSET_UNITS", po[1]);
         GLdouble d = 0;
         glGetDoublev(GL_DEPTH_CLEAR_VALUE, &d);
         s.add("DEPTH_CLEAR_VALUE", d);
@@ -330,6 +336,8 @@ TEST_F(FrameState, PassesLeaveTheCallersGlStateAsTheyFoundIt) {
         glCullFace(GL_FRONT);
         glFrontFace(GL_CW);
         glDisable(GL_FRAMEBUFFER_SRGB);
+        glEnable(GL_DEPTH_CLAMP);
+        glPolygonOffset(3.0f, 5.0f);
         glUseProgram(0);
         glBindVertexArray(callerVao.get());
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, callerIndirect.get());

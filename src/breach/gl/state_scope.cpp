@@ -10,6 +10,8 @@ GLenum capOf(int item) {
     case 1: return GL_BLEND;
     case 2: return GL_CULL_FACE;
     case 3: return GL_SCISSOR_TEST;
+    case 5: return GL_POLYGON_OFFSET_FILL;
+    case 6: return GL_DEPTH_CLAMP;
     default: return GL_FRAMEBUFFER_SRGB;
     }
 }
@@ -42,7 +44,8 @@ StateScope::Value StateScope::query(Item item) {
     GLint i4[4] = {};
     GLfloat f4[4] = {};
     switch (item) {
-    case kDepthTest: case kBlend: case kCullFaceOn: case kScissorTest: case kFramebufferSrgb:
+    case kDepthTest: case kBlend: case kCullFaceOn: case kScissorTest: case kFramebufferSrgb: case kPolygonOffsetFill:
+    case kDepthClamp:
         v[0] = glIsEnabled(capOf(item)) ? 1 : 0;
         break;
     case kDepthFunc: v[0] = queryInt(GL_DEPTH_FUNC); break;
@@ -78,6 +81,12 @@ StateScope::Value StateScope::query(Item item) {
         v[0] = d;
         break;
     }
+    case kPolygonOffset:
+        glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &f4[0]);
+        glGetFloatv(GL_POLYGON_OFFSET_UNITS, &f4[1]);
+        v[0] = f4[0];
+        v[1] = f4[1];
+        break;
     case kDrawIndirectBuffer: v[0] = queryInt(GL_DRAW_INDIRECT_BUFFER_BINDING); break;
     case kParameterBuffer: v[0] = queryInt(GL_PARAMETER_BUFFER_BINDING_ARB); break;
     case kItemCount: break;
@@ -88,7 +97,8 @@ StateScope::Value StateScope::query(Item item) {
 void StateScope::apply(Item item, const Value& v) {
     auto e = [&](size_t k) { return GLenum(v[k]); };
     switch (item) {
-    case kDepthTest: case kBlend: case kCullFaceOn: case kScissorTest: case kFramebufferSrgb:
+    case kDepthTest: case kBlend: case kCullFaceOn: case kScissorTest: case kFramebufferSrgb: case kPolygonOffsetFill:
+    case kDepthClamp:
         if (v[0] != 0) glEnable(capOf(item));
         else glDisable(capOf(item));
         break;
@@ -106,6 +116,7 @@ void StateScope::apply(Item item, const Value& v) {
     case kScissorBox: glScissor(GLint(v[0]), GLint(v[1]), GLsizei(v[2]), GLsizei(v[3])); break;
     case kClearColor: glClearColor(float(v[0]), float(v[1]), float(v[2]), float(v[3])); break;
     case kClearDepth: glClearDepth(v[0]); break;
+    case kPolygonOffset: glPolygonOffset(float(v[0]), float(v[1])); break;
     case kDrawIndirectBuffer: glBindBuffer(GL_DRAW_INDIRECT_BUFFER, e(0)); break;
     case kParameterBuffer: glBindBuffer(GL_PARAMETER_BUFFER_ARB, e(0)); break;
     case kItemCount: break;
@@ -117,6 +128,8 @@ void StateScope::enable(GLenum cap, bool on) {
                 : cap == GL_BLEND    ? kBlend
                 : cap == GL_CULL_FACE ? kCullFaceOn
                 : cap == GL_SCISSOR_TEST ? kScissorTest
+                : cap == GL_POLYGON_OFFSET_FILL ? kPolygonOffsetFill
+                : cap == GL_DEPTH_CLAMP ? kDepthClamp
                                          : kFramebufferSrgb;
     set(item, {on ? 1.0 : 0.0, 0, 0, 0});
 }
@@ -142,6 +155,7 @@ void StateScope::clearColor(float r, float g, float b, float a) {
     set(kClearColor, {double(r), double(g), double(b), double(a)});
 }
 void StateScope::clearDepth(double d) { set(kClearDepth, {d, 0, 0, 0}); }
+void StateScope::polygonOffset(float factor, float units) { set(kPolygonOffset, {double(factor), double(units), 0, 0}); }
 void StateScope::bindBuffer(GLenum target, GLuint b) {
     set(target == GL_DRAW_INDIRECT_BUFFER ? kDrawIndirectBuffer : kParameterBuffer, {double(b), 0, 0, 0});
 }

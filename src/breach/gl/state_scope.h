@@ -4,7 +4,7 @@
 // value is skipped, so the cost is a few calls per pass, flat in the scene size.
 //
 // Covered: the capabilities below, depth func/mask, clip control, blend func/equation, cull face mode, front
-// face, program, vertex array, draw framebuffer, viewport, scissor box, clear colour/depth, and the draw-indirect
+// face, polygon offset, program, vertex array, draw framebuffer, viewport, scissor box, clear colour/depth, and the draw-indirect
 // and parameter buffer bindings. Indexed buffer binding points (UBO/SSBO bindings of shared/constants.h) are the
 // library's and are not restored.
 #pragma once
@@ -23,7 +23,8 @@ public:
     StateScope(const StateScope&) = delete;
     StateScope& operator=(const StateScope&) = delete;
 
-    // cap: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST or GL_FRAMEBUFFER_SRGB.
+    // cap: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_FRAMEBUFFER_SRGB, GL_POLYGON_OFFSET_FILL or
+    // GL_DEPTH_CLAMP.
     void enable(GLenum cap, bool on);
     void depthFunc(GLenum func);
     void depthMask(bool on);
@@ -39,14 +40,15 @@ public:
     void scissor(GLint x, GLint y, GLsizei w, GLsizei h);
     void clearColor(float r, float g, float b, float a);
     void clearDepth(double d);
+    void polygonOffset(float factor, float units);
     // target: GL_DRAW_INDIRECT_BUFFER or GL_PARAMETER_BUFFER_ARB.
     void bindBuffer(GLenum target, GLuint buffer);
 
 private:
     enum Item {
-        kDepthTest, kBlend, kCullFaceOn, kScissorTest, kFramebufferSrgb, kDepthFunc, kDepthMask, kClipControl,
+        kDepthTest, kBlend, kCullFaceOn, kScissorTest, kFramebufferSrgb, kPolygonOffsetFill, kDepthClamp, kDepthFunc, kDepthMask, kClipControl,
         kBlendFunc, kBlendEquation, kCullFaceMode, kFrontFace, kProgram, kVertexArray, kDrawFramebuffer, kViewport,
-        kScissorBox, kClearColor, kClearDepth, kDrawIndirectBuffer, kParameterBuffer, kItemCount
+        kScissorBox, kClearColor, kClearDepth, kPolygonOffset, kDrawIndirectBuffer, kParameterBuffer, kItemCount
     };
     using Value = std::array<double, 4>; // ints, enums and floats alike (all exact in double)
     struct Slot {
