@@ -10,6 +10,7 @@ struct BreachSurface {
     float roughness; // perceptual; alpha = roughness^2
     vec3 emissive;   // linear radiance
     vec3 position;   // camera-relative world (eye at the origin)
+    vec3 geometricNormal; // unit interpolated normal before normal mapping (shadow normal offset), as drawn
 };
 
 // Normal map without stored tangents: the cotangent frame from screen-space derivatives of position and UV

@@ -44,6 +44,7 @@ void main() {
     s.roughness = u_metalRough.y;
     s.emissive = u_emissive;
     s.normal = normalize(v_normal);
+    s.geometricNormal = s.normal;
 #if MATERIAL_METAL_ROUGH_MAPS
     if ((flags & kMaterialHasMetalRough) != 0u) {
         vec4 mr = textureGrad(u_metalRoughTexture, v_uv, dx, dy);

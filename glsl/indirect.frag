@@ -49,6 +49,7 @@ void main() {
     s.roughness = m.params.z;
     s.emissive = m.emissive.rgb;
     s.normal = normalize(v_normal);
+    s.geometricNormal = s.normal;
 #if VERTEX_HAS_UV
     vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
 #if MATERIAL_NORMAL_MAPS

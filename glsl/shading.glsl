@@ -8,6 +8,7 @@
 //   LIGHTS_TILED   1: the lights of the pixel's Forward+ tile (light_grid.glsl); 0: every light, in index order.
 //                  The tile lists are ascending and hold every light that reaches the tile, so both sum the
 //                  same non-zero terms in the same order.
+//   SCENE_SHADOWS  1 when a light of the scene casts shadows (shadow.glsl: the view's ShadowBlock and the atlas)
 
 #include "brdf.glsl"
 
@@ -16,6 +17,12 @@
 #endif
 #ifndef LIGHTS_TILED
 #define LIGHTS_TILED 0
+#endif
+#ifndef SCENE_SHADOWS
+#define SCENE_SHADOWS 0
+#endif
+#if SCENE_SHADOWS
+#include "shadow.glsl"
 #endif
 
 #if SCENE_LIGHTS
@@ -72,7 +79,15 @@ vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
     vec3 v = -s.position * inversesqrt(max(dot(s.position, s.position), 1e-20));
     BreachBrdf b = breachBrdf(s);
     vec3 c = s.emissive + breachAmbient(b, s.roughness, max(dot(n, v), 1e-4), frame.ambient.rgb);
+#if SCENE_SHADOWS
+    vec3 ng = s.geometricNormal;
+    if ((flags & kMaterialDoubleSided) != 0u && !gl_FrontFacing) ng = -ng;
+    vec3 pAnchor = s.position + view.eyeFromAnchor.xyz;
+    vec3 sunL = -frame.sunDirection.xyz;
+    if (dot(n, sunL) > 0.0) c += breachDirect(b, n, v, sunL, frame.sunRadiance.rgb * breachSunShadow(pAnchor, ng, sunL));
+#else
     c += breachDirect(b, n, v, -frame.sunDirection.xyz, frame.sunRadiance.rgb);
+#endif
 #if SCENE_LIGHTS
 #if LIGHTS_TILED
     uvec2 tile = breachTileLights(breachPixelInView());
@@ -84,6 +99,9 @@ vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
 #endif
         vec3 l;
         vec3 E = breachLightIrradiance(L, L.positionRange.xyz - view.eyeFromAnchor.xyz, s.position, l);
+#if SCENE_SHADOWS
+        if (E.r + E.g + E.b > 0.0) E *= breachLightShadow(L.params.y, L.positionRange.xyz, pAnchor, ng, l);
+#endif
         if (E.r + E.g + E.b > 0.0) c += breachDirect(b, n, v, l, E);
     }
 #endif

@@ -34,9 +34,12 @@ def write(name, doc):
         f.write('\n'.join(lines) + '\n')
 
 
-def point(name, pos, color, intensity, rng):
-    return {'name': name, 'type': 'point', 'position': [r(c) for c in pos], 'color': [r(c) for c in color],
-            'intensity': intensity, 'range': rng}
+def point(name, pos, color, intensity, rng, shadows=False):
+    d = {'name': name, 'type': 'point', 'position': [r(c) for c in pos], 'color': [r(c) for c in color],
+         'intensity': intensity, 'range': rng}
+    if shadows:
+        d['castShadows'] = True
+    return d
 
 
 # Dabrovic Sponza (x -17.4..17.4, y -0.9..15.7, z -7.8..7.8): atrium |z| < 3.2 between the pillar rows at
@@ -51,7 +54,8 @@ for side, z in (('north', 5.25), ('south', -5.25)):
         lights.append(point('gallery.%s[%d]' % (side, i), (x, 7.2, z), (0.6, 0.75, 1.0), 1.8, 8))
 for i, x in enumerate((-9.0, -3.0, 3.0, 9.0)):
     color = colorsys.hsv_to_rgb(i / 4.0 + 0.1, 0.5, 1.0)
-    lights.append(point('atrium[%d]' % i, (x, 3.0, 0.0), color, 3.6, 12))
+    # The four atrium lamps cast shadows (six cube faces each): the pillars' shadows fall across the atrium floor.
+    lights.append(point('atrium[%d]' % i, (x, 3.0, 0.0), color, 3.6, 12, shadows=True))
 assert len(lights) == 20
 write('dabrovic-sponza.json', {
     'version': 1,
@@ -83,4 +87,21 @@ write('shadow-test.json', {
     'sun': {'direction': [-0.4, -0.8, -0.45], 'color': [1.0, 0.97, 0.9], 'intensity': 8, 'castShadows': True},
     'lights': [{'name': 'overhead-spot', 'type': 'spot', 'position': [0.0, 10.0, 0.0], 'direction': [0.0, -1.0, 0.0],
                 'intensity': 500, 'range': 30, 'innerConeAngle': 0.3, 'outerConeAngle': 0.5, 'castShadows': True}],
+})
+
+# Shadow box: assets/scenes/shadow-box.gltf (ground 30 x 30 m at y 0, a 2 m box at the origin, a 1 m box at
+# (-3, 0.5, 2), a 12 m pillar at x 20 outside the camera's view). The sun travels toward -x and down (41.6 degrees
+# above the horizon) so the pillar's shadow, 13.3 m long, reaches into the view; the spot at (-4, 6, 3) aims at
+# (-1, 0, 0), 7.3 m away: 150 cd gives 2.8 lux there, and throws the small box's shadow away from it.
+spot_pos, spot_aim = [-4.0, 6.0, 3.0], [-1.0, 0.0, 0.0]
+spot_dir = [a - p for a, p in zip(spot_aim, spot_pos)]
+write('shadow-box.json', {
+    'version': 1,
+    'description': 'Lights for assets/scenes/shadow-box.gltf: a sun and one spot light, both casting shadows '
+                   '(docs/lights.md)',
+    'replace': True,
+    'sun': {'direction': [-1.0, -0.9, 0.15], 'color': [1.0, 0.97, 0.92], 'intensity': 3, 'castShadows': True},
+    'lights': [{'name': 'spot', 'type': 'spot', 'position': spot_pos, 'direction': [r(c) for c in spot_dir],
+                'color': [1.0, 0.9, 0.75], 'intensity': 150, 'range': 20, 'innerConeAngle': 0.35,
+                'outerConeAngle': 0.6, 'castShadows': True}],
 })

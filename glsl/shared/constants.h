@@ -31,6 +31,7 @@ BREACH_CONST uint kLightBinding = 19u;       // SSBO LightRecord[]: point and sp
 BREACH_CONST uint kLightTileBinding = 20u;   // SSBO uvec2[]: per screen tile (offset into the index list, count)
 BREACH_CONST uint kLightIndexBinding = 21u;  // SSBO uint[]: the tiles' light indices, ascending within a tile
 BREACH_CONST uint kLightStatsBinding = 22u;  // SSBO LightGridStats: index-list use and what did not fit
+BREACH_CONST uint kShadowBinding = 23u;      // SSBO ShadowBlock: a view's shadow lookups (header, records, per light)
 // light_cull.comp (render/light_grid.h): its uniform locations, and the texture unit the view's depth is read
 // from (a library unit like the bindings above: the pass binds it and does not restore a caller's texture there).
 BREACH_CONST int kLocLightCount = 0;         // uint: lights in LightRecord[] to test
@@ -80,6 +81,7 @@ BREACH_CONST int kBaseColorUnit = 0;
 BREACH_CONST int kMetalRoughUnit = 1;
 BREACH_CONST int kNormalMapUnit = 2;
 BREACH_CONST int kEmissiveUnit = 3;
+BREACH_CONST int kShadowAtlasUnit = 25;      // the shadow atlas (depth compare sampler), above every material unit
 
 // Compute workgroup sizes. Each pipeline bucket's cull slots are padded to a multiple of kCullGroupSize so a
 // workgroup never straddles two buckets (the deterministic prefix-sum compaction relies on it).
@@ -92,6 +94,10 @@ BREACH_CONST uint kMaxLightsPerTile = 256u;
 BREACH_CONST uint kScatterGroupSize = 64u;
 BREACH_CONST uint kMaxBuckets = 8u;
 BREACH_CONST uint kMaxTextureArrays = 16u;
+// Shadow views (depth passes into the atlas) per main view and frame: ShadowSettings::maxViews is at most this.
+BREACH_CONST uint kMaxShadowViews = 64u;
+BREACH_CONST uint kShadowPerspective = 0u;   // ShadowRecord.params.x
+BREACH_CONST uint kShadowOrthographic = 1u;
 
 BREACH_CONST uint kNoObject = 0xFFFFFFFFu;
 BREACH_CONST uint kNoTexture = 0xFFFFFFFFu;
@@ -121,10 +127,11 @@ BREACH_CONST uint kDebugDepth = 3u;
 BREACH_CONST uint kDebugObjectId = 4u;
 BREACH_CONST uint kDebugUv = 5u;
 BREACH_CONST uint kDebugLightTiles = 6u;     // heat map of the lights in each Forward+ tile
+BREACH_CONST uint kDebugShadowAtlas = 7u;    // the view shows the shadow atlas (depth as grey), not the scene
 
 // Light types (LightRecord.params.x).
 BREACH_CONST uint kLightPoint = 0u;
 BREACH_CONST uint kLightSpot = 1u;
-BREACH_CONST uint kNoShadow = 0xFFFFFFFFu;   // LightRecord.params.y of a light without a shadow map
+BREACH_CONST uint kNoShadow = 0xFFFFFFFFu;   // ShadowBlock entry of a light without a shadow map this frame
 
 BREACH_NAMESPACE_END

@@ -73,7 +73,19 @@ struct LightRecord {
     vec4 positionRange;  // xyz: position - anchor; w: range (> 0)
     vec4 colorSpotScale; // rgb: colour * intensity (candela); w: spot cone scale 1 / (cos inner - cos outer), 0 = point
     vec4 directionSpotOffset; // xyz: unit direction the spot points; w: -cos(outer) * scale, 1 = point
-    uvec4 params;        // x: kLightPoint / kLightSpot, y: shadow slot or kNoShadow, zw unused
+    uvec4 params;        // x: kLightPoint / kLightSpot, y: Scene::lights index (its shadow: ShadowBlock), zw unused
+};
+
+// One shadow view's lookup (render/shadow_pass.h), kShadowBinding. The shader maps a surface point p (relative to the
+// frame's anchor) to the atlas as the depth pass drew it: atlasMatrix * (p - eyeFromAnchor.xyz, 1), divided by w,
+// gives atlas texture coordinates and the reversed-Z depth (shadowAtlasMatrix in render/shadow_plan.h).
+struct ShadowRecord {
+    mat4 atlasMatrix;
+    vec4 eyeFromAnchor; // xyz: the shadow view's eye - anchor; w: world size of one texel, at distance 1 along the
+                        // view axis (perspective: times the distance) or everywhere (orthographic)
+    vec4 sphere;        // cascades: xyz the slice sphere's centre - anchor, w the radius it serves; else 0
+    vec4 rect;          // the tile in atlas texture coordinates: x0, y0, x1, y1
+    uvec4 params;       // x: kShadowPerspective / kShadowOrthographic, yzw unused
 };
 
 // What the light culling of one view used and what did not fit (read back late, like CullStats).
@@ -97,6 +109,7 @@ static_assert(sizeof(breach::gpu::MeshRecord) == 96, "MeshRecord std430 size");
 static_assert(sizeof(breach::gpu::ObjectRecord) == 80, "ObjectRecord std430 size");
 static_assert(offsetof(breach::gpu::ObjectRecord, ids) == 64, "ObjectRecord.ids offset");
 static_assert(sizeof(breach::gpu::MaterialRecord) == 96, "MaterialRecord std430 size");
+static_assert(sizeof(breach::gpu::ShadowRecord) == 128, "ShadowRecord std430 size");
 static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
 static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");
 static_assert(sizeof(breach::gpu::CullStats) == 16, "CullStats std430 size");

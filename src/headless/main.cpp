@@ -28,8 +28,10 @@ const char* kUsage =
     "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
     "         [--renderer direct|indirect|mdi-cpu|instanced] [--backend auto|osmesa|egl] [--size WxH]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
-    "         [--path auto|mdic|mdi|baseinstance] [--animate] [--debug none|normals|basecolor|depth|objectid|uv|light-tiles]\n"
+    "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
+    "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
     "         [--vertex-format packed|float32] [--textures auto|arrays|bindless] [--lights lights.json]\n"
+    "         [--shadows on|off] [--shadow-atlas N]\n"
     "         [--out frame.png] [--report report.json] [--quiet]\n";
 
 struct Options {
@@ -88,7 +90,8 @@ int parseArgs(int argc, char** argv, Options& o) {
             o.pathGiven = true;
         } else if (a == "--debug") {
             if (!parseDebugView(v, o.debug))
-                return fail(2, a, "expected none, normals, basecolor, depth, objectid, uv or light-tiles, got '" + v + "'");
+                return fail(2, a, "expected none, normals, basecolor, depth, objectid, uv, light-tiles or shadow-atlas, "
+                                  "got '" + v + "'");
         } else if (a == "--vertex-format") {
             if (v == "packed") o.render.vertexFormat = VertexFormatChoice::Packed;
             else if (v == "float32") o.render.vertexFormat = VertexFormatChoice::Float32;
@@ -100,6 +103,13 @@ int parseArgs(int argc, char** argv, Options& o) {
             else if (v == "bindless") o.render.textures = TextureChoice::Bindless;
             else return fail(2, a, "expected auto, arrays or bindless, got '" + v + "'");
             o.texturesGiven = true;
+        } else if (a == "--shadows") {
+            if (v == "on") o.render.shadows = true;
+            else if (v == "off") o.render.shadows = false;
+            else return fail(2, a, "expected on or off, got '" + v + "'");
+        } else if (a == "--shadow-atlas") {
+            if (!parseUint(v, 256, 16384, o.render.shadowAtlasSize) || (o.render.shadowAtlasSize & (o.render.shadowAtlasSize - 1)))
+                return fail(2, a, "expected a power of two 256..16384, got '" + v + "'");
         } else if (a == "--lights") {
             o.lights = v; // docs/lights.md; read after the scene, before any GL
         } else if (a == "--out") {

@@ -64,7 +64,7 @@ const char* kUsage =
     "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
     "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
-    "         [--then-camera CAMERA] [--lights lights.json] [--quiet]\n"
+    "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--quiet]\n"
     "  SCENE: file.gltf, file.glb or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
     "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
@@ -82,7 +82,7 @@ const char* kDefaultScene = "synthetic:objects=32000,meshes=10,seed=1";
 struct Args {
     std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera, lights;
     uint32_t width = 1280, height = 720, frames = 0;
-    bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false;
+    bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false, shadows = true;
     int glDebug = -1; // -1: the build's default, 0 off, 1 on
 };
 
@@ -140,6 +140,9 @@ int parseArgs(int argc, char** argv, Args& a) {
             a.drop = v;
         } else if (k == "--lights") {
             a.lights = v;
+        } else if (k == "--shadows") {
+            if (v != "on" && v != "off") return fail(2, k, "expected on or off, got '" + v + "'");
+            a.shadows = v == "on";
         } else if (k == "--then-camera") {
             a.thenCamera = v;
         } else {
@@ -241,6 +244,7 @@ int main(int argc, char** argv) {
     UiState ui;
     ui.echoLog = !args.quiet;
     ui.renderer = args.renderer;
+    ui.options.shadows = args.shadows;
     ui.vsync = args.vsync;
     ui.gpuName = info.renderer;
     // The callback goes in whenever the context has debug output (a debug context): its errors make exit code 3.

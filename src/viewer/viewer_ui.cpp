@@ -114,7 +114,9 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
         combo<DebugView>("debug view", ui.debug,
                          {{"none", DebugView::None}, {"normals", DebugView::Normals}, {"basecolor", DebugView::BaseColor},
                           {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv},
-                          {"light tiles", DebugView::LightTiles}});
+                          {"light tiles", DebugView::LightTiles}, {"shadow atlas", DebugView::ShadowAtlas}});
+        if (ImGui::Checkbox("shadows", &ui.options.shadows)) ui.rebuildRenderer = true;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("shadow maps for the lights that cast them (off: no shadow pass)");
         ImGui::Text("path in use: %s", ui.pathName.c_str());
         ImGui::Checkbox("animate", &ui.animate);
         ImGui::SameLine();
@@ -161,6 +163,14 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
         graph("cpu upload", lastValues(report, "upload"));
         graph("cpu cull", lastValues(report, "cull"));
         graph("cpu submit", lastValues(report, "submit"));
+        if (!report.frames().empty() && report.frames().back().cpu.shadows > 0.0) {
+            auto v = report.frames().back().views.find("main");
+            if (v != report.frames().back().views.end() && v->second.shadows.ran)
+                ImGui::Text("shadows: %llu lights, %llu views, %llu dropped", (unsigned long long)v->second.shadows.lights,
+                            (unsigned long long)v->second.shadows.views, (unsigned long long)v->second.shadows.dropped);
+            graph("cpu shadows", lastValues(report, "shadows"));
+            graph("gpu shadows.main", lastValues(report, "gpu.shadows.main"));
+        }
         for (const char* pass : {"frame", "upload", "cull.main", "draw.main"})
             graph((std::string("gpu ") + pass).c_str(), lastValues(report, std::string("gpu.") + pass));
         if (ImGui::Button("write frame report")) ui.writeReport = true;

@@ -117,6 +117,7 @@ RenderResult render(const Scene& scene, const RenderRequest& req) {
     EXPECT_EQ(loop.collect(report, {&mainView}, true), 0u) << "draw commands overflowed";
     out.counters = report.frames().back().counters;
     out.times = report.frames().back().cpu;
+    if (auto v = report.frames().back().views.find("main"); v != report.frames().back().views.end()) out.main = v->second;
     if (req.inspect) req.inspect(*renderer, mainView);
     return out;
 }
@@ -138,6 +139,11 @@ std::string repoScene(const std::string& relative) {
     std::string p = std::string(BREACH_SOURCE_DIR) + "/tests/scenes/" + relative;
     return exists(p) ? p : std::string();
 }
+// Hand-made scenes shipped with the project (assets/scenes/).
+std::string assetScene(const std::string& relative) {
+    std::string p = std::string(BREACH_SOURCE_DIR) + "/assets/scenes/" + relative;
+    return exists(p) ? p : std::string();
+}
 } // namespace
 
 const std::vector<TestScene>& testScenes() {
@@ -150,6 +156,7 @@ const std::vector<TestScene>& testScenes() {
         {"sponza-atrium", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60", true},
         {"sponza-20-lights", sharedScene, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60", true,
          "dabrovic-sponza.json"},
+        {"shadow-box", assetScene, "shadow-box.gltf", "gltf", true, "shadow-box.json"},
         {"fog-culling", sharedScene, "fog-culling/fog_culling.gltf", "eye=-20,12,120,target=20,0,0,yfov=60", true},
         {"reciprocating-saw", sharedScene, "reciprocating-saw/ReciprocatingSaw.gltf", "auto", true},
         {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto", false},

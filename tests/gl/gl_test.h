@@ -47,6 +47,7 @@ struct RenderResult {
     Image image;
     FrameCounters counters; // of the last frame
     StageTimes times;
+    ViewCounts main;        // the main view's counts of the last frame (shadows: its shadow passes)
 };
 
 // Renders scene as the CLI would (render/frame_loop.h, one view "main"); fails the test (and returns an empty

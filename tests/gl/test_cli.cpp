@@ -200,22 +200,37 @@ TEST_F(Cli, PointLightsAreShadedAndExtraSunsAreWarned) {
 }
 
 TEST_F(Cli, ReportListsThePassesThatRanAndTheLightGrid) {
-    auto passesOf = [&](const std::string& spec, nlohmann::json& frame) {
+    auto passesOf = [&](const std::string& spec, nlohmann::json& frame, const std::string& extra = "") {
         const std::string json = tempDir() + "/passes.json";
         CliRun r = run(headless() + " --scene " + spec + " --renderer indirect --camera gltf --size 160x120 --frames 3 "
-                       "--quiet --report " + json);
+                       "--quiet" + extra + " --report " + json);
         EXPECT_EQ(r.code, 0) << r.err;
         frame = nlohmann::json::parse(slurp(json))["frames"].back();
         std::vector<std::string> passes;
         for (auto& p : frame["passes"]) passes.push_back(p.get<std::string>());
         return passes;
     };
-    nlohmann::json lit, unlit;
+    nlohmann::json lit, unlit, bare;
+    // The synthetic sun casts shadows (docs/lights.md): its cascades are drawn before the view's own passes.
     EXPECT_EQ(passesOf("synthetic:objects=300,meshes=6,seed=2,lights=40", lit),
-              (std::vector<std::string>{"upload", "cull.main", "depth.main", "lights.main", "draw.main"}));
+              (std::vector<std::string>{"upload", "cull.main", "shadows.main (2 views)", "depth.main", "lights.main",
+                                        "draw.main"}));
     // No point or spot lights: no pre-pass, no light grid.
     EXPECT_EQ(passesOf("synthetic:objects=300,meshes=6,seed=2", unlit),
+              (std::vector<std::string>{"upload", "cull.main", "shadows.main (2 views)", "draw.main"}));
+    // Shadows off: no shadow pass either.
+    EXPECT_EQ(passesOf("synthetic:objects=300,meshes=6,seed=2", bare, " --shadows off"),
               (std::vector<std::string>{"upload", "cull.main", "draw.main"}));
+    ASSERT_TRUE(unlit["views"]["main"].contains("shadows")) << unlit.dump();
+    const nlohmann::json& sh = unlit["views"]["main"]["shadows"];
+    EXPECT_EQ(sh["views"].get<uint64_t>(), 2u); // cascades: the scene's depth range holds two (kMinCascadeDepthRatio)
+    EXPECT_EQ(sh["lights"].get<uint64_t>(), 1u);
+    EXPECT_EQ(sh["dropped_lights"].get<uint64_t>(), 0u);
+    // The cascades' casters, counted by the GPU cull of each shadow view (late, like the main view's counts).
+    ASSERT_TRUE(sh.contains("casters")) << sh.dump();
+    EXPECT_GT(sh["casters"].get<uint64_t>(), 0u);
+    EXPECT_LE(sh["casters"].get<uint64_t>(), 2u * 300u);
+    EXPECT_FALSE(bare["views"]["main"].contains("shadows"));
     ASSERT_TRUE(lit["views"]["main"].contains("light_grid")) << lit.dump();
     EXPECT_GT(lit["views"]["main"]["light_grid"]["listed"].get<uint64_t>(), 0u);
     EXPECT_EQ(lit["views"]["main"]["light_grid"]["dropped"].get<uint64_t>(), 0u);

@@ -74,7 +74,16 @@ TEST_F(DirectInvariants, CountsOneDrawPerVisibleObject) {
     RenderRequest req;
     req.options.cull = CullMode::None;
     RenderResult r = render(s, req);
-    EXPECT_EQ(r.counters.drawCalls, s.objects.size());
+    // One draw per object in the view and one per caster in each shadow view (culling off: every object in each;
+    // the synthetic sun casts, docs/lights.md).
+    ASSERT_TRUE(r.main.shadows.ran && r.main.shadows.hasCasters);
+    EXPECT_GE(r.main.shadows.views, 1u);
+    EXPECT_EQ(r.main.shadows.casters, s.objects.size() * r.main.shadows.views);
+    EXPECT_EQ(r.counters.drawCalls, s.objects.size() * (1 + r.main.shadows.views));
+    req.options.shadows = false;
+    const RenderResult unshadowed = render(s, req);
+    EXPECT_EQ(unshadowed.counters.drawCalls, s.objects.size());
+    EXPECT_FALSE(unshadowed.main.shadows.ran);
     EXPECT_EQ(r.counters.objects, s.objects.size());
     uint64_t tris = 0;
     for (const Object& o : s.objects) tris += s.meshes[o.mesh].triangleCount();

@@ -399,7 +399,8 @@ TEST(LightsAssets, DabrovicSponzaHas20PointLightsWithFiniteRangesInsideTheBuildi
         SCOPED_TRACE(l.name);
         unique.insert(l.name);
         EXPECT_GT(l.range, 0.0f);
-        EXPECT_FALSE(l.castShadows);
+        // The four atrium lamps cast shadows (24 cube faces), the arcade and gallery lamps do not.
+        EXPECT_EQ(l.castShadows, l.name.rfind("atrium[", 0) == 0);
         // Inside the walls (x -16.2..16.2, z -7.22..7.22) and under the upper gallery's ceiling (10.09).
         EXPECT_LT(std::fabs(l.position.x), 16.2);
         EXPECT_LT(std::fabs(l.position.z), 7.22);
@@ -453,7 +454,7 @@ TEST(LightsAssets, EveryFileInTheFolderParses) {
         ++n;
     }
     closedir(dir);
-    EXPECT_EQ(n, 3u);
+    EXPECT_EQ(n, 4u);
 }
 
 } // namespace

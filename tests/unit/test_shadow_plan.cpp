@@ -1,7 +1,8 @@
 // Shadow planning (render/shadow_plan.h): the light cameras hold what they must (spot cones, cube faces, cascades
 // over the main frustum and the casters toward the light), cascades keep their size under rotation and move by
-// whole texels under translation, the atlas allocator never overlaps and drops lights exactly and in order, and a
-// scene 10^7 units from the origin plans the same as at the origin.
+// whole texels under translation, a small scene gets cascades over its own depth range, only the first directional
+// light is shadowed, the atlas allocator never overlaps and drops lights exactly and in order, and a scene 10^7
+// units from the origin plans the same as at the origin.
 #include "breach/render/shadow_plan.h"
 
 #include "breach/render/cull_reference.h"
@@ -68,6 +69,15 @@ void addBox(Scene& s, const glm::dvec3& center, const glm::dvec3& size) {
     o.world[2][2] = size.z;
     o.world[3] = glm::dvec4(center, 1.0);
     s.objects.push_back(o);
+}
+
+// Two 1 m boxes at centre -/+ reach on every axis: the scene's world bounds hold the cube of half side reach around
+// centre, so from an eye near centre, whatever the view direction, the scene reaches behind the near plane and past
+// a shadow distance below reach, and the cascades serve [znear, shadowDistance] (a large world, not a small scene
+// that the cascades would fit; see CascadesFitTheScenesDepthRange).
+void addSceneReach(Scene& s, const glm::dvec3& centre, double reach) {
+    addBox(s, centre - glm::dvec3(reach), {1, 1, 1});
+    addBox(s, centre + glm::dvec3(reach), {1, 1, 1});
 }
 
 Light spotLight(const glm::dvec3& pos, const glm::dvec3& dir, float outer, float range, bool cast = true) {
@@ -269,10 +279,11 @@ TEST(ShadowPlan, CascadeSplitsIncreaseAndShortRangesGetFewerCascades) {
             }
         }
     }
-    // Through the plan: a main view whose far plane is 1.5 away gets fewer cascades than one with an infinite far.
+    // Through the plan: a main view whose far plane is 1.5 away gets fewer cascades than one with an infinite far
+    // (the ground reaches 300 m every way, past the shadow distance: the scene does not shorten the range).
     Scene s;
     s.lights.push_back(sun({0.3, -1, 0.2}));
-    addBox(s, {0, -1, 0}, {100, 1, 100});
+    addBox(s, {0, -1, 0}, {600, 1, 600});
     const View shortView = makeView({0, 1, 0}, {0, 1, -1}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 1.5f);
     const View longView = makeView({0, 1, 0}, {0, 1, -1}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 0.0f);
     const ShadowPlan ps = planShadows(s, shortView), pl = planShadows(s, longView);
@@ -318,6 +329,7 @@ TEST(ShadowPlan, CascadesCoverTheMainFrustumUpToTheShadowDistance) {
         Scene s;
         s.lights.push_back(sun(ld));
         addBox(s, {0, -1, 0}, {400, 1, 400});
+        addSceneReach(s, eye, 2.0 * st.shadowDistance); // the scene everywhere the view looks, up to 150 and beyond
         const ShadowPlan plan = planShadows(s, main, st);
         ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
         const uint32_t n = plan.lights[0].slotCount;
@@ -356,12 +368,83 @@ TEST(ShadowPlan, CascadesCoverTheMainFrustumUpToTheShadowDistance) {
     }
 }
 
+TEST(ShadowPlan, CascadesFitTheScenesDepthRange) {
+    // A scene of a few metres seen from about 50 m: the cascades serve only the depths where it is, from its
+    // nearest corner to its farthest (along the view axis), rounded out to powers of sqrt(2) (so the cascades keep
+    // their size while the camera moves within a step), not [znear, shadowDistance].
+    Scene s;
+    s.lights.push_back(sun({0.3, -1, 0.2}));
+    const glm::dvec3 centre(2.0, 1.0, -3.0), size(4.0, 2.0, 3.0);
+    addBox(s, centre, size);
+    const glm::dvec3 eye = centre + glm::dvec3(20.0, 15.0, 43.0); // 49.2 m away, looking slightly past the box
+    const View main = makeView(eye, centre + glm::dvec3(0.5, -0.25, 0.0), {0, 1, 0}, float(deg(60)), 1280, 720, 0.1f,
+                               0.0f);
+    auto cornerDepths = [&](const glm::dvec3& c, const glm::dvec3& sz, double& lo, double& hi) {
+        lo = 1e300;
+        hi = -1e300;
+        for (int k = 0; k < 8; ++k) {
+            const glm::dvec3 p = c + 0.5 * sz * glm::dvec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+            const double d = glm::dot(p - main.eye, viewForward(main));
+            lo = std::min(lo, d);
+            hi = std::max(hi, d);
+        }
+    };
+    double lo = 0.0, hi = 0.0;
+    cornerDepths(centre, size, lo, hi);
+    ASSERT_GT(lo, 40.0);
+    ASSERT_LT(hi, 60.0);
+    // sqrt(2) steps: 45.25 <= 47.3 and 52.1 <= 64.
+    lo = std::exp2(std::floor(2.0 * std::log2(lo)) * 0.5);
+    hi = std::exp2(std::ceil(2.0 * std::log2(hi)) * 0.5);
+    EXPECT_NEAR(lo, 32.0 * std::sqrt(2.0), 1e-9);
+    EXPECT_NEAR(hi, 64.0, 1e-9);
+    ShadowPlan plan = planShadows(s, main);
+    ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
+    const uint32_t n = plan.lights[0].slotCount;
+    ASSERT_GE(n, 1u);
+    EXPECT_EQ(n, cascadeCountFor(lo, hi, ShadowSettings{}.maxCascades)); // a short ratio: one cascade
+    EXPECT_NEAR(cascade(plan, 0, 0)->splitNear, lo, 1e-9 * lo);
+    EXPECT_NEAR(cascade(plan, 0, n - 1)->splitFar, hi, 1e-9 * hi);
+    // The whole box is inside its cascade.
+    const ShadowView& c0 = *cascade(plan, 0, 0);
+    for (int k = 0; k < 8; ++k)
+        EXPECT_GE(frustumMargin(c0.view, centre + 0.5 * size * glm::dvec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1)),
+                  0.0) << k;
+
+    // The main view's far plane (and the shadow distance) still cut the range: the box spans past zfar.
+    const View cut = makeView(main.eye, centre + glm::dvec3(0.5, -0.25, 0.0), {0, 1, 0}, float(deg(60)), 1280, 720,
+                              0.1f, 50.0f);
+    plan = planShadows(s, cut);
+    ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
+    EXPECT_NEAR(cascade(plan, 0, 0)->splitNear, lo, 1e-9 * lo);
+    EXPECT_EQ(cascade(plan, 0, plan.lights[0].slotCount - 1)->splitFar, double(cut.zfar));
+
+    // A scene entirely behind the camera: no depth range to shadow, the sun is out of view and has no views.
+    plan = planShadows(s, makeView(eye, eye + (eye - centre), {0, 1, 0}, float(deg(60)), 1280, 720, 0.1f, 0.0f));
+    EXPECT_EQ(plan.lights[0].status, ShadowStatus::OutOfView);
+    EXPECT_EQ(plan.lights[0].firstSlot, -1);
+    EXPECT_EQ(plan.lights[0].slotCount, 0u);
+    EXPECT_TRUE(plan.views.empty());
+    EXPECT_EQ(plan.castingLights, 1u);
+    EXPECT_EQ(plan.outOfViewLights, 1u);
+    EXPECT_EQ(plan.shadowedLights, 0u);
+    // Entirely beyond the shadow distance too.
+    ShadowSettings st;
+    st.shadowDistance = 0.5 * lo;
+    plan = planShadows(s, main, st);
+    EXPECT_EQ(plan.lights[0].status, ShadowStatus::OutOfView);
+    EXPECT_TRUE(plan.views.empty());
+}
+
 TEST(ShadowPlan, CascadeBoxKeepsItsSizeWhenTheCameraRotatesInPlace) {
     std::mt19937 rng(8);
     Scene s;
     s.lights.push_back(sun({0.4, -0.8, -0.45}));
     addBox(s, {0, -1, 0}, {300, 1, 300});
     const glm::dvec3 eye(12.5, 3.0, -7.25);
+    // The scene past the shadow distance in every direction: a view looking up sees as deep a scene as one looking
+    // along the ground (in a small scene the depth range, and so the box, follows what the view sees).
+    addSceneReach(s, eye, 300.0);
     ShadowPlan first;
     for (int k = 0; k < 50; ++k) {
         const View main = makeView(eye, eye + randomUnit(rng), {0, 1, 0}, float(deg(55)), 1280, 720, 0.1f, 0.0f);
@@ -384,11 +467,13 @@ TEST(ShadowPlan, CascadeBoxKeepsItsSizeWhenTheCameraRotatesInPlace) {
 }
 
 // A camera moving by fractions of a texel: a fixed world point stays on the same spot of its texel in every
-// cascade (its texel coordinates change by whole numbers only).
+// cascade (its texel coordinates change by whole numbers only). The scene reaches past the shadow distance every
+// way, so the cascades' depth range, and with it their texel size, stays [znear, shadowDistance] as the camera moves.
 void expectWholeTexelSteps(const glm::dvec3& origin) {
     Scene s;
     s.lights.push_back(sun({0.4, -0.8, -0.45}));
     addBox(s, origin + glm::dvec3(0, -1, 0), {300, 1, 300});
+    addSceneReach(s, origin, 300.0);
     const glm::dvec3 fwd = glm::normalize(glm::dvec3(0.3, -0.2, -1.0));
     const glm::dvec3 step = glm::normalize(glm::dvec3(0.7, 0.1, -0.4));
     const glm::dvec3 p = origin + glm::dvec3(1.3, 0.2, -4.1); // a world point in the first cascade
@@ -655,6 +740,36 @@ TEST(ShadowPlan, EveryLightHasAStatus) {
     EXPECT_EQ(plan.shadowedLights, 1u);
     EXPECT_EQ(plan.lights[3].firstSlot, 0);
     EXPECT_EQ(plan.lights[0].firstSlot, -1);
+}
+
+TEST(ShadowPlan, OnlyTheFirstDirectionalLightIsShadowed) {
+    // The shading has one sun, the scene's first directional light: a second casting directional light gets no
+    // views (NotCasting, not counted as casting), and the first keeps its cascades; other lights are unaffected.
+    Scene s;
+    addBox(s, {0, -0.5, -50}, {200, 1, 200});
+    s.lights.push_back(pointLight({0, 2, -10}, 5.0f));
+    s.lights.push_back(sun({0.3, -1, 0.2}));
+    s.lights.push_back(sun({-0.5, -1, 0.1}));
+    ShadowPlan plan = planShadows(s, streetView());
+    EXPECT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
+    ASSERT_EQ(plan.lights[1].status, ShadowStatus::Shadowed);
+    EXPECT_EQ(plan.lights[1].kind, ShadowViewKind::Cascade);
+    EXPECT_EQ(plan.lights[1].slotCount, 4u);
+    EXPECT_EQ(plan.lights[2].status, ShadowStatus::NotCasting);
+    EXPECT_EQ(plan.lights[2].firstSlot, -1);
+    EXPECT_EQ(plan.lights[2].slotCount, 0u);
+    EXPECT_EQ(plan.lights[2].tileSize, 0u);
+    EXPECT_EQ(plan.castingLights, 2u);
+    EXPECT_EQ(plan.shadowedLights, 2u);
+    EXPECT_EQ(plan.views.size(), 4u + 6u);
+    for (const ShadowView& sv : plan.views) EXPECT_NE(sv.light, 2u);
+    // The first sun not casting: the second still gets none (it is not the sun the shading uses).
+    s.lights[1].castShadows = false;
+    plan = planShadows(s, streetView());
+    EXPECT_EQ(plan.lights[1].status, ShadowStatus::NotCasting);
+    EXPECT_EQ(plan.lights[2].status, ShadowStatus::NotCasting);
+    EXPECT_EQ(plan.views.size(), 6u);
+    EXPECT_EQ(plan.castingLights, 1u);
 }
 
 TEST(ShadowPlan, TileSizeFollowsTheProjectedRangeSphere) {

@@ -34,7 +34,7 @@ Stat summarize(std::vector<double> v) {
 }
 
 namespace {
-const char* kCpuFields[] = {"package", "upload", "cull", "submit", "cpu_total"};
+const char* kCpuFields[] = {"package", "upload", "cull", "submit", "shadows", "cpu_total"};
 const char* kCounterFields[] = {"gl_calls", "draw_calls", "objects", "visible", "triangles"};
 
 double field(const FrameRecord& r, const std::string& f) {
@@ -42,6 +42,7 @@ double field(const FrameRecord& r, const std::string& f) {
     if (f == "upload") return r.cpu.upload;
     if (f == "cull") return r.cpu.cull;
     if (f == "submit") return r.cpu.submit;
+    if (f == "shadows") return r.cpu.shadows;
     if (f == "cpu_total") return r.cpu.cpuTotal;
     if (f == "gl_calls") return double(r.counters.glCalls);
     if (f == "draw_calls") return double(r.counters.drawCalls);
@@ -101,6 +102,15 @@ void FrameReport::setLateLights(uint64_t frame, const std::string& view, const L
     v.lights = lights;
 }
 
+void FrameReport::setLateShadowCasters(uint64_t frame, const std::string& view, uint64_t casters, uint64_t triangles) {
+    auto it = index_.find(frame);
+    if (it == index_.end()) return;
+    ShadowCounts& s = frames_[it->second].views[view].shadows;
+    s.hasCasters = true;
+    s.casters = casters;
+    s.casterTriangles = triangles;
+}
+
 std::vector<double> FrameReport::series(const std::string& f) const {
     std::vector<double> v;
     v.reserve(frames_.size());
@@ -128,6 +138,15 @@ std::string FrameReport::toJson(const RunInfo& info) const {
                 views[name]["light_grid"] = {{"listed", c.lights.listed}, {"dropped", c.lights.dropped},
                                              {"tiles_over_limit", c.lights.tilesOverLimit},
                                              {"max_per_tile", c.lights.maxPerTile}};
+            if (c.shadows.ran) {
+                nlohmann::json sj = {{"views", c.shadows.views}, {"lights", c.shadows.lights},
+                                     {"dropped_lights", c.shadows.dropped}, {"atlas_texels", c.shadows.atlasTexels}};
+                if (c.shadows.hasCasters) {
+                    sj["casters"] = c.shadows.casters;
+                    sj["caster_triangles"] = c.shadows.casterTriangles;
+                }
+                views[name]["shadows"] = sj;
+            }
         }
         nlohmann::json fr = {{"frame", r.frame}, {"passes", r.passes}, {"cpu_ms", cpu}, {"gpu_ms", gpu}, {"views", views}};
         for (const char* f : kCounterFields) fr[f] = uint64_t(field(r, f));

@@ -21,6 +21,7 @@ struct ViewCounts {
     uint64_t visible = 0, triangles = 0;
     bool hasLightGrid = false;
     LightGridCounts lights;
+    ShadowCounts shadows;
 };
 
 struct FrameRecord {
@@ -58,6 +59,7 @@ public:
     // Counters the GPU produced for an earlier frame of one view (GPU-driven renderer), merged in when they arrive.
     void setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles);
     void setLateLights(uint64_t frame, const std::string& view, const LightGridCounts& lights);
+    void setLateShadowCasters(uint64_t frame, const std::string& view, uint64_t casters, uint64_t triangles);
     const std::vector<FrameRecord>& frames() const { return frames_; }
     // Field by report name: "package", "upload", "cull", "submit", "cpu_total", "gpu.<pass>", "gl_calls", ...
     std::vector<double> series(const std::string& field) const;

@@ -19,14 +19,27 @@ struct FrameCounters {
 
 // CPU milliseconds per stage (frame report names): package = per-view draw packages (CPU ordering of blended
 // objects), upload = the once-per-frame scene update, cull and submit summed over the frame's views.
+// shadows: the shadow passes of the frame's views (planning, their culls and submits); not in cull or submit.
 struct StageTimes {
-    double package = 0, upload = 0, cull = 0, submit = 0, cpuTotal = 0;
+    double package = 0, upload = 0, cull = 0, submit = 0, shadows = 0, cpuTotal = 0;
+};
+
+// One view's shadow passes in a frame (render/shadow_pass.h); ran = false when the view drew no shadow maps.
+struct ShadowCounts {
+    bool ran = false;
+    uint64_t views = 0;       // shadow views (depth passes into the atlas)
+    uint64_t lights = 0;      // lights with a shadow map this frame
+    uint64_t dropped = 0;     // casting lights in view that got none (atlas full or past the view budget)
+    uint64_t atlasTexels = 0; // atlas texels the tiles cover
+    bool hasCasters = false;  // casters known: at once on the CPU, a few frames late from the GPU cull
+    uint64_t casters = 0, casterTriangles = 0; // objects (and their triangles) drawn into the maps, all views
 };
 
 struct FrameStats {
     FrameCounters counters;
     StageTimes times;
     std::vector<std::string> passes; // the passes that ran, in order (GPU timer scope names: "cull.main", ...)
+    ShadowCounts shadows;            // of the view (FrameLoop keeps one per view)
 };
 
 } // namespace breach

@@ -21,6 +21,7 @@ namespace breach {
 struct DirectRenderer::PerView : ViewState {
     std::array<std::vector<uint32_t>, kBucketCount> visible; // per bucket; blended ones back to front
     std::vector<double> distances;
+    std::unique_ptr<ViewShadows> shadows; // a main view's shadow plan, shadow views and ShadowBlock
 };
 
 namespace {
@@ -54,12 +55,24 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
         emissiveMaps |= m.emissiveTexture >= 0;
     }
     lights_.create(scene);
+    shadows_ = options.shadows && sceneCastsShadows(scene);
     const std::vector<std::pair<std::string, std::string>> defines = {{"SCENE_LIGHTS", lights_.count() ? "1" : "0"},
+                                 {"SCENE_SHADOWS", shadows_ ? "1" : "0"},
                                  {"MATERIAL_METAL_ROUGH_MAPS", metalRough ? "1" : "0"},
                                  {"MATERIAL_NORMAL_MAPS", normalMaps ? "1" : "0"},
                                  {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"}};
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, defines, why);
     if (!program_) return false;
+    if (shadows_) {
+        depthProgram_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct_depth.frag"}},
+                                         defines, why);
+        if (!depthProgram_) return false;
+        const uint32_t size = options.shadowAtlasSize ? options.shadowAtlasSize
+                                                      : defaultShadowAtlasSize(gl::queryContextInfo());
+        if (!atlas_.create(size, why)) return false;
+        shadowSettings_.atlasSize = atlas_.size();
+        casterBounds_.reset(world);
+    }
     frameUniforms_.create();
     frameUniforms_.write(makeFrameData(scene)); // the scene's lighting: written once
 
@@ -116,6 +129,7 @@ void DirectRenderer::updateScene(const World& world, const FrameContext& frame, 
     } else {
         for (uint32_t i : world.changed()) normalMatrices_[i] = normalMatrix(world.transform(i));
     }
+    if (shadows_) casterBounds_.update(world);
     stats.times.upload += t.ms();
     stats.counters.objects = world.objectCount();
     if (world.undrawableCount() > 0 && !warnedUndrawable_) {
@@ -162,12 +176,18 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
     // camera does, and the shader's light - eye is the same float arithmetic in both renderers.
     view.updateUniforms(frame_.frame, frame_.anchor);
     lights_.update(frame_.anchor);
+    const double shadowMs0 = stats.times.shadows; // the shadow passes count in shadows, not in submit
+    if (shadows_) shadowPasses(pv, view, world, stats);
     gl::StateScope state;
     beginPass(state, target);
     setDrawState(state);
     frameUniforms_.bind(gpu::kFrameBinding);
     view.bindUniforms();
     if (lights_.count()) lights_.bind();
+    if (shadows_) {
+        atlas_.bindForShading();
+        pv.shadows->bind();
+    }
     state.useProgram(program_.get());
 
     uint64_t draws = 0;
@@ -236,10 +256,91 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
             state.depthMask(true);
         }
     }
+    if (shadows_) atlas_.unbind();
+    if (shadows_ && view.debugView() == DebugView::ShadowAtlas) atlas_.drawDebug(target, pv.shadows->block());
     stats.counters.drawCalls += draws;
     drawScope.end();
     stats.passes.push_back(view.drawScope());
-    stats.times.submit += t.ms();
+    stats.times.submit += t.ms() - (stats.times.shadows - shadowMs0);
+}
+
+void DirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats) {
+    const Scene& scene = world.scene();
+    CpuTimer t;
+    GpuScope scope(frame_.timer, view.shadowScope().c_str());
+    if (!pv.shadows) pv.shadows = std::make_unique<ViewShadows>();
+    ViewShadows& vs = *pv.shadows;
+    const ShadowPlan& plan = vs.update(world.scene(), view.view(), shadowSettings_, casterBounds_, frame_.anchor, frame_.frame,
+                                         view.name());
+    uint64_t draws = 0, casters = 0, triangles = 0;
+    std::vector<uint32_t> visible;
+    for (size_t k = 0; k < plan.views.size(); ++k) {
+        ViewGpu& sv = vs.view(k);
+        sv.updateUniforms(frame_.frame, frame_.anchor);
+        const View& v = sv.view();
+        // The CPU reference cull against the light's frustum, then one depth draw per caster (blended objects cast
+        // no shadow: the GPU-driven renderer's caster buckets).
+        visible.clear();
+        for (Bucket b : kSolidBuckets)
+            for (uint32_t i : buckets_[size_t(b)]) {
+                if (!world.drawable(i) || meshes_[scene.objects[i].mesh].indexCount == 0) continue;
+                const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
+                if (options_.cull != CullMode::None && !objectInFrustum(v, mesh, world.transform(i))) continue;
+                visible.push_back(i);
+            }
+        gl::StateScope state;
+        beginPass(state, atlas_.tileTarget(plan.views[k].rect));
+        setDrawState(state);
+        state.enable(GL_POLYGON_OFFSET_FILL, true);
+        state.polygonOffset(kShadowSlopeBias, kShadowConstantBias);
+        sv.bindUniforms();
+        frameUniforms_.bind(gpu::kFrameBinding);
+        state.useProgram(depthProgram_.get());
+        GLuint boundTexture = 0, boundVao = 0;
+        for (uint32_t i : visible) {
+            const Object& o = scene.objects[i];
+            const Material& mat = scene.materials[o.material];
+            const GpuMesh& gm = meshes_[o.mesh];
+            const Bucket bucket = bucketOf(mat);
+            state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(bucket)));
+            glm::dmat4 rel = world.transform(i);
+            rel[3] -= glm::dvec4(v.eye, 0.0);
+            const glm::mat4 model(rel);
+            glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
+            const bool masked = mat.alphaMode == AlphaMode::Mask;
+            const bool textured = masked && mat.baseColorTexture >= 0 && gm.hasUvs;
+            glUniform1ui(gpu::kLocMaterialFlags,
+                         (masked ? gpu::kMaterialAlphaMask : 0u) | (textured ? gpu::kMaterialTextured : 0u));
+            if (masked) {
+                glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
+                glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
+            }
+            if (textured && textures_[size_t(mat.baseColorTexture)].get() != boundTexture) {
+                boundTexture = textures_[size_t(mat.baseColorTexture)].get();
+                glBindTextureUnit(GLuint(gpu::kBaseColorUnit), boundTexture);
+            }
+            if (gm.vao.get() != boundVao) {
+                state.bindVertexArray(gm.vao.get());
+                boundVao = gm.vao.get();
+            }
+            glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
+            ++draws;
+            ++casters;
+            triangles += uint64_t(gm.indexCount / 3);
+        }
+    }
+    scope.end();
+    stats.counters.drawCalls += draws;
+    stats.shadows.ran = true;
+    stats.shadows.views = plan.views.size();
+    stats.shadows.lights = plan.shadowedLights;
+    stats.shadows.dropped = plan.droppedLights();
+    stats.shadows.atlasTexels = plan.usedTexels;
+    stats.shadows.hasCasters = true;
+    stats.shadows.casters = casters;
+    stats.shadows.casterTriangles = triangles;
+    stats.passes.push_back(view.shadowScope() + " (" + std::to_string(plan.views.size()) + " views)");
+    stats.times.shadows += t.ms();
 }
 
 } // namespace breach

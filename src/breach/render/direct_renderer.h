@@ -7,6 +7,7 @@
 
 #include "breach/gl/handles.h"
 #include "breach/render/renderer.h"
+#include "breach/render/shadow_pass.h"
 #include "breach/resources/light_table.h"
 #include "breach/resources/uniform_buffer.h"
 #include "shared/frame.h"
@@ -27,6 +28,8 @@ public:
 
 private:
     struct PerView; // visible lists of a view
+    // Shadows: plan for the view, then per shadow view a CPU cull and one depth draw per caster into its tile.
+    void shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats);
     struct GpuMesh {
         gl::VertexArray vao;
         gl::Buffer vertices, indices;
@@ -35,6 +38,11 @@ private:
     };
     RenderOptions options_;
     gl::Program program_;
+    gl::Program depthProgram_; // shadow depth passes
+    bool shadows_ = false;
+    ShadowAtlas atlas_;
+    ShadowSettings shadowSettings_;
+    CasterBounds casterBounds_; // kept by updateScene
     UniformBuffer<gpu::FrameData> frameUniforms_;
     LightTable lights_; // relative to the frame's anchor
     std::vector<GpuMesh> meshes_;

@@ -62,11 +62,13 @@ FrameRecord FrameLoop::render(World& world, uint64_t frame, const std::vector<Vi
         frameStats.times.package += viewStats.times.package;
         frameStats.times.cull += viewStats.times.cull;
         frameStats.times.submit += viewStats.times.submit;
+        frameStats.times.shadows += viewStats.times.shadows;
         frameStats.counters.drawCalls += viewStats.counters.drawCalls;
         frameStats.passes.insert(frameStats.passes.end(), viewStats.passes.begin(), viewStats.passes.end());
         ViewCounts& vc = rec.views[views[k].view->name()];
         vc.visible = viewStats.counters.visible;
         vc.triangles = viewStats.counters.triangles;
+        vc.shadows = viewStats.shadows;
         if (k == 0) {
             rec.mainView = views[k].view->name();
             frameStats.counters.visible = viewStats.counters.visible;
@@ -90,6 +92,7 @@ uint64_t FrameLoop::collect(FrameReport& report, const std::vector<ViewGpu*>& vi
     for (ViewGpu* v : views)
         for (const LateCounters& c : renderer_.collectLateCounters(*v, wait)) {
             if (c.hasCull) report.setLate(c.frame, c.view, c.visible, c.triangles);
+            if (c.hasShadowCasters) report.setLateShadowCasters(c.frame, c.view, c.shadowCasters, c.shadowCasterTriangles);
             if (c.hasLightGrid) {
                 report.setLateLights(c.frame, c.view, c.lights);
                 // Once per view: a scene whose lights crowd some tiles does so every frame (the report counts each).

@@ -28,6 +28,7 @@ struct IndirectRenderer::PerView : ViewState {
         glm::ivec2 size{0, 0};
     };
     std::unique_ptr<Lighting> lighting;
+    std::unique_ptr<ViewShadows> shadows; // a main view's shadow plan, shadow views and ShadowBlock
 };
 
 DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
@@ -92,13 +93,24 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     lightsTiled_ = scene_.lights().count() > 0;
     defines.push_back({"SCENE_LIGHTS", lightsTiled_ ? "1" : "0"});
     defines.push_back({"LIGHTS_TILED", lightsTiled_ ? "1" : "0"});
+    // Shadows only where a light casts them (and --shadows is not off): no atlas, no shadow pass, no lookups else.
+    shadows_ = options.shadows && sceneCastsShadows(scene);
+    defines.push_back({"SCENE_SHADOWS", shadows_ ? "1" : "0"});
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "indirect.vert"}, {GL_FRAGMENT_SHADER, "indirect.frag"}},
                                 defines, why);
     if (!program_) return false;
-    if (lightsTiled_) {
+    if (lightsTiled_ || shadows_) {
         depthProgram_ = gl::buildProgram(
             {{GL_VERTEX_SHADER, "indirect.vert"}, {GL_FRAGMENT_SHADER, "indirect_depth.frag"}}, defines, why);
         if (!depthProgram_) return false;
+    }
+    if (shadows_) {
+        if (!atlas_.create(options.shadowAtlasSize ? options.shadowAtlasSize : defaultShadowAtlasSize(info), why))
+            return false;
+        shadowSettings_.atlasSize = atlas_.size();
+        casterBounds_.reset(world);
+    }
+    if (lightsTiled_) {
         LightGrid probe; // each view builds its own; a shader that does not build is an init error, not a frame's
         if (!probe.create(why)) return false;
     }
@@ -134,6 +146,7 @@ void IndirectRenderer::updateScene(const World& world, const FrameContext& frame
     CpuTimer t;
     GpuScope scope(frame.timer, "upload");
     scene_.update(world, frame.frame, frame.anchor);
+    if (shadows_) casterBounds_.update(world);
     scope.end();
     stats.passes.push_back("upload");
     stats.times.upload += t.ms();
@@ -179,7 +192,6 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
 
 void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask buckets,
                             FrameStats& stats) {
-    (void)world;
     PerView& pv = perView(view);
     // A view drawn before it was ever culled has nothing to draw (its outputs do not exist yet).
     if (source_ == CommandSource::Gpu ? !pv.gpu.commandBuffer() : !pv.cpu.built()) return;
@@ -189,6 +201,8 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
         poolGeneration_ = scene_.pool().generation();
     }
     view.updateUniforms(frame_.frame, frame_.anchor);
+    const double shadowMs0 = stats.times.shadows; // the shadow passes count in shadows, not in submit
+    if (shadows_) shadowPasses(pv, view, world, stats);
     if (lightsTiled_) lightPrepass(pv, view, target, buckets, stats);
     GpuScope scope(frame_.timer, view.drawScope().c_str());
     {
@@ -202,13 +216,19 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
             pv.lighting->grid.bindForDraw();
             glUniform2i(gpu::kLocViewportOrigin, target.viewport.x, target.viewport.y);
         }
+        if (shadows_) {
+            atlas_.bindForShading();
+            pv.shadows->bind();
+        }
         state.bindVertexArray(vao_.get());
         if (source_ == CommandSource::Gpu) submitGpu(state, pv, buckets, stats.counters.drawCalls);
         else submitCpu(state, pv, buckets, stats.counters.drawCalls, true);
+        if (shadows_) atlas_.unbind();
     }
+    if (shadows_ && view.debugView() == DebugView::ShadowAtlas) atlas_.drawDebug(target, pv.shadows->block());
     scope.end();
     stats.passes.push_back(view.drawScope());
-    stats.times.submit += t.ms();
+    stats.times.submit += t.ms() - (stats.times.shadows - shadowMs0);
 }
 
 void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask,
@@ -242,7 +262,7 @@ void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget
         state.bindVertexArray(vao_.get());
         // Blended objects are not in the depth: they are drawn over what is behind them.
         BucketMask solid;
-        for (Bucket b : {Bucket::Opaque, Bucket::OpaqueDoubleSided, Bucket::Mask, Bucket::MaskDoubleSided})
+        for (Bucket b : kSolidBuckets)
             if (mask.has(b)) solid = solid | BucketMask::of(b);
         uint64_t draws = 0;
         if (source_ == CommandSource::Gpu) submitGpu(state, pv, solid, draws);
@@ -259,6 +279,70 @@ void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget
         L.grid.build(L.depth.get(), scene_.lights().count(), hasBlend, view.view(), frame_.frame);
         stats.passes.push_back(view.lightScope());
     }
+}
+
+void IndirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats) {
+    CpuTimer t;
+    GpuScope scope(frame_.timer, view.shadowScope().c_str());
+    if (!pv.shadows) pv.shadows = std::make_unique<ViewShadows>();
+    ViewShadows& vs = *pv.shadows;
+    const ShadowPlan& plan = vs.update(world.scene(), view.view(), shadowSettings_, casterBounds_, frame_.anchor, frame_.frame,
+                                         view.name());
+    // Casters: every solid bucket, whatever the view draws (a view of blended objects still receives shadows);
+    // blended objects cast none.
+    BucketMask casters;
+    for (Bucket b : kSolidBuckets) casters = casters | BucketMask::of(b);
+    const bool cullOn = options_.cull != CullMode::None;
+    uint64_t draws = 0, visible = 0, triangles = 0;
+    // Every shadow view's cull first (the scene's cull bindings once), then every depth draw in one state scope:
+    // the GL calls per shadow view are its uniforms, its dispatches and its multi-draws.
+    if (source_ == CommandSource::Gpu && !plan.views.empty()) scene_.bindForCull();
+    for (size_t k = 0; k < plan.views.size(); ++k) {
+        ViewGpu& sv = vs.view(k);
+        PerView& spv = perView(sv);
+        sv.updateUniforms(frame_.frame, frame_.anchor);
+        if (source_ == CommandSource::Gpu) {
+            for (const CullCounters& c : GpuCuller::collect(spv.gpu, false))
+                vs.addCasters(c.frame, c.stats.visible, c.stats.triangles);
+            spv.gpu.ensure(scene_, false);
+            sv.bindUniforms();
+            culler_.dispatch(scene_, spv.gpu, cullOn, frame_.frame);
+        } else {
+            spv.cpu.build(world, sv.view(), scene_, spv.order, source_ == CommandSource::CpuInstanced, cullOn, visible,
+                          triangles);
+        }
+    }
+    if (!plan.views.empty()) {
+        gl::StateScope state;
+        setDrawState(state);
+        state.enable(GL_POLYGON_OFFSET_FILL, true);
+        state.polygonOffset(kShadowSlopeBias, kShadowConstantBias);
+        scene_.bindForDraw();
+        state.useProgram(depthProgram_.get());
+        state.bindVertexArray(vao_.get());
+        for (size_t k = 0; k < plan.views.size(); ++k) {
+            ViewGpu& sv = vs.view(k);
+            PerView& spv = perView(sv);
+            beginPass(state, atlas_.tileTarget(plan.views[k].rect));
+            sv.bindUniforms();
+            if (source_ == CommandSource::Gpu) submitGpu(state, spv, casters, draws);
+            else submitCpu(state, spv, casters, draws, true);
+        }
+    }
+    scope.end();
+    stats.counters.drawCalls += draws;
+    stats.shadows.ran = true;
+    stats.shadows.views = plan.views.size();
+    stats.shadows.lights = plan.shadowedLights;
+    stats.shadows.dropped = plan.droppedLights();
+    stats.shadows.atlasTexels = plan.usedTexels;
+    if (source_ != CommandSource::Gpu) {
+        stats.shadows.hasCasters = true;
+        stats.shadows.casters = visible;
+        stats.shadows.casterTriangles = triangles;
+    }
+    stats.passes.push_back(view.shadowScope() + " (" + std::to_string(plan.views.size()) + " views)");
+    stats.times.shadows += t.ms();
 }
 
 namespace {
@@ -340,6 +424,22 @@ std::vector<LateCounters> IndirectRenderer::collectLateCounters(ViewGpu& view, b
     if (source_ == CommandSource::Gpu)
         for (const CullCounters& c : GpuCuller::collect(pv.gpu, wait))
             out.push_back({c.frame, view.name(), c.stats.visible, c.stats.triangles, c.stats.overflow, true, false, {}});
+    if (pv.shadows) {
+        ViewShadows& vs = *pv.shadows;
+        for (size_t k = 0; k < vs.createdViews(); ++k)
+            for (const CullCounters& c : GpuCuller::collect(perView(vs.view(k)).gpu, wait))
+                vs.addCasters(c.frame, c.stats.visible, c.stats.triangles);
+        for (const ShadowCasterCounts& s : vs.takeCompleteCasters(wait)) {
+            LateCounters c;
+            c.frame = s.frame;
+            c.view = view.name();
+            c.hasCull = false;
+            c.hasShadowCasters = true;
+            c.shadowCasters = s.visible;
+            c.shadowCasterTriangles = s.triangles;
+            out.push_back(c);
+        }
+    }
     if (pv.lighting)
         for (const LightGridCounters& g : pv.lighting->grid.collect(wait)) {
             LateCounters c;

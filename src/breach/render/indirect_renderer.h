@@ -18,6 +18,7 @@
 #include "breach/render/cpu_commands.h"
 #include "breach/render/gpu_cull.h"
 #include "breach/render/renderer.h"
+#include "breach/render/shadow_pass.h"
 #include "breach/resources/gpu_scene.h"
 
 namespace breach {
@@ -59,6 +60,9 @@ private:
     // Forward+ (scenes with point/spot lights): depth of the opaque and masked buckets into the view's own depth
     // texture, then the light grid from it. The colour pass then reads the tiles.
     void lightPrepass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask, FrameStats& stats);
+    // Shadows (scenes with a casting light): plan for the view, then each shadow view's GPU cull (CPU build for
+    // the CPU sources) and depth multi-draw per caster bucket into its atlas tile.
+    void shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats);
 
     CommandSource source_;
     RenderOptions options_;
@@ -66,8 +70,12 @@ private:
     GpuScene scene_;
     GpuCuller culler_;
     gl::Program program_;
-    gl::Program depthProgram_; // the depth pre-pass; only with point/spot lights
+    gl::Program depthProgram_; // the depth pre-pass and shadow depth passes; only with point/spot lights or shadows
     bool lightsTiled_ = false;
+    bool shadows_ = false;
+    ShadowAtlas atlas_;
+    ShadowSettings shadowSettings_;
+    CasterBounds casterBounds_; // kept by updateScene
     gl::VertexArray vao_;
     gl::Buffer objectIds_; // baseinstance rung: 0..N-1
     uint64_t poolGeneration_ = 0;

@@ -38,6 +38,8 @@ struct LateCounters {
     bool hasCull = true;       // false: an entry with only the light grid's counters
     bool hasLightGrid = false; // lights: the view's Forward+ light grid counters of that frame
     LightGridCounts lights;
+    bool hasShadowCasters = false; // the casters the view's shadow views kept that frame, summed
+    uint64_t shadowCasters = 0, shadowCasterTriangles = 0;
 };
 
 class Renderer {

@@ -7,7 +7,7 @@ bool parseDebugView(const std::string& name, DebugView& out) {
     static const struct { const char* n; DebugView v; } kViews[] = {
         {"none", DebugView::None},   {"normals", DebugView::Normals}, {"basecolor", DebugView::BaseColor},
         {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv},
-        {"light-tiles", DebugView::LightTiles}};
+        {"light-tiles", DebugView::LightTiles}, {"shadow-atlas", DebugView::ShadowAtlas}};
     for (auto& v : kViews)
         if (name == v.n) {
             out = v.v;

@@ -20,7 +20,8 @@ enum class DebugView : uint32_t {
     Depth = gpu::kDebugDepth,
     ObjectId = gpu::kDebugObjectId,
     Uv = gpu::kDebugUv,
-    LightTiles = gpu::kDebugLightTiles // Forward+ lights per tile (indirect); lights reaching each pixel (direct)
+    LightTiles = gpu::kDebugLightTiles, // Forward+ lights per tile (indirect); lights reaching each pixel (direct)
+    ShadowAtlas = gpu::kDebugShadowAtlas // the view's shadow atlas as grey levels (black where nothing was drawn)
 };
 bool parseDebugView(const std::string& name, DebugView& out);
 
@@ -33,6 +34,9 @@ struct RenderOptions {
     DrawPath path = DrawPath::Auto;
     VertexFormatChoice vertexFormat = VertexFormatChoice::Packed; // GPU-driven renderer's mesh pool layout
     TextureChoice textures = TextureChoice::Auto;
+    // Shadow maps for the lights that cast them (Light::castShadows); false: no shadow pass whatever the scene says.
+    bool shadows = true;
+    uint32_t shadowAtlasSize = 0; // texels (a power of two); 0: 4096, or 2048 on a software rasteriser
 };
 
 } // namespace breach

@@ -2,6 +2,8 @@
 // No GL: the renderers turn the plan into depth passes (one ViewGpu per ShadowView, the tile as viewport).
 #include "breach/render/shadow_plan.h"
 
+#include "shared/constants.h"
+
 #include "breach/resources/light_table.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -309,7 +311,8 @@ glm::dvec3 viewRight(const View& v) { return glm::dvec3(v.rotation[0][0], v.rota
 glm::dvec3 viewUp(const View& v) { return glm::dvec3(v.rotation[0][1], v.rotation[1][1], v.rotation[2][1]); }
 
 ShadowView makeCascadeView(const View& mainView, const glm::dvec3& lightDirection, double n, double f, uint32_t size,
-                           uint32_t borderTexels, const glm::dvec3& sceneMin, const glm::dvec3& sceneMax) {
+                           uint32_t borderTexels, const glm::dvec3& sceneMin, const glm::dvec3& sceneMax,
+                           const glm::dvec3& snapOrigin) {
     ShadowView sv;
     sv.kind = ShadowViewKind::Cascade;
     sv.orthographic = true;
@@ -330,9 +333,10 @@ ShadowView makeCascadeView(const View& mainView, const glm::dvec3& lightDirectio
     const glm::dmat4 rot = lightRotation(lightDirection);
     const glm::dvec3 right(rot[0][0], rot[1][0], rot[2][0]), up(rot[0][1], rot[1][1], rot[2][1]);
     const glm::dvec3 along = -glm::dvec3(rot[0][2], rot[1][2], rot[2][2]);
-    // Snap in the light's frame, about the world origin: the same world point always falls on the same place
-    // within its texel, however the camera moved.
-    const double x = glm::dot(right, sv.sphereCenter), y = glm::dot(up, sv.sphereCenter);
+    // Snap in the light's frame, about snapOrigin: the same world point always falls on the same place within its
+    // texel, however the camera moved.
+    const glm::dvec3 fromOrigin = sv.sphereCenter - snapOrigin;
+    const double x = glm::dot(right, fromOrigin), y = glm::dot(up, fromOrigin);
     const double xs = std::round(x / texel) * texel, ys = std::round(y / texel) * texel;
     const glm::dvec3 eye = sv.sphereCenter + right * (xs - x) + up * (ys - y);
 
@@ -391,6 +395,14 @@ struct Candidate {
 } // namespace
 
 ShadowPlan planShadows(const Scene& scene, const View& mainView, const ShadowSettings& st) {
+    glm::dvec3 sceneMin, sceneMax;
+    scene.worldBounds(sceneMin, sceneMax);
+    if (scene.objects.empty()) sceneMin = glm::dvec3(1.0), sceneMax = glm::dvec3(0.0); // no casters: no pull-back
+    return planShadows(scene, mainView, st, sceneMin, sceneMax);
+}
+
+ShadowPlan planShadows(const Scene& scene, const View& mainView, const ShadowSettings& st, const glm::dvec3& boundsMin,
+                       const glm::dvec3& boundsMax) {
     ShadowPlan plan;
     const uint32_t atlas = std::max<uint32_t>(1, pow2Floor(st.atlasSize));
     plan.atlasSize = atlas;
@@ -398,21 +410,44 @@ ShadowPlan planShadows(const Scene& scene, const View& mainView, const ShadowSet
     const uint32_t minTile = std::min(atlas, std::max<uint32_t>(1, pow2Floor(st.minTile)));
     const uint32_t maxTile = std::clamp(pow2Floor(st.maxTile), minTile, atlas);
 
-    double distance = st.shadowDistance;
+    const glm::dvec3 sceneMin = boundsMin, sceneMax = boundsMax;
+
+    // The cascades cover the main view's depths where the scene is: [max(znear, nearest corner of the world
+    // bounds), min(shadowDistance, zfar, farthest corner)], so a small scene seen from afar gets its texels.
+    double nearDepth = double(mainView.znear), distance = st.shadowDistance;
     if (mainView.zfar > mainView.znear) distance = std::min(distance, double(mainView.zfar));
-    const uint32_t cascades = cascadeCountFor(double(mainView.znear), distance, st.maxCascades);
-    const std::vector<double> splits = cascadeSplits(double(mainView.znear), distance, cascades, st.cascadeLambda);
+    if (sceneMin.x <= sceneMax.x && finite3(sceneMin) && finite3(sceneMax)) {
+        const glm::dvec3 fwd = viewForward(mainView);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 p((c & 1) ? sceneMax.x : sceneMin.x, (c & 2) ? sceneMax.y : sceneMin.y,
+                               (c & 4) ? sceneMax.z : sceneMin.z);
+            const double d = glm::dot(p - mainView.eye, fwd);
+            lo = std::min(lo, d);
+            hi = std::max(hi, d);
+        }
+        // In steps of sqrt(2) (near rounded down, far up): the cascades keep their size while the camera moves
+        // within a step, so snapping to whole texels keeps the maps still.
+        auto stepDown = [](double d) { return std::exp2(std::floor(2.0 * std::log2(d)) * 0.5); };
+        auto stepUp = [](double d) { return std::exp2(std::ceil(2.0 * std::log2(d)) * 0.5); };
+        if (lo > nearDepth) nearDepth = std::max(nearDepth, stepDown(lo));
+        if (hi > 0.0) distance = std::min(distance, stepUp(hi));
+        else distance = 0.0;
+    }
+    const uint32_t cascades = distance > nearDepth ? cascadeCountFor(nearDepth, distance, st.maxCascades) : 0;
+    const std::vector<double> splits = cascadeSplits(nearDepth, distance, cascades, st.cascadeLambda);
     const double fraction = std::isfinite(st.cascadeTileFraction) ? std::clamp(st.cascadeTileFraction, 0.0, 1.0) : 0.25;
     const uint32_t cascadeTile = std::clamp(pow2Floor(uint64_t(double(atlas) * fraction)), minTile, atlas);
-    glm::dvec3 sceneMin, sceneMax;
-    scene.worldBounds(sceneMin, sceneMax);
-    if (scene.objects.empty()) sceneMin = glm::dvec3(1.0), sceneMax = glm::dvec3(0.0); // no casters: no pull-back
 
     std::vector<Candidate> cands;
+    bool sunSeen = false;
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& l = scene.lights[i];
         LightShadow& ls = plan.lights[i];
-        if (!l.castShadows) continue;
+        // Only the scene's first directional light is shaded (the sun of FrameData): a later one gets no shadow.
+        const bool laterDirectional = l.type == LightType::Directional && sunSeen;
+        if (l.type == LightType::Directional) sunSeen = true;
+        if (!l.castShadows || laterDirectional) continue;
         ls.status = ShadowStatus::Invalid;
         const double peak = double(std::max({l.color.r, l.color.g, l.color.b})) * double(l.intensity);
         if (!(peak > 0.0) || !std::isfinite(peak)) continue;
@@ -480,7 +515,7 @@ ShadowPlan planShadows(const Scene& scene, const View& mainView, const ShadowSet
 
     std::vector<TileRequest> requests;
     for (const Candidate& c : cands) requests.push_back({c.views, c.tile, c.floorTile});
-    const std::vector<TileAllocation> alloc = allocateShadowTiles(requests, atlas, minTile, st.maxViews);
+    const std::vector<TileAllocation> alloc = allocateShadowTiles(requests, atlas, minTile, std::min(st.maxViews, gpu::kMaxShadowViews));
 
     for (size_t k = 0; k < cands.size(); ++k) {
         const Candidate& c = cands[k];
@@ -507,7 +542,7 @@ ShadowPlan planShadows(const Scene& scene, const View& mainView, const ShadowSet
             ShadowView sv;
             if (c.kind == ShadowViewKind::Cascade) {
                 sv = makeCascadeView(mainView, c.direction, splits[v], splits[v + 1], a.size, st.cascadeBorderTexels,
-                                     sceneMin, sceneMax);
+                                     sceneMin, sceneMax, st.snapOrigin);
             } else if (c.kind == ShadowViewKind::Spot) {
                 sv.view = makeShadowPerspectiveView(l.position, c.direction, stableUp(c.direction), c.tanHalf, zn, zf,
                                                     a.size);

@@ -9,7 +9,9 @@
 //   A spot wider than kMaxSpotHalfFov (with its margin) is shadowed like a point light, with six faces.
 // - point: six 90-degree square perspective views (kCubeFaces: the OpenGL cube-map face order and up vectors),
 //   same near and far as a spot. A direction belongs to face cubeFaceOf(direction) (the shader's rule too).
-// - directional: cascaded shadow maps over the main view's [znear, shadowDistance], practical split scheme with
+// - directional: cascaded shadow maps over the main view's depths where the scene is (the nearest and farthest
+//   corner of the world bounds along the view axis, rounded out to powers of sqrt(2), within [znear,
+//   min(shadowDistance, zfar)]), practical split scheme with
 //   ShadowSettings::cascadeLambda; each cascade an orthographic reversed-Z View fitted to the bounding sphere of its
 //   frustum slice (its size does not change when the camera rotates), centred on a point snapped to whole texels in
 //   the light's frame (a translating camera moves the map by whole texels: no shimmer), its near plane pulled back
@@ -44,14 +46,18 @@ struct ShadowSettings {
     uint32_t atlasSize = 4096;          // texels, square; rounded down to a power of two (2048 on llvmpipe)
     uint32_t minTile = 64;              // smallest tile a shadowed spot/point light gets (power of two)
     uint32_t maxTile = 1024;            // largest tile a spot light or a point light's face gets (power of two)
-    uint32_t maxViews = 64;             // shadow views (depth passes) per frame; lights past it have no shadow
+    uint32_t maxViews = 64;             // shadow views (depth passes) per frame, at most gpu::kMaxShadowViews;
+                                        // lights past it have no shadow
     uint32_t maxCascades = 4;           // per directional light (fewer when the shadowed depth range is short)
-    double shadowDistance = 200.0;      // directional: cascades cover [main znear, min(this, main zfar)]
+    double shadowDistance = 200.0;      // directional: cascades end at min(this, main zfar, farthest scene depth)
     double cascadeLambda = 0.75;        // practical split: lambda * logarithmic + (1 - lambda) * uniform
     double cascadeTileFraction = 0.25;  // a cascade's tile side, as a fraction of the atlas side (power of two)
     uint32_t cascadeBorderTexels = 2;   // texels of the cascade tile outside its slice sphere (snapping + filtering)
     double texelsPerPixel = 1.0;        // spot/point tile side = projected range-sphere diameter (px) * this
     double spotMarginRadians = 0.0174533; // 1 degree added to a spot's half cone
+    // Cascades snap to whole texels about this world point. A renderer sets it once (its casters' first bounds), so
+    // a scene moved far from the origin snaps as it did at the origin, and the snap does not change as the camera moves.
+    glm::dvec3 snapOrigin{0.0};
 };
 
 // Widest half field of view of a spot light's single view (80 degrees); wider spots get six cube faces.
@@ -180,7 +186,8 @@ struct ShadowView {
 // sphere and the tile edge), near plane pulled back to the corners of [sceneMin, sceneMax] (ignored when not
 // finite or empty).
 ShadowView makeCascadeView(const View& mainView, const glm::dvec3& lightDirection, double n, double f, uint32_t size,
-                           uint32_t borderTexels, const glm::dvec3& sceneMin, const glm::dvec3& sceneMax);
+                           uint32_t borderTexels, const glm::dvec3& sceneMin, const glm::dvec3& sceneMax,
+                           const glm::dvec3& snapOrigin = glm::dvec3(0.0));
 
 // Diameter in pixels, in mainView, of a sphere (centre relative to mainView.eye): 2 * R / sqrt(d^2 - R^2) * the
 // vertical pixels per unit of tangent; +infinity when the eye is inside the sphere.
@@ -195,7 +202,7 @@ glm::dmat4 shadowAtlasMatrix(const ShadowView& sv, uint32_t atlasSize);
 // --- the plan --------------------------------------------------------------------------------------------------
 
 enum class ShadowStatus : uint8_t {
-    NotCasting,     // Light::castShadows is false
+    NotCasting,     // Light::castShadows is false, or a directional light after the first (only the first is shaded)
     Invalid,        // emits nothing, or a non-finite position/direction
     OutOfView,      // its range sphere misses the main view (spot/point), or no shadowed depth range (directional)
     Shadowed,       // has its views; tileSize may be less than requestedTile (shrunk to fit)
@@ -227,6 +234,10 @@ struct ShadowPlan {
     uint32_t droppedLights() const { return droppedAtlas + droppedBudget; }
 };
 
+// boundsMin/Max: the world bounds of what can cast (the drawable objects where they are now: CasterBounds in
+// render/shadow_pass.h); the overload without them takes Scene::worldBounds (the objects' scene transforms).
+ShadowPlan planShadows(const Scene& scene, const View& mainView, const ShadowSettings& settings,
+                       const glm::dvec3& boundsMin, const glm::dvec3& boundsMax);
 ShadowPlan planShadows(const Scene& scene, const View& mainView, const ShadowSettings& settings = {});
 
 } // namespace breach

@@ -39,6 +39,8 @@ public:
     // Forward+ passes of this view: "depth.<name>" (the depth pre-pass), "lights.<name>" (the light grid).
     const std::string& depthScope() const { return depthScope_; }
     const std::string& lightScope() const { return lightScope_; }
+    // Its shadow passes (every shadow view's cull and depth draw): "shadows.<name>".
+    const std::string& shadowScope() const { return shadowScope_; }
 
     // The camera for the coming frames; a new size regrows the renderer's size-dependent state.
     void setView(const View& view);
@@ -68,7 +70,7 @@ public:
     }
 
 private:
-    std::string name_, cullScope_, drawScope_, depthScope_, lightScope_;
+    std::string name_, cullScope_, drawScope_, depthScope_, lightScope_, shadowScope_;
     View view_;
     DebugView debug_;
     UniformBuffer<gpu::ViewData> ubo_;

@@ -21,7 +21,8 @@ float effectiveLightRange(const Light& l) {
 
 std::vector<gpu::LightRecord> makeLightRecords(const Scene& scene, const glm::dvec3& anchor) {
     std::vector<gpu::LightRecord> out;
-    for (const Light& l : scene.lights) {
+    for (size_t li = 0; li < scene.lights.size(); ++li) {
+        const Light& l = scene.lights[li];
         if (l.type == LightType::Directional) continue;
         const float range = effectiveLightRange(l);
         if (range <= 0.0f || !finite3(l.position) || !finite3(l.color)) continue;
@@ -29,7 +30,7 @@ std::vector<gpu::LightRecord> makeLightRecords(const Scene& scene, const glm::dv
         r.positionRange = glm::vec4(glm::vec3(l.position - anchor), range);
         r.colorSpotScale = glm::vec4(l.color * l.intensity, 0.0f);
         r.directionSpotOffset = glm::vec4(0.0f, 0.0f, -1.0f, 1.0f);
-        r.params = glm::uvec4(gpu::kLightPoint, gpu::kNoShadow, 0u, 0u);
+        r.params = glm::uvec4(gpu::kLightPoint, uint32_t(li), 0u, 0u);
         if (l.type == LightType::Spot) {
             glm::vec3 d = l.direction;
             const float len = glm::length(d);

@@ -12,6 +12,8 @@ namespace breach {
 // Opaque before alpha-tested before blended; blended last, back to front, without depth writes.
 enum class Bucket : uint8_t { Opaque = 0, OpaqueDoubleSided, Mask, MaskDoubleSided, Blend, Count };
 constexpr size_t kBucketCount = size_t(Bucket::Count);
+// The buckets that write depth: what a depth pre-pass and a shadow map hold (blended objects do not).
+constexpr Bucket kSolidBuckets[] = {Bucket::Opaque, Bucket::OpaqueDoubleSided, Bucket::Mask, Bucket::MaskDoubleSided};
 
 Bucket bucketOf(const Material& m);
 inline bool isDoubleSided(Bucket b) { return b == Bucket::OpaqueDoubleSided || b == Bucket::MaskDoubleSided; }
