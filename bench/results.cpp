@@ -15,9 +15,10 @@ const std::vector<std::string>& columns() {
         "machine", "date", "commit", "gl_vendor", "gl_renderer", "gl_version", "backend", "variant", "path", "scene",
         "objects", "meshes", "lights", "dynamic", "width", "height", "frames", "package_ms_median", "package_ms_p95",
         "upload_ms_median", "upload_ms_p95", "cull_ms_median", "cull_ms_p95", "submit_ms_median", "submit_ms_p95",
-        "cpu_total_ms_median", "cpu_total_ms_p95", "cpu_total_ms_p99", "frame_ms_median", "gpu_upload_ms_median",
-        "gpu_cull_ms_median", "gpu_depth_ms_median", "gpu_lights_ms_median", "gpu_draw_ms_median", "gpu_frame_ms_median", "gpu_frame_ms_p95", "gl_calls",
-        "draw_calls", "visible", "triangles", "psnr", "max_diff", "note", "error"};
+        "cpu_shadows_ms_median", "cpu_total_ms_median", "cpu_total_ms_p95", "cpu_total_ms_p99", "frame_ms_median",
+        "gpu_upload_ms_median", "gpu_cull_ms_median", "gpu_depth_ms_median", "gpu_lights_ms_median",
+        "gpu_shadows_ms_median", "gpu_draw_ms_median", "gpu_frame_ms_median", "gpu_frame_ms_p95", "gl_calls",
+        "draw_calls", "visible", "triangles", "shadow_views", "shadow_casters", "psnr", "max_diff", "note", "error"};
     return c;
 }
 
@@ -105,13 +106,19 @@ std::string jsonText(const Row& header, const std::vector<Row>& rows) {
 }
 
 namespace {
-const char* kTableFormat = "%-9s %-12s %-22.22s %8s %6s %-4s %10s %10s %10s %10s %8s %7s %7s  %s\n";
+const char* kTableFormat = "%-9s %-12s %-22.22s %8s %6s %-4s %10s %10s %10s %10s %10s %8s %7s %7s  %s\n";
+
+// cpu_shadows_ms_median where the row ran shadow passes (the shadow sweep), else blank (0 ms: shadow maps off).
+std::string shadowsCell(const Row& r) {
+    const std::string v = get(r, "shadow_views");
+    return v.empty() || v == "0" ? std::string() : get(r, "cpu_shadows_ms_median");
+}
 }
 
 std::string tableHeader() {
     char b[512];
     std::snprintf(b, sizeof b, kTableFormat, "variant", "path", "scene", "objects", "meshes", "dyn", "cpu_ms", "submit",
-                  "frame_ms", "gpu_ms", "gl_calls", "draws", "psnr", "note / error");
+                  "shadows", "frame_ms", "gpu_ms", "gl_calls", "draws", "psnr", "note / error");
     return b;
 }
 
@@ -122,7 +129,7 @@ std::string tableLine(const Row& r) {
     char b[1024];
     std::snprintf(b, sizeof b, kTableFormat, get(r, "variant").c_str(), get(r, "path").c_str(), get(r, "scene").c_str(),
                   get(r, "objects").c_str(), get(r, "meshes").c_str(), get(r, "dynamic") == "1" ? "dyn" : "",
-                  get(r, "cpu_total_ms_median").c_str(), get(r, "submit_ms_median").c_str(),
+                  get(r, "cpu_total_ms_median").c_str(), get(r, "submit_ms_median").c_str(), shadowsCell(r).c_str(),
                   get(r, "frame_ms_median").c_str(), get(r, "gpu_frame_ms_median").c_str(), get(r, "gl_calls").c_str(),
                   get(r, "draw_calls").c_str(), get(r, "psnr").c_str(), tail.c_str());
     return b;

@@ -102,11 +102,13 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     ms("cull", "cull", false);
     ms("submit", "submit", false);
     ms("cpu_total", "cpu_total", true);
+    // The shadow passes (planning, each shadow view's cull and depth submit; not in cull or submit): 0 without them.
+    row["cpu_shadows_ms_median"] = formatMs(summarize(measured(report, "shadows", counts.warmup)).median);
     row["frame_ms_median"] = formatMs(summarize(std::vector<double>(wall.begin() + counts.warmup, wall.end())).median);
     // Timer scopes of the one view, "main"; the columns keep the pass names.
     const std::pair<const char*, const char*> passes[] = {
         {"upload", "upload"}, {"cull", "cull.main"}, {"depth", "depth.main"}, {"lights", "lights.main"},
-        {"draw", "draw.main"}, {"frame", "frame"}};
+        {"shadows", "shadows.main"}, {"draw", "draw.main"}, {"frame", "frame"}};
     for (const auto& [column, pass] : passes) {
         std::vector<double> g = gpuSeries(report, pass, counts.warmup);
         if (g.empty()) continue;
@@ -117,6 +119,15 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     for (const char* f : {"gl_calls", "draw_calls", "visible", "triangles"})
         row[f] = formatCount(summarize(measured(report, f, counts.warmup)).median);
     row["frames"] = std::to_string(counts.frames);
+    // Shadow counts of the last frame's main view (its casters arrive late from the GPU cull: in by the last collect).
+    if (!report.frames().empty()) {
+        const FrameRecord& last = report.frames().back();
+        auto it = last.views.find(last.mainView);
+        const ShadowCounts none;
+        const ShadowCounts& sh = it == last.views.end() ? none : it->second.shadows;
+        row["shadow_views"] = std::to_string(sh.ran ? sh.views : 0);
+        if (sh.hasCasters) row["shadow_casters"] = std::to_string(sh.casters);
+    }
 
     std::string gl = glErrorsSince(errors0);
     if (!gl.empty()) row["error"] = gl;

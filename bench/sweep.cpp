@@ -1,5 +1,5 @@
 // Sweep definition (issue "timing and benchmark"): the thesis's synthetic scenes, the indirect-only extension, the
-// draw-path and vertex-format sub-sweeps, and every real scene the tests use.
+// draw-path and vertex-format sub-sweeps, the Forward+ and shadow-map sweeps, and every real scene the tests use.
 #include "sweep.h"
 
 #include "breach/platform/files.h"
@@ -21,6 +21,7 @@ std::string CaseSpec::label() const {
     std::string s = sceneName;
     if (objects) s += " objects=" + std::to_string(objects) + " meshes=" + std::to_string(meshes);
     if (lights) s += " lights=" + std::to_string(lights);
+    if (shadows) s += " shadows=on";
     return s + (dynamic ? " dynamic" : " static");
 }
 
@@ -38,10 +39,13 @@ public:
         return c_.variants.empty() || std::find(c_.variants.begin(), c_.variants.end(), variant) != c_.variants.end();
     }
 
+    // Shadow maps off: every synthetic sun casts shadows, and the sweeps measure what they measured before shadow
+    // maps existed (bench/RESULTS.md); only the shadow sweep turns them on.
     VariantSpec variant(const std::string& name, const std::string& note = {}) const {
         VariantSpec v;
         v.renderer = name;
         v.note = note;
+        v.options.shadows = false;
         return v;
     }
 
@@ -94,6 +98,26 @@ public:
             CaseSpec c = synthetic(objects, 10, false, vs);
             c.scene += ",lights=" + std::to_string(n);
             c.lights = n;
+            out.push_back(c);
+        }
+    }
+
+    // Shadow maps: the object sweep's scenes (static, same camera) with the sun's shadow maps (up to 4 cascades),
+    // direct and indirect; the shadow passes' CPU cost against the object count.
+    void shadowSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
+        for (uint64_t n : counts) {
+            std::vector<VariantSpec> vs;
+            for (const char* name : {"direct", "indirect"}) {
+                if (!wanted(name)) continue;
+                VariantSpec v = variant(name, "shadows=on");
+                v.options.shadows = true;
+                if (name != std::string("indirect") && n > kPerObjectLimit)
+                    v.skip = "skipped: per-object variants stop at " + std::to_string(kPerObjectLimit) + " objects";
+                vs.push_back(v);
+            }
+            if (vs.empty()) continue;
+            CaseSpec c = synthetic(n, 10, false, vs);
+            c.shadows = true;
             out.push_back(c);
         }
     }
@@ -190,6 +214,7 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         // (the path sweep runs at 1000 only: at 10000 objects llvmpipe needs seconds per frame)
         b.realScenes(out, true);
         b.lightSweep(out, 1000, {20});
+        b.shadowSweep(out, {1000});
         if (config.profileOverhead) b.profileOverhead(out, 1000);
         return out;
     }
@@ -200,6 +225,8 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
     }
     // 1b. Forward+: light culling and shading against the light count.
     b.lightSweep(out, 16000, {20, 256, 4096});
+    // 1c. Shadow maps: the sun's cascades against the object count.
+    b.shadowSweep(out, {1000, 4000, 16000, 64000});
     // 2. Indirect-only extension (what the GPU-driven path is for).
     for (uint64_t n : {250000u, 1000000u}) b.staticAndDynamic(out, n, 10, true);
     // 3. Real scenes, with the vertex-format sub-case.

@@ -25,9 +25,10 @@ struct CaseSpec {
     uint64_t objects = 0;             // synthetic: the object count (0 for files: known after loading)
     uint32_t meshes = 0;
     uint32_t lights = 0;              // synthetic: point lights (Forward+ sweep)
+    bool shadows = false;             // the shadow sweep: its variants render the sun's shadow maps (label shadows=on)
     bool dynamic = false;             // World::animate every frame
     std::vector<VariantSpec> variants;
-    std::string label() const;        // "synthetic objects=16000 meshes=10 static"
+    std::string label() const;        // "synthetic objects=16000 meshes=10 static", "... shadows=on static"
 };
 
 struct SweepConfig {
