@@ -90,8 +90,8 @@ write('shadow-test.json', {
 })
 
 # Shadow box: assets/scenes/shadow-box.gltf (ground 30 x 30 m at y 0, a 2 m box at the origin, a 1 m box at
-# (-3, 0.5, 2), a 12 m pillar at x 20 outside the camera's view). The sun travels toward -x and down (41.6 degrees
-# above the horizon) so the pillar's shadow, 13.3 m long, reaches into the view; the spot at (-4, 6, 3) aims at
+# (-3, 0.5, 2), a 12 m pillar at x 20 outside the camera's view). The sun travels toward -x and down (41.7 degrees
+# above the horizon) so the pillar's shadow, 13.5 m long, reaches into the view; the spot at (-4, 6, 3) aims at
 # (-1, 0, 0), 7.3 m away: 150 cd gives 2.8 lux there, and throws the small box's shadow away from it.
 spot_pos, spot_aim = [-4.0, 6.0, 3.0], [-1.0, 0.0, 0.0]
 spot_dir = [a - p for a, p in zip(spot_aim, spot_pos)]

@@ -96,8 +96,8 @@ nodes = [
     {'name': 'ground', 'mesh': 0},
     {'name': 'box', 'mesh': 1, 'translation': [0, 1, 0]},
     {'name': 'small-box', 'mesh': 2, 'translation': [-3, 0.5, 2], 'rotation': [0, math.sin(half30), 0, math.cos(half30)]},
-    # Outside the camera's view (its bounding sphere misses the frustum by 1.7 m at 16:9); the sun throws its shadow
-    # 13.3 m toward -x, to x = 6.7, into the view.
+    # Outside the camera's frustum (the main view culls it: tests/gl/test_shadows.cpp); the sun throws its shadow
+    # 13.5 m toward -x (and 2 m toward +z), to x = 6.7, into the view.
     {'name': 'pillar-outside-view', 'mesh': 3, 'translation': [20, 6, -1]},
     {'name': 'camera', 'camera': 0, 'translation': eye, 'rotation': quat_look(eye, target)},
 ]

@@ -82,10 +82,12 @@ TEST_F(LightsCli, ExampleFilesRunOnTheirScenes) {
         const char* scene;
         const char* lights;
     } cases[] = {{"dabrovic-sponza/sponza.gltf", "dabrovic-sponza.json"},
-                 {"cesium-milk-truck/CesiumMilkTruck.gltf", "cesium-milk-truck.json"}};
+                 {"cesium-milk-truck/CesiumMilkTruck.gltf", "cesium-milk-truck.json"},
+                 {"@assets/scenes/shadow-box.gltf", "shadow-box.json"}}; // @: in the repository
     int ran = 0;
     for (const Case& c : cases) {
-        const std::string scene = std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/" + c.scene;
+        const std::string scene = c.scene[0] == '@' ? std::string(BREACH_SOURCE_DIR) + "/" + (c.scene + 1)
+                                                    : std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/" + c.scene;
         if (!fileExists(scene)) {
             std::printf("skipping %s: %s is absent\n", c.lights, scene.c_str());
             continue;

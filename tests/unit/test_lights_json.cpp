@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -419,6 +420,20 @@ TEST(LightsAssets, MilkTruckHasOneShadowCastingSpot) {
     const glm::dvec3 toMiddle = glm::dvec3(0, 1.25, 0) - f.lights[0].position;
     const double cosAngle = glm::dot(glm::normalize(toMiddle), glm::dvec3(f.lights[0].direction));
     EXPECT_GT(cosAngle, std::cos(double(f.lights[0].innerCone)));
+}
+
+TEST(LightsAssets, ShadowBoxHasTheSunAndOneSpotBothCastingShadows) {
+    const breach::LightsFile f = parse(kAssets + "shadow-box.json");
+    ASSERT_TRUE(f.sun);
+    EXPECT_TRUE(f.sun->castShadows);
+    EXPECT_TRUE(f.replace);
+    ASSERT_EQ(f.lights.size(), 1u);
+    EXPECT_EQ(f.lights[0].type, breach::LightType::Spot);
+    EXPECT_TRUE(f.lights[0].castShadows);
+    // The sun comes down at 41.7 degrees, so the 12 m pillar's shadow is 13.5 m long (docs/lights.md).
+    const glm::dvec3 d = glm::normalize(glm::dvec3(f.sun->direction));
+    EXPECT_NEAR(glm::degrees(std::asin(-d.y)), 41.67, 0.01);
+    EXPECT_NEAR(12.0 * std::sqrt(1.0 - d.y * d.y) / -d.y, 13.48, 0.01);
 }
 
 TEST(LightsAssets, ShadowTestHasTheSunAndOneSpotBothCastingShadows) {

@@ -3,6 +3,7 @@
 // (the position relative to the frame's anchor, minus eyeFromAnchor, through atlasMatrix), puts every point of its
 // shadow view inside its tile, at the depth the depth pass wrote, with a texel size that is the tile's own; all of
 // it a million units from the origin.
+#include "box_scene.h"
 #include "breach/render/shadow_pass.h"
 
 #include "shared/constants.h"
@@ -19,34 +20,12 @@ using namespace breach;
 
 namespace {
 
+using breach::test::addBox;
+
 constexpr double kPi = 3.14159265358979323846;
 
 double deg(double d) { return d * kPi / 180.0; }
 
-Mesh unitCube() {
-    Mesh m;
-    m.name = "cube";
-    for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f);
-    m.indices = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1, 2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
-    computeBounds(m);
-    return m;
-}
-
-void addBox(Scene& s, const glm::dvec3& center, const glm::dvec3& size) {
-    if (s.meshes.empty()) {
-        s.meshes.push_back(unitCube());
-        s.materials.push_back(Material{});
-    }
-    Object o;
-    o.mesh = 0;
-    o.material = 0;
-    o.world = glm::dmat4(1.0);
-    o.world[0][0] = size.x;
-    o.world[1][1] = size.y;
-    o.world[2][2] = size.z;
-    o.world[3] = glm::dvec4(center, 1.0);
-    s.objects.push_back(o);
-}
 
 Light makeLight(LightType type, const glm::dvec3& pos, const glm::dvec3& dir, float range, bool cast) {
     Light l;

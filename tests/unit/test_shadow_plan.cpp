@@ -3,6 +3,7 @@
 // whole texels under translation, a small scene gets cascades over its own depth range, only the first directional
 // light is shadowed, the atlas allocator never overlaps and drops lights exactly and in order, and a scene 10^7
 // units from the origin plans the same as at the origin.
+#include "box_scene.h"
 #include "breach/render/shadow_plan.h"
 
 #include "breach/render/cull_reference.h"
@@ -17,6 +18,8 @@
 using namespace breach;
 
 namespace {
+
+using breach::test::addBox;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -46,30 +49,6 @@ void basis(const glm::dvec3& d, glm::dvec3& a, glm::dvec3& b) {
     b = glm::cross(d, a);
 }
 
-Mesh unitCube() {
-    Mesh m;
-    m.name = "cube";
-    for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f);
-    m.indices = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1, 2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
-    computeBounds(m);
-    return m;
-}
-
-void addBox(Scene& s, const glm::dvec3& center, const glm::dvec3& size) {
-    if (s.meshes.empty()) {
-        s.meshes.push_back(unitCube());
-        s.materials.push_back(Material{});
-    }
-    Object o;
-    o.mesh = 0;
-    o.material = 0;
-    o.world = glm::dmat4(1.0);
-    o.world[0][0] = size.x;
-    o.world[1][1] = size.y;
-    o.world[2][2] = size.z;
-    o.world[3] = glm::dvec4(center, 1.0);
-    s.objects.push_back(o);
-}
 
 // Two 1 m boxes at centre -/+ reach on every axis: the scene's world bounds hold the cube of half side reach around
 // centre, so from an eye near centre, whatever the view direction, the scene reaches behind the near plane and past

@@ -330,17 +330,7 @@ void DirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& world
         }
     }
     scope.end();
-    stats.counters.drawCalls += draws;
-    stats.shadows.ran = true;
-    stats.shadows.views = plan.views.size();
-    stats.shadows.lights = plan.shadowedLights;
-    stats.shadows.dropped = plan.droppedLights();
-    stats.shadows.atlasTexels = plan.usedTexels;
-    stats.shadows.hasCasters = true;
-    stats.shadows.casters = casters;
-    stats.shadows.casterTriangles = triangles;
-    stats.passes.push_back(view.shadowScope() + " (" + std::to_string(plan.views.size()) + " views)");
-    stats.times.shadows += t.ms();
+    recordShadowPass(plan, view, draws, true, casters, triangles, t.ms(), stats);
 }
 
 } // namespace breach

@@ -330,19 +330,8 @@ void IndirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& wor
         }
     }
     scope.end();
-    stats.counters.drawCalls += draws;
-    stats.shadows.ran = true;
-    stats.shadows.views = plan.views.size();
-    stats.shadows.lights = plan.shadowedLights;
-    stats.shadows.dropped = plan.droppedLights();
-    stats.shadows.atlasTexels = plan.usedTexels;
-    if (source_ != CommandSource::Gpu) {
-        stats.shadows.hasCasters = true;
-        stats.shadows.casters = visible;
-        stats.shadows.casterTriangles = triangles;
-    }
-    stats.passes.push_back(view.shadowScope() + " (" + std::to_string(plan.views.size()) + " views)");
-    stats.times.shadows += t.ms();
+    // The GPU cull's caster counts come late (collectLateCounters); the CPU sources counted theirs.
+    recordShadowPass(plan, view, draws, source_ != CommandSource::Gpu, visible, triangles, t.ms(), stats);
 }
 
 namespace {

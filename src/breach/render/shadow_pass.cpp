@@ -142,6 +142,22 @@ void ShadowAtlas::drawDebug(const PassTarget& target, GLuint block) const {
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+void recordShadowPass(const ShadowPlan& plan, const ViewGpu& view, uint64_t draws, bool hasCasters, uint64_t casters,
+                      uint64_t casterTriangles, double cpuMs, FrameStats& stats) {
+    stats.counters.drawCalls += draws;
+    ShadowCounts& s = stats.shadows;
+    s.ran = true;
+    s.views = plan.views.size();
+    s.lights = plan.shadowedLights;
+    s.dropped = plan.droppedLights();
+    s.atlasTexels = plan.usedTexels;
+    s.hasCasters = hasCasters;
+    s.casters = hasCasters ? casters : 0;
+    s.casterTriangles = hasCasters ? casterTriangles : 0;
+    stats.passes.push_back(view.shadowScope() + " (" + std::to_string(plan.views.size()) + " views)");
+    stats.times.shadows += cpuMs;
+}
+
 void CasterBounds::grow(const World& world, size_t i) {
     if (!world.drawable(i)) return;
     const Scene& scene = world.scene();

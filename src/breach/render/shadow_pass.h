@@ -11,6 +11,7 @@
 
 #include "breach/gl/handles.h"
 #include "breach/gl/loader.h"
+#include "breach/profile/frame_stats.h"
 #include "breach/render/pass_target.h"
 #include "breach/render/shadow_plan.h"
 #include "breach/render/view_gpu.h"
@@ -94,6 +95,11 @@ private:
     glm::dvec3 origin_{0.0};
     bool originSet_ = false;
 };
+
+// What a view's shadow pass reports: the plan's counts, the pass name "shadows.<view> (N views)", its draws and CPU
+// ms; casters when the renderer counted them on the CPU (hasCasters), else they come late (LateCounters).
+void recordShadowPass(const ShadowPlan& plan, const ViewGpu& view, uint64_t draws, bool hasCasters, uint64_t casters,
+                      uint64_t casterTriangles, double cpuMs, FrameStats& stats);
 
 // Counters of the casters the shadow views' culls kept, summed over a frame's shadow views (late on the GPU).
 struct ShadowCasterCounts {
