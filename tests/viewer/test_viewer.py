@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """CTest viewer.xvfb: breach-viewer as a user runs it, in a real window under Xvfb (started here) with Mesa.
-- scripted runs (--screenshot --frames 5 --hide-ui) on three scenes equal breach-headless at the same size and
-  camera, under the goldens' per-pixel bound (breach-compare --pixel-bound 2:2 --max-rmse 1.0);
+- scripted runs (--screenshot --frames 5 --hide-ui) on five scenes (two with shadow maps) equal breach-headless at
+  the same size and camera, under the goldens' per-pixel bound (breach-compare --pixel-bound 2:2 --max-rmse 1.0);
 - with the panel on, the window shot differs from the scene shot inside the panel and nowhere else;
 - a hostile file opened through the drop path (--drop) leaves the viewer running, says the one-line error, and the
   previous scene stays on screen;
@@ -146,24 +146,31 @@ if dri:
     env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":verify_asan_link_order=0").lstrip(":")
 try:
     assimp = "/usr/share/assimp/models/glTF2/"
-    scenes = [("synthetic", "synthetic:objects=300,meshes=6,seed=2", "gltf"),
-              ("box", assimp + "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0"),
-              ("engine", assimp + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto")]
+    lights = os.path.join(source, "assets", "lights")
+    scenes = [("synthetic", "synthetic:objects=300,meshes=6,seed=2", "gltf", []),
+              ("box", assimp + "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0", []),
+              ("engine", assimp + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto", []),
+              # Shadow maps (a sun and a spot) and, where the shared scenes are, Sponza with its 20 lights and
+              # 28 shadow views: the viewer draws them as breach-headless does.
+              ("shadow-box", os.path.join(source, "assets", "scenes", "shadow-box.gltf"), "gltf",
+               ["--lights", os.path.join(lights, "shadow-box.json")]),
+              ("sponza-20-lights", os.path.join(source, "..", "shared", "scenes", "dabrovic-sponza", "sponza.gltf"),
+               "eye=-12,3,0,target=10,5,0,yfov=60", ["--lights", os.path.join(lights, "dabrovic-sponza.json")])]
     truck = os.path.join(source, "..", "shared", "scenes", "cesium-milk-truck", "CesiumMilkTruck.gltf")
     if os.path.exists(truck):
-        scenes[2] = ("truck", truck, "eye=4,2.2,6,target=0,1,0")
-    for name, scene, camera in scenes:
+        scenes[2] = ("truck", truck, "eye=4,2.2,6,target=0,1,0", [])
+    for name, scene, camera, extra in scenes:
         if not scene.startswith("synthetic:") and not os.path.exists(scene):
             print(f"viewer.xvfb: {name}: {scene} is absent, scene skipped")
             continue
         shot, ref = f"{out}/{name}.viewer.png", f"{out}/{name}.headless.png"
         rc, o, e = run([viewer, scene, "--camera", camera, "--size", "320x240", "--screenshot", shot, "--frames", "5",
-                        "--hide-ui", "--vsync", "off"], env)
+                        "--hide-ui", "--vsync", "off"] + extra, env)
         if rc != 0:
             failures.append(f"{name}: breach-viewer exited {rc}: {e.strip()}")
             continue
         rc, o, e = run([headless, "--scene", scene, "--camera", camera, "--size", "320x240", "--renderer", "indirect",
-                        "--frames", "5", "--out", ref, "--quiet"], env)
+                        "--frames", "5", "--out", ref, "--quiet"] + extra, env)
         if rc != 0:
             failures.append(f"{name}: breach-headless exited {rc}: {e.strip()}")
             continue
