@@ -166,7 +166,7 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
         if (!report.frames().empty() && report.frames().back().cpu.shadows > 0.0) {
             auto v = report.frames().back().views.find("main");
             if (v != report.frames().back().views.end() && v->second.shadows.ran)
-                ImGui::Text("shadows: %llu lights, %llu views, %llu dropped", (unsigned long long)v->second.shadows.lights,
+                ImGui::Text("shadow maps: %llu light(s), %llu view(s), %llu dropped", (unsigned long long)v->second.shadows.lights,
                             (unsigned long long)v->second.shadows.views, (unsigned long long)v->second.shadows.dropped);
             graph("cpu shadows", lastValues(report, "shadows"));
             graph("gpu shadows.main", lastValues(report, "gpu.shadows.main"));
