@@ -147,7 +147,7 @@ TEST(ShadowPlan, SpotViewContainsItsWholeConeUpToItsRange) {
         EXPECT_FALSE(sv.orthographic);
         EXPECT_EQ(sv.view.width, sv.view.height);
         EXPECT_EQ(sv.view.planeCount, 6); // finite far plane
-        const double zn = std::max(0.01, double(range) / 1000.0);
+        const double zn = std::min(std::max(kShadowMinNear, double(range) * kShadowNearFraction), 0.5 * double(range));
         EXPECT_NEAR(double(sv.view.znear), zn, 1e-6 * zn);
         EXPECT_NEAR(double(sv.view.zfar), double(range), 1e-6 * range);
         glm::dvec3 a, b;
@@ -176,6 +176,22 @@ TEST(ShadowPlan, SpotWiderThanEightyDegreesGetsSixCubeFaces) {
     ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
     EXPECT_EQ(plan.lights[0].kind, ShadowViewKind::CubeFace);
     EXPECT_EQ(plan.lights[0].slotCount, 6u);
+}
+
+TEST(ShadowPlan, LightWithoutARangeShadowsCastersCloseToIt) {
+    // No range: the light reaches as far as its intensity does (500 cd: sqrt(500 * 1024) = 716 m), and the near
+    // plane must not grow with that: a caster 5 cm in front of the light is inside its view's depth range.
+    Scene s;
+    Light l = spotLight({0, 2, 0}, {0, -1, 0}, 0.5f, 0.0f);
+    l.intensity = 500.0f;
+    s.lights.push_back(l);
+    const View main = makeView({0, 3, 10}, {0, 0, 0}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 0.0f);
+    const ShadowPlan plan = planShadows(s, main);
+    ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
+    const View& v = plan.views[size_t(plan.lights[0].firstSlot)].view;
+    EXPECT_NEAR(double(v.zfar), std::sqrt(500.0 * 1024.0), 0.5);
+    EXPECT_LT(double(v.znear), 0.05);
+    EXPECT_GE(double(v.znear), kShadowMinNear);
 }
 
 // --- point -----------------------------------------------------------------------------------------------------

@@ -62,9 +62,12 @@ struct ShadowSettings {
 
 // Widest half field of view of a spot light's single view (80 degrees); wider spots get six cube faces.
 constexpr double kMaxSpotHalfFov = 1.3962634015954636;
-// Spot and point light shadow near plane: range * kShadowNearFraction, at least kShadowMinNear.
-constexpr double kShadowNearFraction = 1e-3;
-constexpr double kShadowMinNear = 0.01;
+// Spot and point light shadow near plane: range * kShadowNearFraction, at least kShadowMinNear. Reversed-Z float
+// depth keeps ~1e-7 relative precision at every distance, so the near plane can sit close to the light: a caster
+// nearer than it casts nothing, and a light without a range gets one from its intensity (500 cd: 715 m), which
+// range / 1000 would have turned into a 0.7 m blind zone.
+constexpr double kShadowNearFraction = 1e-5;
+constexpr double kShadowMinNear = 1e-3;
 // A cascade covers at least this ratio of far to near depth; fewer cascades when the shadowed range is shorter.
 constexpr double kMinCascadeDepthRatio = 4.0;
 
