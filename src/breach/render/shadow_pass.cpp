@@ -75,7 +75,16 @@ std::vector<uint8_t> makeShadowBlock(const ShadowPlan& plan, const Scene& scene,
 }
 
 bool ShadowAtlas::create(uint32_t size, std::string& why) {
-    size_ = std::max<uint32_t>(1, size);
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    if (size > uint32_t(std::max(1, maxSize))) {
+        why = "shadow atlas of " + std::to_string(size) + " texels: the driver's GL_MAX_TEXTURE_SIZE is " +
+              std::to_string(maxSize);
+        return false;
+    }
+    // A power of two, as the plan's buddy allocator takes it (ShadowSettings::atlasSize is rounded down the same way).
+    size_ = 1;
+    while (size_ * 2 <= std::max<uint32_t>(1, size)) size_ *= 2;
     depth_ = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(depth_.get(), 1, GL_DEPTH_COMPONENT32F, GLsizei(size_), GLsizei(size_));
     // The texture's own parameters: plain depth reads (the debug view); the shading samples through compare_.

@@ -55,6 +55,7 @@ constexpr size_t kShadowBlockLightsOffset = 16 + sizeof(gpu::ShadowRecord) * gpu
 // the shading (bilinear PCF), and the debug view that shows it.
 class ShadowAtlas {
 public:
+    // size: rounded down to a power of two; false + why past GL_MAX_TEXTURE_SIZE.
     bool create(uint32_t size, std::string& why);
     explicit operator bool() const { return bool(depth_); }
     uint32_t size() const { return size_; }
