@@ -7,7 +7,9 @@ add_executable(breach-unit-tests ${UNIT_SOURCES})
 target_compile_options(breach-unit-tests PRIVATE ${BREACH_WARNINGS})
 target_link_libraries(breach-unit-tests PRIVATE breach breach_viewer_input GTest::gtest_main TinyGLTF::TinyGLTF)
 target_compile_definitions(breach-unit-tests PRIVATE
-  BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  BREACH_CONDITION_EXE="$<TARGET_FILE:breach-condition>")
+add_dependencies(breach-unit-tests breach-condition)
 gtest_discover_tests(breach-unit-tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 
@@ -18,8 +20,9 @@ target_compile_options(breach-gl-tests PRIVATE ${BREACH_WARNINGS})
 target_link_libraries(breach-gl-tests PRIVATE breach GTest::gtest_main)
 target_compile_definitions(breach-gl-tests PRIVATE
   BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  BREACH_HEADLESS_EXE="$<TARGET_FILE:breach-headless>" BREACH_COMPARE_EXE="$<TARGET_FILE:breach-compare>")
-add_dependencies(breach-gl-tests breach-headless breach-compare)
+  BREACH_HEADLESS_EXE="$<TARGET_FILE:breach-headless>" BREACH_COMPARE_EXE="$<TARGET_FILE:breach-compare>"
+  BREACH_CONDITION_EXE="$<TARGET_FILE:breach-condition>")
+add_dependencies(breach-gl-tests breach-headless breach-compare breach-condition)
 foreach(backend osmesa egl)
   gtest_discover_tests(breach-gl-tests TEST_SUFFIX .${backend} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "BREACH_TEST_BACKEND=${backend};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
@@ -49,6 +52,11 @@ add_test(NAME modules.no_gl_probe_links
 set_tests_properties(modules.no_gl_probe PROPERTIES SKIP_RETURN_CODE 77 LABELS modules
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 set_tests_properties(modules.no_gl_probe_links PROPERTIES LABELS modules)
+# breach-condition (src/tools) is the offline conditioning tool itself: the same check on its binary.
+add_test(NAME modules.condition_links
+  COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:breach-condition> -DNM=${CMAKE_NM}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_no_gl_link.cmake)
+set_tests_properties(modules.condition_links PROPERTIES LABELS modules)
 
 # The viewer in a real window under Xvfb (started by the test), against breach-headless (tests/viewer).
 if(TARGET breach-viewer)
@@ -56,7 +64,7 @@ if(TARGET breach-viewer)
   add_test(NAME viewer.xvfb
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.py $<TARGET_FILE:breach-viewer>
             $<TARGET_FILE:breach-headless> $<TARGET_FILE:breach-compare> ${CMAKE_SOURCE_DIR}
-            ${CMAKE_BINARY_DIR}/viewer-test)
+            ${CMAKE_BINARY_DIR}/viewer-test $<TARGET_FILE:breach-condition>)
   set_tests_properties(viewer.xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS viewer
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()

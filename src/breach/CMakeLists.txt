@@ -55,7 +55,10 @@ breach_module(context DEPS gl platform PRIVATE_LIBS PkgConfig::OSMESA)
 breach_module(image NO_GL PRIVATE_LIBS PkgConfig::STB)
 breach_module(scene NO_GL LIBS glm::glm)
 breach_module(vertex NO_GL DEPS scene)
-breach_module(assets NO_GL DEPS scene platform
+# package: the .breach runtime package (docs/package.md). Below assets, because loadScene (assets/scene_source.h) opens
+# packages; it needs only the plain-data scene and platform's file reads and atomic writes.
+breach_module(package NO_GL DEPS scene platform PRIVATE_LIBS nlohmann_json::nlohmann_json)
+breach_module(assets NO_GL DEPS scene platform package
   PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
 breach_module(resources DEPS gl scene vertex)

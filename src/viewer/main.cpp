@@ -65,7 +65,7 @@ const char* kUsage =
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
     "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
     "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--quiet]\n"
-    "  SCENE: file.gltf, file.glb or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
+    "  SCENE: file.gltf, file.glb, file.breach or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
     "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
     "  --gl-debug: a GL debug context, its KHR_debug messages in the log, exit code 3 if one was a GL error\n"

@@ -58,3 +58,13 @@ foreach(target fuzz_gltf_text fuzz_glb fuzz_lights_json)
     COMMAND sh -c "if ldd \"$1\" | grep -E 'lib(tinygltf|stb)[.]so'; then echo \"$1 loads the shared tinygltf/stb\" >&2; exit 1; fi; \
 nm -C \"$1\" | grep -q ' T tinygltf::TinyGLTF::LoadASCIIFromString' || { echo \"$1 lacks tinygltf\" >&2; exit 1; }" sh $<TARGET_FILE:${target}>)
 endforeach()
+
+# fuzz_package: the .breach package loader (docs/package.md), which is instrumented above like every module; seeds:
+# tests/corpus/package/ (a valid small package and the damaged ones). It links the package module only, so it holds
+# no tinygltf: the proof at link is that it loads no Debian tinygltf/stb either.
+add_executable(fuzz_package fuzz_package.cpp)
+target_compile_options(fuzz_package PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+target_link_options(fuzz_package PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(fuzz_package PRIVATE breach_package)
+add_custom_command(TARGET fuzz_package POST_BUILD VERBATIM
+  COMMAND sh -c "if ldd \"$1\" | grep -E 'lib(tinygltf|stb|OSMesa|EGL|GL)[.]so'; then echo \"$1 loads a shared library it must not\" >&2; exit 1; fi" sh $<TARGET_FILE:fuzz_package>)

@@ -89,3 +89,31 @@ TEST(PlatformFiles, BelowMeansStrictlyInsideAfterResolvingLinks) {
 }
 
 TEST(PlatformFiles, HostNameIsNeverEmpty) { EXPECT_FALSE(hostName().empty()); }
+
+TEST(PlatformFiles, WritesAtomicallyOverAnOldFileAndLeavesNothingOnFailure) {
+    TempDir d;
+    const std::string f = (d.path / "out.bin").string();
+    std::string why;
+    const std::vector<uint8_t> a = {1, 2, 3}, b = {4, 5};
+    ASSERT_TRUE(writeFileAtomically(f, a.data(), a.size(), why)) << why;
+    ASSERT_TRUE(writeFileAtomically(f, b.data(), b.size(), why)) << why; // replaces it
+    std::vector<uint8_t> out;
+    ASSERT_TRUE(readWholeFile(f, 100, out, why)) << why;
+    EXPECT_EQ(out, b);
+    ASSERT_TRUE(writeFileAtomically(f, nullptr, 0, why)) << why; // an empty file is a file
+    EXPECT_EQ(fileInfo(f).size, 0u);
+    size_t entries = 0;
+    for (const auto& e : fs::directory_iterator(d.path)) entries += e.exists();
+    EXPECT_EQ(entries, 1u) << "no temporary file is left behind";
+    // A folder that does not exist: nothing written, the reason said.
+    const std::string missing = (d.path / "no" / "out.bin").string();
+    EXPECT_FALSE(writeFileAtomically(missing, a.data(), a.size(), why));
+    EXPECT_EQ(why, "cannot write: No such file or directory");
+    // A folder in the way of the rename: the temporary file is removed again.
+    fs::create_directories(d.path / "dir.bin" / "inside");
+    EXPECT_FALSE(writeFileAtomically((d.path / "dir.bin").string(), a.data(), a.size(), why));
+    EXPECT_EQ(why.rfind("cannot move the written file into place: ", 0), 0u) << why;
+    entries = 0;
+    for (const auto& e : fs::directory_iterator(d.path)) entries += e.exists();
+    EXPECT_EQ(entries, 2u) << "out.bin and dir.bin only";
+}

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """CTest viewer.xvfb: breach-viewer as a user runs it, in a real window under Xvfb (started here) with Mesa.
 - scripted runs (--screenshot --frames 5 --hide-ui) on five scenes (two with shadow maps) equal breach-headless at
-  the same size and camera, under the goldens' per-pixel bound (breach-compare --pixel-bound 2:2 --max-rmse 1.0);
+  the same size and camera (and shadow-box conditioned to a .breach package, opened by the viewer, equals the
+  glTF in breach-headless bit for bit), under the goldens' per-pixel bound (breach-compare --pixel-bound 2:2 --max-rmse 1.0);
 - with the panel on, the window shot differs from the scene shot inside the panel and nowhere else;
 - a hostile file opened through the drop path (--drop) leaves the viewer running, says the one-line error, and the
   previous scene stays on screen;
@@ -16,7 +17,7 @@
 usage: test_viewer.py VIEWER HEADLESS COMPARE SOURCE_DIR OUT_DIR   (exit 77 = skipped: no Xvfb)"""
 import ctypes, ctypes.util, glob, os, queue, shutil, signal, struct, subprocess, sys, threading, time, zlib
 
-viewer, headless, compare, source, out = sys.argv[1:6]
+viewer, headless, compare, source, out, condition = sys.argv[1:7]
 SKIP = 77
 
 
@@ -159,6 +160,13 @@ try:
     truck = os.path.join(source, "..", "shared", "scenes", "cesium-milk-truck", "CesiumMilkTruck.gltf")
     if os.path.exists(truck):
         scenes[2] = ("truck", truck, "eye=4,2.2,6,target=0,1,0", [])
+    # A .breach package (docs/package.md) opens like the glTF it was conditioned from: the viewer's frame of the
+    # package must equal breach-headless's frame of the glTF.
+    package = f"{out}/shadow-box.breach"
+    rc, o, e = run([condition, os.path.join(source, "assets", "scenes", "shadow-box.gltf"), "--lights",
+                    os.path.join(lights, "shadow-box.json"), "-o", package], env)
+    if rc != 0:
+        failures.append(f"breach-condition exited {rc}: {e.strip()}")
     for name, scene, camera, extra in scenes:
         if not scene.startswith("synthetic:") and not os.path.exists(scene):
             print(f"viewer.xvfb: {name}: {scene} is absent, scene skipped")
@@ -180,6 +188,17 @@ try:
         if rc != 0:
             failures.append(f"{name}: the viewer's frame differs from breach-headless: {o.strip()} {e.strip()}")
 
+    if os.path.exists(package):
+        shot = f"{out}/shadow-box-package.viewer.png"
+        rc, o, e = run([viewer, package, "--camera", "gltf", "--size", "320x240", "--screenshot", shot, "--frames", "5",
+                        "--hide-ui", "--vsync", "off"], env)
+        if rc != 0:
+            failures.append(f"package: breach-viewer exited {rc}: {e.strip()}")
+        else:
+            rc, o, e = run([compare, shot, f"{out}/shadow-box.headless.png", "--pixel-bound", "0:0"], env)
+            print(f"viewer.xvfb: shadow-box.breach in the viewer vs the glTF in breach-headless: {o.strip()}")
+            if rc != 0:
+                failures.append(f"package: the viewer's frame of the package differs from the glTF's: {o.strip()}")
     # With the panel: the window shot (.ui.png) differs from the scene shot inside the panel, nowhere else.
     shot = f"{out}/panel.png"
     rc, o, e = run([viewer, "synthetic:objects=300,meshes=6,seed=2", "--size", "640x480", "--screenshot", shot,

@@ -2,6 +2,7 @@
 #include "breach/assets/scene_source.h"
 
 #include "breach/assets/synthetic.h"
+#include "breach/package/package.h"
 
 #include <algorithm>
 
@@ -47,8 +48,10 @@ ImportResult loadScene(const std::string& spec, Scene& out) {
         return r;
     }
     if (endsWith(spec, ".breach")) {
-        r.error = spec + ": package: the .breach package format comes with offline conditioning and is not "
-                         "readable by this build";
+        // Everything was validated when the package was written and is validated again here (package/package.h).
+        if (!loadPackage(spec, out, r.error)) return r;
+        r.ok = true;
+        warnUnshadedLights(out, spec, r);
         return r;
     }
     r.error = spec + ": scene: unknown scene type (expected .gltf, .glb, .breach or synthetic:objects=N,meshes=M)";

@@ -4,6 +4,7 @@
 #include "breach/platform/files.h"
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <new>
 #include <system_error>
@@ -16,6 +17,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #else
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #endif
@@ -81,6 +83,41 @@ ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vect
     return r;
 }
 
+bool writeFileAtomically(const std::string& path, const uint8_t* data, size_t size, std::string& why) {
+    static std::atomic<uint64_t> counter{0};
+    const std::string tmp = path + ".tmp-" + std::to_string(uint64_t(::getpid())) + "-" + std::to_string(++counter);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        why = std::string("cannot write: ") + std::strerror(errno);
+        return false;
+    }
+    size_t done = 0;
+    int error = 0;
+    while (done < size) {
+        const ssize_t n = ::write(fd, data + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            error = n < 0 ? errno : EIO;
+            break;
+        }
+        done += size_t(n);
+    }
+    if (!error && ::fsync(fd) != 0) error = errno;
+    if (::close(fd) != 0 && !error) error = errno;
+    if (error) {
+        ::unlink(tmp.c_str());
+        why = std::string("cannot write: ") + std::strerror(error);
+        return false;
+    }
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        error = errno;
+        ::unlink(tmp.c_str());
+        why = std::string("cannot move the written file into place: ") + std::strerror(error);
+        return false;
+    }
+    return true;
+}
+
 std::string hostName() {
     char b[256] = {};
     if (gethostname(b, sizeof b - 1) != 0 || !*b) return "unknown";
@@ -117,6 +154,31 @@ ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vect
     in.read(reinterpret_cast<char*>(out.data()), std::streamsize(out.size()));
     r.status = size_t(in.gcount()) == out.size() ? ReadStatus::Ok : ReadStatus::ShortRead;
     return r;
+}
+
+bool writeFileAtomically(const std::string& path, const uint8_t* data, size_t size, std::string& why) {
+    static std::atomic<uint64_t> counter{0};
+    const std::string tmp = path + ".tmp-" +
+                            std::to_string(uint64_t(std::chrono::steady_clock::now().time_since_epoch().count())) + "-" +
+                            std::to_string(++counter);
+    {
+        std::ofstream o(fs::path(tmp), std::ios::binary | std::ios::trunc);
+        if (!o || !o.write(reinterpret_cast<const char*>(data), std::streamsize(size)) || !o.flush()) {
+            std::error_code ignored;
+            fs::remove(tmp, ignored);
+            why = "cannot write: the file could not be written";
+            return false;
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        why = "cannot move the written file into place: " + ec.message();
+        return false;
+    }
+    return true;
 }
 
 std::string hostName() {

@@ -35,6 +35,12 @@ ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vect
 // "not a regular file", "<n> bytes, over the limit of <max>", "out of memory", "short read". false + why.
 bool readWholeFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out, std::string& why);
 
+// Writes size bytes to path atomically: into a new temporary file beside it (same folder, so the same file system),
+// flushed to disk, then renamed over path. A reader sees the old file or the whole new one, never a part; on failure
+// the temporary file is removed and path is untouched. false + why: "cannot write: <system message>" or
+// "cannot move the written file into place: <system message>".
+bool writeFileAtomically(const std::string& path, const uint8_t* data, size_t size, std::string& why);
+
 // The absolute path with every symbolic link, "." and ".." resolved; empty when the path does not exist.
 std::string canonicalPath(const std::string& path);
 

@@ -1,0 +1,100 @@
+// The .breach runtime package (docs/package.md): a whole breach::Scene in one versioned binary file, so that loading
+// is validation, a few large reads and memcpy, never per-vertex parsing. GL-free: breach-condition writes packages on
+// machines without GL; loadScene (assets/scene_source.h) reads them for the renderers.
+//
+// Layout (little-endian): a 24-byte header ("BREACHPK", version, section count, file size), a section table of 32-byte
+// entries (fourcc, flags, offset, size, CRC-32, reserved), then the sections, 16-byte aligned, in increasing offset.
+// The "JSON" section describes meshes, materials, textures, objects, lights and cameras; the array sections hold the
+// bytes (POS3, NRM3, UV_2, IDX4, TEXL). Later format slices add section kinds, not a new format.
+//
+// Untrusted input never reaches an assert: every failure is one line, "<file>: <section or json path>: <why>", and
+// the Scene is left empty.
+#pragma once
+
+#include "breach/scene/scene.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace breach {
+
+namespace package {
+constexpr char kMagic[8] = {'B', 'R', 'E', 'A', 'C', 'H', 'P', 'K'};
+constexpr uint32_t kVersion = 1;
+constexpr size_t kHeaderBytes = 24;
+constexpr size_t kSectionEntryBytes = 32;
+constexpr uint64_t kAlignment = 16;
+constexpr uint32_t kFlagRequired = 1; // an unknown section kind with this flag makes the package unreadable
+
+// Section kinds: the four ASCII bytes as they appear in the file, read as a little-endian u32.
+constexpr uint32_t fourcc(const char (&s)[5]) {
+    return uint32_t(uint8_t(s[0])) | uint32_t(uint8_t(s[1])) << 8 | uint32_t(uint8_t(s[2])) << 16 |
+           uint32_t(uint8_t(s[3])) << 24;
+}
+constexpr uint32_t kJson = fourcc("JSON");
+constexpr uint32_t kPositions = fourcc("POS3"); // float32 x, y, z per vertex
+constexpr uint32_t kNormals = fourcc("NRM3");   // float32 x, y, z per vertex
+constexpr uint32_t kUvs = fourcc("UV_2");       // float32 u, v per vertex
+constexpr uint32_t kIndices = fourcc("IDX4");   // u32 per index, relative to the mesh's first vertex
+constexpr uint32_t kTexels = fourcc("TEXL");    // texel bytes (rgba8: width * height * 4, rows top to bottom)
+
+// "JSON" -> "JSON"; bytes outside printable ASCII as \xNN.
+std::string fourccName(uint32_t kind);
+
+// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320, initial and final xor 0xFFFFFFFF: zlib's crc32).
+uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc = 0);
+
+struct Section {
+    uint32_t kind = 0, flags = 0;
+    uint64_t offset = 0, size = 0;
+    uint32_t crc = 0;
+};
+} // namespace package
+
+struct PackageLimits {
+    uint64_t maxFileBytes = 4ull << 30;           // the whole package
+    uint32_t maxSections = 64;
+    uint64_t maxJsonBytes = 256ull << 20;
+    uint32_t maxJsonDepth = 64;                   // nesting of the JSON section
+    uint64_t maxJsonValues = 1ull << 26;          // values of any kind in the JSON section (bounds the DOM's memory)
+    uint64_t maxMeshes = 1ull << 20, maxMaterials = 1ull << 20, maxTextures = 1ull << 16;
+    uint64_t maxObjects = 1ull << 24, maxLights = 1ull << 16, maxCameras = 1ull << 16;
+    uint64_t maxVerticesPerMesh = 0xFFFFFFFFull;  // u32 indices
+    uint64_t maxIndicesPerMesh = 0xFFFFFFFFull;
+    uint32_t maxTextureDimension = 16384;         // as ImportLimits
+    uint64_t maxTextureBytes = 256ull << 20;      // per texture
+    uint64_t maxTotalTextureBytes = 1024ull << 20; // over all textures (shared texel ranges count once per texture)
+};
+
+// Scene -> package bytes. Deterministic: the same Scene gives the same bytes on every machine. false + why (one line,
+// "package: <path>: <why>") when the Scene breaks its own invariants (scene/scene.h) so that no reader would accept it.
+// Scene::source is stored as the JSON's "source" (where the scene came from); it is not read back into the Scene.
+bool encodePackage(const Scene& scene, std::vector<uint8_t>& out, std::string& why);
+
+// encodePackage, then the bytes written atomically to path (a temporary file beside it, renamed into place): a reader
+// sees the old file or the new one, never a part. why: "<path>: <why>".
+bool writePackage(const Scene& scene, const std::string& path, std::string& why);
+
+// Reads path (a regular file; a FIFO or device is refused without blocking) and validates everything before it fills
+// out: header, section table, every range and checksum, the JSON, every cross reference. out is cleared first and left
+// empty on failure; on success out.source is path. why: "<path>: <section or json path>: <why>".
+bool loadPackage(const std::string& path, Scene& out, std::string& why, const PackageLimits& limits = {});
+
+// Same, from bytes in memory (for fuzzing and tests); displayName starts the messages.
+bool loadPackageFromMemory(const uint8_t* data, size_t size, const std::string& displayName, Scene& out,
+                           std::string& why, const PackageLimits& limits = {});
+
+// What --dump shows, for a package that loadPackageFromMemory accepts: the section table and the JSON section as
+// it is stored (compact). false + why as loadPackage.
+struct PackageContents {
+    uint32_t version = 0;
+    uint64_t fileSize = 0;
+    std::vector<package::Section> sections; // in file order
+    std::string json;                       // the JSON section's bytes
+};
+bool inspectPackage(const uint8_t* data, size_t size, const std::string& displayName, PackageContents& out,
+                    std::string& why, const PackageLimits& limits = {});
+
+} // namespace breach

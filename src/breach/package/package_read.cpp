@@ -1,0 +1,712 @@
+// .breach -> Scene (docs/package.md): the header and section table, every range, the padding and every checksum
+// first; then the JSON section (size, nesting and value count guarded, duplicate keys rejected, a strict schema);
+// then every cross reference and array range; only then the bytes are copied, one memcpy per mesh attribute and per
+// texture. The only passes over array data are the checks the renderer relies on (indices below the vertex count,
+// finite floats). Nothing reaches `out` unless the whole file is accepted.
+#include "breach/package/package.h"
+
+#include "breach/platform/files.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <set>
+#include <stdexcept>
+
+namespace breach {
+
+namespace {
+
+using nlohmann::json;
+using namespace package;
+
+struct Failure : std::runtime_error {
+    std::string path;
+    Failure(std::string where, const std::string& why) : std::runtime_error(why), path(std::move(where)) {}
+};
+
+constexpr size_t kMaxQuoted = 64;
+
+// Bytes of the file in a message: control bytes as \xNN, long text cut (at a UTF-8 boundary) with "...".
+std::string escaped(const std::string& text, size_t maxBytes = kMaxQuoted) {
+    size_t n = std::min(text.size(), maxBytes);
+    while (n < text.size() && n > 0 && (uint8_t(text[n]) & 0xC0) == 0x80) --n;
+    std::string out;
+    for (size_t i = 0; i < n; ++i) {
+        const uint8_t u = uint8_t(text[i]);
+        if (u < 0x20 || u == 0x7f) {
+            static const char kHex[] = "0123456789abcdef";
+            out += "\\x";
+            out += kHex[u >> 4];
+            out += kHex[u & 15];
+        } else {
+            out += char(u);
+        }
+    }
+    if (n < text.size()) out += "...";
+    return out;
+}
+
+std::string at(const std::string& array, size_t i) { return array + "[" + std::to_string(i) + "]"; }
+std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string hex32(uint32_t v) {
+    char b[16];
+    std::snprintf(b, sizeof b, "0x%08x", v);
+    return b;
+}
+
+uint32_t get32(const uint8_t* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24; }
+uint64_t get64(const uint8_t* p) { return uint64_t(get32(p)) | uint64_t(get32(p + 4)) << 32; }
+
+// ---- container ----------------------------------------------------------------------------------------------
+
+struct Container {
+    uint32_t version = 0;
+    std::vector<Section> sections;
+    // The known sections (null when absent, which reads as empty).
+    const Section* byKind(uint32_t kind) const {
+        for (const Section& s : sections)
+            if (s.kind == kind) return &s;
+        return nullptr;
+    }
+};
+
+std::string sectionPath(size_t i, uint32_t kind) { return at("sections", i) + " (" + fourccName(kind) + ")"; }
+
+bool knownKind(uint32_t kind) {
+    return kind == kJson || kind == kPositions || kind == kNormals || kind == kUvs || kind == kIndices || kind == kTexels;
+}
+
+uint64_t elementSize(uint32_t kind) {
+    if (kind == kPositions || kind == kNormals) return 12;
+    if (kind == kUvs) return 8;
+    if (kind == kIndices) return 4;
+    return 1;
+}
+
+Container readContainer(const uint8_t* data, size_t size, const PackageLimits& limits) {
+    Container c;
+    if (size > limits.maxFileBytes)
+        throw Failure("file", std::to_string(size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
+    if (size < kHeaderBytes)
+        throw Failure("file", std::to_string(size) + " bytes, shorter than the " + std::to_string(kHeaderBytes) + "-byte header");
+    if (std::memcmp(data, kMagic, 8) != 0) throw Failure("header", "not a breach package (the magic is not BREACHPK)");
+    c.version = get32(data + 8);
+    if (c.version != kVersion)
+        throw Failure("header", "version " + std::to_string(c.version) + " is not supported (this build reads version " +
+                                    std::to_string(kVersion) + ")");
+    const uint32_t count = get32(data + 12);
+    const uint64_t fileSize = get64(data + 16);
+    if (fileSize != size)
+        throw Failure("header", "the header says " + std::to_string(fileSize) + " bytes, the file has " + std::to_string(size) +
+                                    (size < fileSize ? " (truncated)" : ""));
+    if (count < 1 || count > limits.maxSections)
+        throw Failure("header", std::to_string(count) + " sections, expected 1.." + std::to_string(limits.maxSections));
+    const uint64_t tableEnd = kHeaderBytes + uint64_t(kSectionEntryBytes) * count;
+    if (tableEnd > size)
+        throw Failure("header", "the section table (" + std::to_string(count) + " entries) ends at byte " +
+                                    std::to_string(tableEnd) + ", past the end of the file");
+    uint64_t previousEnd = tableEnd;
+    std::string previous = "the section table";
+    for (uint32_t i = 0; i < count; ++i) {
+        const uint8_t* e = data + kHeaderBytes + size_t(kSectionEntryBytes) * i;
+        Section s;
+        s.kind = get32(e);
+        s.flags = get32(e + 4);
+        s.offset = get64(e + 8);
+        s.size = get64(e + 16);
+        s.crc = get32(e + 24);
+        const uint32_t reserved = get32(e + 28);
+        const std::string path = sectionPath(i, s.kind);
+        if (reserved != 0) throw Failure(path, "reserved field is " + hex32(reserved) + ", not 0");
+        if (s.flags & ~kFlagRequired) throw Failure(path, "unknown flags " + hex32(s.flags));
+        if (!knownKind(s.kind) && (s.flags & kFlagRequired))
+            throw Failure(path, "section kind is marked required and is unknown to this build");
+        if (s.offset % kAlignment != 0)
+            throw Failure(path, "offset " + std::to_string(s.offset) + " is not a multiple of " + std::to_string(kAlignment));
+        if (s.offset > size || s.size > size - s.offset)
+            throw Failure(path, "offset " + std::to_string(s.offset) + " + size " + std::to_string(s.size) +
+                                    " runs past the end of the file (" + std::to_string(size) + " bytes)");
+        if (s.offset < previousEnd)
+            throw Failure(path, "offset " + std::to_string(s.offset) + " overlaps " + previous + ", which ends at " +
+                                    std::to_string(previousEnd) + " (sections are in increasing offset, without overlap)");
+        for (uint64_t b = previousEnd; b < s.offset; ++b)
+            if (data[b] != 0) throw Failure(path, "padding byte " + std::to_string(b) + " before the section is not 0");
+        if (knownKind(s.kind)) {
+            for (size_t k = 0; k < c.sections.size(); ++k)
+                if (c.sections[k].kind == s.kind)
+                    throw Failure(path, "a second " + fourccName(s.kind) + " section (" + at("sections", k) + " is one)");
+            if (s.size % elementSize(s.kind) != 0)
+                throw Failure(path, "size " + std::to_string(s.size) + " is not a multiple of " +
+                                        std::to_string(elementSize(s.kind)) + "-byte elements");
+        }
+        previousEnd = s.offset + s.size;
+        previous = at("sections", i) + " (" + fourccName(s.kind) + ")";
+        c.sections.push_back(s);
+    }
+    if (previousEnd != size)
+        throw Failure("header", "the file has " + std::to_string(size - previousEnd) + " bytes after the last section");
+    for (size_t i = 0; i < c.sections.size(); ++i) {
+        const Section& s = c.sections[i];
+        const uint32_t crc = crc32(data + s.offset, size_t(s.size));
+        if (crc != s.crc)
+            throw Failure(sectionPath(i, s.kind), "CRC-32 of the bytes is " + hex32(crc) + ", the section table says " + hex32(s.crc));
+    }
+    if (!c.byKind(kJson)) throw Failure("sections", "no JSON section");
+    return c;
+}
+
+// ---- JSON -----------------------------------------------------------------------------------------------------
+
+// A byte scan for [ and { outside strings before any parser recurses (nlohmann recurses per level).
+void checkJsonDepth(const uint8_t* data, size_t size, uint32_t maxDepth) {
+    uint32_t depth = 0;
+    bool inString = false, escape = false;
+    for (size_t i = 0; i < size; ++i) {
+        const uint8_t ch = data[i];
+        if (inString) {
+            if (escape) escape = false;
+            else if (ch == '\\') escape = true;
+            else if (ch == '"') inString = false;
+        } else if (ch == '"') {
+            inString = true;
+        } else if (ch == '[' || ch == '{') {
+            if (++depth > maxDepth)
+                throw Failure("json", "nested deeper than " + std::to_string(maxDepth) + " levels at byte " + std::to_string(i));
+        } else if ((ch == ']' || ch == '}') && depth > 0) {
+            --depth;
+        }
+    }
+}
+
+// Syntax errors with nlohmann's text, duplicate keys named by their path, and a bound on the number of values
+// (the DOM's memory), before the DOM parse (as assets/lights_json.cpp).
+class KeyChecker : public json::json_sax_t {
+public:
+    explicit KeyChecker(uint64_t maxValues) : maxValues_(maxValues) {}
+    std::string errorPath, errorWhy;
+
+    bool null() override { return element(); }
+    bool boolean(bool) override { return element(); }
+    bool number_integer(number_integer_t) override { return element(); }
+    bool number_unsigned(number_unsigned_t) override { return element(); }
+    bool number_float(number_float_t, const string_t&) override { return element(); }
+    bool string(string_t&) override { return element(); }
+    bool binary(binary_t&) override { return element(); }
+    bool start_object(std::size_t) override {
+        if (!element()) return false;
+        stack_.emplace_back(true);
+        return true;
+    }
+    bool key(string_t& key) override {
+        Frame& f = stack_.back();
+        f.key = key;
+        if (!f.keys.insert(key).second) {
+            errorPath = path();
+            errorWhy = "duplicate key";
+            return false;
+        }
+        return true;
+    }
+    bool end_object() override {
+        stack_.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t) override {
+        if (!element()) return false;
+        stack_.emplace_back(false);
+        return true;
+    }
+    bool end_array() override {
+        stack_.pop_back();
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+        const std::string what = e.what();
+        const size_t bracket = what.find("] ");
+        errorPath = "json";
+        errorWhy = escaped(bracket == std::string::npos ? what : what.substr(bracket + 2), 240);
+        return false;
+    }
+
+private:
+    struct Frame {
+        explicit Frame(bool isObject) : object(isObject) {}
+        bool object = true;
+        std::set<std::string> keys;
+        std::string key;
+        long index = -1;
+    };
+    bool element() {
+        if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+        if (++values_ > maxValues_) {
+            errorPath = "json";
+            errorWhy = "more than " + std::to_string(maxValues_) + " values";
+            return false;
+        }
+        return true;
+    }
+    std::string path() const {
+        std::string p;
+        for (const Frame& f : stack_) p = f.object ? member(p, escaped(f.key)) : p + "[" + std::to_string(f.index) + "]";
+        return p;
+    }
+    std::vector<Frame> stack_;
+    uint64_t values_ = 0, maxValues_;
+};
+
+const json* find(const json& object, const char* key) {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+}
+
+const json& required(const json& object, const std::string& path, const char* key) {
+    const json* v = find(object, key);
+    if (!v) throw Failure(member(path, key), "required property missing");
+    return *v;
+}
+
+void expectObject(const json& v, const std::string& path, std::initializer_list<const char*> keys) {
+    if (!v.is_object()) throw Failure(path, "expected an object");
+    for (const auto& item : v.items()) {
+        bool known = false;
+        for (const char* k : keys) known = known || item.key() == k;
+        if (known) continue;
+        std::string list;
+        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+        throw Failure(member(path, escaped(item.key())), "unknown key (expected " + list + ")");
+    }
+}
+
+const json& array(const json& object, const std::string& path, const char* key, uint64_t max) {
+    const json& v = required(object, path, key);
+    if (!v.is_array()) throw Failure(member(path, key), "expected an array");
+    if (v.size() > max)
+        throw Failure(member(path, key), std::to_string(v.size()) + " elements, over the limit of " + std::to_string(max));
+    return v;
+}
+
+uint64_t unsignedValue(const json& v, const std::string& path, uint64_t max) {
+    if (v.is_number_unsigned()) {
+        const uint64_t u = v.get<uint64_t>();
+        if (u > max) throw Failure(path, std::to_string(u) + " is over the limit of " + std::to_string(max));
+        return u;
+    }
+    if (v.is_number_integer()) throw Failure(path, std::to_string(v.get<int64_t>()) + " is negative");
+    throw Failure(path, "expected an integer 0.." + std::to_string(max));
+}
+
+uint64_t unsignedKey(const json& o, const std::string& path, const char* key, uint64_t max) {
+    return unsignedValue(required(o, path, key), member(path, key), max);
+}
+
+// An index into an array of `count` things: 0..count-1, or -1 (none) where optional.
+int64_t reference(const json& o, const std::string& path, const char* key, uint64_t count, const char* what, bool optional) {
+    const json& v = required(o, path, key);
+    const std::string p = member(path, key);
+    if (!v.is_number_integer()) throw Failure(p, optional ? "expected an integer, -1 for none" : "expected an integer");
+    if (v.is_number_unsigned()) {
+        const uint64_t u = v.get<uint64_t>();
+        if (u >= count) throw Failure(p, "index " + std::to_string(u) + " >= " + what + " count " + std::to_string(count));
+        return int64_t(u);
+    }
+    const int64_t i = v.get<int64_t>();
+    if (i == -1 && optional) return -1;
+    throw Failure(p, "index " + std::to_string(i) + " is negative" + (optional ? " (and not -1)" : ""));
+}
+
+std::string text(const json& o, const std::string& path, const char* key) {
+    const json& v = required(o, path, key);
+    if (!v.is_string()) throw Failure(member(path, key), "expected a string");
+    return v.get<std::string>();
+}
+
+bool flag(const json& o, const std::string& path, const char* key) {
+    const json& v = required(o, path, key);
+    if (!v.is_boolean()) throw Failure(member(path, key), "expected true or false");
+    return v.get<bool>();
+}
+
+bool finiteAsFloat(double v) { return std::isfinite(v) && std::fabs(v) <= double(FLT_MAX); }
+
+double numberValue(const json& v, const std::string& path, bool asFloat) {
+    const char* expected = asFloat ? "expected a number, finite as a float" : "expected a finite number";
+    if (!v.is_number()) throw Failure(path, expected);
+    const double d = v.get<double>();
+    if (asFloat ? !finiteAsFloat(d) : !std::isfinite(d)) throw Failure(path, expected);
+    return d;
+}
+
+float floatKey(const json& o, const std::string& path, const char* key) {
+    return float(numberValue(required(o, path, key), member(path, key), true));
+}
+
+// n numbers (floats or doubles) into out.
+void numbers(const json& o, const std::string& path, const char* key, size_t n, bool asFloat, double* out) {
+    const json& v = required(o, path, key);
+    const std::string p = member(path, key);
+    if (!v.is_array() || v.size() != n)
+        throw Failure(p, "expected " + std::to_string(n) + " numbers" + (asFloat ? ", finite as floats" : ", finite"));
+    for (size_t i = 0; i < n; ++i) {
+        const json& e = v[i];
+        if (!e.is_number())
+            throw Failure(p, "expected " + std::to_string(n) + " numbers" + (asFloat ? ", finite as floats" : ", finite"));
+        const double d = e.get<double>();
+        if (asFloat ? !finiteAsFloat(d) : !std::isfinite(d))
+            throw Failure(p, "value " + std::to_string(i) + " is not finite" + (asFloat ? " as a float" : ""));
+        out[i] = d;
+    }
+}
+
+glm::vec3 vec3Key(const json& o, const std::string& path, const char* key) {
+    double d[3];
+    numbers(o, path, key, 3, true, d);
+    return glm::vec3(float(d[0]), float(d[1]), float(d[2]));
+}
+
+glm::dvec3 dvec3Key(const json& o, const std::string& path, const char* key) {
+    double d[3];
+    numbers(o, path, key, 3, false, d);
+    return glm::dvec3(d[0], d[1], d[2]);
+}
+
+void inUnitRange(float v, const std::string& path) {
+    if (!(v >= 0 && v <= 1)) throw Failure(path, "must be in 0..1");
+}
+
+void atLeastZero(float v, const std::string& path) {
+    if (!(v >= 0)) throw Failure(path, "is negative");
+}
+
+// ---- the document ---------------------------------------------------------------------------------------------
+
+// What the JSON says of one array section: its bytes and element count, and how many elements the meshes claimed.
+struct ArraySection {
+    const uint8_t* bytes = nullptr;
+    uint64_t elements = 0;
+    uint64_t claimed = 0;
+    uint64_t stride = 1;
+    const char* name = "";
+};
+
+ArraySection arraySection(const uint8_t* data, const Container& c, uint32_t kind, const char* name) {
+    ArraySection a;
+    a.name = name;
+    a.stride = elementSize(kind);
+    if (const Section* s = c.byKind(kind)) {
+        a.bytes = data + s->offset;
+        a.elements = s->size / elementSize(kind);
+    }
+    return a;
+}
+
+// Checks that [first, first + count) lies inside the section; returns a pointer to the first element.
+const uint8_t* range(ArraySection& a, uint64_t first, uint64_t count, const std::string& path, const char* what) {
+    if (first > a.elements || count > a.elements - first)
+        throw Failure(path, what + std::string(" ") + std::to_string(first) + ".." + std::to_string(first) + "+" +
+                                std::to_string(count) + " run past " + a.name + " (" + std::to_string(a.elements) + " " + what + ")");
+    if (count > a.elements - a.claimed)
+        throw Failure(path, "the meshes claim more " + std::string(what) + " than " + a.name + " holds (" +
+                                std::to_string(a.elements) + ")");
+    a.claimed += count;
+    return a.bytes + first * a.stride;
+}
+
+template <typename T> void copyFinite(std::vector<T>& out, const uint8_t* src, uint64_t count, const std::string& path) {
+    out.resize(size_t(count));
+    if (count) std::memcpy(out.data(), src, size_t(count) * sizeof(T));
+    const float* f = reinterpret_cast<const float*>(out.data());
+    const size_t n = size_t(count) * (sizeof(T) / sizeof(float));
+    for (size_t i = 0; i < n; ++i)
+        if (!std::isfinite(f[i])) throw Failure(path, "element " + std::to_string(i / (sizeof(T) / sizeof(float))) + " is not finite");
+}
+
+Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArraySection& nrm, ArraySection& uv,
+              ArraySection& idx, const PackageLimits& limits) {
+    const std::string path = at("meshes", i);
+    expectObject(v, path, {"name", "material", "vertex_count", "index_count", "positions", "normals", "uvs", "indices",
+                           "bounds", "sphere"});
+    Mesh m;
+    m.name = text(v, path, "name");
+    m.material = int(reference(v, path, "material", s.materials.size(), "material", true));
+    const uint64_t vertices = unsignedKey(v, path, "vertex_count", limits.maxVerticesPerMesh);
+    const uint64_t indices = unsignedKey(v, path, "index_count", limits.maxIndicesPerMesh);
+    if (indices % 3 != 0) throw Failure(member(path, "index_count"), std::to_string(indices) + " is not a multiple of 3");
+    const json& bounds = required(v, path, "bounds");
+    expectObject(bounds, member(path, "bounds"), {"min", "max"});
+    m.bounds.min = vec3Key(bounds, member(path, "bounds"), "min");
+    m.bounds.max = vec3Key(bounds, member(path, "bounds"), "max");
+    const json& sphere = required(v, path, "sphere");
+    expectObject(sphere, member(path, "sphere"), {"center", "radius"});
+    m.sphere.center = vec3Key(sphere, member(path, "sphere"), "center");
+    m.sphere.radius = floatKey(sphere, member(path, "sphere"), "radius");
+    atLeastZero(m.sphere.radius, member(path, "sphere.radius"));
+
+    const uint8_t* p = range(pos, unsignedKey(v, path, "positions", UINT64_MAX), vertices, member(path, "positions"), "vertices");
+    const uint8_t* n = nullptr;
+    const uint8_t* t = nullptr;
+    if (find(v, "normals")) n = range(nrm, unsignedKey(v, path, "normals", UINT64_MAX), vertices, member(path, "normals"), "normals");
+    if (find(v, "uvs")) t = range(uv, unsignedKey(v, path, "uvs", UINT64_MAX), vertices, member(path, "uvs"), "uvs");
+    const uint8_t* x = range(idx, unsignedKey(v, path, "indices", UINT64_MAX), indices, member(path, "indices"), "indices");
+
+    copyFinite(m.positions, p, vertices, member(path, "positions"));
+    if (n) copyFinite(m.normals, n, vertices, member(path, "normals"));
+    if (t) copyFinite(m.uvs, t, vertices, member(path, "uvs"));
+    m.indices.resize(size_t(indices));
+    if (indices) std::memcpy(m.indices.data(), x, size_t(indices) * 4);
+    for (size_t k = 0; k < m.indices.size(); ++k)
+        if (m.indices[k] >= vertices)
+            throw Failure(member(path, "indices"), "index " + std::to_string(m.indices[k]) + " at " + std::to_string(k) +
+                                                       " >= vertex count " + std::to_string(vertices));
+    return m;
+}
+
+Material readMaterial(const json& v, size_t i, uint64_t textures) {
+    const std::string path = at("materials", i);
+    expectObject(v, path, {"name", "base_color", "base_color_texture", "alpha_mode", "alpha_cutoff", "double_sided", "emissive",
+                           "emissive_strength", "emissive_texture", "metallic", "roughness", "metallic_roughness_texture",
+                           "normal_texture", "normal_scale"});
+    Material m;
+    m.name = text(v, path, "name");
+    double c[4];
+    numbers(v, path, "base_color", 4, true, c);
+    m.baseColor = glm::vec4(float(c[0]), float(c[1]), float(c[2]), float(c[3]));
+    m.baseColorTexture = int(reference(v, path, "base_color_texture", textures, "texture", true));
+    const std::string mode = text(v, path, "alpha_mode");
+    if (mode == "OPAQUE") m.alphaMode = AlphaMode::Opaque;
+    else if (mode == "MASK") m.alphaMode = AlphaMode::Mask;
+    else if (mode == "BLEND") m.alphaMode = AlphaMode::Blend;
+    else throw Failure(member(path, "alpha_mode"), "'" + escaped(mode) + "' is not OPAQUE, MASK or BLEND");
+    m.alphaCutoff = floatKey(v, path, "alpha_cutoff");
+    atLeastZero(m.alphaCutoff, member(path, "alpha_cutoff"));
+    m.doubleSided = flag(v, path, "double_sided");
+    m.emissive = vec3Key(v, path, "emissive");
+    m.emissiveStrength = floatKey(v, path, "emissive_strength");
+    atLeastZero(m.emissiveStrength, member(path, "emissive_strength"));
+    m.emissiveTexture = int(reference(v, path, "emissive_texture", textures, "texture", true));
+    m.metallic = floatKey(v, path, "metallic");
+    inUnitRange(m.metallic, member(path, "metallic"));
+    m.roughness = floatKey(v, path, "roughness");
+    inUnitRange(m.roughness, member(path, "roughness"));
+    m.metallicRoughnessTexture = int(reference(v, path, "metallic_roughness_texture", textures, "texture", true));
+    m.normalTexture = int(reference(v, path, "normal_texture", textures, "texture", true));
+    m.normalScale = floatKey(v, path, "normal_scale");
+    return m;
+}
+
+uint32_t glEnum(const json& o, const std::string& path, const char* key, std::initializer_list<uint32_t> allowed) {
+    const uint64_t v = unsignedKey(o, path, key, UINT32_MAX);
+    for (uint32_t a : allowed)
+        if (v == a) return a;
+    std::string list;
+    for (uint32_t a : allowed) list += (list.empty() ? "" : ", ") + std::to_string(a);
+    throw Failure(member(path, key), std::to_string(v) + " is not one of " + list);
+}
+
+Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t& total, const PackageLimits& limits) {
+    const std::string path = at("textures", i);
+    expectObject(v, path, {"name", "width", "height", "format", "srgb", "wrap_s", "wrap_t", "min_filter", "mag_filter",
+                           "texel_offset", "texel_bytes"});
+    Texture t;
+    t.name = text(v, path, "name");
+    t.width = uint32_t(unsignedKey(v, path, "width", limits.maxTextureDimension));
+    t.height = uint32_t(unsignedKey(v, path, "height", limits.maxTextureDimension));
+    if (t.width == 0 || t.height == 0) throw Failure(path, "width and height must be at least 1");
+    const std::string format = text(v, path, "format");
+    if (format != "rgba8") throw Failure(member(path, "format"), "'" + escaped(format) + "' is not rgba8");
+    t.srgb = flag(v, path, "srgb");
+    t.wrapS = glEnum(v, path, "wrap_s", {33071, 33648, 10497});
+    t.wrapT = glEnum(v, path, "wrap_t", {33071, 33648, 10497});
+    t.minFilter = glEnum(v, path, "min_filter", {9728, 9729, 9984, 9985, 9986, 9987});
+    t.magFilter = glEnum(v, path, "mag_filter", {9728, 9729});
+    const uint64_t bytes = uint64_t(t.width) * t.height * 4;
+    const uint64_t offset = unsignedKey(v, path, "texel_offset", UINT64_MAX);
+    const uint64_t size = unsignedKey(v, path, "texel_bytes", UINT64_MAX);
+    if (size != bytes)
+        throw Failure(member(path, "texel_bytes"), std::to_string(size) + " != width * height * 4 = " + std::to_string(bytes));
+    if (bytes > limits.maxTextureBytes)
+        throw Failure(path, std::to_string(bytes) + " bytes, over the limit of " + std::to_string(limits.maxTextureBytes));
+    if (total + bytes > limits.maxTotalTextureBytes)
+        throw Failure(path, "scene textures take " + std::to_string(total + bytes) + " bytes, over the limit of " +
+                                std::to_string(limits.maxTotalTextureBytes));
+    total += bytes;
+    if (offset > texl.elements || bytes > texl.elements - offset)
+        throw Failure(path, "texels " + std::to_string(offset) + "+" + std::to_string(bytes) + " run past TEXL (" +
+                                std::to_string(texl.elements) + " bytes)");
+    t.rgba8.assign(texl.bytes + offset, texl.bytes + offset + bytes);
+    return t;
+}
+
+Object readObject(const json& v, size_t i, const Scene& s) {
+    const std::string path = at("objects", i);
+    expectObject(v, path, {"name", "mesh", "material", "world"});
+    Object o;
+    o.name = text(v, path, "name");
+    o.mesh = uint32_t(reference(v, path, "mesh", s.meshes.size(), "mesh", false));
+    o.material = uint32_t(reference(v, path, "material", s.materials.size(), "material", false));
+    double w[16];
+    numbers(v, path, "world", 16, false, w);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) o.world[c][r] = w[c * 4 + r];
+    return o;
+}
+
+Light readLight(const json& v, size_t i) {
+    const std::string path = at("lights", i);
+    expectObject(v, path, {"name", "type", "color", "intensity", "range", "position", "direction", "inner_cone", "outer_cone",
+                           "cast_shadows"});
+    Light l;
+    l.name = text(v, path, "name");
+    const std::string type = text(v, path, "type");
+    if (type == "directional") l.type = LightType::Directional;
+    else if (type == "point") l.type = LightType::Point;
+    else if (type == "spot") l.type = LightType::Spot;
+    else throw Failure(member(path, "type"), "'" + escaped(type) + "' is not directional, point or spot");
+    l.color = vec3Key(v, path, "color");
+    l.intensity = floatKey(v, path, "intensity");
+    atLeastZero(l.intensity, member(path, "intensity"));
+    l.range = floatKey(v, path, "range");
+    atLeastZero(l.range, member(path, "range"));
+    l.position = dvec3Key(v, path, "position");
+    l.direction = vec3Key(v, path, "direction");
+    l.innerCone = floatKey(v, path, "inner_cone");
+    l.outerCone = floatKey(v, path, "outer_cone");
+    if (l.type == LightType::Spot && !(l.innerCone >= 0 && l.innerCone < l.outerCone && l.outerCone <= 1.5707964f))
+        throw Failure(path, "needs 0 <= inner_cone < outer_cone <= pi/2");
+    l.castShadows = flag(v, path, "cast_shadows");
+    return l;
+}
+
+Camera readCamera(const json& v, size_t i) {
+    const std::string path = at("cameras", i);
+    expectObject(v, path, {"name", "position", "forward", "up", "yfov", "aspect", "znear", "zfar"});
+    Camera c;
+    c.name = text(v, path, "name");
+    c.position = dvec3Key(v, path, "position");
+    c.forward = dvec3Key(v, path, "forward");
+    c.up = dvec3Key(v, path, "up");
+    c.yfov = floatKey(v, path, "yfov");
+    if (!(c.yfov > 0 && c.yfov < 3.1415927f)) throw Failure(member(path, "yfov"), "must be in (0, pi)");
+    c.aspect = floatKey(v, path, "aspect");
+    atLeastZero(c.aspect, member(path, "aspect"));
+    c.znear = floatKey(v, path, "znear");
+    if (!(c.znear > 0)) throw Failure(member(path, "znear"), "must be > 0");
+    c.zfar = floatKey(v, path, "zfar");
+    if (c.zfar != 0 && !(c.zfar > c.znear)) throw Failure(member(path, "zfar"), "must be 0 (infinite) or > znear");
+    return c;
+}
+
+json parseJson(const uint8_t* data, const Section& s, const PackageLimits& limits) {
+    const uint8_t* text = data + s.offset;
+    const size_t size = size_t(s.size);
+    if (s.size > limits.maxJsonBytes)
+        throw Failure("json", std::to_string(s.size) + " bytes, over the limit of " + std::to_string(limits.maxJsonBytes));
+    checkJsonDepth(text, size, limits.maxJsonDepth);
+    KeyChecker keys(limits.maxJsonValues);
+    if (!json::sax_parse(text, text + size, &keys)) throw Failure(keys.errorPath, keys.errorWhy);
+    return json::parse(text, text + size);
+}
+
+void readDocument(const json& doc, const uint8_t* data, const Container& c, const PackageLimits& limits, Scene& s) {
+    if (!doc.is_object()) throw Failure("json", "the document is not an object");
+    // The version first: a later version's new keys are not "unknown" to the reader of that version.
+    const json& version = required(doc, "", "breach_package");
+    if (!version.is_number_integer()) throw Failure("breach_package", "expected the integer " + std::to_string(kVersion));
+    if (!version.is_number_unsigned() || version.get<uint64_t>() != kVersion)
+        throw Failure("breach_package", version.dump() + " is not supported (this build reads version " + std::to_string(kVersion) + ")");
+    expectObject(doc, "", {"breach_package", "source", "meshes", "materials", "textures", "objects", "lights", "cameras"});
+    text(doc, "", "source");
+    const json& meshes = array(doc, "", "meshes", limits.maxMeshes);
+    const json& materials = array(doc, "", "materials", limits.maxMaterials);
+    const json& textures = array(doc, "", "textures", limits.maxTextures);
+    const json& objects = array(doc, "", "objects", limits.maxObjects);
+    const json& lights = array(doc, "", "lights", limits.maxLights);
+    const json& cameras = array(doc, "", "cameras", limits.maxCameras);
+
+    const ArraySection texl = arraySection(data, c, kTexels, "TEXL");
+    uint64_t textureBytes = 0;
+    s.textures.reserve(textures.size());
+    for (size_t i = 0; i < textures.size(); ++i) s.textures.push_back(readTexture(textures[i], i, texl, textureBytes, limits));
+    s.materials.reserve(materials.size());
+    for (size_t i = 0; i < materials.size(); ++i) s.materials.push_back(readMaterial(materials[i], i, s.textures.size()));
+    ArraySection pos = arraySection(data, c, kPositions, "POS3"), nrm = arraySection(data, c, kNormals, "NRM3"),
+                 uv = arraySection(data, c, kUvs, "UV_2"), idx = arraySection(data, c, kIndices, "IDX4");
+    s.meshes.reserve(meshes.size());
+    for (size_t i = 0; i < meshes.size(); ++i) s.meshes.push_back(readMesh(meshes[i], i, s, pos, nrm, uv, idx, limits));
+    s.objects.reserve(objects.size());
+    for (size_t i = 0; i < objects.size(); ++i) s.objects.push_back(readObject(objects[i], i, s));
+    s.lights.reserve(lights.size());
+    for (size_t i = 0; i < lights.size(); ++i) s.lights.push_back(readLight(lights[i], i));
+    s.cameras.reserve(cameras.size());
+    for (size_t i = 0; i < cameras.size(); ++i) s.cameras.push_back(readCamera(cameras[i], i));
+}
+
+// One line whatever the file name holds (quoted bytes are escaped already; this is the backstop).
+std::string failLine(const std::string& file, const std::string& path, const std::string& why) {
+    return escaped(file + ": " + path + ": " + why, std::string::npos);
+}
+
+template <typename F> bool guarded(const std::string& displayName, std::string& why, F&& body) {
+    std::string path, reason;
+    try {
+        body();
+        return true;
+    } catch (const Failure& e) {
+        path = e.path;
+        reason = e.what();
+    } catch (const std::bad_alloc&) {
+        path = "document";
+        reason = "out of memory";
+    } catch (const std::exception& e) {
+        path = "document";
+        reason = std::string("reader failed: ") + e.what();
+    }
+    why = failLine(displayName, path, reason);
+    return false;
+}
+
+} // namespace
+
+bool loadPackageFromMemory(const uint8_t* data, size_t size, const std::string& displayName, Scene& out, std::string& why,
+                           const PackageLimits& limits) {
+    out = Scene{};
+    return guarded(displayName, why, [&] {
+        const Container c = readContainer(data, size, limits);
+        const json doc = parseJson(data, *c.byKind(kJson), limits);
+        Scene scene;
+        readDocument(doc, data, c, limits, scene);
+        scene.source = displayName;
+        out = std::move(scene);
+    });
+}
+
+bool loadPackage(const std::string& path, Scene& out, std::string& why, const PackageLimits& limits) {
+    out = Scene{};
+    std::vector<uint8_t> bytes;
+    std::string reason;
+    if (!platform::readWholeFile(path, limits.maxFileBytes, bytes, reason)) {
+        why = failLine(path, "file", reason);
+        return false;
+    }
+    return loadPackageFromMemory(bytes.data(), bytes.size(), path, out, why, limits);
+}
+
+bool inspectPackage(const uint8_t* data, size_t size, const std::string& displayName, PackageContents& out, std::string& why,
+                    const PackageLimits& limits) {
+    out = PackageContents{};
+    Scene scene;
+    if (!loadPackageFromMemory(data, size, displayName, scene, why, limits)) return false;
+    return guarded(displayName, why, [&] {
+        const Container c = readContainer(data, size, limits);
+        const Section& j = *c.byKind(kJson);
+        out.version = c.version;
+        out.fileSize = size;
+        out.sections = c.sections;
+        out.json.assign(reinterpret_cast<const char*>(data + j.offset), size_t(j.size));
+    });
+}
+
+} // namespace breach

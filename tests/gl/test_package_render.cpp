@@ -1,0 +1,94 @@
+// The .breach package renders as the glTF it came from, bit for bit: glTF -> render equals glTF -> package ->
+// loadScene -> render, through the direct and the GPU-driven renderer; and breach-condition + breach-headless
+// --scene x.breach writes the same PNG as breach-headless on the glTF.
+#include "gl_test.h"
+#include "cli_run.h"
+
+#include "breach/assets/scene_source.h"
+#include "breach/package/package.h"
+
+using namespace breach;
+using namespace breach::test;
+
+namespace {
+
+struct PackageCase {
+    const char* name;
+    std::string path; // "" when absent
+    const char* camera;
+    const char* lights; // under assets/lights/, or none
+};
+
+std::vector<PackageCase> packageCases() {
+    const std::string src = BREACH_SOURCE_DIR;
+    return {
+        {"shadow_box", src + "/assets/scenes/shadow-box.gltf", "gltf", "shadow-box.json"},
+        {"box_textured", assimpModel("BoxTextured-glTF/BoxTextured.gltf"), "eye=1.6,1.3,2.2,target=0,0,0", nullptr},
+        {"2cylinder_engine", assimpModel("2CylinderEngine-glTF-Binary/2CylinderEngine.glb"), "auto", nullptr},
+    };
+}
+
+void PrintTo(const PackageCase& c, std::ostream* os) { *os << c.name; }
+
+class PackageRender : public GlTest, public ::testing::WithParamInterface<PackageCase> {};
+
+} // namespace
+
+TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
+    const PackageCase& c = GetParam();
+    if (c.path.empty()) GTEST_SKIP() << c.name << " is not on this machine (assimp-testmodels)";
+    const Scene gltf = loadOrFail(c.path, c.lights ? std::string(BREACH_SOURCE_DIR) + "/assets/lights/" + c.lights : "");
+    ASSERT_FALSE(gltf.objects.empty());
+    const std::string pkg = tempDir() + "/" + c.name + ".breach";
+    std::string why;
+    ASSERT_TRUE(writePackage(gltf, pkg, why)) << why;
+    const Scene packaged = loadOrFail(pkg);
+    EXPECT_EQ(packaged.source, pkg);
+    for (const char* renderer : {"direct", "indirect"}) {
+        SCOPED_TRACE(renderer);
+        RenderRequest req;
+        req.renderer = renderer;
+        req.camera = c.camera;
+        const RenderResult a = render(gltf, req), b = render(packaged, req);
+        ASSERT_GT(a.image.width, 0u);
+        ASSERT_GT(contentPixels(a.image), 100u) << "the frame shows the scene";
+        EXPECT_EQ(a.image.width, b.image.width);
+        EXPECT_TRUE(a.image.rgba == b.image.rgba) << "glTF and package frames differ";
+        EXPECT_EQ(a.counters.drawCalls, b.counters.drawCalls);
+        EXPECT_EQ(a.counters.triangles, b.counters.triangles);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PackageRender, ::testing::ValuesIn(packageCases()),
+                         [](const ::testing::TestParamInfo<PackageCase>& i) { return std::string(i.param.name); });
+
+// As a user runs it: breach-condition, then breach-headless on the package and on the glTF: exit 0, the same PNG.
+TEST(PackageCli, HeadlessRendersAConditionedPackageAsTheGltf) {
+    const std::string gltf = std::string(BREACH_SOURCE_DIR) + "/assets/scenes/shadow-box.gltf";
+    const std::string pkg = tempDir() + "/shadow-box.breach", a = tempDir() + "/gltf.png", b = tempDir() + "/package.png";
+    CliRun cond = run(std::string(BREACH_CONDITION_EXE) + " '" + gltf + "' -o " + pkg);
+    ASSERT_EQ(cond.code, 0) << cond.err;
+    EXPECT_NE(cond.out.find("triangles"), std::string::npos) << cond.out;
+    const std::string headless = std::string(BREACH_HEADLESS_EXE) + " --backend " + context::backendName(testBackend()) +
+                                 " --camera gltf --size 240x160 --quiet";
+    for (const char* renderer : {"direct", "indirect"}) {
+        SCOPED_TRACE(renderer);
+        CliRun ra = run(headless + " --renderer " + renderer + " --scene '" + gltf + "' --out " + a);
+        CliRun rb = run(headless + " --renderer " + renderer + " --scene " + pkg + " --out " + b);
+        ASSERT_EQ(ra.code, 0) << ra.err;
+        ASSERT_EQ(rb.code, 0) << rb.err;
+        Image ia, ib;
+        std::string why;
+        ASSERT_TRUE(readPng(a, ia, why)) << why;
+        ASSERT_TRUE(readPng(b, ib, why)) << why;
+        EXPECT_TRUE(ia.rgba == ib.rgba) << "the package's frame differs from the glTF's";
+        EXPECT_EQ(slurp(a), slurp(b)) << "the PNG files differ";
+    }
+    // A damaged package: exit 2, one line naming the file and the section.
+    const std::string bad = tempDir() + "/bad.breach";
+    { std::FILE* f = std::fopen(bad.c_str(), "wb"); std::fputs("BREACHPK", f); std::fclose(f); }
+    CliRun rc = run(headless + " --scene " + bad + " --out " + a + ".never.png");
+    EXPECT_EQ(rc.code, 2);
+    EXPECT_EQ(rc.err, "error: " + bad + ": file: 8 bytes, shorter than the 24-byte header\n");
+    EXPECT_FALSE(fileExists(a + ".never.png"));
+}

@@ -1,0 +1,799 @@
+// The .breach package (src/breach/package, docs/package.md): Scene -> package -> Scene is exact on every test scene
+// (and far from the origin), writing is deterministic, --dump shows the JSON, and every crafted damaged package is
+// rejected with its one-line message, leaving the Scene empty. The damaged packages are built here from a small
+// valid one; tests/corpus/package/ holds the same bytes as files (the fuzz seeds), checked against this list and
+// rewritten with BREACH_WRITE_PACKAGE_CORPUS=1.
+#include "breach/assets/lights_json.h"
+#include "breach/assets/scene_source.h"
+#include "breach/package/package.h"
+#include "breach/platform/files.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <thread>
+
+#include <sys/stat.h> // mkfifo: the test makes a FIFO; the code under test does not need POSIX for it
+
+using namespace breach;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- exact equality, field by field -----------------------------------------------------------------------------
+
+template <typename T> bool sameBits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
+
+#define EXPECT_BITS(a, b, what) EXPECT_TRUE(sameBits(a, b)) << where << what
+#define EXPECT_FIELD(a, b, what) EXPECT_EQ(a, b) << where << what
+
+void expectMeshEqual(const Mesh& a, const Mesh& b, const std::string& where) {
+    EXPECT_FIELD(a.name, b.name, ".name");
+    EXPECT_FIELD(a.positions.size(), b.positions.size(), ".positions");
+    EXPECT_FIELD(a.normals.size(), b.normals.size(), ".normals");
+    EXPECT_FIELD(a.uvs.size(), b.uvs.size(), ".uvs");
+    EXPECT_FIELD(a.indices, b.indices, ".indices");
+    if (a.positions.size() == b.positions.size() && !a.positions.empty()) {
+        EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * 12), 0) << where << ".positions";
+    }
+    if (a.normals.size() == b.normals.size() && !a.normals.empty()) {
+        EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * 12), 0) << where << ".normals";
+    }
+    if (a.uvs.size() == b.uvs.size() && !a.uvs.empty()) {
+        EXPECT_EQ(std::memcmp(a.uvs.data(), b.uvs.data(), a.uvs.size() * 8), 0) << where << ".uvs";
+    }
+    EXPECT_BITS(a.bounds.min, b.bounds.min, ".bounds.min");
+    EXPECT_BITS(a.bounds.max, b.bounds.max, ".bounds.max");
+    EXPECT_BITS(a.sphere.center, b.sphere.center, ".sphere.center");
+    EXPECT_BITS(a.sphere.radius, b.sphere.radius, ".sphere.radius");
+    EXPECT_FIELD(a.material, b.material, ".material");
+}
+
+void expectMaterialEqual(const Material& a, const Material& b, const std::string& where) {
+    EXPECT_FIELD(a.name, b.name, ".name");
+    EXPECT_BITS(a.baseColor, b.baseColor, ".baseColor");
+    EXPECT_FIELD(a.baseColorTexture, b.baseColorTexture, ".baseColorTexture");
+    EXPECT_FIELD(int(a.alphaMode), int(b.alphaMode), ".alphaMode");
+    EXPECT_BITS(a.alphaCutoff, b.alphaCutoff, ".alphaCutoff");
+    EXPECT_FIELD(a.doubleSided, b.doubleSided, ".doubleSided");
+    EXPECT_BITS(a.emissive, b.emissive, ".emissive");
+    EXPECT_BITS(a.emissiveStrength, b.emissiveStrength, ".emissiveStrength");
+    EXPECT_FIELD(a.emissiveTexture, b.emissiveTexture, ".emissiveTexture");
+    EXPECT_BITS(a.metallic, b.metallic, ".metallic");
+    EXPECT_BITS(a.roughness, b.roughness, ".roughness");
+    EXPECT_FIELD(a.metallicRoughnessTexture, b.metallicRoughnessTexture, ".metallicRoughnessTexture");
+    EXPECT_FIELD(a.normalTexture, b.normalTexture, ".normalTexture");
+    EXPECT_BITS(a.normalScale, b.normalScale, ".normalScale");
+}
+
+void expectTextureEqual(const Texture& a, const Texture& b, const std::string& where) {
+    EXPECT_FIELD(a.name, b.name, ".name");
+    EXPECT_FIELD(a.width, b.width, ".width");
+    EXPECT_FIELD(a.height, b.height, ".height");
+    EXPECT_TRUE(a.rgba8 == b.rgba8) << where << ".rgba8";
+    EXPECT_FIELD(a.srgb, b.srgb, ".srgb");
+    EXPECT_FIELD(a.wrapS, b.wrapS, ".wrapS");
+    EXPECT_FIELD(a.wrapT, b.wrapT, ".wrapT");
+    EXPECT_FIELD(a.minFilter, b.minFilter, ".minFilter");
+    EXPECT_FIELD(a.magFilter, b.magFilter, ".magFilter");
+}
+
+void expectScenesEqual(const Scene& a, const Scene& b) {
+    // Scene::source is where each came from (the glTF, the package): not compared.
+    ASSERT_EQ(a.meshes.size(), b.meshes.size());
+    ASSERT_EQ(a.materials.size(), b.materials.size());
+    ASSERT_EQ(a.textures.size(), b.textures.size());
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    ASSERT_EQ(a.lights.size(), b.lights.size());
+    ASSERT_EQ(a.cameras.size(), b.cameras.size());
+    for (size_t i = 0; i < a.meshes.size(); ++i) expectMeshEqual(a.meshes[i], b.meshes[i], "meshes[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < a.materials.size(); ++i)
+        expectMaterialEqual(a.materials[i], b.materials[i], "materials[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < a.textures.size(); ++i)
+        expectTextureEqual(a.textures[i], b.textures[i], "textures[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < a.objects.size(); ++i) {
+        const std::string where = "objects[" + std::to_string(i) + "]";
+        EXPECT_FIELD(a.objects[i].name, b.objects[i].name, ".name");
+        EXPECT_FIELD(a.objects[i].mesh, b.objects[i].mesh, ".mesh");
+        EXPECT_FIELD(a.objects[i].material, b.objects[i].material, ".material");
+        EXPECT_BITS(a.objects[i].world, b.objects[i].world, ".world");
+    }
+    for (size_t i = 0; i < a.lights.size(); ++i) {
+        const std::string where = "lights[" + std::to_string(i) + "]";
+        const Light &x = a.lights[i], &y = b.lights[i];
+        EXPECT_FIELD(x.name, y.name, ".name");
+        EXPECT_FIELD(int(x.type), int(y.type), ".type");
+        EXPECT_BITS(x.color, y.color, ".color");
+        EXPECT_BITS(x.intensity, y.intensity, ".intensity");
+        EXPECT_BITS(x.range, y.range, ".range");
+        EXPECT_BITS(x.position, y.position, ".position");
+        EXPECT_BITS(x.direction, y.direction, ".direction");
+        EXPECT_BITS(x.innerCone, y.innerCone, ".innerCone");
+        EXPECT_BITS(x.outerCone, y.outerCone, ".outerCone");
+        EXPECT_FIELD(x.castShadows, y.castShadows, ".castShadows");
+    }
+    for (size_t i = 0; i < a.cameras.size(); ++i) {
+        const std::string where = "cameras[" + std::to_string(i) + "]";
+        const Camera &x = a.cameras[i], &y = b.cameras[i];
+        EXPECT_FIELD(x.name, y.name, ".name");
+        EXPECT_BITS(x.position, y.position, ".position");
+        EXPECT_BITS(x.forward, y.forward, ".forward");
+        EXPECT_BITS(x.up, y.up, ".up");
+        EXPECT_BITS(x.yfov, y.yfov, ".yfov");
+        EXPECT_BITS(x.aspect, y.aspect, ".aspect");
+        EXPECT_BITS(x.znear, y.znear, ".znear");
+        EXPECT_BITS(x.zfar, y.zfar, ".zfar");
+    }
+}
+
+bool isEmpty(const Scene& s) {
+    return s.source.empty() && s.meshes.empty() && s.materials.empty() && s.textures.empty() && s.objects.empty() &&
+           s.lights.empty() && s.cameras.empty();
+}
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() /
+               ("breach-package-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+    std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+void writeBytes(const std::string& path, const std::vector<uint8_t>& b) {
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+
+std::vector<uint8_t> readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), {});
+}
+
+// ---- the scenes -------------------------------------------------------------------------------------------------
+
+// The list of tests/gl/gl_test.cpp testScenes(), as specs; "" where the file is not on this machine.
+struct NamedScene {
+    std::string name, spec, lights;
+};
+
+std::string ifExists(const std::string& p) { return fs::exists(p) ? p : std::string(); }
+
+std::vector<NamedScene> testScenes() {
+    const std::string src = BREACH_SOURCE_DIR, shared = src + "/../shared/scenes/", assimp = "/usr/share/assimp/models/glTF2/";
+    return {
+        {"synthetic-2000x10", "synthetic:objects=2000,meshes=10,seed=1", ""},
+        {"synthetic-20-lights", "synthetic:objects=2000,meshes=10,seed=1,lights=20", ""},
+        {"box-textured", ifExists(assimp + "BoxTextured-glTF/BoxTextured.gltf"), ""},
+        {"2cylinder-engine", ifExists(assimp + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb"), ""},
+        {"cesium-milk-truck", ifExists(shared + "cesium-milk-truck/CesiumMilkTruck.gltf"), ""},
+        {"sponza-atrium", ifExists(shared + "dabrovic-sponza/sponza.gltf"), ""},
+        {"sponza-20-lights", ifExists(shared + "dabrovic-sponza/sponza.gltf"), src + "/assets/lights/dabrovic-sponza.json"},
+        {"shadow-box", ifExists(src + "/assets/scenes/shadow-box.gltf"), src + "/assets/lights/shadow-box.json"},
+        {"fog-culling", ifExists(shared + "fog-culling/fog_culling.gltf"), ""},
+        {"reciprocating-saw", ifExists(shared + "reciprocating-saw/ReciprocatingSaw.gltf"), ""},
+        {"dungeon", ifExists(shared + "dungeon/level-dungeon.gltf"), ""},
+        {"tiled-uvs", ifExists(src + "/tests/scenes/tiled_uvs.gltf"), ""},
+        {"mixed-uvs", ifExists(src + "/tests/scenes/mixed_uvs.gltf"), ""},
+    };
+}
+
+Scene load(const NamedScene& n) {
+    Scene s;
+    const ImportResult r = loadScene(n.spec, s);
+    EXPECT_TRUE(r.ok) << r.error;
+    if (r.ok && !n.lights.empty()) {
+        const ImportResult l = addLightsFile(n.lights, s);
+        EXPECT_TRUE(l.ok) << l.error;
+    }
+    return s;
+}
+
+// Scene -> bytes -> Scene exact; the same bytes twice; the read-back Scene writes the same bytes again.
+void expectRoundTrip(const Scene& scene, const std::string& name) {
+    SCOPED_TRACE(name);
+    std::vector<uint8_t> a, b;
+    std::string why;
+    ASSERT_TRUE(encodePackage(scene, a, why)) << why;
+    ASSERT_TRUE(encodePackage(scene, b, why)) << why;
+    EXPECT_TRUE(a == b) << "two writes of the same scene differ";
+    Scene back;
+    ASSERT_TRUE(loadPackageFromMemory(a.data(), a.size(), name + ".breach", back, why)) << why;
+    EXPECT_EQ(back.source, name + ".breach");
+    expectScenesEqual(scene, back);
+    back.source = scene.source;
+    std::vector<uint8_t> c;
+    ASSERT_TRUE(encodePackage(back, c, why)) << why;
+    EXPECT_TRUE(a == c) << "the read-back scene writes other bytes";
+}
+
+} // namespace
+
+TEST(Package, RoundTripsEveryTestSceneExactly) {
+    size_t done = 0;
+    std::string skipped;
+    for (const NamedScene& n : testScenes()) {
+        if (n.spec.empty()) {
+            skipped += " " + n.name;
+            continue;
+        }
+        const Scene scene = load(n);
+        ASSERT_FALSE(scene.objects.empty()) << n.name;
+        expectRoundTrip(scene, n.name);
+        ++done;
+    }
+    std::printf("round trip on %zu scenes; skipped (not on this machine):%s\n", done, skipped.empty() ? " none" : skipped.c_str());
+    EXPECT_GE(done, 3u);
+}
+
+TEST(Package, RoundTripsASceneTenMillionUnitsFromTheOriginExactly) {
+    Scene s;
+    ASSERT_TRUE(loadScene("synthetic:objects=300,meshes=4,seed=7,lights=5", s).ok);
+    const glm::dvec3 far(1.0e7 + 0.123456789, -2.5e7 + 1e-3, 1.0e7 / 3.0);
+    for (Object& o : s.objects) o.world[3] += glm::dvec4(far, 0.0);
+    for (Light& l : s.lights) l.position += far;
+    for (Camera& c : s.cameras) c.position += far;
+    expectRoundTrip(s, "far");
+    // The doubles are stored as doubles: not one bit of the placement is lost (a float would keep ~1 m here).
+    std::vector<uint8_t> bytes;
+    std::string why;
+    ASSERT_TRUE(encodePackage(s, bytes, why)) << why;
+    Scene back;
+    ASSERT_TRUE(loadPackageFromMemory(bytes.data(), bytes.size(), "far.breach", back, why)) << why;
+    EXPECT_EQ(back.objects[0].world[3].x, s.objects[0].world[3].x);
+    EXPECT_NE(double(float(s.objects[0].world[3].x)), s.objects[0].world[3].x);
+}
+
+TEST(Package, SharedTexelsAreStoredOnceAndEmptyScenesRoundTrip) {
+    Scene s;
+    Texture t;
+    t.name = "t";
+    t.width = 2;
+    t.height = 1;
+    t.rgba8 = {1, 2, 3, 4, 5, 6, 7, 8};
+    s.textures = {t, t};
+    s.textures[1].srgb = false;
+    expectRoundTrip(s, "shared");
+    std::vector<uint8_t> bytes;
+    std::string why;
+    ASSERT_TRUE(encodePackage(s, bytes, why)) << why;
+    PackageContents c;
+    ASSERT_TRUE(inspectPackage(bytes.data(), bytes.size(), "shared.breach", c, why)) << why;
+    ASSERT_EQ(c.sections.size(), 2u);
+    EXPECT_EQ(c.sections[1].kind, package::kTexels);
+    EXPECT_EQ(c.sections[1].size, 8u);
+    expectRoundTrip(Scene{}, "empty");
+}
+
+TEST(Package, WritesAtomicallyAndLoadsThroughLoadScene) {
+    TempDir d;
+    Scene s;
+    ASSERT_TRUE(loadScene("synthetic:objects=50,meshes=3,seed=2", s).ok);
+    const std::string path = d.file("s.breach");
+    std::string why;
+    ASSERT_TRUE(writePackage(s, path, why)) << why;
+    ASSERT_TRUE(writePackage(s, path, why)) << why; // over an existing file
+    size_t files = 0;
+    for (const auto& e : fs::directory_iterator(d.path)) files += e.is_regular_file();
+    EXPECT_EQ(files, 1u) << "no temporary file is left behind";
+    Scene back;
+    const ImportResult r = loadScene(path, back);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(back.source, path);
+    expectScenesEqual(s, back);
+    EXPECT_FALSE(writePackage(s, d.file("no/such/dir/s.breach"), why));
+    EXPECT_EQ(why.rfind(d.file("no/such/dir/s.breach") + ": cannot write: ", 0), 0u) << why;
+}
+
+TEST(Package, RefusesAFifoWithoutBlockingAndMissingFiles) {
+    TempDir d;
+    const std::string fifo = d.file("fifo.breach");
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    Scene s;
+    ASSERT_TRUE(loadScene("synthetic:objects=5,meshes=1", s).ok);
+    std::string why;
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_FALSE(loadPackage(fifo, s, why));
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+    EXPECT_EQ(why, fifo + ": file: not a regular file");
+    EXPECT_TRUE(isEmpty(s));
+    const ImportResult r = loadScene(d.file("missing.breach"), s);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.error, d.file("missing.breach") + ": file: cannot open: No such file or directory");
+    EXPECT_TRUE(isEmpty(s));
+}
+
+TEST(Package, DumpPrintsTheJsonNamingEveryMeshAndObject) {
+    TempDir d;
+    const std::string exe = BREACH_CONDITION_EXE;
+    for (const std::string& spec : {std::string("synthetic:objects=40,meshes=4,seed=3,lights=2"),
+                                   ifExists("/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf"),
+                                   std::string(BREACH_SOURCE_DIR) + "/assets/scenes/shadow-box.gltf"}) {
+        if (spec.empty()) continue;
+        SCOPED_TRACE(spec);
+        const std::string pkg = d.file("x.breach"), out = d.file("dump.json"), err = d.file("dump.err");
+        ASSERT_EQ(std::system((exe + " '" + spec + "' -o " + pkg + " --quiet").c_str()), 0);
+        ASSERT_EQ(std::system((exe + " --dump " + pkg + " >" + out + " 2>" + err).c_str()), 0);
+        std::ifstream in(out);
+        const json doc = json::parse(in);
+        Scene s;
+        ASSERT_TRUE(loadScene(spec, s).ok);
+        ASSERT_EQ(doc["meshes"].size(), s.meshes.size());
+        ASSERT_EQ(doc["objects"].size(), s.objects.size());
+        for (size_t i = 0; i < s.meshes.size(); ++i) EXPECT_EQ(doc["meshes"][i]["name"], s.meshes[i].name);
+        for (size_t i = 0; i < s.objects.size(); ++i) EXPECT_EQ(doc["objects"][i]["name"], s.objects[i].name);
+        EXPECT_EQ(doc["breach_package"], 1);
+        std::ifstream e(err);
+        const std::string table((std::istreambuf_iterator<char>(e)), {});
+        EXPECT_NE(table.find("JSON"), std::string::npos) << table;
+        EXPECT_NE(table.find("POS3"), std::string::npos) << table;
+    }
+    // A damaged package: one line on stderr, exit code 2, nothing on stdout.
+    const std::string bad = d.file("bad.breach"), out = d.file("out"), err = d.file("err");
+    writeBytes(bad, {'B', 'R', 'E', 'A', 'C', 'H'});
+    EXPECT_EQ(WEXITSTATUS(std::system((exe + " --dump " + bad + " >" + out + " 2>" + err).c_str())), 2);
+    std::ifstream e(err);
+    const std::string line((std::istreambuf_iterator<char>(e)), {});
+    EXPECT_EQ(line, "error: " + bad + ": file: 6 bytes, shorter than the 24-byte header\n");
+    EXPECT_EQ(fs::file_size(out), 0u);
+}
+
+// ---- damaged packages -------------------------------------------------------------------------------------------
+
+namespace {
+
+// A small valid scene with every kind of thing: two meshes (one with normals and UVs), a texture, two materials,
+// three objects, a point and a spot light, a camera.
+Scene smallScene() {
+    Scene s;
+    s.source = "small";
+    Mesh a;
+    a.name = "triangle";
+    a.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    a.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    a.uvs = {{0, 0}, {1, 0}, {0, 1}};
+    a.indices = {0, 1, 2};
+    a.material = 0;
+    computeBounds(a);
+    Mesh b;
+    b.name = "quad";
+    b.positions = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+    b.indices = {0, 1, 2, 0, 2, 3};
+    computeBounds(b);
+    s.meshes = {a, b};
+    Texture t;
+    t.name = "checker";
+    t.width = 2;
+    t.height = 2;
+    t.rgba8 = {255, 255, 255, 255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255, 255};
+    s.textures = {t};
+    Material m0;
+    m0.name = "textured";
+    m0.baseColorTexture = 0;
+    Material m1;
+    m1.name = "plain";
+    m1.baseColor = {0.5f, 0.25f, 1.0f, 1.0f};
+    m1.alphaMode = AlphaMode::Mask;
+    s.materials = {m0, m1};
+    for (uint32_t i = 0; i < 3; ++i) {
+        Object o;
+        o.name = "object" + std::to_string(i);
+        o.mesh = i % 2;
+        o.material = i % 2;
+        o.world[3] = glm::dvec4(double(i) * 3.0, 0.5, -1.0, 1.0);
+        s.objects.push_back(o);
+    }
+    Light p;
+    p.name = "lamp";
+    p.type = LightType::Point;
+    p.position = {1, 2, 3};
+    p.range = 10;
+    Light spot;
+    spot.name = "spot";
+    spot.type = LightType::Spot;
+    spot.innerCone = 0.2f;
+    spot.outerCone = 0.5f;
+    s.lights = {p, spot};
+    Camera c;
+    c.name = "camera";
+    c.position = {0, 1, 5};
+    s.cameras = {c};
+    return s;
+}
+
+std::vector<uint8_t> smallPackage() {
+    std::vector<uint8_t> b;
+    std::string why;
+    EXPECT_TRUE(encodePackage(smallScene(), b, why)) << why;
+    return b;
+}
+
+uint32_t get32(const std::vector<uint8_t>& b, size_t at) {
+    uint32_t v = 0;
+    std::memcpy(&v, b.data() + at, 4);
+    return v;
+}
+uint64_t get64(const std::vector<uint8_t>& b, size_t at) {
+    uint64_t v = 0;
+    std::memcpy(&v, b.data() + at, 8);
+    return v;
+}
+void put32(std::vector<uint8_t>& b, size_t at, uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
+void put64(std::vector<uint8_t>& b, size_t at, uint64_t v) { std::memcpy(b.data() + at, &v, 8); }
+size_t entry(size_t i) { return package::kHeaderBytes + package::kSectionEntryBytes * i; }
+
+// The sections of a package, to edit and assemble again (an independent writer: fixes sizes, offsets and CRCs).
+struct Parts {
+    std::vector<std::pair<uint32_t, std::vector<uint8_t>>> sections;
+    std::vector<uint8_t>& of(uint32_t kind) {
+        for (auto& [k, b] : sections)
+            if (k == kind) return b;
+        throw std::runtime_error("no such section");
+    }
+    json doc() { return json::parse(of(package::kJson)); }
+    void setDoc(const json& j) { setJson(j.dump()); }
+    void setJson(const std::string& text) { of(package::kJson).assign(text.begin(), text.end()); }
+};
+
+Parts split(const std::vector<uint8_t>& b) {
+    Parts p;
+    for (uint32_t i = 0; i < get32(b, 12); ++i)
+        p.sections.emplace_back(get32(b, entry(i)), std::vector<uint8_t>(b.begin() + long(get64(b, entry(i) + 8)),
+                                                                       b.begin() + long(get64(b, entry(i) + 8) + get64(b, entry(i) + 16))));
+    return p;
+}
+
+std::vector<uint8_t> assemble(const Parts& p) {
+    auto align = [](uint64_t v) { return (v + 15) / 16 * 16; };
+    uint64_t offset = align(package::kHeaderBytes + package::kSectionEntryBytes * p.sections.size());
+    std::vector<uint64_t> starts;
+    for (auto& [k, bytes] : p.sections) {
+        offset = align(offset);
+        starts.push_back(offset);
+        offset += bytes.size();
+    }
+    std::vector<uint8_t> out(offset, 0);
+    std::memcpy(out.data(), "BREACHPK", 8);
+    put32(out, 8, 1);
+    put32(out, 12, uint32_t(p.sections.size()));
+    put64(out, 16, offset);
+    for (size_t i = 0; i < p.sections.size(); ++i) {
+        const auto& [kind, bytes] = p.sections[i];
+        put32(out, entry(i), kind);
+        put64(out, entry(i) + 8, starts[i]);
+        put64(out, entry(i) + 16, bytes.size());
+        put32(out, entry(i) + 24, package::crc32(bytes.data(), bytes.size()));
+        if (!bytes.empty()) std::memcpy(out.data() + starts[i], bytes.data(), bytes.size());
+    }
+    return out;
+}
+
+// Edits the JSON document and assembles again.
+std::vector<uint8_t> withDoc(const std::function<void(json&)>& edit) {
+    Parts p = split(smallPackage());
+    json j = p.doc();
+    edit(j);
+    p.setDoc(j);
+    return assemble(p);
+}
+
+struct Damaged {
+    std::string name;      // tests/corpus/package/<name>.breach
+    std::vector<uint8_t> bytes;
+    std::string why;       // the message after "<file>: "
+};
+
+std::vector<Damaged> damagedPackages() {
+    const std::vector<uint8_t> good = smallPackage();
+    std::vector<Damaged> d;
+    auto truncated = [&](size_t n) { return std::vector<uint8_t>(good.begin(), good.begin() + long(n)); };
+    const size_t size = good.size();
+    d.push_back({"empty", {}, "file: 0 bytes, shorter than the 24-byte header"});
+    d.push_back({"truncated_in_header", truncated(20), "file: 20 bytes, shorter than the 24-byte header"});
+    d.push_back({"truncated_in_table", truncated(100),
+                 "header: the header says " + std::to_string(size) + " bytes, the file has 100 (truncated)"});
+    d.push_back({"truncated_in_json", truncated(1000),
+                 "header: the header says " + std::to_string(size) + " bytes, the file has 1000 (truncated)"});
+    d.push_back({"truncated_by_one", truncated(size - 1),
+                 "header: the header says " + std::to_string(size) + " bytes, the file has " + std::to_string(size - 1) + " (truncated)"});
+    {
+        // Truncated and the header's file size edited to match: the last section now runs past the end.
+        std::vector<uint8_t> b = truncated(size - 8);
+        put64(b, 16, size - 8);
+        const uint32_t n = get32(b, 12);
+        d.push_back({"truncated_size_patched", b,
+                     "sections[" + std::to_string(n - 1) + "] (TEXL): offset " + std::to_string(get64(b, entry(n - 1) + 8)) +
+                         " + size " + std::to_string(get64(b, entry(n - 1) + 16)) + " runs past the end of the file (" +
+                         std::to_string(size - 8) + " bytes)"});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        b[0] = 'X';
+        d.push_back({"wrong_magic", b, "header: not a breach package (the magic is not BREACHPK)"});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        put32(b, 8, 2);
+        d.push_back({"wrong_version", b, "header: version 2 is not supported (this build reads version 1)"});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        put32(b, 12, 0);
+        d.push_back({"no_sections", b, "header: 0 sections, expected 1..64"});
+        put32(b, 12, 1000000);
+        d.push_back({"absurd_section_count", b, "header: 1000000 sections, expected 1..64"});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        put64(b, entry(1) + 8, 1ull << 62);
+        d.push_back({"section_out_of_range", b,
+                     "sections[1] (POS3): offset 4611686018427387904 + size " + std::to_string(get64(good, entry(1) + 16)) +
+                         " runs past the end of the file (" + std::to_string(size) + " bytes)"});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        put64(b, entry(1) + 16, UINT64_MAX - 15); // offset + size wraps around
+        d.push_back({"section_size_wraps", b,
+                     "sections[1] (POS3): offset " + std::to_string(get64(good, entry(1) + 8)) + " + size 18446744073709551600 "
+                     "runs past the end of the file (" + std::to_string(size) + " bytes)"});
+    }
+    {
+        std::vector<uint8_t> b = good; // NRM3 starts inside POS3
+        put64(b, entry(2) + 8, get64(good, entry(1) + 8) + 16);
+        d.push_back({"overlapping_sections", b,
+                     "sections[2] (NRM3): offset " + std::to_string(get64(good, entry(1) + 8) + 16) +
+                         " overlaps sections[1] (POS3), which ends at " +
+                         std::to_string(get64(good, entry(1) + 8) + get64(good, entry(1) + 16)) +
+                         " (sections are in increasing offset, without overlap)"});
+    }
+    {
+        std::vector<uint8_t> b = good; // the JSON section placed over the header
+        put64(b, entry(0) + 8, 0);
+        d.push_back({"section_over_table", b,
+                     "sections[0] (JSON): offset 0 overlaps the section table, which ends at " +
+                         std::to_string(entry(get32(good, 12))) + " (sections are in increasing offset, without overlap)"});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        put64(b, entry(1) + 8, get64(good, entry(1) + 8) + 4);
+        d.push_back({"section_misaligned", b,
+                     "sections[1] (POS3): offset " + std::to_string(get64(good, entry(1) + 8) + 4) + " is not a multiple of 16"});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        const size_t at = get64(good, entry(1) + 8) + 5; // a byte of POS3
+        b[at] ^= 0x40;
+        d.push_back({"bad_checksum", b,
+                     "sections[1] (POS3): CRC-32 of the bytes is 0x" + [&] {
+                         char h[16];
+                         std::snprintf(h, sizeof h, "%08x", package::crc32(b.data() + get64(b, entry(1) + 8), get64(b, entry(1) + 16)));
+                         return std::string(h);
+                     }() + ", the section table says 0x" + [&] {
+                         char h[16];
+                         std::snprintf(h, sizeof h, "%08x", get32(good, entry(1) + 24));
+                         return std::string(h);
+                     }()});
+    }
+    {
+        std::vector<uint8_t> b = good;
+        put32(b, entry(1) + 28, 7);
+        d.push_back({"reserved_not_zero", b, "sections[1] (POS3): reserved field is 0x00000007, not 0"});
+    }
+    {
+        Parts p = split(good);
+        p.sections.emplace_back(package::fourcc("MIPS"), std::vector<uint8_t>{1, 2, 3});
+        std::vector<uint8_t> b = assemble(p);
+        const size_t last = p.sections.size() - 1;
+        put32(b, entry(last) + 4, package::kFlagRequired);
+        d.push_back({"unknown_required_section", b,
+                     "sections[" + std::to_string(last) + "] (MIPS): section kind is marked required and is unknown to this build"});
+    }
+    {
+        Parts p = split(good);
+        p.sections.erase(p.sections.begin());
+        d.push_back({"no_json_section", assemble(p), "sections: no JSON section"});
+    }
+    {
+        Parts p = split(good);
+        p.sections.push_back(p.sections[1]);
+        d.push_back({"duplicate_section", assemble(p),
+                     "sections[" + std::to_string(p.sections.size() - 1) + "] (POS3): a second POS3 section (sections[1] is one)"});
+    }
+    {
+        Parts p = split(good);
+        p.of(package::kPositions).push_back(0);
+        d.push_back({"section_size_not_elements", assemble(p),
+                     "sections[1] (POS3): size " + std::to_string(p.of(package::kPositions).size()) +
+                         " is not a multiple of 12-byte elements"});
+    }
+    {
+        std::vector<uint8_t> b = good; // a byte in the padding between JSON and POS3
+        const uint64_t jsonEnd = get64(good, entry(0) + 8) + get64(good, entry(0) + 16);
+        if (jsonEnd % 16 != 0) {
+            b[jsonEnd] = 1;
+            d.push_back({"padding_not_zero", b, "sections[1] (POS3): padding byte " + std::to_string(jsonEnd) + " before the section is not 0"});
+        }
+    }
+    {
+        Parts p = split(good);
+        std::string text(p.of(package::kJson).begin(), p.of(package::kJson).end());
+        text.insert(text.size() - 1, ",");
+        p.setJson(text);
+        d.push_back({"json_syntax_error", assemble(p), ""}); // nlohmann's text: filled in below
+    }
+    d.push_back({"json_unknown_key", withDoc([](json& j) { j["meshes"][1]["lod"] = 1; }),
+                 "meshes[1].lod: unknown key (expected name, material, vertex_count, index_count, positions, normals, uvs, "
+                 "indices, bounds, sphere)"});
+    d.push_back({"json_unknown_top_key", withDoc([](json& j) { j["animations"] = json::array(); }),
+                 "animations: unknown key (expected breach_package, source, meshes, materials, textures, objects, lights, cameras)"});
+    {
+        Parts p = split(good);
+        std::string text(p.of(package::kJson).begin(), p.of(package::kJson).end());
+        text.insert(1, "\"source\":\"twice\",");
+        p.setJson(text);
+        d.push_back({"json_duplicate_key", assemble(p), "source: duplicate key"});
+    }
+    {
+        Parts p = split(good);
+        p.setJson(std::string(100, '[') + std::string(100, ']'));
+        d.push_back({"json_nested_deep", assemble(p), "json: nested deeper than 64 levels at byte 64"});
+    }
+    d.push_back({"json_wrong_version", withDoc([](json& j) { j["breach_package"] = 2; }),
+                 "breach_package: 2 is not supported (this build reads version 1)"});
+    d.push_back({"json_wrong_type", withDoc([](json& j) { j["objects"][0]["mesh"] = "0"; }), "objects[0].mesh: expected an integer"});
+    d.push_back({"json_missing_key", withDoc([](json& j) { j["materials"][0].erase("roughness"); }),
+                 "materials[0].roughness: required property missing"});
+    {
+        Parts p = split(good);
+        std::vector<uint8_t>& idx = p.of(package::kIndices);
+        put32(idx, 4, 3); // the triangle's second index: it has 3 vertices
+        d.push_back({"index_past_vertex_count", assemble(p), "meshes[0].indices: index 3 at 1 >= vertex count 3"});
+    }
+    d.push_back({"mesh_range_past_section", withDoc([](json& j) { j["meshes"][1]["positions"] = 4; }),
+                 "meshes[1].positions: vertices 4..4+4 run past POS3 (7 vertices)"});
+    d.push_back({"mesh_ranges_overclaim", withDoc([](json& j) { j["meshes"][1]["positions"] = 0; j["meshes"][1]["vertex_count"] = 6; }),
+                 "meshes[1].positions: the meshes claim more vertices than POS3 holds (7)"});
+    d.push_back({"mesh_normals_past_section", withDoc([](json& j) { j["meshes"][1]["normals"] = 0; }),
+                 "meshes[1].normals: normals 0..0+4 run past NRM3 (3 normals)"});
+    d.push_back({"index_count_not_triangles", withDoc([](json& j) { j["meshes"][1]["index_count"] = 5; }),
+                 "meshes[1].index_count: 5 is not a multiple of 3"});
+    {
+        Parts p = split(good);
+        std::vector<uint8_t>& pos = p.of(package::kPositions);
+        const float inf = INFINITY;
+        std::memcpy(pos.data() + 12 * 4 + 4, &inf, 4); // quad vertex 1, y
+        d.push_back({"position_not_finite", assemble(p), "meshes[1].positions: element 1 is not finite"});
+    }
+    {
+        Parts p = split(good);
+        std::string text(p.of(package::kJson).begin(), p.of(package::kJson).end());
+        const std::string key = "\"world\":[";
+        const size_t at = text.find(key) + key.size();
+        // JSON has no NaN or infinity; the nearest a file can come is a number that overflows a double.
+        text.replace(at, text.find(',', at) - at, "1e999");
+        p.setJson(text);
+        d.push_back({"world_not_finite", assemble(p), "json: number overflow parsing '1e999'"});
+    }
+    d.push_back({"bounds_not_finite_as_float", withDoc([](json& j) { j["meshes"][0]["bounds"]["max"][1] = 1e39; }),
+                 "meshes[0].bounds.max: value 1 is not finite as a float"});
+    d.push_back({"world_null", withDoc([](json& j) { j["objects"][2]["world"][5] = nullptr; }),
+                 "objects[2].world: expected 16 numbers, finite"});
+    d.push_back({"world_15_numbers", withDoc([](json& j) { j["objects"][2]["world"].erase(15); }),
+                 "objects[2].world: expected 16 numbers, finite"});
+    d.push_back({"object_mesh_out_of_range", withDoc([](json& j) { j["objects"][1]["mesh"] = 2; }),
+                 "objects[1].mesh: index 2 >= mesh count 2"});
+    d.push_back({"object_material_negative", withDoc([](json& j) { j["objects"][1]["material"] = -1; }),
+                 "objects[1].material: index -1 is negative"});
+    d.push_back({"material_texture_out_of_range", withDoc([](json& j) { j["materials"][0]["normal_texture"] = 1; }),
+                 "materials[0].normal_texture: index 1 >= texture count 1"});
+    d.push_back({"material_roughness_out_of_range", withDoc([](json& j) { j["materials"][1]["roughness"] = 1.5; }),
+                 "materials[1].roughness: must be in 0..1"});
+    d.push_back({"mesh_material_out_of_range", withDoc([](json& j) { j["meshes"][0]["material"] = 9; }),
+                 "meshes[0].material: index 9 >= material count 2"});
+    d.push_back({"absurd_vertex_count", withDoc([](json& j) { j["meshes"][0]["vertex_count"] = uint64_t(1) << 62; }),
+                 "meshes[0].vertex_count: 4611686018427387904 is over the limit of 4294967295"});
+    d.push_back({"absurd_first_vertex", withDoc([](json& j) { j["meshes"][0]["positions"] = UINT64_MAX; }),
+                 "meshes[0].positions: vertices 18446744073709551615..18446744073709551615+3 run past POS3 (7 vertices)"});
+    d.push_back({"absurd_texture_size", withDoc([](json& j) { j["textures"][0]["width"] = 1000000; }),
+                 "textures[0].width: 1000000 is over the limit of 16384"});
+    d.push_back({"texture_bytes_mismatch", withDoc([](json& j) { j["textures"][0]["texel_bytes"] = 15; }),
+                 "textures[0].texel_bytes: 15 != width * height * 4 = 16"});
+    d.push_back({"texture_past_section", withDoc([](json& j) { j["textures"][0]["texel_offset"] = 8; }),
+                 "textures[0]: texels 8+16 run past TEXL (16 bytes)"});
+    d.push_back({"texture_bad_wrap", withDoc([](json& j) { j["textures"][0]["wrap_s"] = 7; }),
+                 "textures[0].wrap_s: 7 is not one of 33071, 33648, 10497"});
+    d.push_back({"light_bad_type", withDoc([](json& j) { j["lights"][0]["type"] = "area"; }),
+                 "lights[0].type: 'area' is not directional, point or spot"});
+    d.push_back({"spot_cones_reversed", withDoc([](json& j) { j["lights"][1]["inner_cone"] = 0.6; }),
+                 "lights[1]: needs 0 <= inner_cone < outer_cone <= pi/2"});
+    d.push_back({"camera_znear_zero", withDoc([](json& j) { j["cameras"][0]["znear"] = 0; }), "cameras[0].znear: must be > 0"});
+    d.push_back({"absurd_light_count", withDoc([](json& j) {
+                     json many = json::array();
+                     for (int i = 0; i < 70000; ++i) many.push_back(0);
+                     j["lights"] = many;
+                 }),
+                 "lights: 70000 elements, over the limit of 65536"});
+    return d;
+}
+
+std::string corpusDir() { return std::string(BREACH_SOURCE_DIR) + "/tests/corpus/package"; }
+
+} // namespace
+
+TEST(Package, TheSmallSceneIsValid) {
+    const std::vector<uint8_t> b = smallPackage();
+    Scene s;
+    std::string why;
+    ASSERT_TRUE(loadPackageFromMemory(b.data(), b.size(), "small.breach", s, why)) << why;
+    expectScenesEqual(smallScene(), s);
+    // The test's own assembler writes what the package writer writes: the damaged cases differ only where edited.
+    EXPECT_TRUE(assemble(split(b)) == b);
+    // A section kind this build does not know, not marked required: skipped (a later slice's optional data).
+    Parts p = split(b);
+    p.sections.emplace_back(package::fourcc("LOD1"), std::vector<uint8_t>{9, 9, 9});
+    const std::vector<uint8_t> extra = assemble(p);
+    Scene e;
+    ASSERT_TRUE(loadPackageFromMemory(extra.data(), extra.size(), "extra.breach", e, why)) << why;
+    expectScenesEqual(smallScene(), e);
+}
+
+TEST(Package, RejectsEveryDamagedPackageWithItsOneLineMessage) {
+    TempDir d;
+    for (Damaged& c : damagedPackages()) {
+        SCOPED_TRACE(c.name);
+        const std::string path = d.file(c.name + ".breach");
+        writeBytes(path, c.bytes);
+        Scene s;
+        ASSERT_TRUE(loadScene("synthetic:objects=3,meshes=1", s).ok); // something to be cleared
+        std::string why;
+        EXPECT_FALSE(loadPackage(path, s, why));
+        EXPECT_TRUE(isEmpty(s)) << "the scene must be left empty";
+        EXPECT_EQ(why.find('\n'), std::string::npos);
+        if (c.name == "json_syntax_error") {
+            EXPECT_EQ(why.rfind(path + ": json: parse error at line 1, column ", 0), 0u) << why;
+            EXPECT_NE(why.find("syntax error while parsing object key"), std::string::npos) << why;
+        } else {
+            EXPECT_EQ(why, path + ": " + c.why);
+        }
+        // loadScene says the same.
+        const ImportResult r = loadScene(path, s);
+        EXPECT_FALSE(r.ok);
+        EXPECT_EQ(r.error, why);
+        EXPECT_TRUE(isEmpty(s));
+    }
+}
+
+// tests/corpus/package/*.breach are the bytes above (fuzz seeds, and files a user can try); regenerate with
+// BREACH_WRITE_PACKAGE_CORPUS=1 after a deliberate format change. The large case (absurd_light_count) is left out.
+TEST(Package, CorpusFilesAreTheDamagedPackages) {
+    const char* write = std::getenv("BREACH_WRITE_PACKAGE_CORPUS");
+    const bool regenerate = write && std::string(write) == "1";
+    std::vector<Damaged> cases = damagedPackages();
+    Damaged valid{"valid_small", smallPackage(), ""};
+    cases.push_back(valid);
+    size_t checked = 0;
+    for (const Damaged& c : cases) {
+        if (c.bytes.size() > 16384) continue;
+        const std::string path = corpusDir() + "/" + c.name + ".breach";
+        if (regenerate) {
+            fs::create_directories(corpusDir());
+            writeBytes(path, c.bytes);
+        }
+        EXPECT_TRUE(readBytes(path) == c.bytes) << path << " differs from the case it holds (regenerate it)";
+        ++checked;
+    }
+    size_t files = 0;
+    for (const auto& e : fs::directory_iterator(corpusDir())) files += e.path().extension() == ".breach";
+    EXPECT_EQ(files, checked) << "a file in " << corpusDir() << " is not one of the cases";
+}
