@@ -57,8 +57,10 @@ breach_module(scene NO_GL LIBS glm::glm)
 breach_module(vertex NO_GL DEPS scene)
 # package: the .breach runtime package (docs/package.md). Below assets, because loadScene (assets/scene_source.h) opens
 # packages; it needs only the plain-data scene and platform's file reads and atomic writes.
-breach_module(package NO_GL DEPS scene platform PRIVATE_LIBS nlohmann_json::nlohmann_json)
-breach_module(assets NO_GL DEPS scene platform package
+# strictjson: the SAX pass and message quoting every parser of user JSON shares (lights files, package JSON).
+breach_module(strictjson NO_GL LIBS nlohmann_json::nlohmann_json)
+breach_module(package NO_GL DEPS scene platform strictjson PRIVATE_LIBS nlohmann_json::nlohmann_json)
+breach_module(assets NO_GL DEPS scene platform package strictjson
   PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
 breach_module(resources DEPS gl scene vertex)

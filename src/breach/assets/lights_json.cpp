@@ -3,6 +3,8 @@
 // whole file is accepted.
 #include "breach/assets/lights_json.h"
 
+#include "breach/strictjson/strict_json.h"
+
 #include "breach/assets/detail/gltf_guard.h"
 #include "breach/platform/files.h"
 
@@ -19,6 +21,9 @@ namespace breach {
 namespace {
 
 using nlohmann::json;
+using strictjson::KeyChecker;
+using strictjson::escaped;
+using strictjson::member;
 using gltf::ImportFailure;
 
 constexpr double kMaxCoordinate = 1e9; // metres from the origin (scenes 10^7 away are tested)
@@ -26,31 +31,10 @@ constexpr double kMaxIntensity = 1e9;  // candela (point, spot) or lux (sun)
 constexpr double kMaxRange = 1e9;      // metres
 constexpr double kHalfPi = 1.5707963267948966;
 constexpr size_t kMaxName = 256;       // bytes
-constexpr size_t kMaxQuoted = 64;      // bytes of the file quoted in a message
 // JSON values (objects, arrays, numbers, strings ...) a light may take: one with every key has 20; a file may hold
 // this many per allowed light, plus as many again for the top level and the sun.
 constexpr uint64_t kValuesPerLight = 32;
 
-// Bytes of the file in a message: control bytes escaped as \xNN (a terminal must not interpret them), long text
-// cut at a UTF-8 character boundary.
-std::string escaped(const std::string& text, size_t maxBytes = kMaxQuoted) {
-    size_t n = std::min(text.size(), maxBytes);
-    while (n < text.size() && n > 0 && (uint8_t(text[n]) & 0xC0) == 0x80) --n;
-    std::string out;
-    for (size_t i = 0; i < n; ++i) {
-        const uint8_t u = uint8_t(text[i]);
-        if (u < 0x20 || u == 0x7f) {
-            static const char kHex[] = "0123456789abcdef";
-            out += "\\x";
-            out += kHex[u >> 4];
-            out += kHex[u & 15];
-        } else {
-            out += char(u);
-        }
-    }
-    if (n < text.size()) out += "...";
-    return out;
-}
 
 std::string num(double v) {
     char buffer[32];
@@ -58,88 +42,7 @@ std::string num(double v) {
     return buffer;
 }
 
-std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
-// First pass: syntax errors with nlohmann's text, duplicate keys (a DOM parse keeps the last silently) named by their
-// path, and the number of values, which bounds the DOM's memory far below what the file size alone would allow
-// (a 32 MiB array of zeros is 16 M values, ~0.5 GB as a DOM). The SAX parser is iterative, and checkJsonDepth has
-// already capped the nesting.
-class KeyChecker : public json::json_sax_t {
-public:
-    explicit KeyChecker(uint64_t maxValues) : maxValues_(maxValues) {}
-    std::string errorPath, errorWhy;
-
-    bool null() override { return element(); }
-    bool boolean(bool) override { return element(); }
-    bool number_integer(number_integer_t) override { return element(); }
-    bool number_unsigned(number_unsigned_t) override { return element(); }
-    bool number_float(number_float_t, const string_t&) override { return element(); }
-    bool string(string_t&) override { return element(); }
-    bool binary(binary_t&) override { return element(); }
-    bool start_object(std::size_t) override {
-        if (!element()) return false;
-        stack_.emplace_back(true);
-        return true;
-    }
-    bool key(string_t& key) override {
-        Frame& f = stack_.back();
-        f.key = key;
-        if (!f.keys.insert(key).second) {
-            errorPath = path();
-            errorWhy = "duplicate key";
-            return false;
-        }
-        return true;
-    }
-    bool end_object() override {
-        stack_.pop_back();
-        return true;
-    }
-    bool start_array(std::size_t) override {
-        if (!element()) return false;
-        stack_.emplace_back(false);
-        return true;
-    }
-    bool end_array() override {
-        stack_.pop_back();
-        return true;
-    }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
-        // "[json.exception.parse_error.101] parse error at line 1, ..." -> "parse error at line 1, ..."
-        const std::string what = e.what();
-        const size_t bracket = what.find("] ");
-        errorPath = "json";
-        // It quotes the last token, which may be most of the file: cut.
-        errorWhy = escaped(bracket == std::string::npos ? what : what.substr(bracket + 2), 240);
-        return false;
-    }
-
-private:
-    struct Frame {
-        explicit Frame(bool isObject) : object(isObject) {}
-        bool object = true;
-        std::set<std::string> keys; // objects: keys seen so far
-        std::string key;            // objects: the current key
-        long index = -1;            // arrays: the current element
-    };
-    bool element() {
-        if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
-        if (++values_ > maxValues_) {
-            errorPath = "json";
-            errorWhy = "more than " + std::to_string(maxValues_) + " values (" + std::to_string(kValuesPerLight) +
-                       " per light allowed)";
-            return false;
-        }
-        return true;
-    }
-    std::string path() const {
-        std::string p;
-        for (const Frame& f : stack_) p = f.object ? member(p, escaped(f.key)) : p + "[" + std::to_string(f.index) + "]";
-        return p;
-    }
-    std::vector<Frame> stack_;
-    uint64_t values_ = 0, maxValues_;
-};
 
 const json* find(const json& object, const char* key) {
     const auto it = object.find(key);
@@ -300,7 +203,8 @@ void parseDocument(const uint8_t* data, size_t size, const std::string& file, co
     if (size > limits.maxFileBytes)
         throw ImportFailure("file", std::to_string(size) + " bytes, over the limit of " + std::to_string(limits.maxFileBytes));
     gltf::checkJsonDepth(data, size, limits.maxJsonDepth);
-    KeyChecker keys(uint64_t(limits.maxLights) * kValuesPerLight + kValuesPerLight);
+    KeyChecker keys(uint64_t(limits.maxLights) * kValuesPerLight + kValuesPerLight,
+                    " (" + std::to_string(kValuesPerLight) + " per light allowed)");
     if (!json::sax_parse(data, data + size, &keys)) throw ImportFailure(keys.errorPath, keys.errorWhy);
     const json doc = json::parse(data, data + size);
     if (!doc.is_object()) throw ImportFailure("json", "the document is not an object");

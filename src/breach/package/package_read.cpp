@@ -4,6 +4,7 @@
 // texture. The only passes over array data are the checks the renderer relies on (indices below the vertex count,
 // finite floats). Nothing reaches `out` unless the whole file is accepted.
 #include "breach/package/package.h"
+#include "breach/strictjson/strict_json.h"
 
 #include "breach/platform/files.h"
 
@@ -21,6 +22,9 @@ namespace breach {
 namespace {
 
 using nlohmann::json;
+using strictjson::KeyChecker;
+using strictjson::escaped;
+using strictjson::member;
 using namespace package;
 
 struct Failure : std::runtime_error {
@@ -28,30 +32,9 @@ struct Failure : std::runtime_error {
     Failure(std::string where, const std::string& why) : std::runtime_error(why), path(std::move(where)) {}
 };
 
-constexpr size_t kMaxQuoted = 64;
 
-// Bytes of the file in a message: control bytes as \xNN, long text cut (at a UTF-8 boundary) with "...".
-std::string escaped(const std::string& text, size_t maxBytes = kMaxQuoted) {
-    size_t n = std::min(text.size(), maxBytes);
-    while (n < text.size() && n > 0 && (uint8_t(text[n]) & 0xC0) == 0x80) --n;
-    std::string out;
-    for (size_t i = 0; i < n; ++i) {
-        const uint8_t u = uint8_t(text[i]);
-        if (u < 0x20 || u == 0x7f) {
-            static const char kHex[] = "0123456789abcdef";
-            out += "\\x";
-            out += kHex[u >> 4];
-            out += kHex[u & 15];
-        } else {
-            out += char(u);
-        }
-    }
-    if (n < text.size()) out += "...";
-    return out;
-}
 
 std::string at(const std::string& array, size_t i) { return array + "[" + std::to_string(i) + "]"; }
-std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 std::string hex32(uint32_t v) {
     char b[16];
     std::snprintf(b, sizeof b, "0x%08x", v);
@@ -182,81 +165,6 @@ void checkJsonDepth(const uint8_t* data, size_t size, uint32_t maxDepth) {
     }
 }
 
-// Syntax errors with nlohmann's text, duplicate keys named by their path, and a bound on the number of values
-// (the DOM's memory), before the DOM parse (as assets/lights_json.cpp).
-class KeyChecker : public json::json_sax_t {
-public:
-    explicit KeyChecker(uint64_t maxValues) : maxValues_(maxValues) {}
-    std::string errorPath, errorWhy;
-
-    bool null() override { return element(); }
-    bool boolean(bool) override { return element(); }
-    bool number_integer(number_integer_t) override { return element(); }
-    bool number_unsigned(number_unsigned_t) override { return element(); }
-    bool number_float(number_float_t, const string_t&) override { return element(); }
-    bool string(string_t&) override { return element(); }
-    bool binary(binary_t&) override { return element(); }
-    bool start_object(std::size_t) override {
-        if (!element()) return false;
-        stack_.emplace_back(true);
-        return true;
-    }
-    bool key(string_t& key) override {
-        Frame& f = stack_.back();
-        f.key = key;
-        if (!f.keys.insert(key).second) {
-            errorPath = path();
-            errorWhy = "duplicate key";
-            return false;
-        }
-        return true;
-    }
-    bool end_object() override {
-        stack_.pop_back();
-        return true;
-    }
-    bool start_array(std::size_t) override {
-        if (!element()) return false;
-        stack_.emplace_back(false);
-        return true;
-    }
-    bool end_array() override {
-        stack_.pop_back();
-        return true;
-    }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
-        const std::string what = e.what();
-        const size_t bracket = what.find("] ");
-        errorPath = "json";
-        errorWhy = escaped(bracket == std::string::npos ? what : what.substr(bracket + 2), 240);
-        return false;
-    }
-
-private:
-    struct Frame {
-        explicit Frame(bool isObject) : object(isObject) {}
-        bool object = true;
-        std::set<std::string> keys;
-        std::string key;
-        long index = -1;
-    };
-    bool element() {
-        if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
-        if (++values_ > maxValues_) {
-            errorPath = "json";
-            errorWhy = "more than " + std::to_string(maxValues_) + " values";
-            return false;
-        }
-        return true;
-    }
-    std::string path() const {
-        std::string p;
-        for (const Frame& f : stack_) p = f.object ? member(p, escaped(f.key)) : p + "[" + std::to_string(f.index) + "]";
-        return p;
-    }
-    std::vector<Frame> stack_;
-    uint64_t values_ = 0, maxValues_;
-};
 
 const json* find(const json& object, const char* key) {
     const auto it = object.find(key);
