@@ -52,7 +52,8 @@ foreach(target fuzz_gltf_text fuzz_glb fuzz_lights_json)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${target} PRIVATE breach)
+  # The importers only (assets and what it depends on), not `breach`: the fuzz build then compiles no GL module.
+  target_link_libraries(${target} PRIVATE breach_assets)
   # The proof, at every link: the binary must not load the Debian libraries, and must define tinygltf itself.
   add_custom_command(TARGET ${target} POST_BUILD VERBATIM
     COMMAND sh -c "if ldd \"$1\" | grep -E 'lib(tinygltf|stb)[.]so'; then echo \"$1 loads the shared tinygltf/stb\" >&2; exit 1; fi; \

@@ -132,6 +132,9 @@ TEST_P(Frame, TwoViewsInOneFrameEachEqualItselfAlone) {
 TEST_P(GpuDrivenFrame, ObjectRecordsAreUploadedOncePerFrameWhateverTheViews) {
     const std::string renderer = GetParam();
     Scene s = bucketScene(1500);
+    // The record upload is what is counted; shadow passes (the synthetic sun casts) would only add draw time and GL
+    // calls to the printed counts (docs/ARCHITECTURE.md "Cost of the shape" quotes them without shadows).
+    for (Light& l : s.lights) l.castShadows = false;
     View a = mainCamera(s, 160, 120), b = sideCamera(s, 160, 120);
     const uint64_t all = uint64_t(s.objects.size()) * sizeof(gpu::ObjectRecord);
     // Animated: every object changed, so each frame writes every record exactly once, with one view or two.
