@@ -109,12 +109,17 @@ class FrameState : public GlTest {};
 
 TEST_P(Frame, TwoViewsInOneFrameEachEqualItselfAlone) {
     const std::string renderer = GetParam();
-    Scene s = bucketScene(1500);
+    const Scene s = bucketScene(1500);
+    // Static: with the synthetic sun's shadow maps, which each view plans for its own camera (so two views of a frame
+    // each look as they would alone). Animated (the anchor and record uploads under motion): without them.
+    Scene unshadowed = s;
+    for (Light& l : unshadowed.lights) l.castShadows = false;
     View a = mainCamera(s, 320, 240), b = sideCamera(s, 200, 150);
     for (bool animate : {false, true}) {
         SCOPED_TRACE(animate ? "animated" : "static");
-        ViewsRun both = renderViews(s, renderer, {a, b}, 3, animate);
-        ViewsRun aloneA = renderViews(s, renderer, {a}, 3, animate), aloneB = renderViews(s, renderer, {b}, 3, animate);
+        const Scene& sc = animate ? unshadowed : s;
+        ViewsRun both = renderViews(sc, renderer, {a, b}, 3, animate);
+        ViewsRun aloneA = renderViews(sc, renderer, {a}, 3, animate), aloneB = renderViews(sc, renderer, {b}, 3, animate);
         ASSERT_EQ(both.images.size(), 2u);
         // The main view is drawn exactly as alone: same anchor, same records, same commands.
         EXPECT_EQ(both.images[0].rgba, aloneA.images[0].rgba) << "main view";
