@@ -54,12 +54,17 @@ breach_module(gl LIBS breach_glad)
 breach_module(context DEPS gl platform PRIVATE_LIBS PkgConfig::OSMESA)
 breach_module(image NO_GL PRIVATE_LIBS PkgConfig::STB)
 breach_module(scene NO_GL LIBS glm::glm)
+# Mip chains are the same bytes on every machine (scene/texture_mips.cpp): no a * b + c fused into an FMA where the
+# target has one (MSVC's default /fp:precise does not fuse).
+set_source_files_properties(scene/texture_mips.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>")
 breach_module(vertex NO_GL DEPS scene)
 # package: the .breach runtime package (docs/package.md). Below assets, because loadScene (assets/scene_source.h) opens
 # packages; it needs only the plain-data scene and platform's file reads and atomic writes.
 # strictjson: the SAX pass and message quoting every parser of user JSON shares (lights files, package JSON).
 breach_module(strictjson NO_GL LIBS nlohmann_json::nlohmann_json)
-breach_module(package NO_GL DEPS scene platform strictjson PRIVATE_LIBS nlohmann_json::nlohmann_json)
+breach_module(package NO_GL DEPS scene platform strictjson
+  PRIVATE_LIBS nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 breach_module(assets NO_GL DEPS scene platform package strictjson
   PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)

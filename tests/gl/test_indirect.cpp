@@ -30,10 +30,12 @@ constexpr double kPackedRmse = 0.5;
 // Per-pixel bounds (at most N pixels may differ by more than T levels), from llvmpipe at 320x240 over the ten
 // scenes of testScenes(), identical on OSMesa and EGL. float32: at most 24 pixels differ and none by more than
 // 1 (synthetic); T = 2, N = 0 keeps a level of margin and fails any missing object. Packed: most scenes differ
-// by at most 1; the milk truck's atlas seams put 2 pixels over 4 levels and 1 over 8 (54 levels), tiled-uvs 4
-// over 4 and none over 8: T = 8, N = 2.
+// by at most 1; the milk truck's atlas seams put 4 pixels over 4 levels and 3 over 8 (64 levels) since the CPU mip
+// chains (scene/texture_mips.h: a sharper Kaiser filter than the driver's box, so neighbouring atlas charts differ
+// more at a seam's NEAREST_MIPMAP_LINEAR sample; 2 and 1 with a box chain), tiled-uvs 4 over 4 and none over 8:
+// T = 8, N = 4.
 constexpr PixelBound kFloat32Bound{2, 0};
-constexpr PixelBound kPackedBound{8, 2};
+constexpr PixelBound kPackedBound{8, 4};
 // Far from the origin vs at it (the anchor keeps float positions small): measured 0 pixels differ.
 constexpr PixelBound kFarBound{2, 2};
 // tiled-uvs repeats its textures over UVs of up to -20..+20 with texels near a pixel, and quantises some meshes at

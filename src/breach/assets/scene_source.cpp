@@ -3,6 +3,7 @@
 
 #include "breach/assets/synthetic.h"
 #include "breach/package/package.h"
+#include "breach/scene/texture_mips.h"
 
 #include <algorithm>
 
@@ -24,9 +25,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
     return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
                       [](char a, char b) { return std::tolower((unsigned char)a) == std::tolower((unsigned char)b); });
 }
-} // namespace
-
-ImportResult loadScene(const std::string& spec, Scene& out) {
+ImportResult loadSource(const std::string& spec, Scene& out) {
     ImportResult r;
     out = Scene{};
     const std::string prefix = "synthetic:";
@@ -55,6 +54,16 @@ ImportResult loadScene(const std::string& spec, Scene& out) {
         return r;
     }
     r.error = spec + ": scene: unknown scene type (expected .gltf, .glb, .breach or synthetic:objects=N,meshes=M)";
+    return r;
+}
+} // namespace
+
+ImportResult loadScene(const std::string& spec, Scene& out) {
+    ImportResult r = loadSource(spec, out);
+    // Every source leaves here with the mip chains its samplers need (scene/texture_mips.h), made on the CPU once, so
+    // glTF, GLB, synthetic and package scenes upload the same levels on every driver and breach-condition stores
+    // what a glTF load would make. Textures that already carry a chain (a package's) are skipped, not remade.
+    if (r.ok) generateMipChains(out);
     return r;
 }
 

@@ -9,6 +9,7 @@
 namespace breach {
 
 // spec: "path.gltf" | "path.glb" | "path.breach" | "synthetic:objects=N,meshes=M[,seed=S][,lights=L]"
+// On success every texture whose sampler uses mipmaps has its chain (generateMipChains, scene/texture_mips.h).
 ImportResult loadScene(const std::string& spec, Scene& out);
 
 } // namespace breach

@@ -2,6 +2,8 @@
 // draw per visible object.
 #include "breach/render/direct_renderer.h"
 
+#include "breach/scene/texture_mips.h"
+
 #include "breach/gl/diagnostics.h"
 #include "breach/gl/loader.h"
 #include "breach/gl/shader.h"
@@ -113,7 +115,10 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
         meshes_.push_back(std::move(g));
     }
     textures_.clear();
-    for (const Texture& t : scene.textures) textures_.push_back(uploadTexture2D(t));
+    // Chains the scene lacks are made with the plan its materials imply, as the material table does, so both
+    // renderers sample the same levels even for a scene built in code.
+    const std::vector<MipChainPlan> plans = planMipChains(scene);
+    for (size_t i = 0; i < scene.textures.size(); ++i) textures_.push_back(uploadTexture2D(scene.textures[i], plans[i]));
     buckets_ = bucketObjects(scene);
     normalMatrices_.assign(scene.objects.size(), glm::mat3(1.0f));
     for (size_t i = 0; i < scene.objects.size(); ++i) normalMatrices_[i] = normalMatrix(world.transform(i));

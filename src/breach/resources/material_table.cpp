@@ -32,10 +32,12 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         GLuint64 handle = 0;
     };
     std::vector<Slot> slots(scene.textures.size());
+    // Chains a texture lacks (a scene built in code) are made on the CPU with the plan loadScene would have used.
+    const std::vector<MipChainPlan> plans = planMipChains(scene);
     if (bindless_) {
         for (size_t i = 0; i < scene.textures.size(); ++i) {
             if (!used[i]) continue;
-            gl::Texture t = uploadTexture2D(scene.textures[i]);
+            gl::Texture t = uploadTexture2D(scene.textures[i], plans[i]);
             GLuint64 h = glGetTextureHandleARB(t.get());
             glMakeTextureHandleResidentARB(h);
             handles_.push_back(h);
@@ -61,17 +63,23 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         for (auto& [key, members] : groups) {
             const Texture& first = scene.textures[members.front()];
             gl::Texture arr = gl::createTexture(GL_TEXTURE_2D_ARRAY);
-            int levels = mipLevelCount(first.width, first.height);
-            glTextureStorage3D(arr.get(), levels, first.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, GLsizei(first.width),
-                               GLsizei(first.height), GLsizei(members.size()));
+            // The group shares size and min filter, so it shares the level count.
+            const uint32_t levels = storageLevels(first);
+            glTextureStorage3D(arr.get(), GLsizei(levels), first.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8,
+                               GLsizei(first.width), GLsizei(first.height), GLsizei(members.size()));
             glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-            for (size_t l = 0; l < members.size(); ++l) {
-                const Texture& t = scene.textures[members[l]];
-                glTextureSubImage3D(arr.get(), 0, 0, 0, GLint(l), GLsizei(t.width), GLsizei(t.height), 1, GL_RGBA,
-                                    GL_UNSIGNED_BYTE, t.rgba8.data());
-                slots[members[l]] = {uint32_t(arrays_.size()), uint32_t(l), 0};
+            std::vector<uint8_t> scratch;
+            for (size_t layer = 0; layer < members.size(); ++layer) {
+                const Texture& t = scene.textures[members[layer]];
+                glTextureSubImage3D(arr.get(), 0, 0, 0, GLint(layer), GLsizei(t.width), GLsizei(t.height), 1,
+                                    GL_RGBA, GL_UNSIGNED_BYTE, t.rgba8.data());
+                const std::vector<uint8_t>& chain = uploadChain(t, plans[members[layer]], scratch);
+                for (uint32_t l = 1; l < levels && !chain.empty(); ++l)
+                    glTextureSubImage3D(arr.get(), GLint(l), 0, 0, GLint(layer), GLsizei(mipLevelSize(t.width, l)),
+                                        GLsizei(mipLevelSize(t.height, l)), 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                                        chain.data() + mipLevelOffset(t.width, t.height, l));
+                slots[members[layer]] = {uint32_t(arrays_.size()), uint32_t(layer), 0};
             }
-            if (levels > 1) glGenerateTextureMipmap(arr.get());
             applySamplerState(arr.get(), first);
             arrays_.push_back(std::move(arr));
             textureCount_ += uint32_t(members.size());

@@ -25,6 +25,8 @@ public:
 
     bool bindless() const { return bindless_; }
     uint32_t arrayCount() const { return uint32_t(arrays_.size()); }
+    // Texture array i of the arrays path (records() say which array and layer a material's textures are in).
+    GLuint arrayTexture(uint32_t i) const { return arrays_[i].get(); }
     uint32_t textureCount() const { return textureCount_; }
     // TEXTURE_ARRAY_COUNT, TEXTURE_BINDLESS for the fragment shader.
     std::vector<std::pair<std::string, std::string>> shaderDefines() const;

@@ -1,15 +1,7 @@
-// 2D texture upload with glGenerateMipmap and the glTF sampler state.
+// 2D texture upload: every level from the CPU mip chain, and the glTF sampler state.
 #include "breach/resources/texture2d.h"
 
-#include <algorithm>
-
 namespace breach {
-
-int mipLevelCount(uint32_t w, uint32_t h) {
-    int levels = 1;
-    for (uint32_t s = std::max(w, h); s > 1; s >>= 1) ++levels;
-    return levels;
-}
 
 void applySamplerState(GLuint texture, const Texture& tex) {
     bool mipmapped = tex.minFilter == GL_NEAREST_MIPMAP_NEAREST || tex.minFilter == GL_LINEAR_MIPMAP_NEAREST ||
@@ -26,19 +18,39 @@ void applySamplerState(GLuint texture, const Texture& tex) {
     glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GLint(wrap(tex.wrapT)));
 }
 
-gl::Texture uploadTexture2D(const Texture& tex) {
+uint32_t storageLevels(const Texture& tex) {
+    // A NEAREST or LINEAR min filter never reads above level 0 (texture completeness needs only the base level).
+    return usesMipmaps(tex) ? mipLevelCount(tex.width, tex.height) : 1u;
+}
+
+const std::vector<uint8_t>& uploadChain(const Texture& tex, const MipChainPlan& plan, std::vector<uint8_t>& scratch) {
+    scratch.clear();
+    if (storageLevels(tex) <= 1) return scratch;
+    if (hasMipChain(tex)) return tex.mips;
+    scratch = buildMipChain(tex, plan);
+    return scratch;
+}
+
+gl::Texture uploadTexture2D(const Texture& tex, const MipChainPlan& plan) {
     gl::Texture t = gl::createTexture(GL_TEXTURE_2D);
-    int levels = mipLevelCount(tex.width, tex.height);
-    glTextureStorage2D(t.get(), levels, tex.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, GLsizei(tex.width),
+    const uint32_t levels = storageLevels(tex);
+    glTextureStorage2D(t.get(), GLsizei(levels), tex.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, GLsizei(tex.width),
                        GLsizei(tex.height));
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     // Images are stored top row first; glTF UV (0,0) is the top-left corner, so uploading rows in file order
-    // makes v = 0 the first row, which is what texture(uv) then samples. No flip.
+    // makes v = 0 the first row, which is what texture(uv) then samples. No flip. Every level likewise.
     glTextureSubImage2D(t.get(), 0, 0, 0, GLsizei(tex.width), GLsizei(tex.height), GL_RGBA, GL_UNSIGNED_BYTE,
                         tex.rgba8.data());
-    if (levels > 1) glGenerateTextureMipmap(t.get());
+    std::vector<uint8_t> scratch;
+    const std::vector<uint8_t>& chain = uploadChain(tex, plan, scratch);
+    for (uint32_t l = 1; l < levels && !chain.empty(); ++l)
+        glTextureSubImage2D(t.get(), GLint(l), 0, 0, GLsizei(mipLevelSize(tex.width, l)),
+                            GLsizei(mipLevelSize(tex.height, l)), GL_RGBA, GL_UNSIGNED_BYTE,
+                            chain.data() + mipLevelOffset(tex.width, tex.height, l));
     applySamplerState(t.get(), tex);
     return t;
 }
+
+gl::Texture uploadTexture2D(const Texture& tex) { return uploadTexture2D(tex, planFromEncoding(tex)); }
 
 } // namespace breach
