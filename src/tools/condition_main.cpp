@@ -1,13 +1,17 @@
 // breach-condition: turns a scene (glTF, GLB, synthetic:...) into a .breach runtime package (docs/package.md), or
-// prints what a package holds. Links only GL-free modules (assets, package, platform, scene): it runs on machines
+// prints what a package holds. Steps: import (the importer every renderer uses, mip chains included), geometry
+// (meshoptimizer orders and identical-mesh merging: package/condition_geometry.h), encode, verify (the package read
+// back through the loader users run), write (atomic). Links only GL-free modules (assets, package, platform, scene): it runs on machines
 // without any GL (tests/CMakeLists.txt checks the binary with ldd and nm).
 // Exit codes: 0 success, 2 bad input or arguments ("error: <what>: <why>").
 #include "common/cli.h"
 
 #include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
+#include "breach/package/condition_geometry.h"
 #include "breach/package/package.h"
 #include "breach/platform/files.h"
+#include "breach/scene/texture_mips.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,14 +26,50 @@ namespace {
 
 const char* kUsage =
     "usage: breach-condition <file.gltf|file.glb|synthetic:objects=N,meshes=M[,seed=S][,lights=L]> -o <out.breach>\n"
-    "                        [--lights lights.json] [--quiet]\n"
-    "       breach-condition --dump <file.breach>   (JSON section on stdout, section table on stderr)\n";
+    "                        [--lights lights.json] [--no-optimize] [--no-dedup] [--textures mips|base|none] [--quiet]\n"
+    "       breach-condition --dump <file.breach>   (JSON on stdout, section table on stderr)\n"
+    "  --no-optimize   keep every mesh's triangle and vertex order as imported (no meshoptimizer passes)\n"
+    "  --no-dedup      keep meshes that are identical in every attribute as separate meshes\n"
+    "  --textures      mips: whole mip chains, made here (default); base: level 0 only (the loader makes the chains,\n"
+    "                  the same bytes, at every load); none: no textures (materials keep their factors)\n";
 
 using cli::fail;
 
 double msSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// A progress bar on stderr for a step over many items: redrawn in place (at most every 100 ms) where stderr is a
+// terminal; elsewhere (CI logs) only the finished line, so a log gets one line per step.
+class Progress {
+public:
+    Progress(const char* step, const char* unit, bool quiet)
+        : step_(step), unit_(unit), quiet_(quiet), tty_(platform::stderrIsTerminal()), t0_(std::chrono::steady_clock::now()) {}
+    void update(size_t done, size_t total) {
+        if (quiet_ || !tty_) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+        last_ = now;
+        const int width = 30, filled = total ? int(double(done) / double(total) * width) : width;
+        std::fprintf(stderr, "\r  %-9s [%s%s] %zu/%zu %s", step_, std::string(size_t(filled), '#').c_str(),
+                     std::string(size_t(width - filled), ' ').c_str(), done, total, unit_);
+        drawn_ = true;
+    }
+    // The finished line; returns the step's milliseconds.
+    double finish(const std::string& summary) {
+        const double ms = msSince(t0_);
+        if (quiet_) return ms;
+        if (drawn_) std::fputs("\r\033[K", stderr);
+        std::fprintf(stderr, "  %-9s %s, %.1f ms\n", step_, summary.c_str(), ms);
+        return ms;
+    }
+
+private:
+    const char* step_;
+    const char* unit_;
+    bool quiet_, tty_, drawn_ = false;
+    std::chrono::steady_clock::time_point t0_, last_{};
+};
 
 int dump(const std::string& path) {
     std::vector<uint8_t> bytes;
@@ -53,11 +93,27 @@ int dump(const std::string& path) {
     return 0;
 }
 
+enum class TextureMode { Mips, Base, None };
+
+// --textures none: the scene without textures; materials keep their factors.
+void dropTextures(Scene& scene) {
+    scene.textures.clear();
+    for (Material& m : scene.materials)
+        m.baseColorTexture = m.emissiveTexture = m.metallicRoughnessTexture = m.normalTexture = -1;
+}
+
+std::string fixed(double v, int digits) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", digits, v);
+    return b;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string input, output, lights, dumpPath;
+    std::string input, output, lights, dumpPath, textures = "mips";
     bool quiet = false;
+    GeometryOptions geometry;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&](std::string& v) {
@@ -74,6 +130,13 @@ int main(int argc, char** argv) {
             if (!value(dumpPath)) return fail(2, a, "expected a .breach file");
         } else if (a == "--lights") {
             if (!value(lights)) return fail(2, a, "expected a lights file");
+        } else if (a == "--textures") {
+            if (!value(textures) || (textures != "mips" && textures != "base" && textures != "none"))
+                return fail(2, a, "expected mips, base or none");
+        } else if (a == "--no-optimize") {
+            geometry.optimize = false;
+        } else if (a == "--no-dedup") {
+            geometry.dedup = false;
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] == '-') {
@@ -91,8 +154,9 @@ int main(int argc, char** argv) {
     }
     if (input.empty()) return fail(2, "arguments", "an input scene is required\n" + std::string(kUsage));
     if (output.empty()) return fail(2, "arguments", "-o out.breach is required");
+    const TextureMode textureMode = textures == "none" ? TextureMode::None : textures == "base" ? TextureMode::Base : TextureMode::Mips;
 
-    const auto tImport = std::chrono::steady_clock::now();
+    Progress importStep("import", "", quiet);
     Scene scene;
     ImportResult r = loadScene(input, scene);
     if (!r.ok) {
@@ -107,46 +171,84 @@ int main(int argc, char** argv) {
         }
     }
     for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    const double importMs = msSince(tImport);
+    if (textureMode == TextureMode::None) dropTextures(scene);
+    if (textureMode == TextureMode::Base)
+        for (Texture& t : scene.textures) t.mips.clear();
+    const double importMs = importStep.finish(std::to_string(scene.meshes.size()) + " meshes, " +
+                                              std::to_string(scene.textures.size()) + " textures, " +
+                                              std::to_string(scene.objects.size()) + " objects");
 
-    const auto tEncode = std::chrono::steady_clock::now();
+    Progress geometryStep("geometry", "meshes", quiet);
+    const GeometryStats g = conditionGeometry(scene, geometry, [&](size_t done, size_t total) { geometryStep.update(done, total); });
+    const double geometryMs = geometryStep.finish(
+        std::to_string(g.meshesIn) + " -> " + std::to_string(g.meshesOut) + " meshes" +
+        (geometry.optimize ? ", ACMR " + fixed(g.before.acmr(), 3) + " -> " + fixed(g.after.acmr(), 3) : std::string(", not optimized")));
+
+    Progress encodeStep("encode", "", quiet);
     std::vector<uint8_t> bytes;
     std::string why;
     if (!encodePackage(scene, bytes, why)) return fail(2, output, why);
-    const double encodeMs = msSince(tEncode);
+    const double encodeMs = encodeStep.finish(std::to_string(bytes.size()) + " bytes");
 
-    // Read back what is about to be written, through the loader every user runs: a package this tool writes loads.
-    const auto tVerify = std::chrono::steady_clock::now();
-    PackageContents contents;
-    if (!inspectPackage(bytes.data(), bytes.size(), output, contents, why)) {
+    // Read back what is about to be written, through the loader every user runs: a package this tool writes loads,
+    // and loads as the Scene it was made from.
+    Progress verifyStep("verify", "", quiet);
+    Scene back;
+    if (!loadPackageFromMemory(bytes.data(), bytes.size(), output, back, why)) {
         std::fprintf(stderr, "error: %s (the written package does not read back; this is a bug)\n", why.c_str());
         return 2;
     }
-    const double verifyMs = msSince(tVerify);
+    std::vector<uint8_t> again;
+    back.source = scene.source;
+    if (!encodePackage(back, again, why) || again != bytes) {
+        std::fprintf(stderr, "error: %s: the package read back encodes differently (this is a bug)\n", output.c_str());
+        return 2;
+    }
+    const double verifyMs = verifyStep.finish("reads back as the same scene");
 
-    const auto tWrite = std::chrono::steady_clock::now();
+    Progress writeStep("write", "", quiet);
     if (!platform::writeFileAtomically(output, bytes.data(), bytes.size(), why)) return fail(2, output, why);
-    const double writeMs = msSince(tWrite);
+    const double writeMs = writeStep.finish(output);
 
     if (!quiet) {
-        uint64_t vertices = 0, triangles = 0, texels = 0;
+        uint64_t vertices = 0, triangles = 0, texels = 0, mipTexels = 0;
         for (const Mesh& m : scene.meshes) {
             vertices += m.positions.size();
             triangles += m.triangleCount();
         }
-        for (const Texture& t : scene.textures) texels += t.rgba8.size();
+        for (const Texture& t : scene.textures) {
+            texels += t.rgba8.size();
+            mipTexels += t.mips.size();
+        }
+        PackageContents contents;
+        if (!inspectPackage(bytes.data(), bytes.size(), output, contents, why)) return fail(2, output, why);
         std::printf("breach-condition: %s -> %s (%llu bytes)\n", input.c_str(), output.c_str(), (unsigned long long)bytes.size());
-        std::printf("  %-12s %12zu\n  %-12s %12llu\n  %-12s %12llu\n  %-12s %12llu\n  %-12s %12zu (%llu texel bytes)\n",
-                    "meshes", scene.meshes.size(), "vertices", (unsigned long long)vertices, "triangles",
-                    (unsigned long long)triangles, "drawn tris", (unsigned long long)scene.triangleCount(), "textures",
-                    scene.textures.size(), (unsigned long long)texels);
+        std::printf("  %-12s %12zu (%zu imported, %zu identical merged)\n", "meshes", scene.meshes.size(), g.meshesIn,
+                    g.duplicateMeshes);
+        std::printf("  %-12s %12llu\n  %-12s %12llu\n  %-12s %12llu\n", "vertices", (unsigned long long)vertices,
+                    "triangles", (unsigned long long)triangles, "drawn tris", (unsigned long long)scene.triangleCount());
+        std::printf("  %-12s %12zu (%llu texel bytes, %llu of them mip levels)\n", "textures", scene.textures.size(),
+                    (unsigned long long)(texels + mipTexels), (unsigned long long)mipTexels);
         std::printf("  %-12s %12zu\n  %-12s %12zu\n  %-12s %12zu\n  %-12s %12zu\n", "materials", scene.materials.size(),
                     "objects", scene.objects.size(), "lights", scene.lights.size(), "cameras", scene.cameras.size());
+        if (geometry.optimize) {
+            std::printf("  %-12s %12s %12s   (vertex cache of %u; fetch at %zu bytes per vertex)\n", "geometry", "before",
+                        "after", geometry::kVertexCacheSize, geometry::kPoolVertexBytes);
+            std::printf("  %-12s %12.3f %12.3f\n  %-12s %12.3f %12.3f\n  %-12s %12.3f %12.3f\n", "ACMR", g.before.acmr(),
+                        g.after.acmr(), "ATVR", g.before.atvr(), g.after.atvr(), "overfetch", g.before.overfetch(),
+                        g.after.overfetch());
+            if (g.before.pixelsCovered)
+                std::printf("  %-12s %12.3f %12.3f   (%zu meshes not measured)\n", "overdraw", g.before.overdraw(),
+                            g.after.overdraw(), g.overdrawUnmeasuredMeshes);
+            std::printf("  %-12s %12zu kept their triangle order (alpha-blended)\n", "", g.blendedMeshes);
+        }
+        std::printf("  %-12s %12zu of %zu meshes (2-byte indices)\n", "u16 indices", g.u16Meshes, scene.meshes.size());
         std::printf("  %-8s %12s %12s\n", "section", "offset", "bytes");
         for (const package::Section& s : contents.sections)
             std::printf("  %-8s %12llu %12llu\n", package::fourccName(s.kind).c_str(), (unsigned long long)s.offset,
                         (unsigned long long)s.size);
-        std::printf("  ms: import %.1f, encode %.1f, verify %.1f, write %.1f\n", importMs, encodeMs, verifyMs, writeMs);
+        std::printf("  ms: import %.1f, geometry %.1f, encode %.1f, verify %.1f, write %.1f\n", importMs, geometryMs,
+                    encodeMs, verifyMs, writeMs);
     }
     return 0;
 }

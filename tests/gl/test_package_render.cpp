@@ -1,10 +1,12 @@
 // The .breach package renders as the glTF it came from, bit for bit: glTF -> render equals glTF -> package ->
-// loadScene -> render, through the direct and the GPU-driven renderer; and breach-condition + breach-headless
-// --scene x.breach writes the same PNG as breach-headless on the glTF.
+// loadScene -> render, through the direct and the GPU-driven renderer, and so does the package of the conditioned
+// scene (meshoptimizer orders, identical meshes merged: package/condition_geometry.h); and breach-condition +
+// breach-headless --scene x.breach writes the same PNG as breach-headless on the glTF.
 #include "gl_test.h"
 #include "cli_run.h"
 
 #include "breach/assets/scene_source.h"
+#include "breach/package/condition_geometry.h"
 #include "breach/package/package.h"
 
 using namespace breach;
@@ -25,6 +27,8 @@ std::vector<PackageCase> packageCases() {
         {"shadow_box", src + "/assets/scenes/shadow-box.gltf", "gltf", "shadow-box.json"},
         {"box_textured", assimpModel("BoxTextured-glTF/BoxTextured.gltf"), "eye=1.6,1.3,2.2,target=0,0,0", nullptr},
         {"2cylinder_engine", assimpModel("2CylinderEngine-glTF-Binary/2CylinderEngine.glb"), "auto", nullptr},
+        // The largest test scene (38 MB, 20 textures with their mip chains) and one whose meshes merge (57 -> 45).
+        {"dungeon", sharedScene("dungeon/level-dungeon.gltf"), "auto", nullptr},
     };
 }
 
@@ -36,7 +40,7 @@ class PackageRender : public GlTest, public ::testing::WithParamInterface<Packag
 
 TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
     const PackageCase& c = GetParam();
-    if (c.path.empty()) GTEST_SKIP() << c.name << " is not on this machine (assimp-testmodels)";
+    if (c.path.empty()) GTEST_SKIP() << c.name << " is not on this machine (assimp-testmodels or ../shared/scenes)";
     const Scene gltf = loadOrFail(c.path, c.lights ? std::string(BREACH_SOURCE_DIR) + "/assets/lights/" + c.lights : "");
     ASSERT_FALSE(gltf.objects.empty());
     const std::string pkg = tempDir() + "/" + c.name + ".breach";
@@ -44,18 +48,29 @@ TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
     ASSERT_TRUE(writePackage(gltf, pkg, why)) << why;
     const Scene packaged = loadOrFail(pkg);
     EXPECT_EQ(packaged.source, pkg);
+    Scene conditionedScene = gltf;
+    const GeometryStats g = conditionGeometry(conditionedScene);
+    const std::string conditionedPkg = tempDir() + "/" + c.name + "-conditioned.breach";
+    ASSERT_TRUE(writePackage(conditionedScene, conditionedPkg, why)) << why;
+    const Scene conditioned = loadOrFail(conditionedPkg);
     for (const char* renderer : {"direct", "indirect"}) {
         SCOPED_TRACE(renderer);
         RenderRequest req;
         req.renderer = renderer;
         req.camera = c.camera;
-        const RenderResult a = render(gltf, req), b = render(packaged, req);
+        const RenderResult a = render(gltf, req), b = render(packaged, req), o = render(conditioned, req);
         ASSERT_GT(a.image.width, 0u);
         ASSERT_GT(contentPixels(a.image), 100u) << "the frame shows the scene";
         EXPECT_EQ(a.image.width, b.image.width);
         EXPECT_TRUE(a.image.rgba == b.image.rgba) << "glTF and package frames differ";
         EXPECT_EQ(a.counters.drawCalls, b.counters.drawCalls);
         EXPECT_EQ(a.counters.triangles, b.counters.triangles);
+        // Reordered triangles draw the same pixels unless two triangles of one mesh tie in depth at a pixel.
+        ImageDiff d;
+        ASSERT_TRUE(compareImages(a.image, o.image, d, nullptr, why)) << why;
+        EXPECT_EQ(d.differingPixels, 0u) << "conditioned package: " << d.differingPixels << " pixels differ, by up to "
+                                         << d.maxDiff << " (meshes " << g.meshesIn << " -> " << g.meshesOut << ")";
+        EXPECT_EQ(a.counters.triangles, o.counters.triangles);
     }
 }
 

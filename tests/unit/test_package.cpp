@@ -7,6 +7,7 @@
 #include "breach/assets/scene_source.h"
 #include "breach/package/package.h"
 #include "breach/platform/files.h"
+#include "breach/scene/texture_mips.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -333,7 +335,7 @@ TEST(Package, DumpPrintsTheJsonNamingEveryMeshAndObject) {
         ASSERT_EQ(doc["objects"].size(), s.objects.size());
         for (size_t i = 0; i < s.meshes.size(); ++i) EXPECT_EQ(doc["meshes"][i]["name"], s.meshes[i].name);
         for (size_t i = 0; i < s.objects.size(); ++i) EXPECT_EQ(doc["objects"][i]["name"], s.objects[i].name);
-        EXPECT_EQ(doc["breach_package"], 1);
+        EXPECT_EQ(doc["breach_package"], 2);
         std::ifstream e(err);
         const std::string table((std::istreambuf_iterator<char>(e)), {});
         EXPECT_NE(table.find("JSON"), std::string::npos) << table;
@@ -465,7 +467,7 @@ std::vector<uint8_t> assemble(const Parts& p) {
     }
     std::vector<uint8_t> out(offset, 0);
     std::memcpy(out.data(), "BREACHPK", 8);
-    put32(out, 8, 1);
+    put32(out, 8, package::kVersion);
     put32(out, 12, uint32_t(p.sections.size()));
     put64(out, 16, offset);
     for (size_t i = 0; i < p.sections.size(); ++i) {
@@ -513,7 +515,7 @@ std::vector<Damaged> damagedPackages() {
         put64(b, 16, size - 8);
         const uint32_t n = get32(b, 12);
         d.push_back({"truncated_size_patched", b,
-                     "sections[" + std::to_string(n - 1) + "] (TEXL): offset " + std::to_string(get64(b, entry(n - 1) + 8)) +
+                     "sections[" + std::to_string(n - 1) + "] (NAME): offset " + std::to_string(get64(b, entry(n - 1) + 8)) +
                          " + size " + std::to_string(get64(b, entry(n - 1) + 16)) + " runs past the end of the file (" +
                          std::to_string(size - 8) + " bytes)"});
     }
@@ -524,8 +526,8 @@ std::vector<Damaged> damagedPackages() {
     }
     {
         std::vector<uint8_t> b = good;
-        put32(b, 8, 2);
-        d.push_back({"wrong_version", b, "header: version 2 is not supported (this build reads version 1)"});
+        put32(b, 8, 1);
+        d.push_back({"wrong_version", b, "header: version 1 is not supported (this build reads version 2)"});
     }
     {
         std::vector<uint8_t> b = good;
@@ -634,9 +636,10 @@ std::vector<Damaged> damagedPackages() {
     }
     d.push_back({"json_unknown_key", withDoc([](json& j) { j["meshes"][1]["lod"] = 1; }),
                  "meshes[1].lod: unknown key (expected name, material, vertex_count, index_count, positions, normals, uvs, "
-                 "indices, bounds, sphere)"});
+                 "indices, index_size, bounds, sphere)"});
     d.push_back({"json_unknown_top_key", withDoc([](json& j) { j["animations"] = json::array(); }),
-                 "animations: unknown key (expected breach_package, source, meshes, materials, textures, objects, lights, cameras)"});
+                 "animations: unknown key (expected breach_package, source, meshes, materials, textures, object_count, lights, "
+                 "cameras)"});
     {
         Parts p = split(good);
         std::string text(p.of(package::kJson).begin(), p.of(package::kJson).end());
@@ -649,15 +652,21 @@ std::vector<Damaged> damagedPackages() {
         p.setJson(std::string(100, '[') + std::string(100, ']'));
         d.push_back({"json_nested_deep", assemble(p), "json: nested deeper than 64 levels at byte 64"});
     }
-    d.push_back({"json_wrong_version", withDoc([](json& j) { j["breach_package"] = 2; }),
-                 "breach_package: 2 is not supported (this build reads version 1)"});
-    d.push_back({"json_wrong_type", withDoc([](json& j) { j["objects"][0]["mesh"] = "0"; }), "objects[0].mesh: expected an integer"});
+    d.push_back({"json_wrong_version", withDoc([](json& j) { j["breach_package"] = 1; }),
+                 "breach_package: 1 is not supported (this build reads version 2)"});
+    d.push_back({"json_wrong_type", withDoc([](json& j) { j["meshes"][0]["index_size"] = "2"; }),
+                 "meshes[0].index_size: expected an integer 0..4"});
+    d.push_back({"index_size_bad", withDoc([](json& j) { j["meshes"][0]["index_size"] = 3; }),
+                 "meshes[0].index_size: 3 is not 2 or 4"});
+    d.push_back({"index16_too_many_vertices", withDoc([](json& j) { j["meshes"][0]["vertex_count"] = 70000; }),
+                 "meshes[0].index_size: 2-byte indices for 70000 vertices (at most 65536)"});
     d.push_back({"json_missing_key", withDoc([](json& j) { j["materials"][0].erase("roughness"); }),
                  "materials[0].roughness: required property missing"});
     {
         Parts p = split(good);
-        std::vector<uint8_t>& idx = p.of(package::kIndices);
-        put32(idx, 4, 3); // the triangle's second index: it has 3 vertices
+        std::vector<uint8_t>& idx = p.of(package::kIndices16); // both meshes are small: u16 indices
+        idx[2] = 3; // the triangle's second index: it has 3 vertices
+        idx[3] = 0;
         d.push_back({"index_past_vertex_count", assemble(p), "meshes[0].indices: index 3 at 1 >= vertex count 3"});
     }
     d.push_back({"mesh_range_past_section", withDoc([](json& j) { j["meshes"][1]["positions"] = 4; }),
@@ -677,24 +686,35 @@ std::vector<Damaged> damagedPackages() {
     }
     {
         Parts p = split(good);
-        std::string text(p.of(package::kJson).begin(), p.of(package::kJson).end());
-        const std::string key = "\"world\":[";
-        const size_t at = text.find(key) + key.size();
-        // JSON has no NaN or infinity; the nearest a file can come is a number that overflows a double.
-        text.replace(at, text.find(',', at) - at, "1e999");
-        p.setJson(text);
-        d.push_back({"world_not_finite", assemble(p), "json: number overflow parsing '1e999'"});
+        const double nan = NAN;
+        std::memcpy(p.of(package::kObjects).data() + 144 + 16 + 8 * 5, &nan, 8); // object 1, world[5]
+        d.push_back({"world_not_finite", assemble(p), "objects[1].world: value 5 is not finite"});
     }
     d.push_back({"bounds_not_finite_as_float", withDoc([](json& j) { j["meshes"][0]["bounds"]["max"][1] = 1e39; }),
                  "meshes[0].bounds.max: value 1 is not finite as a float"});
-    d.push_back({"world_null", withDoc([](json& j) { j["objects"][2]["world"][5] = nullptr; }),
-                 "objects[2].world: expected 16 numbers, finite"});
-    d.push_back({"world_15_numbers", withDoc([](json& j) { j["objects"][2]["world"].erase(15); }),
-                 "objects[2].world: expected 16 numbers, finite"});
-    d.push_back({"object_mesh_out_of_range", withDoc([](json& j) { j["objects"][1]["mesh"] = 2; }),
-                 "objects[1].mesh: index 2 >= mesh count 2"});
-    d.push_back({"object_material_negative", withDoc([](json& j) { j["objects"][1]["material"] = -1; }),
-                 "objects[1].material: index -1 is negative"});
+    auto objectEdit = [&](const char* name, size_t object, size_t field, uint32_t value, const std::string& why) {
+        Parts p = split(good);
+        put32(p.of(package::kObjects), object * 144 + field * 4, value);
+        d.push_back({name, assemble(p), why});
+    };
+    objectEdit("object_mesh_out_of_range", 1, 0, 2, "objects[1].mesh: index 2 >= mesh count 2");
+    objectEdit("object_material_out_of_range", 1, 1, 0xFFFFFFFFu, "objects[1].material: index 4294967295 >= material count 2");
+    objectEdit("object_reserved_not_zero", 2, 3, 1, "objects[2]: reserved field is 0x00000001, not 0");
+    objectEdit("object_name_past_section", 2, 2, 100, "objects[2].name: 100 bytes at 14 run past NAME (21 bytes)");
+    objectEdit("object_names_short", 2, 2, 1, "objects: the names take 15 bytes, NAME holds 21");
+    d.push_back({"object_count_mismatch", withDoc([](json& j) { j["object_count"] = 4; }),
+                 "object_count: 4 objects, OBJS holds 3"});
+    {
+        Parts p = split(good);
+        p.of(package::kNames)[7] = 0xC0; // "object0": an overlong two-byte form
+        d.push_back({"object_name_not_utf8", assemble(p), "objects[1].name: not UTF-8"});
+    }
+    {
+        Parts p = split(good);
+        p.of(package::kObjects).resize(144 * 3 - 8);
+        d.push_back({"objects_not_records", assemble(p), "sections[" + std::to_string(p.sections.size() - 2) +
+                                                             "] (OBJS): size 424 is not a multiple of 144-byte elements"});
+    }
     d.push_back({"material_texture_out_of_range", withDoc([](json& j) { j["materials"][0]["normal_texture"] = 1; }),
                  "materials[0].normal_texture: index 1 >= texture count 1"});
     d.push_back({"material_roughness_out_of_range", withDoc([](json& j) { j["materials"][1]["roughness"] = 1.5; }),
@@ -708,7 +728,9 @@ std::vector<Damaged> damagedPackages() {
     d.push_back({"absurd_texture_size", withDoc([](json& j) { j["textures"][0]["width"] = 1000000; }),
                  "textures[0].width: 1000000 is over the limit of 16384"});
     d.push_back({"texture_bytes_mismatch", withDoc([](json& j) { j["textures"][0]["texel_bytes"] = 15; }),
-                 "textures[0].texel_bytes: 15 != width * height * 4 = 16"});
+                 "textures[0].texel_bytes: 15 != the 16 bytes of 1 rgba8 level(s) of 2x2"});
+    d.push_back({"texture_levels_partial", withDoc([](json& j) { j["textures"][0]["levels"] = 3; }),
+                 "textures[0].levels: 3 is neither 1 nor the whole chain of 2 levels"});
     d.push_back({"texture_past_section", withDoc([](json& j) { j["textures"][0]["texel_offset"] = 8; }),
                  "textures[0]: texels 8+16 run past TEXL (16 bytes)"});
     d.push_back({"texture_bad_wrap", withDoc([](json& j) { j["textures"][0]["wrap_s"] = 7; }),
@@ -796,4 +818,123 @@ TEST(Package, CorpusFilesAreTheDamagedPackages) {
     size_t files = 0;
     for (const auto& e : fs::directory_iterator(corpusDir())) files += e.path().extension() == ".breach";
     EXPECT_EQ(files, checked) << "a file in " << corpusDir() << " is not one of the cases";
+}
+
+// The checksum against the standard check value and against the byte-at-a-time definition, at every alignment and
+// length around the 8-byte step of the fast loop, and chained (crc32(b, crc32(a)) == crc32(a + b)).
+TEST(Package, Crc32MatchesTheDefinition) {
+    const char* check = "123456789";
+    EXPECT_EQ(package::crc32(reinterpret_cast<const uint8_t*>(check), 9), 0xCBF43926u);
+    auto slow = [](const uint8_t* p, size_t n) {
+        uint32_t c = 0xFFFFFFFFu;
+        for (size_t i = 0; i < n; ++i) {
+            c ^= p[i];
+            for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+        }
+        return ~c;
+    };
+    std::vector<uint8_t> bytes(300);
+    uint32_t x = 12345;
+    for (uint8_t& b : bytes) b = uint8_t((x = x * 1664525u + 1013904223u) >> 24);
+    for (size_t start = 0; start < 9; ++start)
+        for (size_t n = 0; n + start <= bytes.size(); n += 7)
+            ASSERT_EQ(package::crc32(bytes.data() + start, n), slow(bytes.data() + start, n)) << start << " " << n;
+    EXPECT_EQ(package::crc32(bytes.data() + 100, 200, package::crc32(bytes.data(), 100)), package::crc32(bytes.data(), 300));
+}
+
+// Indices are stored in 2 bytes where the mesh has at most 65536 vertices and in 4 above; both read back exactly.
+TEST(Package, StoresU16IndicesWhereAMeshAllowsThemAndU32Above) {
+    Scene s;
+    Mesh small, big;
+    small.name = "small";
+    big.name = "big";
+    for (uint32_t i = 0; i < 65536; ++i) small.positions.push_back({float(i), 0, 0});
+    for (uint32_t i = 0; i < 65537; ++i) big.positions.push_back({float(i), 1, 0});
+    small.indices = {0, 65535, 1};
+    big.indices = {0, 65536, 1};
+    computeBounds(small);
+    computeBounds(big);
+    s.meshes = {small, big};
+    s.materials.resize(1);
+    std::vector<uint8_t> b;
+    std::string why;
+    ASSERT_TRUE(encodePackage(s, b, why)) << why;
+    const Parts p = split(b);
+    std::map<uint32_t, size_t> sizes;
+    for (const auto& [kind, bytes] : p.sections) sizes[kind] = bytes.size();
+    EXPECT_EQ(sizes[package::kIndices16], 6u);
+    EXPECT_EQ(sizes[package::kIndices], 12u);
+    Scene back;
+    ASSERT_TRUE(loadPackageFromMemory(b.data(), b.size(), "u16.breach", back, why)) << why;
+    ASSERT_EQ(back.meshes.size(), 2u);
+    EXPECT_EQ(back.meshes[0].indices, small.indices);
+    EXPECT_EQ(back.meshes[1].indices, big.indices);
+}
+
+// breach-condition's options as a user runs them: --no-optimize --no-dedup stores the imported scene exactly; the
+// default conditions it (meshes merged or reordered, the same triangles drawn) and says so one line per step on a
+// non-terminal stderr; --textures base stores level 0 only and the loader makes the same chains; --textures none
+// stores no textures and no references to them; a bad value is one line and exit 2.
+TEST(Package, ConditionOptionsDoWhatTheySay) {
+    TempDir d;
+    const std::string exe = BREACH_CONDITION_EXE;
+    const std::string spec = ifExists("/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf");
+    if (spec.empty()) GTEST_SKIP() << "BoxTextured.gltf (assimp-testmodels) is not on this machine";
+    auto readText = [](const std::string& path) {
+        std::ifstream in(path);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    auto condition = [&](const std::string& args, const std::string& pkg) {
+        const std::string err = pkg + ".err";
+        const int rc = std::system((exe + " '" + spec + "' -o " + pkg + " " + args + " >" + pkg + ".out 2>" + err).c_str());
+        return std::make_pair(WEXITSTATUS(rc), readText(err));
+    };
+    Scene imported;
+    ASSERT_TRUE(loadScene(spec, imported).ok);
+    ASSERT_FALSE(imported.textures.empty());
+    ASSERT_TRUE(hasMipChain(imported.textures[0]) && !imported.textures[0].mips.empty());
+
+    const std::string plain = d.file("plain.breach");
+    ASSERT_EQ(condition("--no-optimize --no-dedup", plain).first, 0);
+    Scene s;
+    ASSERT_TRUE(loadScene(plain, s).ok);
+    imported.source = s.source;
+    expectScenesEqual(imported, s);
+
+    const std::string conditioned = d.file("conditioned.breach");
+    const auto [rc, err] = condition("", conditioned);
+    ASSERT_EQ(rc, 0) << err;
+    for (const char* step : {"  import ", "  geometry ", "  encode ", "  verify ", "  write "})
+        EXPECT_NE(err.find(step), std::string::npos) << step << err;
+    EXPECT_EQ(err.find('\r'), std::string::npos) << "no progress bar redraws when stderr is not a terminal";
+    EXPECT_NE(readText(conditioned + ".out").find("ACMR"), std::string::npos);
+    Scene c;
+    ASSERT_TRUE(loadScene(conditioned, c).ok);
+    EXPECT_EQ(c.triangleCount(), imported.triangleCount());
+    EXPECT_LE(c.meshes.size(), imported.meshes.size());
+
+    const std::string base = d.file("base.breach");
+    ASSERT_EQ(condition("--textures base", base).first, 0);
+    std::vector<uint8_t> bytes = readBytes(base);
+    PackageContents contents;
+    std::string why;
+    ASSERT_TRUE(inspectPackage(bytes.data(), bytes.size(), base, contents, why)) << why;
+    EXPECT_EQ(json::parse(contents.json)["textures"][0]["levels"], 1);
+    Scene b;
+    ASSERT_TRUE(loadScene(base, b).ok);
+    ASSERT_EQ(b.textures.size(), c.textures.size());
+    for (size_t i = 0; i < b.textures.size(); ++i) EXPECT_TRUE(b.textures[i].mips == c.textures[i].mips) << i;
+
+    const std::string none = d.file("none.breach");
+    ASSERT_EQ(condition("--textures none", none).first, 0);
+    Scene n;
+    ASSERT_TRUE(loadScene(none, n).ok);
+    EXPECT_TRUE(n.textures.empty());
+    for (const Material& m : n.materials)
+        EXPECT_TRUE(m.baseColorTexture < 0 && m.normalTexture < 0 && m.emissiveTexture < 0 && m.metallicRoughnessTexture < 0);
+
+    const auto [bad, badErr] = condition("--textures lots", d.file("bad.breach"));
+    EXPECT_EQ(bad, 2);
+    EXPECT_EQ(badErr, "error: --textures: expected mips, base or none\n");
+    EXPECT_FALSE(fs::exists(d.file("bad.breach")));
 }

@@ -4,8 +4,10 @@
 //
 // Layout (little-endian): a 24-byte header ("BREACHPK", version, section count, file size), a section table of 32-byte
 // entries (fourcc, flags, offset, size, CRC-32, reserved), then the sections, 16-byte aligned, in increasing offset.
-// The "JSON" section describes meshes, materials, textures, objects, lights and cameras; the array sections hold the
-// bytes (POS3, NRM3, UV_2, IDX4, TEXL). Later format slices add section kinds, not a new format.
+// The "JSON" section describes meshes, materials, textures, lights and cameras; the array sections hold the bytes
+// (POS3, NRM3, UV_2, IDX2, IDX4, TEXL with whole mip chains) and the object table (OBJS, NAME): binary because a
+// scene of 10^5 objects is mostly objects, which as JSON text took a second to parse. Later format slices add
+// section kinds, not a new format.
 //
 // Untrusted input never reaches an assert: every failure is one line, "<file>: <section or json path>: <why>", and
 // the Scene is left empty.
@@ -22,7 +24,7 @@ namespace breach {
 
 namespace package {
 constexpr char kMagic[8] = {'B', 'R', 'E', 'A', 'C', 'H', 'P', 'K'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;
 constexpr size_t kHeaderBytes = 24;
 constexpr size_t kSectionEntryBytes = 32;
 constexpr uint64_t kAlignment = 16;
@@ -37,8 +39,20 @@ constexpr uint32_t kJson = fourcc("JSON");
 constexpr uint32_t kPositions = fourcc("POS3"); // float32 x, y, z per vertex
 constexpr uint32_t kNormals = fourcc("NRM3");   // float32 x, y, z per vertex
 constexpr uint32_t kUvs = fourcc("UV_2");       // float32 u, v per vertex
+constexpr uint32_t kIndices16 = fourcc("IDX2"); // u16 per index (meshes of at most 65536 vertices)
 constexpr uint32_t kIndices = fourcc("IDX4");   // u32 per index, relative to the mesh's first vertex
-constexpr uint32_t kTexels = fourcc("TEXL");    // texel bytes (rgba8: width * height * 4, rows top to bottom)
+constexpr uint32_t kTexels = fourcc("TEXL");    // texel bytes (rgba8, rows top to bottom, level 0 then its mips)
+constexpr uint32_t kObjects = fourcc("OBJS");   // ObjectRecord per object
+constexpr uint32_t kNames = fourcc("NAME");     // the objects' names, UTF-8, concatenated in object order
+
+// One object in OBJS (little-endian, 144 bytes): indices, the byte length of its name in NAME, then the world matrix
+// as 16 doubles, column-major (as glTF).
+struct ObjectRecord {
+    uint32_t mesh, material, nameBytes, reserved; // reserved: 0
+    double world[16];
+};
+static_assert(sizeof(ObjectRecord) == 144, "OBJS records are 144 bytes");
+constexpr uint64_t kMaxIndex16Vertices = 65536; // a mesh of at most this many vertices stores u16 indices
 
 // "JSON" -> "JSON"; bytes outside printable ASCII as \xNN.
 std::string fourccName(uint32_t kind);
@@ -86,13 +100,21 @@ bool loadPackage(const std::string& path, Scene& out, std::string& why, const Pa
 bool loadPackageFromMemory(const uint8_t* data, size_t size, const std::string& displayName, Scene& out,
                            std::string& why, const PackageLimits& limits = {});
 
-// What --dump shows, for a package that loadPackageFromMemory accepts: the section table and the JSON section as
-// it is stored (compact). false + why as loadPackage.
+// Same, from a mapped (or read) file: loadPackage with the time spent in each step.
+struct PackageLoadTimes {
+    double mapMs = 0, checkMs = 0 /*header, table, checksums*/, jsonMs = 0, copyMs = 0 /*into the Scene*/;
+};
+bool loadPackage(const std::string& path, Scene& out, std::string& why, PackageLoadTimes& times,
+                 const PackageLimits& limits = {});
+
+// What --dump shows, for a package that loadPackageFromMemory accepts: the section table and the JSON section with
+// the object table written out as its "objects" array (name, mesh, material, world), compact. false + why as
+// loadPackage.
 struct PackageContents {
     uint32_t version = 0;
     uint64_t fileSize = 0;
     std::vector<package::Section> sections; // in file order
-    std::string json;                       // the JSON section's bytes
+    std::string json;                       // the JSON section, with "objects"
 };
 bool inspectPackage(const uint8_t* data, size_t size, const std::string& displayName, PackageContents& out,
                     std::string& why, const PackageLimits& limits = {});

@@ -7,10 +7,13 @@
 #include "breach/strictjson/strict_json.h"
 
 #include "breach/platform/files.h"
+#include "breach/scene/texture_mips.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cfloat>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
@@ -60,13 +63,16 @@ struct Container {
 std::string sectionPath(size_t i, uint32_t kind) { return at("sections", i) + " (" + fourccName(kind) + ")"; }
 
 bool knownKind(uint32_t kind) {
-    return kind == kJson || kind == kPositions || kind == kNormals || kind == kUvs || kind == kIndices || kind == kTexels;
+    return kind == kJson || kind == kPositions || kind == kNormals || kind == kUvs || kind == kIndices16 ||
+           kind == kIndices || kind == kTexels || kind == kObjects || kind == kNames;
 }
 
 uint64_t elementSize(uint32_t kind) {
     if (kind == kPositions || kind == kNormals) return 12;
     if (kind == kUvs) return 8;
     if (kind == kIndices) return 4;
+    if (kind == kIndices16) return 2;
+    if (kind == kObjects) return sizeof(ObjectRecord);
     return 1;
 }
 
@@ -333,16 +339,21 @@ template <typename T> void copyFinite(std::vector<T>& out, const uint8_t* src, u
 }
 
 Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArraySection& nrm, ArraySection& uv,
-              ArraySection& idx, const PackageLimits& limits) {
+              ArraySection& idx2, ArraySection& idx4, const PackageLimits& limits) {
     const std::string path = at("meshes", i);
     expectObject(v, path, {"name", "material", "vertex_count", "index_count", "positions", "normals", "uvs", "indices",
-                           "bounds", "sphere"});
+                           "index_size", "bounds", "sphere"});
     Mesh m;
     m.name = text(v, path, "name");
     m.material = int(reference(v, path, "material", s.materials.size(), "material", true));
     const uint64_t vertices = unsignedKey(v, path, "vertex_count", limits.maxVerticesPerMesh);
     const uint64_t indices = unsignedKey(v, path, "index_count", limits.maxIndicesPerMesh);
     if (indices % 3 != 0) throw Failure(member(path, "index_count"), std::to_string(indices) + " is not a multiple of 3");
+    const uint64_t indexSize = unsignedKey(v, path, "index_size", 4);
+    if (indexSize != 2 && indexSize != 4) throw Failure(member(path, "index_size"), std::to_string(indexSize) + " is not 2 or 4");
+    if (indexSize == 2 && vertices > kMaxIndex16Vertices)
+        throw Failure(member(path, "index_size"), "2-byte indices for " + std::to_string(vertices) +
+                                                      " vertices (at most " + std::to_string(kMaxIndex16Vertices) + ")");
     const json& bounds = required(v, path, "bounds");
     expectObject(bounds, member(path, "bounds"), {"min", "max"});
     m.bounds.min = vec3Key(bounds, member(path, "bounds"), "min");
@@ -358,17 +369,37 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
     const uint8_t* t = nullptr;
     if (find(v, "normals")) n = range(nrm, unsignedKey(v, path, "normals", UINT64_MAX), vertices, member(path, "normals"), "normals");
     if (find(v, "uvs")) t = range(uv, unsignedKey(v, path, "uvs", UINT64_MAX), vertices, member(path, "uvs"), "uvs");
-    const uint8_t* x = range(idx, unsignedKey(v, path, "indices", UINT64_MAX), indices, member(path, "indices"), "indices");
+    const uint8_t* x = range(indexSize == 2 ? idx2 : idx4, unsignedKey(v, path, "indices", UINT64_MAX), indices,
+                             member(path, "indices"), "indices");
 
     copyFinite(m.positions, p, vertices, member(path, "positions"));
     if (n) copyFinite(m.normals, n, vertices, member(path, "normals"));
     if (t) copyFinite(m.uvs, t, vertices, member(path, "uvs"));
     m.indices.resize(size_t(indices));
-    if (indices) std::memcpy(m.indices.data(), x, size_t(indices) * 4);
-    for (size_t k = 0; k < m.indices.size(); ++k)
-        if (m.indices[k] >= vertices)
-            throw Failure(member(path, "indices"), "index " + std::to_string(m.indices[k]) + " at " + std::to_string(k) +
-                                                       " >= vertex count " + std::to_string(vertices));
+    // The pool's indices are u32 (one index type per multi-draw): u16 ones are widened here, in the same pass as
+    // the range check the renderer relies on.
+    uint32_t worst = 0;
+    size_t worstAt = 0;
+    if (indexSize == 2) {
+        for (size_t k = 0; k < m.indices.size(); ++k) {
+            const uint32_t e = uint32_t(x[2 * k]) | uint32_t(x[2 * k + 1]) << 8;
+            m.indices[k] = e;
+            if (e >= worst) {
+                if (e >= vertices && worst < vertices) worstAt = k;
+                worst = std::max(worst, e);
+            }
+        }
+    } else if (indices) {
+        std::memcpy(m.indices.data(), x, size_t(indices) * 4);
+        for (size_t k = 0; k < m.indices.size(); ++k) {
+            const uint32_t e = m.indices[k];
+            if (e >= vertices && worst < vertices) worstAt = k;
+            worst = std::max(worst, e);
+        }
+    }
+    if (!m.indices.empty() && worst >= vertices)
+        throw Failure(member(path, "indices"), "index " + std::to_string(m.indices[worstAt]) + " at " + std::to_string(worstAt) +
+                                                   " >= vertex count " + std::to_string(vertices));
     return m;
 }
 
@@ -417,7 +448,7 @@ uint32_t glEnum(const json& o, const std::string& path, const char* key, std::in
 Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t& total, const PackageLimits& limits) {
     const std::string path = at("textures", i);
     expectObject(v, path, {"name", "width", "height", "format", "srgb", "wrap_s", "wrap_t", "min_filter", "mag_filter",
-                           "texel_offset", "texel_bytes"});
+                           "levels", "texel_offset", "texel_bytes"});
     Texture t;
     t.name = text(v, path, "name");
     t.width = uint32_t(unsignedKey(v, path, "width", limits.maxTextureDimension));
@@ -430,11 +461,19 @@ Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t&
     t.wrapT = glEnum(v, path, "wrap_t", {33071, 33648, 10497});
     t.minFilter = glEnum(v, path, "min_filter", {9728, 9729, 9984, 9985, 9986, 9987});
     t.magFilter = glEnum(v, path, "mag_filter", {9728, 9729});
-    const uint64_t bytes = uint64_t(t.width) * t.height * 4;
+    const uint32_t fullChain = mipLevelCount(t.width, t.height);
+    const uint64_t levels = unsignedKey(v, path, "levels", UINT32_MAX);
+    if (levels != 1 && levels != fullChain)
+        throw Failure(member(path, "levels"), std::to_string(levels) + " is neither 1 nor the whole chain of " +
+                                                  std::to_string(fullChain) + " levels");
+    const uint64_t level0 = uint64_t(t.width) * t.height * 4;
+    const uint64_t bytes = level0 + (levels > 1 ? mipChainBytes(t.width, t.height) : 0);
     const uint64_t offset = unsignedKey(v, path, "texel_offset", UINT64_MAX);
     const uint64_t size = unsignedKey(v, path, "texel_bytes", UINT64_MAX);
     if (size != bytes)
-        throw Failure(member(path, "texel_bytes"), std::to_string(size) + " != width * height * 4 = " + std::to_string(bytes));
+        throw Failure(member(path, "texel_bytes"), std::to_string(size) + " != the " + std::to_string(bytes) + " bytes of " +
+                                                       std::to_string(levels) + " rgba8 level(s) of " +
+                                                       std::to_string(t.width) + "x" + std::to_string(t.height));
     if (bytes > limits.maxTextureBytes)
         throw Failure(path, std::to_string(bytes) + " bytes, over the limit of " + std::to_string(limits.maxTextureBytes));
     if (total + bytes > limits.maxTotalTextureBytes)
@@ -444,22 +483,72 @@ Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t&
     if (offset > texl.elements || bytes > texl.elements - offset)
         throw Failure(path, "texels " + std::to_string(offset) + "+" + std::to_string(bytes) + " run past TEXL (" +
                                 std::to_string(texl.elements) + " bytes)");
-    t.rgba8.assign(texl.bytes + offset, texl.bytes + offset + bytes);
+    t.rgba8.assign(texl.bytes + offset, texl.bytes + offset + level0);
+    if (levels > 1) t.mips.assign(texl.bytes + offset + level0, texl.bytes + offset + bytes);
     return t;
 }
 
-Object readObject(const json& v, size_t i, const Scene& s) {
-    const std::string path = at("objects", i);
-    expectObject(v, path, {"name", "mesh", "material", "world"});
-    Object o;
-    o.name = text(v, path, "name");
-    o.mesh = uint32_t(reference(v, path, "mesh", s.meshes.size(), "mesh", false));
-    o.material = uint32_t(reference(v, path, "material", s.materials.size(), "material", false));
-    double w[16];
-    numbers(v, path, "world", 16, false, w);
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) o.world[c][r] = w[c * 4 + r];
-    return o;
+// RFC 3629 UTF-8 (no overlong forms, no surrogates, at most U+10FFFF): what the JSON library accepts for names.
+bool validUtf8(const uint8_t* p, size_t n) {
+    size_t i = 0;
+    while (i < n) {
+        const uint8_t c = p[i];
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        size_t len = 0;
+        uint32_t cp = 0, min = 0;
+        if ((c & 0xE0) == 0xC0) len = 2, cp = c & 0x1F, min = 0x80;
+        else if ((c & 0xF0) == 0xE0) len = 3, cp = c & 0x0F, min = 0x800;
+        else if ((c & 0xF8) == 0xF0) len = 4, cp = c & 0x07, min = 0x10000;
+        else return false;
+        if (len > n - i) return false;
+        for (size_t k = 1; k < len; ++k) {
+            if ((p[i + k] & 0xC0) != 0x80) return false;
+            cp = cp << 6 | (p[i + k] & 0x3F);
+        }
+        if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+        i += len;
+    }
+    return true;
+}
+
+void readObjects(const json& doc, const uint8_t* data, const Container& c, const PackageLimits& limits, Scene& s) {
+    const uint64_t count = unsignedKey(doc, "", "object_count", limits.maxObjects);
+    const ArraySection objs = arraySection(data, c, kObjects, "OBJS");
+    const ArraySection names = arraySection(data, c, kNames, "NAME");
+    if (objs.elements != count)
+        throw Failure("object_count", std::to_string(count) + " objects, OBJS holds " + std::to_string(objs.elements));
+    s.objects.resize(size_t(count));
+    uint64_t nameAt = 0;
+    for (size_t i = 0; i < count; ++i) {
+        ObjectRecord r;
+        std::memcpy(&r, objs.bytes + i * sizeof(ObjectRecord), sizeof r); // little-endian host (docs/package.md)
+        const std::string path = at("objects", i);
+        if (r.mesh >= s.meshes.size())
+            throw Failure(member(path, "mesh"), "index " + std::to_string(r.mesh) + " >= mesh count " + std::to_string(s.meshes.size()));
+        if (r.material >= s.materials.size())
+            throw Failure(member(path, "material"), "index " + std::to_string(r.material) + " >= material count " +
+                                                        std::to_string(s.materials.size()));
+        if (r.reserved != 0) throw Failure(path, "reserved field is " + hex32(r.reserved) + ", not 0");
+        if (r.nameBytes > names.elements - nameAt)
+            throw Failure(member(path, "name"), std::to_string(r.nameBytes) + " bytes at " + std::to_string(nameAt) +
+                                                    " run past NAME (" + std::to_string(names.elements) + " bytes)");
+        const uint8_t* name = names.bytes + nameAt;
+        if (!validUtf8(name, r.nameBytes)) throw Failure(member(path, "name"), "not UTF-8");
+        nameAt += r.nameBytes;
+        Object& o = s.objects[i];
+        o.name.assign(reinterpret_cast<const char*>(name), r.nameBytes);
+        o.mesh = r.mesh;
+        o.material = r.material;
+        for (int k = 0; k < 16; ++k)
+            if (!std::isfinite(r.world[k])) throw Failure(member(path, "world"), "value " + std::to_string(k) + " is not finite");
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 4; ++row) o.world[col][row] = r.world[col * 4 + row];
+    }
+    if (nameAt != names.elements)
+        throw Failure("objects", "the names take " + std::to_string(nameAt) + " bytes, NAME holds " + std::to_string(names.elements));
 }
 
 Light readLight(const json& v, size_t i) {
@@ -525,12 +614,11 @@ void readDocument(const json& doc, const uint8_t* data, const Container& c, cons
     if (!version.is_number_integer()) throw Failure("breach_package", "expected the integer " + std::to_string(kVersion));
     if (!version.is_number_unsigned() || version.get<uint64_t>() != kVersion)
         throw Failure("breach_package", version.dump() + " is not supported (this build reads version " + std::to_string(kVersion) + ")");
-    expectObject(doc, "", {"breach_package", "source", "meshes", "materials", "textures", "objects", "lights", "cameras"});
+    expectObject(doc, "", {"breach_package", "source", "meshes", "materials", "textures", "object_count", "lights", "cameras"});
     text(doc, "", "source");
     const json& meshes = array(doc, "", "meshes", limits.maxMeshes);
     const json& materials = array(doc, "", "materials", limits.maxMaterials);
     const json& textures = array(doc, "", "textures", limits.maxTextures);
-    const json& objects = array(doc, "", "objects", limits.maxObjects);
     const json& lights = array(doc, "", "lights", limits.maxLights);
     const json& cameras = array(doc, "", "cameras", limits.maxCameras);
 
@@ -541,11 +629,12 @@ void readDocument(const json& doc, const uint8_t* data, const Container& c, cons
     s.materials.reserve(materials.size());
     for (size_t i = 0; i < materials.size(); ++i) s.materials.push_back(readMaterial(materials[i], i, s.textures.size()));
     ArraySection pos = arraySection(data, c, kPositions, "POS3"), nrm = arraySection(data, c, kNormals, "NRM3"),
-                 uv = arraySection(data, c, kUvs, "UV_2"), idx = arraySection(data, c, kIndices, "IDX4");
+                 uv = arraySection(data, c, kUvs, "UV_2"), idx2 = arraySection(data, c, kIndices16, "IDX2"),
+                 idx4 = arraySection(data, c, kIndices, "IDX4");
     s.meshes.reserve(meshes.size());
-    for (size_t i = 0; i < meshes.size(); ++i) s.meshes.push_back(readMesh(meshes[i], i, s, pos, nrm, uv, idx, limits));
-    s.objects.reserve(objects.size());
-    for (size_t i = 0; i < objects.size(); ++i) s.objects.push_back(readObject(objects[i], i, s));
+    for (size_t i = 0; i < meshes.size(); ++i)
+        s.meshes.push_back(readMesh(meshes[i], i, s, pos, nrm, uv, idx2, idx4, limits));
+    readObjects(doc, data, c, limits, s);
     s.lights.reserve(lights.size());
     for (size_t i = 0; i < lights.size(); ++i) s.lights.push_back(readLight(lights[i], i));
     s.cameras.reserve(cameras.size());
@@ -576,30 +665,60 @@ template <typename F> bool guarded(const std::string& displayName, std::string& 
     return false;
 }
 
-} // namespace
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
 
-bool loadPackageFromMemory(const uint8_t* data, size_t size, const std::string& displayName, Scene& out, std::string& why,
-                           const PackageLimits& limits) {
+bool load(const uint8_t* data, size_t size, const std::string& displayName, Scene& out, std::string& why,
+          const PackageLimits& limits, PackageLoadTimes& times) {
     out = Scene{};
     return guarded(displayName, why, [&] {
+        auto t = std::chrono::steady_clock::now();
         const Container c = readContainer(data, size, limits);
+        times.checkMs = msSince(t);
+        t = std::chrono::steady_clock::now();
         const json doc = parseJson(data, *c.byKind(kJson), limits);
+        times.jsonMs = msSince(t);
+        t = std::chrono::steady_clock::now();
         Scene scene;
         readDocument(doc, data, c, limits, scene);
         scene.source = displayName;
         out = std::move(scene);
+        times.copyMs = msSince(t);
     });
 }
 
-bool loadPackage(const std::string& path, Scene& out, std::string& why, const PackageLimits& limits) {
+json vec(const double* v, size_t n) {
+    json a = json::array();
+    for (size_t i = 0; i < n; ++i) a.push_back(v[i]);
+    return a;
+}
+
+} // namespace
+
+bool loadPackageFromMemory(const uint8_t* data, size_t size, const std::string& displayName, Scene& out, std::string& why,
+                           const PackageLimits& limits) {
+    PackageLoadTimes times;
+    return load(data, size, displayName, out, why, limits, times);
+}
+
+bool loadPackage(const std::string& path, Scene& out, std::string& why, PackageLoadTimes& times, const PackageLimits& limits) {
     out = Scene{};
-    std::vector<uint8_t> bytes;
+    times = PackageLoadTimes{};
+    const auto t = std::chrono::steady_clock::now();
+    platform::MappedFile file;
     std::string reason;
-    if (!platform::readWholeFile(path, limits.maxFileBytes, bytes, reason)) {
+    if (!file.open(path, limits.maxFileBytes, reason)) {
         why = failLine(path, "file", reason);
         return false;
     }
-    return loadPackageFromMemory(bytes.data(), bytes.size(), path, out, why, limits);
+    times.mapMs = msSince(t);
+    return load(file.data(), file.size(), path, out, why, limits, times);
+}
+
+bool loadPackage(const std::string& path, Scene& out, std::string& why, const PackageLimits& limits) {
+    PackageLoadTimes times;
+    return loadPackage(path, out, why, times, limits);
 }
 
 bool inspectPackage(const uint8_t* data, size_t size, const std::string& displayName, PackageContents& out, std::string& why,
@@ -613,7 +732,17 @@ bool inspectPackage(const uint8_t* data, size_t size, const std::string& display
         out.version = c.version;
         out.fileSize = size;
         out.sections = c.sections;
-        out.json.assign(reinterpret_cast<const char*>(data + j.offset), size_t(j.size));
+        // The object table as the JSON array a reader expects to see (docs/package.md), from the validated Scene.
+        json doc = json::parse(data + j.offset, data + j.offset + j.size);
+        json objects = json::array();
+        for (const Object& o : scene.objects) {
+            double w[16];
+            for (int col = 0; col < 4; ++col)
+                for (int row = 0; row < 4; ++row) w[col * 4 + row] = o.world[col][row];
+            objects.push_back({{"name", o.name}, {"mesh", o.mesh}, {"material", o.material}, {"world", vec(w, 16)}});
+        }
+        doc["objects"] = std::move(objects);
+        out.json = doc.dump();
     });
 }
 

@@ -3,6 +3,7 @@
 #include "breach/package/package.h"
 
 #include "breach/platform/files.h"
+#include "breach/scene/texture_mips.h"
 
 #include <nlohmann/json.hpp>
 
@@ -52,13 +53,13 @@ template <typename T> void appendBytes(std::vector<uint8_t>& out, const std::vec
     std::memcpy(out.data() + at, v.data(), v.size() * sizeof(T));
 }
 
-uint64_t fnv1a(const std::vector<uint8_t>& bytes) {
-    uint64_t h = 14695981039346656037ull;
-    for (uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
-    return h;
+// Candidate finder for textures that share texels (equal bytes are confirmed by comparison): the CRC, 8 bytes a step.
+uint64_t textureHash(const Texture& t) {
+    return uint64_t(crc32(t.rgba8.data(), t.rgba8.size())) << 32 | crc32(t.mips.data(), t.mips.size());
 }
 
-json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNormal, uint64_t firstUv, uint64_t firstIndex) {
+json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNormal, uint64_t firstUv, uint64_t firstIndex,
+              bool index16) {
     const std::string path = at("meshes", i);
     const size_t n = m.positions.size();
     if (!m.normals.empty() && m.normals.size() != n)
@@ -74,6 +75,7 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
               {"index_count", uint64_t(m.indices.size())},
               {"positions", firstVertex},
               {"indices", firstIndex},
+              {"index_size", index16 ? 2 : 4},
               {"bounds", {{"min", f3(m.bounds.min)}, {"max", f3(m.bounds.max)}}},
               {"sphere", {{"center", f3(m.sphere.center)}, {"radius", double(m.sphere.radius)}}}};
     if (m.hasNormals()) j["normals"] = firstNormal;
@@ -98,16 +100,13 @@ json materialJson(const Material& m) {
             {"normal_scale", double(m.normalScale)}};
 }
 
-json objectJson(const Object& o, size_t i, const Scene& s) {
+void checkObject(const Object& o, size_t i, const Scene& s) {
     if (o.mesh >= s.meshes.size())
         throw WriteFailure(at("objects", i) + ".mesh: index " + std::to_string(o.mesh) + " >= mesh count " + std::to_string(s.meshes.size()));
     if (o.material >= s.materials.size())
         throw WriteFailure(at("objects", i) + ".material: index " + std::to_string(o.material) + " >= material count " +
                            std::to_string(s.materials.size()));
-    json world = json::array();
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) world.push_back(o.world[c][r]); // column-major, as glTF
-    return {{"name", o.name}, {"mesh", o.mesh}, {"material", o.material}, {"world", std::move(world)}};
+    if (o.name.size() > 0xFFFFFFFFu) throw WriteFailure(at("objects", i) + ".name: longer than 2^32 - 1 bytes");
 }
 
 json lightJson(const Light& l) {
@@ -144,21 +143,36 @@ void put64(std::vector<uint8_t>& b, size_t at, uint64_t v) {
 uint64_t alignUp(uint64_t v) { return (v + kAlignment - 1) / kAlignment * kAlignment; }
 
 void encode(const Scene& s, std::vector<uint8_t>& out) {
-    std::vector<uint8_t> pos, nrm, uv, idx, texl;
-    json meshes = json::array(), materials = json::array(), textures = json::array(), objects = json::array(),
-         lights = json::array(), cameras = json::array();
-    uint64_t vertices = 0, normals = 0, uvs = 0, indices = 0;
+    std::vector<uint8_t> pos, nrm, uv, idx2, idx4, texl, objs, names;
+    json meshes = json::array(), materials = json::array(), textures = json::array(), lights = json::array(),
+         cameras = json::array();
+    uint64_t vertices = 0, normals = 0, uvs = 0, indices16 = 0, indices32 = 0;
     for (size_t i = 0; i < s.meshes.size(); ++i) {
         const Mesh& m = s.meshes[i];
-        meshes.push_back(meshJson(m, i, vertices, normals, uvs, indices));
+        // u16 where every index fits: half the index bytes on disk (the loader widens them for the u32 pool).
+        const bool index16 = m.positions.size() <= kMaxIndex16Vertices;
+        meshes.push_back(meshJson(m, i, vertices, normals, uvs, index16 ? indices16 : indices32, index16));
         appendBytes(pos, m.positions);
         appendBytes(nrm, m.normals);
         appendBytes(uv, m.uvs);
-        appendBytes(idx, m.indices);
+        if (index16) {
+            const size_t base = idx2.size();
+            idx2.resize(base + m.indices.size() * 2);
+            for (size_t k = 0; k < m.indices.size(); ++k) {
+                if (m.indices[k] >= m.positions.size())
+                    throw WriteFailure(at("meshes", i) + ".indices: index " + std::to_string(m.indices[k]) + " at " +
+                                       std::to_string(k) + " >= vertex count " + std::to_string(m.positions.size()));
+                idx2[base + 2 * k] = uint8_t(m.indices[k]);
+                idx2[base + 2 * k + 1] = uint8_t(m.indices[k] >> 8);
+            }
+            indices16 += m.indices.size();
+        } else {
+            appendBytes(idx4, m.indices);
+            indices32 += m.indices.size();
+        }
         vertices += m.positions.size();
         normals += m.normals.size();
         uvs += m.uvs.size();
-        indices += m.indices.size();
     }
     for (const Material& m : s.materials) materials.push_back(materialJson(m));
     // Textures with identical pixels (one glTF image used as sRGB colour and as linear data) share one texel range.
@@ -169,10 +183,15 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
         if (uint64_t(t.width) * t.height * 4 != t.rgba8.size())
             throw WriteFailure(at("textures", i) + ": " + std::to_string(t.rgba8.size()) + " bytes for " +
                                std::to_string(t.width) + "x" + std::to_string(t.height) + " rgba8 texels");
-        const uint64_t h = fnv1a(t.rgba8);
+        if (!t.mips.empty() && !hasMipChain(t))
+            throw WriteFailure(at("textures", i) + ".mips: " + std::to_string(t.mips.size()) + " bytes, not the " +
+                               std::to_string(mipChainBytes(t.width, t.height)) + " of a whole chain");
+        // A texture stores level 0 alone or its whole chain (a 1x1 texture's chain is empty: one level either way).
+        const uint32_t levels = t.mips.empty() ? 1u : mipLevelCount(t.width, t.height);
+        const uint64_t h = textureHash(t);
         bool shared = false;
         for (auto [it, end] = seen.equal_range(h); it != end; ++it) {
-            if (s.textures[it->second].rgba8 == t.rgba8) {
+            if (s.textures[it->second].rgba8 == t.rgba8 && s.textures[it->second].mips == t.mips) {
                 offsets[i] = offsets[it->second];
                 shared = true;
                 break;
@@ -182,6 +201,7 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
             texl.resize(alignUp(texl.size()), 0); // each range 16-byte aligned inside TEXL, for later direct uploads
             offsets[i] = texl.size();
             appendBytes(texl, t.rgba8);
+            appendBytes(texl, t.mips);
             seen.emplace(h, i);
         }
         textures.push_back({{"name", t.name},
@@ -193,23 +213,48 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
                             {"wrap_t", t.wrapT},
                             {"min_filter", t.minFilter},
                             {"mag_filter", t.magFilter},
+                            {"levels", levels},
                             {"texel_offset", offsets[i]},
-                            {"texel_bytes", uint64_t(t.rgba8.size())}});
+                            {"texel_bytes", uint64_t(t.rgba8.size() + t.mips.size())}});
     }
-    for (size_t i = 0; i < s.objects.size(); ++i) objects.push_back(objectJson(s.objects[i], i, s));
+    objs.resize(s.objects.size() * sizeof(ObjectRecord));
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+        const Object& o = s.objects[i];
+        checkObject(o, i, s);
+        ObjectRecord r{};
+        r.mesh = o.mesh;
+        r.material = o.material;
+        r.nameBytes = uint32_t(o.name.size());
+        r.reserved = 0;
+        for (int c = 0; c < 4; ++c)
+            for (int k = 0; k < 4; ++k) r.world[c * 4 + k] = o.world[c][k];
+        std::memcpy(objs.data() + i * sizeof(ObjectRecord), &r, sizeof r); // little-endian host (docs/package.md)
+        names.insert(names.end(), o.name.begin(), o.name.end());
+    }
+    // NAME must be UTF-8 like every other name (the JSON dump throws on anything else): the same check, by the JSON
+    // library, as for the JSON section's names.
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+        try {
+            (void)json(s.objects[i].name).dump();
+        } catch (const json::exception&) {
+            throw WriteFailure(at("objects", i) + ".name: not UTF-8");
+        }
+    }
     for (const Light& l : s.lights) lights.push_back(lightJson(l));
     for (const Camera& c : s.cameras) cameras.push_back(cameraJson(c));
 
     const json doc = {{"breach_package", kVersion}, {"source", s.source}, {"meshes", std::move(meshes)},
                       {"materials", std::move(materials)}, {"textures", std::move(textures)},
-                      {"objects", std::move(objects)}, {"lights", std::move(lights)}, {"cameras", std::move(cameras)}};
+                      {"object_count", uint64_t(s.objects.size())}, {"lights", std::move(lights)},
+                      {"cameras", std::move(cameras)}};
     const std::string text = doc.dump(); // throws on names that are not UTF-8
     std::vector<uint8_t> jsonBytes(text.begin(), text.end());
 
     // Fixed order; empty array sections are left out (an absent section reads as an empty one).
     std::vector<std::pair<uint32_t, const std::vector<uint8_t>*>> sections = {{kJson, &jsonBytes}};
     for (auto [kind, bytes] : {std::pair<uint32_t, const std::vector<uint8_t>*>{kPositions, &pos}, {kNormals, &nrm},
-                               {kUvs, &uv}, {kIndices, &idx}, {kTexels, &texl}})
+                               {kUvs, &uv}, {kIndices16, &idx2}, {kIndices, &idx4}, {kTexels, &texl},
+                               {kObjects, &objs}, {kNames, &names}})
         if (!bytes->empty()) sections.emplace_back(kind, bytes);
 
     uint64_t offset = alignUp(kHeaderBytes + kSectionEntryBytes * sections.size());

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <new>
 #include <system_error>
@@ -14,12 +15,14 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #else
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <io.h> // _isatty
 #endif
 
 namespace breach::platform {
@@ -118,6 +121,8 @@ bool writeFileAtomically(const std::string& path, const uint8_t* data, size_t si
     return true;
 }
 
+bool stderrIsTerminal() { return ::isatty(2) == 1; }
+
 std::string hostName() {
     char b[256] = {};
     if (gethostname(b, sizeof b - 1) != 0 || !*b) return "unknown";
@@ -181,6 +186,8 @@ bool writeFileAtomically(const std::string& path, const uint8_t* data, size_t si
     return true;
 }
 
+bool stderrIsTerminal() { return _isatty(2) != 0; }
+
 std::string hostName() {
     const char* name = std::getenv("COMPUTERNAME");
     return name && *name ? name : "unknown";
@@ -208,6 +215,81 @@ bool readWholeFile(const std::string& path, uint64_t maxBytes, std::vector<uint8
     }
     out.clear();
     return false;
+}
+
+MappedFile::~MappedFile() { release(); }
+
+MappedFile::MappedFile(MappedFile&& other) noexcept { *this = std::move(other); }
+
+MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
+    if (this == &other) return *this;
+    release();
+    map_ = other.map_;
+    size_ = other.size_;
+    owned_ = std::move(other.owned_);
+    data_ = map_ ? static_cast<const uint8_t*>(map_) : owned_.data();
+    other.map_ = nullptr;
+    other.data_ = nullptr;
+    other.size_ = 0;
+    return *this;
+}
+
+void MappedFile::release() {
+#if BREACH_POSIX_FILES
+    if (map_) ::munmap(map_, size_);
+#endif
+    map_ = nullptr;
+    data_ = nullptr;
+    size_ = 0;
+    owned_.clear();
+    owned_.shrink_to_fit();
+}
+
+bool MappedFile::open(const std::string& path, uint64_t maxBytes, std::string& why) {
+    release();
+#if BREACH_POSIX_FILES
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        why = std::string("cannot open: ") + std::strerror(errno);
+        return false;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        why = "not a regular file";
+        return false;
+    }
+    const uint64_t size = uint64_t(st.st_size);
+    if (size > maxBytes || size > uint64_t(SIZE_MAX)) {
+        ::close(fd);
+        why = std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes);
+        return false;
+    }
+    if (size == 0) {
+        ::close(fd);
+        return true; // mmap refuses length 0; an empty file is empty bytes
+    }
+    int flags = MAP_PRIVATE;
+#ifdef MAP_POPULATE
+    flags |= MAP_POPULATE; // the loader reads every byte (checksums): fault the pages in with one call
+#endif
+    void* p = ::mmap(nullptr, size_t(size), PROT_READ, flags, fd, 0);
+    const int error = errno;
+    ::close(fd); // the mapping keeps the file
+    if (p == MAP_FAILED) {
+        why = std::string("cannot map: ") + std::strerror(error);
+        return false;
+    }
+    map_ = p;
+    data_ = static_cast<const uint8_t*>(p);
+    size_ = size_t(size);
+    return true;
+#else
+    if (!readWholeFile(path, maxBytes, owned_, why)) return false;
+    data_ = owned_.data();
+    size_ = owned_.size();
+    return true;
+#endif
 }
 
 std::string canonicalPath(const std::string& path) {

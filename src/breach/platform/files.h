@@ -35,6 +35,34 @@ ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vect
 // "not a regular file", "<n> bytes, over the limit of <max>", "out of memory", "short read". false + why.
 bool readWholeFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out, std::string& why);
 
+// A regular file mapped read-only (POSIX mmap, populated up front), or read whole where the platform has no mapping
+// here. Opening checks the type on the opened descriptor and never blocks, as readRegularFile. The bytes stay valid
+// while the object lives. A file truncated by another process while mapped raises SIGBUS on access: the package
+// writer replaces files by rename (writeFileAtomically), so a file being read in place is never shortened.
+class MappedFile {
+public:
+    MappedFile() = default;
+    ~MappedFile();
+    MappedFile(MappedFile&& other) noexcept;
+    MappedFile& operator=(MappedFile&& other) noexcept;
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+
+    // false + why, worded as readWholeFile's ("cannot open: ...", "not a regular file", "<n> bytes, over the limit
+    // of <max>", "cannot map: <system message>", ...).
+    bool open(const std::string& path, uint64_t maxBytes, std::string& why);
+    const uint8_t* data() const { return size_ ? data_ : nullptr; }
+    size_t size() const { return size_; }
+    bool mapped() const { return map_ != nullptr; } // false: read into memory (or empty)
+
+private:
+    void release();
+    const uint8_t* data_ = nullptr;
+    size_t size_ = 0;
+    void* map_ = nullptr;         // the mapping, when mapped
+    std::vector<uint8_t> owned_;  // the bytes, when read
+};
+
 // Writes size bytes to path atomically: into a new temporary file beside it (same folder, so the same file system),
 // flushed to disk, then renamed over path. A reader sees the old file or the whole new one, never a part; on failure
 // the temporary file is removed and path is untouched. false + why: "cannot write: <system message>" or
@@ -46,6 +74,9 @@ std::string canonicalPath(const std::string& path);
 
 // True when canonical path `file` lies strictly below canonical folder `dir`.
 bool isBelow(const std::string& file, const std::string& dir);
+
+// Whether the process's standard error is a terminal (progress bars redraw in place only there).
+bool stderrIsTerminal();
 
 // This machine's name (for reports); "unknown" when the system does not say.
 std::string hostName();

@@ -1,0 +1,322 @@
+// Geometry conditioning (condition_geometry.h): dedup by hash + byte comparison, then meshoptimizer per mesh.
+#include "breach/package/condition_geometry.h"
+
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <unordered_map>
+
+namespace breach {
+
+static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::vec2) == 8, "mesh attributes are hashed and compared as bytes");
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+// FNV-1a's step over 64-bit words instead of bytes (a multiply per 8 bytes, not per byte: the reciprocating saw's
+// 5 MB of geometry hash and compare in under a millisecond), finished by murmur3's fmix64 so that the low bits the
+// hash map uses depend on every input bit. It only finds candidates; sameMeshContent decides.
+struct ContentHash {
+    uint64_t h = 0xcbf29ce484222325ull;
+    void word(uint64_t w) { h = (h ^ w) * 0x100000001b3ull; }
+    void bytes(const void* data, size_t size) {
+        const auto* p = static_cast<const uint8_t*>(data);
+        word(size);
+        for (; size >= 8; p += 8, size -= 8) {
+            uint64_t w;
+            std::memcpy(&w, p, 8);
+            word(w);
+        }
+        uint64_t tail = 0;
+        if (size) std::memcpy(&tail, p, size); // an empty stream's data() may be null
+        word(tail);
+    }
+    uint64_t finish() const {
+        uint64_t x = h;
+        x ^= x >> 33;
+        x *= 0xff51afd7ed558ccdull;
+        x ^= x >> 33;
+        x *= 0xc4ceb9fe1a85ec53ull;
+        return x ^ (x >> 33);
+    }
+};
+
+template <typename T> bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// Scene's mesh invariants as meshoptimizer needs them (it asserts, or reads out of bounds without asserts).
+bool optimizable(const Mesh& m) {
+    if (m.positions.size() > std::numeric_limits<uint32_t>::max() || m.indices.size() % 3 != 0) return false;
+    if (!m.normals.empty() && m.normals.size() != m.positions.size()) return false;
+    if (!m.uvs.empty() && m.uvs.size() != m.positions.size()) return false;
+    const uint32_t n = uint32_t(m.positions.size());
+    return std::all_of(m.indices.begin(), m.indices.end(), [n](uint32_t i) { return i < n; });
+}
+
+// meshopt's counters are unsigned int: bytes_fetched can wrap past 4 GiB fetched (64-byte lines, so from ~67 M indices
+// of a badly ordered mesh). They are statistics only; nothing is decided on them but the order choice below, which
+// compares vertices_transformed (at most the index count, exact below 4 G indices).
+void measureCacheAndFetch(const std::vector<uint32_t>& indices, size_t vertexCount, GeometryMetrics& m) {
+    m.vertices = vertexCount;
+    m.triangles = indices.size() / 3;
+    if (indices.empty()) return;
+    m.verticesTransformed =
+        meshopt_analyzeVertexCache(indices.data(), indices.size(), vertexCount, geometry::kVertexCacheSize, 0, 0)
+            .vertices_transformed;
+    m.bytesFetched =
+        meshopt_analyzeVertexFetch(indices.data(), indices.size(), vertexCount, geometry::kPoolVertexBytes).bytes_fetched;
+}
+
+void measureOverdraw(const std::vector<uint32_t>& indices, const std::vector<glm::vec3>& positions, GeometryMetrics& m) {
+    const meshopt_OverdrawStatistics s =
+        meshopt_analyzeOverdraw(indices.data(), indices.size(), &positions[0].x, positions.size(), sizeof(glm::vec3));
+    m.overdrawTriangles = indices.size() / 3;
+    m.pixelsCovered = s.pixels_covered;
+    m.pixelsShaded = s.pixels_shaded;
+}
+
+uint32_t degenerateTriangles(const std::vector<uint32_t>& indices) {
+    uint32_t count = 0;
+    for (size_t i = 0; i + 2 < indices.size(); i += 3) {
+        const uint32_t a = indices[i], b = indices[i + 1], c = indices[i + 2];
+        count += a == b || b == c || a == c;
+    }
+    return count;
+}
+
+uint64_t transformed(const std::vector<uint32_t>& indices, size_t vertexCount) {
+    return meshopt_analyzeVertexCache(indices.data(), indices.size(), vertexCount, geometry::kVertexCacheSize, 0, 0)
+        .vertices_transformed;
+}
+
+// The test computeBounds' last pass guarantees, in double against the float centre.
+bool encloses(const Sphere& s, const std::vector<glm::vec3>& positions) {
+    const glm::dvec3 c(s.center);
+    return std::isfinite(s.radius) && std::all_of(positions.begin(), positions.end(), [&](const glm::vec3& p) {
+               return glm::length(glm::dvec3(p) - c) <= double(s.radius);
+           });
+}
+
+template <typename T> void remapStream(std::vector<T>& stream, const std::vector<uint32_t>& remap, size_t unique) {
+    if (stream.empty()) return;
+    std::vector<T> out(unique);
+    meshopt_remapVertexBuffer(out.data(), stream.data(), stream.size(), sizeof(T), remap.data());
+    stream = std::move(out);
+}
+
+// Merges meshes identical in every attribute and points objects at the kept ones.
+void dedupMeshes(Scene& scene, const GeometryOptions& options, GeometryStats& stats) {
+    uint64_t (*hash)(const Mesh&) = options.hash ? options.hash : meshContentHash;
+    std::vector<uint32_t> newIndex(scene.meshes.size());
+    std::unordered_map<uint64_t, std::vector<uint32_t>> kept; // hash -> kept meshes (new indices), in order
+    std::vector<Mesh> out;
+    out.reserve(scene.meshes.size());
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        Mesh& mesh = scene.meshes[i];
+        std::vector<uint32_t>& candidates = kept[hash(mesh)];
+        const auto same = std::find_if(candidates.begin(), candidates.end(),
+                                       [&](uint32_t k) { return sameMeshContent(out[k], mesh); });
+        if (same != candidates.end()) {
+            newIndex[i] = *same;
+            ++stats.duplicateMeshes;
+            stats.duplicateVertices += mesh.positions.size();
+            stats.duplicateIndices += mesh.indices.size();
+            continue;
+        }
+        newIndex[i] = uint32_t(out.size());
+        candidates.push_back(uint32_t(out.size()));
+        out.push_back(std::move(mesh));
+    }
+    scene.meshes = std::move(out);
+    for (Object& o : scene.objects)
+        if (o.mesh < newIndex.size()) o.mesh = newIndex[o.mesh];
+}
+
+// Alpha blending inside one draw is order-dependent, so these meshes keep their triangle sequence. Opaque and mask
+// meshes render the same pixels in any triangle order (the depth test picks the nearest fragment) except where two
+// triangles of one mesh tie in depth exactly, where the comparison function picks the first or the last drawn.
+std::vector<bool> blendedMeshes(const Scene& scene) {
+    auto blends = [&](int64_t material) {
+        return material >= 0 && size_t(material) < scene.materials.size() &&
+               scene.materials[size_t(material)].alphaMode == AlphaMode::Blend;
+    };
+    std::vector<bool> blended(scene.meshes.size());
+    for (size_t i = 0; i < scene.meshes.size(); ++i) blended[i] = blends(scene.meshes[i].material);
+    for (const Object& o : scene.objects)
+        if (o.mesh < scene.meshes.size() && blends(o.material)) blended[o.mesh] = true;
+    return blended;
+}
+
+struct StepTimes {
+    double optimize = 0, bounds = 0, analyze = 0, overdraw = 0;
+};
+
+void conditionMesh(Mesh& mesh, bool blended, bool measure, MeshGeometryStats& ms, StepTimes& t) {
+    auto start = Clock::now();
+    measureCacheAndFetch(mesh.indices, mesh.positions.size(), ms.before);
+    ms.degenerateTriangles = degenerateTriangles(mesh.indices);
+    t.analyze += msSince(start);
+
+    if (measure) {
+        start = Clock::now();
+        measureOverdraw(mesh.indices, mesh.positions, ms.before);
+        ms.overdrawMeasured = true;
+        t.overdraw += msSince(start);
+    }
+
+    start = Clock::now();
+    const size_t n = mesh.positions.size();
+    std::vector<uint32_t> ordered;
+    if (blended) {
+        ms.order = TriangleOrder::KeptBlended;
+        ordered = mesh.indices;
+    } else {
+        std::vector<uint32_t> cache(mesh.indices.size()), overdraw(mesh.indices.size());
+        meshopt_optimizeVertexCache(cache.data(), mesh.indices.data(), mesh.indices.size(), n);
+        meshopt_optimizeOverdraw(overdraw.data(), cache.data(), cache.size(), &mesh.positions[0].x, n, sizeof(glm::vec3),
+                                 geometry::kOverdrawThreshold);
+        // The optimizers model the cache their own way, and the overdraw pass trades up to 5 % of it; an input that
+        // was already optimized (gltfpack output, say) could come out worse under this FIFO. Never make a mesh worse.
+        const uint64_t input = ms.before.verticesTransformed;
+        if (transformed(overdraw, n) <= input) {
+            ms.order = TriangleOrder::Optimized;
+            ordered = std::move(overdraw);
+        } else if (transformed(cache, n) <= input) {
+            ms.order = TriangleOrder::CacheOnly;
+            ordered = std::move(cache);
+        } else {
+            ms.order = TriangleOrder::KeptInput;
+            ordered = mesh.indices;
+        }
+    }
+
+    // First-use order of vertices; keeps the triangle sequence (only the index values change).
+    std::vector<uint32_t> remap(n);
+    const size_t unique = meshopt_optimizeVertexFetchRemap(remap.data(), ordered.data(), ordered.size(), n);
+    ms.unreferencedVertices = uint32_t(n - unique);
+    remapStream(mesh.positions, remap, unique);
+    remapStream(mesh.normals, remap, unique);
+    remapStream(mesh.uvs, remap, unique);
+    mesh.indices.resize(ordered.size());
+    meshopt_remapIndexBuffer(mesh.indices.data(), ordered.data(), ordered.size(), remap.data());
+    t.optimize += msSince(start);
+
+    start = Clock::now();
+    const Sphere inputSphere = mesh.sphere;
+    computeBounds(mesh);
+    if (inputSphere.radius < mesh.sphere.radius && encloses(inputSphere, mesh.positions)) mesh.sphere = inputSphere;
+    t.bounds += msSince(start);
+
+    start = Clock::now();
+    measureCacheAndFetch(mesh.indices, mesh.positions.size(), ms.after);
+    t.analyze += msSince(start);
+    if (measure) {
+        start = Clock::now();
+        // The same triangle sequence rasterizes the same: only the vertex numbering changed.
+        if (ms.order == TriangleOrder::KeptBlended || ms.order == TriangleOrder::KeptInput) {
+            ms.after.overdrawTriangles = ms.before.overdrawTriangles;
+            ms.after.pixelsCovered = ms.before.pixelsCovered;
+            ms.after.pixelsShaded = ms.before.pixelsShaded;
+        } else {
+            measureOverdraw(mesh.indices, mesh.positions, ms.after);
+        }
+        t.overdraw += msSince(start);
+    }
+}
+
+} // namespace
+
+GeometryMetrics& GeometryMetrics::operator+=(const GeometryMetrics& o) {
+    vertices += o.vertices;
+    triangles += o.triangles;
+    verticesTransformed += o.verticesTransformed;
+    bytesFetched += o.bytesFetched;
+    overdrawTriangles += o.overdrawTriangles;
+    pixelsCovered += o.pixelsCovered;
+    pixelsShaded += o.pixelsShaded;
+    return *this;
+}
+
+uint64_t meshContentHash(const Mesh& mesh) {
+    ContentHash h;
+    h.word(uint64_t(int64_t(mesh.material)));
+    h.bytes(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+    h.bytes(mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
+    h.bytes(mesh.uvs.data(), mesh.uvs.size() * sizeof(glm::vec2));
+    h.bytes(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+    return h.finish();
+}
+
+bool sameMeshContent(const Mesh& a, const Mesh& b) {
+    return a.material == b.material && sameBytes(a.positions, b.positions) && sameBytes(a.normals, b.normals) &&
+           sameBytes(a.uvs, b.uvs) && sameBytes(a.indices, b.indices);
+}
+
+GeometryStats conditionGeometry(Scene& scene, const GeometryOptions& options, const GeometryProgress& progress) {
+    const auto start = Clock::now();
+    GeometryStats stats;
+    stats.meshesIn = scene.meshes.size();
+    for (const Mesh& m : scene.meshes) stats.verticesIn += m.positions.size(), stats.trianglesIn += m.triangleCount();
+
+    if (options.dedup) {
+        const auto dedupStart = Clock::now();
+        dedupMeshes(scene, options, stats);
+        stats.dedupMs = msSince(dedupStart);
+    }
+
+    const std::vector<bool> blended = blendedMeshes(scene);
+    stats.meshes.resize(scene.meshes.size());
+    const size_t sample = std::max<size_t>(1, options.overdrawMaxMeshes);
+    const size_t overdrawStride = std::max<size_t>(1, (scene.meshes.size() + sample - 1) / sample);
+    StepTimes t;
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        Mesh& mesh = scene.meshes[i];
+        MeshGeometryStats& ms = stats.meshes[i];
+        if (options.optimize && !mesh.indices.empty() && optimizable(mesh)) {
+            conditionMesh(mesh, blended[i], options.measureOverdraw && i % overdrawStride == 0, ms, t);
+        } else {
+            stats.invalidMeshes += !optimizable(mesh);
+            const auto analyzeStart = Clock::now();
+            if (optimizable(mesh)) {
+                measureCacheAndFetch(mesh.indices, mesh.positions.size(), ms.before);
+                ms.degenerateTriangles = degenerateTriangles(mesh.indices);
+            } else {
+                ms.before.vertices = mesh.positions.size();
+                ms.before.triangles = mesh.triangleCount();
+            }
+            ms.after = ms.before;
+            t.analyze += msSince(analyzeStart);
+        }
+        stats.blendedMeshes += ms.order == TriangleOrder::KeptBlended;
+        stats.cacheOnlyMeshes += ms.order == TriangleOrder::CacheOnly;
+        stats.keptInputMeshes += ms.order == TriangleOrder::KeptInput;
+        stats.overdrawUnmeasuredMeshes += !ms.overdrawMeasured && !mesh.indices.empty();
+        stats.unreferencedVertices += ms.unreferencedVertices;
+        stats.degenerateTriangles += ms.degenerateTriangles;
+        stats.before += ms.before;
+        stats.after += ms.after;
+        if (progress) progress(i + 1, scene.meshes.size());
+    }
+
+    stats.meshesOut = scene.meshes.size();
+    for (const Mesh& m : scene.meshes) {
+        stats.verticesOut += m.positions.size();
+        stats.trianglesOut += m.triangleCount();
+        stats.u16Meshes += m.positions.size() <= 65536;
+    }
+    stats.optimizeMs = t.optimize;
+    stats.boundsMs = t.bounds;
+    stats.analyzeMs = t.analyze;
+    stats.overdrawMs = t.overdraw;
+    stats.totalMs = msSince(start);
+    return stats;
+}
+
+} // namespace breach
