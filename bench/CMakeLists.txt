@@ -16,6 +16,13 @@ add_dependencies(breach-bench breach-bench-commit)
 target_include_directories(breach-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(breach-bench PRIVATE BREACH_HAVE_COMMIT_HEADER=1)
 
+# breach-load-bench: loadScene timed in-process, glTF against .breach package; bench/load-bench drives it and
+# breach-headless (whole-process time, the report's startup). GL-free: it links what breach-condition links.
+add_executable(breach-load-bench load/load_main.cpp)
+target_compile_options(breach-load-bench PRIVATE ${BREACH_WARNINGS})
+target_include_directories(breach-load-bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(breach-load-bench PRIVATE breach_assets breach_package breach_platform nlohmann_json::nlohmann_json)
+
 if(BREACH_TESTS)
   enable_testing() # the top level enables testing after add_subdirectory(bench): do it here too
   # Quick sweep at a tiny size: the columns, no error rows, GL calls flat in the object count, image error within
@@ -25,4 +32,12 @@ if(BREACH_TESTS)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.py $<TARGET_FILE:breach-bench>
             ${CMAKE_CURRENT_BINARY_DIR}/quick-test)
   set_tests_properties(bench.quick PROPERTIES TIMEOUT 120 LABELS bench)
+  # The load benchmark on two small scenes, one run each: it conditions, times both ways, reads every run's startup
+  # section and finds the package's frame equal to the glTF's (bench/load-bench exits 1 otherwise).
+  add_test(NAME bench.load_quick
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load-bench --quick
+            --headless $<TARGET_FILE:breach-headless> --condition $<TARGET_FILE:breach-condition>
+            --compare $<TARGET_FILE:breach-compare> --load-bench $<TARGET_FILE:breach-load-bench>
+            --out ${CMAKE_CURRENT_BINARY_DIR}/load-quick-test)
+  set_tests_properties(bench.load_quick PROPERTIES TIMEOUT 120 LABELS bench)
 endif()

@@ -147,11 +147,17 @@ int parseArgs(int argc, char** argv, Options& o) {
 } // namespace
 
 int main(int argc, char** argv) {
+    // Startup is timed from here (the report's "startup"); what precedes main (exec, dynamic linking) is in the
+    // whole-process time that bench/load-bench measures from outside.
+    const CpuTimer sinceStart;
+    StartupTimes startup;
     Options o;
     if (int rc = parseArgs(argc, argv, o)) return rc;
 
     Scene scene;
+    CpuTimer stage;
     ImportResult imported = loadScene(o.scene, scene);
+    startup.open = stage.ms();
     for (const std::string& w : imported.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!imported.ok) {
         std::fprintf(stderr, "error: %s\n", imported.error.c_str());
@@ -159,7 +165,9 @@ int main(int argc, char** argv) {
     }
     if (scene.objects.empty()) return fail(2, o.scene, "the scene has no drawable objects");
     if (!o.lights.empty()) {
+        stage.reset();
         ImportResult read = addLightsFile(o.lights, scene);
+        startup.lights = stage.ms();
         if (!read.ok) {
             std::fprintf(stderr, "error: %s\n", read.error.c_str());
             return 2;
@@ -170,13 +178,16 @@ int main(int argc, char** argv) {
     std::string why;
     if (!makeViewFromArgument(o.camera, scene, o.width, o.height, view, why)) return fail(2, "--camera", why);
 
+    stage.reset();
     auto glContext = context::createHeadlessContext(o.backend, /*debug=*/true, why);
     if (!glContext) return fail(3, std::string("backend ") + context::backendName(o.backend), why);
     gl::ContextInfo info = gl::queryContextInfo();
     gl::installDebugOutput([&](const gl::DebugMessage& m) {
         std::fprintf(stderr, "%s: GL: %s\n", m.isError ? "error" : "warning", m.text.c_str());
     });
+    startup.context = stage.ms();
 
+    stage.reset();
     auto renderer = makeRenderer(o.renderer, why);
     if (!renderer) return fail(3, "--renderer " + o.renderer, why);
     RenderTarget target;
@@ -184,6 +195,8 @@ int main(int argc, char** argv) {
 
     World world(scene);
     if (!renderer->init(world, o.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
+    glFinish(); // the uploads done, not only queued: they belong to this stage, not to the first frame
+    startup.renderer = stage.ms();
     GpuTimer gpu;
     gpu.create();
 
@@ -193,7 +206,14 @@ int main(int argc, char** argv) {
     FrameReport report;
     for (uint32_t f = 0; f < o.frames; ++f) {
         if (o.animate) world.animate(double(f) / 60.0);
+        if (f == 0) stage.reset();
         report.add(loop.render(world, f, {{&mainView, target.passTarget()}}));
+        if (f == 0) {
+            glFinish(); // the first frame's pixels exist: what a one-frame CI run waits for (its readback follows)
+            startup.firstFrame = stage.ms();
+            startup.total = sinceStart.ms();
+            report.setStartup(startup);
+        }
         loop.collect(report, {&mainView}, false); // results of earlier frames, only those already available
     }
     Image frame = target.readColor();

@@ -56,6 +56,30 @@ TEST_F(Cli, RendersAndWritesPngAndReport) {
     EXPECT_NE(r.out.find("cpu cpu_total"), std::string::npos) << r.out;
 }
 
+// The report's startup section (README, "frame report"): every stage, none negative, the first frame's pixels
+// took time, and the disjoint stages fit in the total measured around them; the text report has its line.
+TEST_F(Cli, ReportHasStartupStagesWithinTotal) {
+    const std::string json = tempDir() + "/startup.json";
+    CliRun r = run(headless() + " --scene synthetic:objects=20,meshes=2 --size 64x36 --frames 2 --lights " +
+                   BREACH_SOURCE_DIR "/assets/lights/shadow-box.json --report " + json);
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(slurp(json));
+    ASSERT_TRUE(j.contains("startup")) << j.dump();
+    const nlohmann::json& s = j["startup"];
+    double stages = 0;
+    for (const char* k : {"open_ms", "lights_ms", "context_ms", "renderer_ms", "first_frame_ms"}) {
+        ASSERT_TRUE(s.contains(k) && s[k].is_number()) << k << ": " << s.dump();
+        EXPECT_GE(s[k].get<double>(), 0.0) << k;
+        stages += s[k].get<double>();
+    }
+    ASSERT_TRUE(s.contains("total_ms") && s["total_ms"].is_number()) << s.dump();
+    EXPECT_EQ(s.size(), 6u) << s.dump();
+    EXPECT_GT(s["first_frame_ms"].get<double>(), 0.0);
+    EXPECT_GT(s["lights_ms"].get<double>(), 0.0); // a lights file was read
+    EXPECT_LE(stages, s["total_ms"].get<double>());
+    EXPECT_NE(r.out.find("startup ms: open "), std::string::npos) << r.out;
+}
+
 TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
     struct Case {
         const char* args;

@@ -161,6 +161,10 @@ std::string FrameReport::toJson(const RunInfo& info) const {
     summary["gpu_ms"] = gpu;
     summary["counters"] = counters;
     j["summary"] = summary;
+    if (hasStartup_)
+        j["startup"] = {{"open_ms", startup_.open},         {"lights_ms", startup_.lights},
+                        {"context_ms", startup_.context},   {"renderer_ms", startup_.renderer},
+                        {"first_frame_ms", startup_.firstFrame}, {"total_ms", startup_.total}};
     return j.dump(2) + "\n";
 }
 
@@ -187,6 +191,14 @@ std::string FrameReport::toText(const RunInfo& info) const {
                       "  last frame: gl_calls=%llu draw_calls=%llu objects=%llu visible=%llu triangles=%llu\n",
                       (unsigned long long)c.glCalls, (unsigned long long)c.drawCalls, (unsigned long long)c.objects,
                       (unsigned long long)c.visible, (unsigned long long)c.triangles);
+        out += line;
+    }
+    if (hasStartup_) {
+        const StartupTimes& t = startup_;
+        std::snprintf(line, sizeof line,
+                      "  startup ms: open %.1f, lights %.1f, context %.1f, renderer %.1f, first frame %.1f, "
+                      "total %.1f\n",
+                      t.open, t.lights, t.context, t.renderer, t.firstFrame, t.total);
         out += line;
     }
     return out;

@@ -40,6 +40,18 @@ struct Stat {
 // Nearest-rank percentiles of values (empty -> zeros).
 Stat summarize(std::vector<double> values);
 
+// Process startup of one breach-headless run, ms of a steady clock: what a CI user waits for before the first
+// pixel. Stages are disjoint; total also holds what lies between them (arguments, the camera, the timer queries).
+struct StartupTimes {
+    double open = 0;       // loadScene: import and validation of a glTF, read of a package, or the generator
+    double lights = 0;     // the --lights file (0 without one)
+    double context = 0;    // GL context creation, entry points, debug output
+    double renderer = 0;   // render target + Renderer::init, i.e. shader build and scene upload, which init
+                           // interleaves (GpuScene::create builds a compute shader between uploads); to glFinish
+    double firstFrame = 0; // frame 0 through the frame loop, to glFinish (llvmpipe JITs shader variants here)
+    double total = 0;      // from the start of main() to the end of the first frame
+};
+
 struct RunInfo {
     std::string scene, renderer, backend, glVersion, glRenderer, cull, path;
     uint32_t width = 0, height = 0;
@@ -54,6 +66,11 @@ public:
     }
     // Drops all but the newest n frames (a viewer keeps a window of them, not the whole session).
     void keepLast(size_t n);
+    // The run's startup, written as "startup" (JSON) and a line of the text report; absent unless set.
+    void setStartup(const StartupTimes& s) {
+        startup_ = s;
+        hasStartup_ = true;
+    }
     // GPU pass times of an earlier frame; passes of one frame may arrive in several batches: merged.
     void setGpu(uint64_t frame, const std::map<std::string, double>& passes);
     // Counters the GPU produced for an earlier frame of one view (GPU-driven renderer), merged in when they arrive.
@@ -70,6 +87,8 @@ public:
 private:
     std::vector<FrameRecord> frames_;
     std::map<uint64_t, size_t> index_; // frame number -> frames_ index
+    StartupTimes startup_;
+    bool hasStartup_ = false;
 };
 
 // Writes text to path atomically (temporary + rename). false + why.
