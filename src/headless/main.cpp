@@ -6,6 +6,7 @@
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/gl/loader.h"
+#include "breach/gl/shader.h"
 #include "breach/image/image.h"
 #include "breach/context/context.h"
 #include "breach/profile/cpu_timer.h"
@@ -15,6 +16,7 @@
 #include "breach/render/make_renderer.h"
 #include "breach/render/target.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -188,6 +190,7 @@ int main(int argc, char** argv) {
     startup.context = stage.ms();
 
     stage.reset();
+    const double shadersBefore = gl::programBuildMs();
     auto renderer = makeRenderer(o.renderer, why);
     if (!renderer) return fail(3, "--renderer " + o.renderer, why);
     RenderTarget target;
@@ -197,6 +200,8 @@ int main(int argc, char** argv) {
     if (!renderer->init(world, o.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
     glFinish(); // the uploads done, not only queued: they belong to this stage, not to the first frame
     startup.renderer = stage.ms();
+    startup.shaders = gl::programBuildMs() - shadersBefore;
+    startup.upload = std::max(0.0, startup.renderer - startup.shaders);
     GpuTimer gpu;
     gpu.create();
 

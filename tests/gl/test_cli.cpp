@@ -73,7 +73,12 @@ TEST_F(Cli, ReportHasStartupStagesWithinTotal) {
         stages += s[k].get<double>();
     }
     ASSERT_TRUE(s.contains("total_ms") && s["total_ms"].is_number()) << s.dump();
-    EXPECT_EQ(s.size(), 6u) << s.dump();
+    EXPECT_EQ(s.size(), 8u) << s.dump();
+    // The renderer stage splits into its shader build and the rest; both are parts of it.
+    ASSERT_TRUE(s.contains("shaders_ms") && s.contains("upload_ms")) << s.dump();
+    EXPECT_GT(s["shaders_ms"].get<double>(), 0.0) << "the renderer builds its programs in init";
+    EXPECT_GE(s["upload_ms"].get<double>(), 0.0);
+    EXPECT_NEAR(s["shaders_ms"].get<double>() + s["upload_ms"].get<double>(), s["renderer_ms"].get<double>(), 1e-6);
     EXPECT_GT(s["first_frame_ms"].get<double>(), 0.0);
     EXPECT_GT(s["lights_ms"].get<double>(), 0.0); // a lights file was read
     EXPECT_LE(stages, s["total_ms"].get<double>());

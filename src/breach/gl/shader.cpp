@@ -1,6 +1,8 @@
 // Shader preprocessing (#include, defines) and program building with readable error logs.
 #include "breach/gl/shader.h"
 
+#include <chrono>
+
 #include "breach/gl/shader_sources.h"
 
 #include <cstdlib>
@@ -86,8 +88,21 @@ bool preprocessShader(const std::string& path, const std::vector<std::pair<std::
     return true;
 }
 
+namespace {
+thread_local double buildMs = 0; // programBuildMs: a steady clock, so gl/ needs nothing from profile/
+
+// Adds the lifetime of the object to buildMs.
+struct BuildClock {
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    ~BuildClock() { buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); }
+};
+} // namespace
+
+double programBuildMs() { return buildMs; }
+
 Program buildProgram(const std::vector<ShaderStage>& stages,
                      const std::vector<std::pair<std::string, std::string>>& defines, std::string& why) {
+    const BuildClock clock;
     Program program(glCreateProgram());
     std::vector<Shader> shaders;
     for (const ShaderStage& st : stages) {

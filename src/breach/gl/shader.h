@@ -18,6 +18,11 @@ struct ShaderStage {
 bool preprocessShader(const std::string& path, const std::vector<std::pair<std::string, std::string>>& defines,
                       std::string& out, std::string& why);
 
+// Milliseconds this thread has spent in buildProgram so far (preprocess, compile, link, status queries), for the
+// startup report: the difference across Renderer::init is its shader build. Drivers that compile lazily (llvmpipe
+// JITs variants at first draw) do part of the work later, in the first frame.
+double programBuildMs();
+
 // Compiles and links; on failure returns an empty Program and why holds the info log with the file name.
 Program buildProgram(const std::vector<ShaderStage>& stages,
                      const std::vector<std::pair<std::string, std::string>>& defines, std::string& why);

@@ -48,6 +48,8 @@ struct StartupTimes {
     double context = 0;    // GL context creation, entry points, debug output
     double renderer = 0;   // render target + Renderer::init, i.e. shader build and scene upload, which init
                            // interleaves (GpuScene::create builds a compute shader between uploads); to glFinish
+    double shaders = 0;    // of renderer: the time init spent building programs (gl::programBuildMs)
+    double upload = 0;     // of renderer: the rest (target, buffers, textures, the scene's records; to glFinish)
     double firstFrame = 0; // frame 0 through the frame loop, to glFinish (llvmpipe JITs shader variants here)
     double total = 0;      // from the start of main() to the end of the first frame
 };
