@@ -1,7 +1,8 @@
 // breach-condition: turns a scene (glTF, GLB, synthetic:...) into a .breach runtime package (docs/package.md), or
 // prints what a package holds. Steps: import (the importer every renderer uses, mip chains included), geometry
 // (meshoptimizer orders and identical-mesh merging: package/condition_geometry.h), encode, verify (the package read
-// back through the loader users run), write (atomic). Links only GL-free modules (assets, package, platform, scene): it runs on machines
+// back through the loader users run), write (atomic); with --simplify-lods N, a lods step after geometry
+// (meshopt_simplify chains with their errors, buildLods). Links only GL-free modules (assets, package, platform, scene): it runs on machines
 // without any GL (tests/CMakeLists.txt checks the binary with ldd and nm).
 // Exit codes: 0 success, 2 bad input or arguments ("error: <what>: <why>").
 #include "common/cli.h"
@@ -26,12 +27,15 @@ namespace {
 
 const char* kUsage =
     "usage: breach-condition <file.gltf|file.glb|synthetic:objects=N,meshes=M[,seed=S][,lights=L]> -o <out.breach>\n"
-    "                        [--lights lights.json] [--no-optimize] [--no-dedup] [--textures mips|base|none] [--quiet]\n"
+    "                        [--lights lights.json] [--no-optimize] [--no-dedup] [--textures mips|base|none]\n"
+    "                        [--simplify-lods N] [--quiet]\n"
     "       breach-condition --dump <file.breach>   (JSON on stdout, section table on stderr)\n"
     "  --no-optimize   keep every mesh's triangle and vertex order as imported (no meshoptimizer passes)\n"
     "  --no-dedup      keep meshes that are identical in every attribute as separate meshes\n"
     "  --textures      mips: whole mip chains, made here (default); base: level 0 only (the loader makes the chains,\n"
-    "                  the same bytes, at every load); none: no textures (materials keep their factors)\n";
+    "                  the same bytes, at every load); none: no textures (materials keep their factors)\n"
+    "  --simplify-lods up to N coarser levels per mesh (0..16, default 0: none), level k at about 0.5^k of the\n"
+    "                  triangles (meshopt_simplify, 1 % error bound), with their object-space errors\n";
 
 using cli::fail;
 
@@ -114,6 +118,7 @@ int main(int argc, char** argv) {
     std::string input, output, lights, dumpPath, textures = "mips";
     bool quiet = false;
     GeometryOptions geometry;
+    LodOptions lodOptions;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&](std::string& v) {
@@ -133,6 +138,10 @@ int main(int argc, char** argv) {
         } else if (a == "--textures") {
             if (!value(textures) || (textures != "mips" && textures != "base" && textures != "none"))
                 return fail(2, a, "expected mips, base or none");
+        } else if (a == "--simplify-lods") {
+            std::string n;
+            if (!value(n) || !cli::parseUint(n, 0, geometry::kMaxLodLevels, lodOptions.levels))
+                return fail(2, a, "expected a level count 0.." + std::to_string(geometry::kMaxLodLevels));
         } else if (a == "--no-optimize") {
             geometry.optimize = false;
         } else if (a == "--no-dedup") {
@@ -183,6 +192,18 @@ int main(int argc, char** argv) {
     const double geometryMs = geometryStep.finish(
         std::to_string(g.meshesIn) + " -> " + std::to_string(g.meshesOut) + " meshes" +
         (geometry.optimize ? ", ACMR " + fixed(g.before.acmr(), 3) + " -> " + fixed(g.after.acmr(), 3) : std::string(", not optimized")));
+
+    LodStats lods;
+    double lodsMs = 0;
+    if (lodOptions.levels > 0) {
+        Progress lodStep("lods", "meshes", quiet);
+        lods = buildLods(scene, lodOptions, [&](size_t done, size_t total) { lodStep.update(done, total); });
+        uint64_t lodTriangles = 0;
+        for (size_t k = 1; k < lods.levels.size(); ++k) lodTriangles += lods.levels[k].triangles;
+        lodsMs = lodStep.finish(std::to_string(lods.meshesWithLods) + " of " + std::to_string(scene.meshes.size()) +
+                                " meshes with levels, " + std::to_string(lods.levels.size() - 1) + " levels, " +
+                                std::to_string(lodTriangles) + " LOD triangles");
+    }
 
     Progress encodeStep("encode", "", quiet);
     std::vector<uint8_t> bytes;
@@ -243,12 +264,27 @@ int main(int argc, char** argv) {
             std::printf("  %-12s %12zu kept their triangle order (alpha-blended)\n", "", g.blendedMeshes);
         }
         std::printf("  %-12s %12zu of %zu meshes (2-byte indices)\n", "u16 indices", g.u16Meshes, scene.meshes.size());
+        if (lodOptions.levels > 0) {
+            // "drawn": every mesh at this level or its last one (what drawing level k everywhere costs).
+            std::printf("  %-12s %8s %12s %12s %8s %12s %10s   (ratio %.2f, error bound %g of the extent)\n", "lods",
+                        "meshes", "triangles", "drawn", "of lvl 0", "max error", "relative", double(lodOptions.ratio),
+                        double(lodOptions.maxError));
+            const double base = double(lods.levels[0].drawnTriangles);
+            for (size_t k = 0; k < lods.levels.size(); ++k) {
+                const LodLevelStats& l = lods.levels[k];
+                std::printf("  %-12s %8zu %12llu %12llu %8.3f %12.6g %10.6f\n", ("level " + std::to_string(k)).c_str(),
+                            l.meshes, (unsigned long long)l.triangles, (unsigned long long)l.drawnTriangles,
+                            base > 0 ? double(l.drawnTriangles) / base : 0.0, double(l.maxError), double(l.maxRelativeError));
+            }
+            std::printf("  %-12s %12zu chains shorter than %u levels; %zu meshes without indices\n", "", lods.shortChains,
+                        lodOptions.levels, lods.skippedMeshes);
+        }
         std::printf("  %-8s %12s %12s\n", "section", "offset", "bytes");
         for (const package::Section& s : contents.sections)
             std::printf("  %-8s %12llu %12llu\n", package::fourccName(s.kind).c_str(), (unsigned long long)s.offset,
                         (unsigned long long)s.size);
-        std::printf("  ms: import %.1f, geometry %.1f, encode %.1f, verify %.1f, write %.1f\n", importMs, geometryMs,
-                    encodeMs, verifyMs, writeMs);
+        std::printf("  ms: import %.1f, geometry %.1f, lods %.1f, encode %.1f, verify %.1f, write %.1f\n", importMs,
+                    geometryMs, lodsMs, encodeMs, verifyMs, writeMs);
     }
     return 0;
 }

@@ -3,6 +3,7 @@
 // reach the JSON and the array checks instead of stopping at a checksum. An accepted package must hold a Scene the
 // renderer can trust, and must write and read back: anything else is a crash, so libFuzzer keeps the input.
 #include "breach/package/package.h"
+#include "breach/scene/texture_mips.h"
 
 #include <cmath>
 #include <cstring>
@@ -29,7 +30,21 @@ void check(const breach::Scene& s) {
         for (const glm::vec3& p : m.positions)
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) __builtin_trap();
         if (m.material < -1 || m.material >= int(s.materials.size())) __builtin_trap();
+        // LOD chains (scene.h's contract): triangle lists over the mesh's vertices, fewer indices each level,
+        // errors finite, >= 0 and non-decreasing.
+        size_t previousCount = m.indices.size();
+        float previousError = 0.0f;
+        for (const breach::MeshLod& l : m.lods) {
+            if (l.indices.empty() || l.indices.size() % 3 != 0 || l.indices.size() >= previousCount) __builtin_trap();
+            if (!std::isfinite(l.error) || l.error < previousError) __builtin_trap();
+            for (uint32_t i : l.indices)
+                if (i >= n) __builtin_trap();
+            previousCount = l.indices.size();
+            previousError = l.error;
+        }
     }
+    for (const breach::Texture& t : s.textures)
+        if (!t.mips.empty() && t.mips.size() != size_t(breach::mipChainBytes(t.width, t.height))) __builtin_trap();
     for (const breach::Object& o : s.objects) {
         if (o.mesh >= s.meshes.size() || o.material >= s.materials.size()) __builtin_trap();
         for (int c = 0; c < 4; ++c)

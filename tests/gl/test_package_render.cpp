@@ -1,6 +1,6 @@
 // The .breach package renders as the glTF it came from, bit for bit: glTF -> render equals glTF -> package ->
 // loadScene -> render, through the direct and the GPU-driven renderer, and so does the package of the conditioned
-// scene (meshoptimizer orders, identical meshes merged: package/condition_geometry.h); and breach-condition +
+// scene (meshoptimizer orders, identical meshes merged, two LOD levels: package/condition_geometry.h); and breach-condition +
 // breach-headless --scene x.breach writes the same PNG as breach-headless on the glTF.
 #include "gl_test.h"
 #include "cli_run.h"
@@ -50,6 +50,9 @@ TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
     EXPECT_EQ(packaged.source, pkg);
     Scene conditionedScene = gltf;
     const GeometryStats g = conditionGeometry(conditionedScene);
+    LodOptions lods;
+    lods.levels = 2; // stored, loaded and (until the LOD cull) not drawn: the pixels stay the glTF's
+    buildLods(conditionedScene, lods);
     const std::string conditionedPkg = tempDir() + "/" + c.name + "-conditioned.breach";
     ASSERT_TRUE(writePackage(conditionedScene, conditionedPkg, why)) << why;
     const Scene conditioned = loadOrFail(conditionedPkg);

@@ -1,7 +1,9 @@
 // Geometry conditioning (package/condition_geometry.h): reordering keeps every triangle (with its attributes, winding
 // and first vertex), blended meshes keep their sequence, the vertex cache never gets worse, identical meshes merge
 // only when every byte agrees, bounds stay exact, and the output is deterministic. On synthetic meshes and on the
-// test scenes present on this machine, where it also prints the before/after figures.
+// test scenes present on this machine, where it also prints the before/after figures. LOD chains (buildLods): fewer
+// triangles per level, about ratio^k where the mesh allows, errors non-decreasing, over the mesh's own vertices, level
+// 0 untouched, no useless levels, deterministic.
 #include "breach/assets/scene_source.h"
 #include "breach/package/condition_geometry.h"
 
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -512,6 +515,208 @@ TEST(ConditionGeometry, RealScenes) {
         EXPECT_TRUE(geometryBytes(again) == geometryBytes(scene)) << "two runs differ";
     }
     if (done == 0) GTEST_SKIP() << "none of the scenes is on this machine (" << realScenes()[0].path << " ...)";
+}
+
+
+// ---- LOD chains ---------------------------------------------------------------------------------------------------
+
+// A UV sphere (radius 1) with a UV seam (the first column repeated) and normals: dense, smooth, easy to simplify.
+Mesh uvSphere(int segments, int rings) {
+    Mesh m;
+    m.name = "sphere";
+    for (int r = 0; r <= rings; ++r)
+        for (int s = 0; s <= segments; ++s) {
+            const float theta = 3.14159265f * float(r) / float(rings), phi = 6.2831853f * float(s) / float(segments);
+            const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            m.positions.push_back(p);
+            m.normals.push_back(p);
+            m.uvs.emplace_back(float(s) / float(segments), float(r) / float(rings));
+        }
+    auto at = [segments](int s, int r) { return uint32_t(r * (segments + 1) + s); };
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            if (r > 0) m.indices.insert(m.indices.end(), {at(s, r), at(s + 1, r), at(s, r + 1)});
+            if (r + 1 < rings) m.indices.insert(m.indices.end(), {at(s + 1, r), at(s + 1, r + 1), at(s, r + 1)});
+        }
+    computeBounds(m);
+    return m;
+}
+
+// A cube of 24 vertices (a normal per face): six separate quads, nothing to collapse.
+Mesh cube() {
+    Mesh m;
+    m.name = "cube";
+    for (int axis = 0; axis < 3; ++axis)
+        for (float sign : {-1.0f, 1.0f}) {
+            glm::vec3 n(0.0f);
+            n[axis] = sign;
+            const glm::vec3 u = axis == 0 ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+            const glm::vec3 v = glm::cross(n, u);
+            const uint32_t first = uint32_t(m.positions.size());
+            for (glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+                m.positions.push_back(n + c.x * u + c.y * v);
+                m.normals.push_back(n);
+            }
+            m.indices.insert(m.indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+        }
+    computeBounds(m);
+    return m;
+}
+
+// Scene's LOD contract (scene.h) and buildLods' (condition_geometry.h) on one mesh.
+void expectChain(const Mesh& m, const LodOptions& o, const std::string& where) {
+    SCOPED_TRACE(where);
+    EXPECT_LE(m.lods.size(), size_t(o.levels));
+    std::vector<bool> level0(m.positions.size());
+    for (uint32_t i : m.indices) level0[i] = true;
+    size_t previous = m.indices.size();
+    float previousError = 0.0f;
+    for (size_t k = 0; k < m.lods.size(); ++k) {
+        const MeshLod& l = m.lods[k];
+        EXPECT_EQ(l.indices.size() % 3, 0u) << "level " << k + 1;
+        EXPECT_GT(l.indices.size(), 0u) << "level " << k + 1;
+        EXPECT_LE(double(l.indices.size()), double(o.minReduction) * double(previous)) << "level " << k + 1;
+        EXPECT_TRUE(std::isfinite(l.error) && l.error >= previousError) << "level " << k + 1 << ": " << l.error;
+        for (uint32_t i : l.indices) {
+            ASSERT_LT(i, m.positions.size()) << "level " << k + 1;
+            ASSERT_TRUE(level0[i]) << "level " << k + 1 << ": vertex " << i << " is not one of level 0's";
+        }
+        previous = l.indices.size();
+        previousError = l.error;
+    }
+}
+
+// Everything but the chains, as bytes: buildLods leaves it alone.
+std::vector<uint8_t> lodBytes(const Scene& s) {
+    std::vector<uint8_t> out;
+    for (const Mesh& m : s.meshes)
+        for (const MeshLod& l : m.lods) {
+            appendBytes(out, l.indices.data(), l.indices.size());
+            appendBytes(out, &l.error, 1);
+        }
+    return out;
+}
+
+TEST(ConditionGeometry, LodChainsHalveADenseSphereLevelByLevel) {
+    Scene scene = sceneOf({uvSphere(128, 64), shuffledGrid(64, 3)});
+    conditionGeometry(scene);
+    const Scene before = scene;
+    LodOptions o;
+    o.levels = 4;
+    const LodStats stats = buildLods(scene, o);
+    EXPECT_TRUE(geometryBytes(scene) == geometryBytes(before)) << "level 0, vertices and bounds are unchanged";
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        const Mesh& m = scene.meshes[i];
+        expectChain(m, o, m.name);
+        ASSERT_EQ(m.lods.size(), 4u) << m.name;
+        double fraction = 1.0;
+        for (size_t k = 0; k < m.lods.size(); ++k) {
+            fraction *= 0.5;
+            const double target = double(m.indices.size()) * fraction;
+            // meshopt_simplify stops at or below the target where the error bound allows it (here: always).
+            EXPECT_LE(double(m.lods[k].indices.size()), target) << m.name << " level " << k + 1;
+            EXPECT_GE(double(m.lods[k].indices.size()), 0.7 * target) << m.name << " level " << k + 1;
+            EXPECT_LE(m.lods[k].error, o.maxError * 2.0f * 64.0f) << m.name; // relative to at most the grid's extent
+        }
+        EXPECT_GT(m.lods.back().error, 0.0f) << m.name << ": a curved surface simplified 16x moves";
+    }
+    ASSERT_EQ(stats.levels.size(), 5u);
+    EXPECT_EQ(stats.meshesWithLods, 2u);
+    EXPECT_EQ(stats.shortChains, 0u);
+    EXPECT_EQ(stats.levels[0].triangles, uint64_t(scene.meshes[0].triangleCount() + scene.meshes[1].triangleCount()));
+    for (size_t k = 1; k < stats.levels.size(); ++k) {
+        EXPECT_EQ(stats.levels[k].meshes, 2u);
+        EXPECT_EQ(stats.levels[k].triangles, stats.levels[k].drawnTriangles);
+        EXPECT_LT(stats.levels[k].triangles, stats.levels[k - 1].triangles);
+        EXPECT_EQ(stats.levels[k].maxError, std::max(scene.meshes[0].lods[k - 1].error, scene.meshes[1].lods[k - 1].error));
+    }
+    // The sphere's error is the distance its surface moved: well under its radius, and measured against level 0.
+    EXPECT_LT(scene.meshes[0].lods.back().error, 0.05f);
+}
+
+TEST(ConditionGeometry, LodChainsStopWhereALevelWouldNotReduce) {
+    Mesh noIndices = uvSphere(8, 4);
+    noIndices.name = "points";
+    noIndices.indices.clear();
+    Scene scene = sceneOf({cube(), noIndices, uvSphere(32, 16)});
+    LodOptions o;
+    o.levels = 16;
+    const LodStats stats = buildLods(scene, o);
+    EXPECT_TRUE(scene.meshes[0].lods.empty()) << "a cube of six separate quads has nothing to collapse";
+    EXPECT_TRUE(scene.meshes[1].lods.empty());
+    EXPECT_EQ(stats.skippedMeshes, 1u);
+    const Mesh& sphere = scene.meshes[2];
+    expectChain(sphere, o, "small sphere");
+    EXPECT_GE(sphere.lods.size(), 1u);
+    EXPECT_LT(sphere.lods.size(), 16u) << "the error bound ends the chain long before 16 halvings of 960 triangles";
+    EXPECT_EQ(stats.shortChains, 2u); // the cube and the sphere
+    EXPECT_EQ(stats.levels[0].meshes, 2u);
+    EXPECT_EQ(stats.levels[1].meshes, 1u);
+    // "Drawn" counts the cube at level 0 at every level.
+    EXPECT_EQ(stats.levels[1].drawnTriangles, 12u + sphere.lods[0].indices.size() / 3);
+    // levels = 0 clears every chain; conditionGeometry drops the chains of meshes it renumbers.
+    Scene cleared = scene;
+    buildLods(cleared, LodOptions{});
+    for (const Mesh& m : cleared.meshes) EXPECT_TRUE(m.lods.empty());
+    Scene reordered = scene;
+    conditionGeometry(reordered);
+    for (const Mesh& m : reordered.meshes) EXPECT_TRUE(m.lods.empty());
+}
+
+TEST(ConditionGeometry, LodChainsAreDeterministic) {
+    const Scene input = sceneOf({uvSphere(96, 48), shuffledGrid(40, 9), cube()}, {AlphaMode::Blend});
+    LodOptions o;
+    o.levels = 5;
+    Scene a = input, b = input;
+    buildLods(a, o);
+    buildLods(b, o);
+    EXPECT_FALSE(lodBytes(a).empty());
+    EXPECT_TRUE(lodBytes(a) == lodBytes(b));
+    Scene again = a; // building again replaces the chains with the same ones
+    buildLods(again, o);
+    EXPECT_TRUE(lodBytes(again) == lodBytes(a));
+    for (const Mesh& m : a.meshes) expectChain(m, o, m.name + " (blended)");
+}
+
+TEST(ConditionGeometry, LodChainsOfRealScenes) {
+    const std::string shared = std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/";
+    size_t done = 0;
+    for (const NamedScene& n : {NamedScene{"reciprocating-saw", shared + "reciprocating-saw/ReciprocatingSaw.gltf"},
+                                NamedScene{"sponza", shared + "dabrovic-sponza/sponza.gltf"}}) {
+        if (!fs::exists(n.path)) {
+            std::printf("skipped %s: %s is not on this machine\n", n.name.c_str(), n.path.c_str());
+            continue;
+        }
+        SCOPED_TRACE(n.name);
+        Scene scene;
+        const ImportResult r = loadScene(n.path, scene);
+        ASSERT_TRUE(r.ok) << r.error;
+        GeometryOptions g;
+        g.measureOverdraw = false;
+        conditionGeometry(scene, g);
+        const Scene before = scene;
+        LodOptions o;
+        o.levels = 4;
+        const LodStats stats = buildLods(scene, o);
+        ++done;
+        EXPECT_TRUE(geometryBytes(scene) == geometryBytes(before)) << "level 0, vertices and bounds are unchanged";
+        for (const Mesh& m : scene.meshes) expectChain(m, o, m.name);
+        EXPECT_GT(stats.meshesWithLods, 0u);
+        ASSERT_GE(stats.levels.size(), 2u);
+        EXPECT_LT(stats.levels[1].drawnTriangles, stats.levels[0].drawnTriangles * 9 / 10);
+        for (size_t k = 0; k < stats.levels.size(); ++k)
+            std::printf("%-18s level %zu: %zu meshes, %llu triangles, drawn %llu (%.3f of level 0), max error %.6g (%.4f "
+                        "relative)\n", n.name.c_str(), k, stats.levels[k].meshes, (unsigned long long)stats.levels[k].triangles,
+                        (unsigned long long)stats.levels[k].drawnTriangles,
+                        double(stats.levels[k].drawnTriangles) / double(stats.levels[0].drawnTriangles),
+                        double(stats.levels[k].maxError), double(stats.levels[k].maxRelativeError));
+        std::printf("%-18s %zu meshes with levels, %zu short chains, simplify %.1f ms, cache %.1f ms, total %.1f ms\n",
+                    "", stats.meshesWithLods, stats.shortChains, stats.simplifyMs, stats.optimizeMs, stats.totalMs);
+        Scene again = before;
+        buildLods(again, o);
+        EXPECT_TRUE(lodBytes(again) == lodBytes(scene)) << "two runs differ";
+    }
+    if (done == 0) GTEST_SKIP() << "neither scene is on this machine";
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 // rewritten with BREACH_WRITE_PACKAGE_CORPUS=1.
 #include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
+#include "breach/package/condition_geometry.h"
 #include "breach/package/package.h"
 #include "breach/platform/files.h"
 #include "breach/scene/texture_mips.h"
@@ -12,7 +13,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -57,6 +60,11 @@ void expectMeshEqual(const Mesh& a, const Mesh& b, const std::string& where) {
     EXPECT_BITS(a.sphere.center, b.sphere.center, ".sphere.center");
     EXPECT_BITS(a.sphere.radius, b.sphere.radius, ".sphere.radius");
     EXPECT_FIELD(a.material, b.material, ".material");
+    EXPECT_FIELD(a.lods.size(), b.lods.size(), ".lods");
+    for (size_t k = 0; k < std::min(a.lods.size(), b.lods.size()); ++k) {
+        EXPECT_FIELD(a.lods[k].indices, b.lods[k].indices, ".lods[" << k << "].indices");
+        EXPECT_BITS(a.lods[k].error, b.lods[k].error, ".lods[" << k << "].error");
+    }
 }
 
 void expectMaterialEqual(const Material& a, const Material& b, const std::string& where) {
@@ -355,8 +363,8 @@ TEST(Package, DumpPrintsTheJsonNamingEveryMeshAndObject) {
 
 namespace {
 
-// A small valid scene with every kind of thing: two meshes (one with normals and UVs), a texture, two materials,
-// three objects, a point and a spot light, a camera.
+// A small valid scene with every kind of thing: two meshes (one with normals and UVs, one with a LOD level), a
+// texture, two materials, three objects, a point and a spot light, a camera.
 Scene smallScene() {
     Scene s;
     s.source = "small";
@@ -372,6 +380,7 @@ Scene smallScene() {
     b.name = "quad";
     b.positions = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
     b.indices = {0, 1, 2, 0, 2, 3};
+    b.lods = {MeshLod{{0, 1, 2}, 0.25f}}; // one coarser level, so that the seeds hold a chain
     computeBounds(b);
     s.meshes = {a, b};
     Texture t;
@@ -431,6 +440,7 @@ uint64_t get64(const std::vector<uint8_t>& b, size_t at) {
     std::memcpy(&v, b.data() + at, 8);
     return v;
 }
+void put16(std::vector<uint8_t>& b, size_t at, uint16_t v) { std::memcpy(b.data() + at, &v, 2); }
 void put32(std::vector<uint8_t>& b, size_t at, uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
 void put64(std::vector<uint8_t>& b, size_t at, uint64_t v) { std::memcpy(b.data() + at, &v, 8); }
 size_t entry(size_t i) { return package::kHeaderBytes + package::kSectionEntryBytes * i; }
@@ -636,7 +646,7 @@ std::vector<Damaged> damagedPackages() {
     }
     d.push_back({"json_unknown_key", withDoc([](json& j) { j["meshes"][1]["lod"] = 1; }),
                  "meshes[1].lod: unknown key (expected name, material, vertex_count, index_count, positions, normals, uvs, "
-                 "indices, index_size, bounds, sphere)"});
+                 "indices, index_size, bounds, sphere, lods)"});
     d.push_back({"json_unknown_top_key", withDoc([](json& j) { j["animations"] = json::array(); }),
                  "animations: unknown key (expected breach_package, source, meshes, materials, textures, object_count, lights, "
                  "cameras)"});
@@ -668,6 +678,47 @@ std::vector<Damaged> damagedPackages() {
         idx[2] = 3; // the triangle's second index: it has 3 vertices
         idx[3] = 0;
         d.push_back({"index_past_vertex_count", assemble(p), "meshes[0].indices: index 3 at 1 >= vertex count 3"});
+    }
+    // The quad's LOD chain: one level of 3 indices after its 6 in IDX2 (the triangle's 3, the quad's 6, then these 3).
+    d.push_back({"lod_unknown_key", withDoc([](json& j) { j["meshes"][1]["lods"][0]["vertices"] = 3; }),
+                 "meshes[1].lods[0].vertices: unknown key (expected indices, index_count, error)"});
+    d.push_back({"lods_empty", withDoc([](json& j) { j["meshes"][1]["lods"] = json::array(); }),
+                 "meshes[1].lods: empty (a mesh without levels leaves the key out)"});
+    d.push_back({"lods_too_many", withDoc([](json& j) {
+                     for (int k = 0; k < 16; ++k) j["meshes"][1]["lods"].push_back(j["meshes"][1]["lods"][0]);
+                 }),
+                 "meshes[1].lods: 17 elements, over the limit of 16"});
+    d.push_back({"lod_index_count_not_triangles", withDoc([](json& j) { j["meshes"][1]["lods"][0]["index_count"] = 4; }),
+                 "meshes[1].lods[0].index_count: 4 is not a multiple of 3"});
+    d.push_back({"lod_not_coarser", withDoc([](json& j) { j["meshes"][1]["lods"][0]["index_count"] = 6; }),
+                 "meshes[1].lods[0].index_count: 6 is not less than the 6 of the level before"});
+    d.push_back({"lod_empty_level", withDoc([](json& j) { j["meshes"][1]["lods"][0]["index_count"] = 0; }),
+                 "meshes[1].lods[0].index_count: 0 (a level has at least one triangle)"});
+    d.push_back({"lod_error_negative", withDoc([](json& j) { j["meshes"][1]["lods"][0]["error"] = -0.5; }),
+                 "meshes[1].lods[0].error: is negative"});
+    d.push_back({"lod_error_not_finite_as_float", withDoc([](json& j) { j["meshes"][1]["lods"][0]["error"] = 1e39; }),
+                 "meshes[1].lods[0].error: expected a number, finite as a float"});
+    d.push_back({"lod_error_decreasing", withDoc([](json& j) {
+                     json second = j["meshes"][1]["lods"][0];
+                     second["error"] = 0.125;
+                     j["meshes"][1]["lods"].push_back(second);
+                 }),
+                 "meshes[1].lods[1].error: 0.125 is less than the 0.25 of the level before"});
+    d.push_back({"lod_range_past_section", withDoc([](json& j) { j["meshes"][1]["lods"][0]["indices"] = 10; }),
+                 "meshes[1].lods[0].indices: indices 10..10+3 run past IDX2 (12 indices)"});
+    {
+        // Every range inside IDX2 (the level points at the triangle's indices) but more claimed than it holds.
+        Parts p = split(good);
+        json j = p.doc();
+        j["meshes"][1]["lods"][0]["indices"] = 0;
+        p.setDoc(j);
+        p.of(package::kIndices16).resize(9 * 2);
+        d.push_back({"lod_ranges_overclaim", assemble(p), "meshes[1].lods[0].indices: the meshes claim more indices than IDX2 holds (9)"});
+    }
+    {
+        Parts p = split(good);
+        put16(p.of(package::kIndices16), 2 * 10, 4); // the level's second index: the quad has 4 vertices
+        d.push_back({"lod_index_past_vertex_count", assemble(p), "meshes[1].lods[0].indices: index 4 at 1 >= vertex count 4"});
     }
     d.push_back({"mesh_range_past_section", withDoc([](json& j) { j["meshes"][1]["positions"] = 4; }),
                  "meshes[1].positions: vertices 4..4+4 run past POS3 (7 vertices)"});
@@ -936,5 +987,85 @@ TEST(Package, ConditionOptionsDoWhatTheySay) {
     const auto [bad, badErr] = condition("--textures lots", d.file("bad.breach"));
     EXPECT_EQ(bad, 2);
     EXPECT_EQ(badErr, "error: --textures: expected mips, base or none\n");
+    EXPECT_FALSE(fs::exists(d.file("bad.breach")));
+}
+
+// LOD chains (buildLods) round-trip exactly, in IDX2 after a small mesh's level 0 and in IDX4 after a large one's.
+TEST(Package, RoundTripsLodChainsExactly) {
+    Scene s;
+    ASSERT_TRUE(loadScene("synthetic:objects=40,meshes=6,seed=4", s).ok);
+    Mesh big; // more than 65536 vertices: u32 indices, its levels too
+    const uint32_t n = 260;
+    for (uint32_t y = 0; y <= n; ++y)
+        for (uint32_t x = 0; x <= n; ++x) big.positions.emplace_back(float(x), std::sin(float(x) * 0.05f) * std::cos(float(y) * 0.05f) * 8.0f, float(y));
+    for (uint32_t y = 0; y < n; ++y)
+        for (uint32_t x = 0; x < n; ++x) {
+            const uint32_t a = y * (n + 1) + x;
+            big.indices.insert(big.indices.end(), {a, a + n + 1, a + 1, a + 1, a + n + 1, a + n + 2});
+        }
+    big.name = "big";
+    computeBounds(big);
+    ASSERT_GT(big.positions.size(), package::kMaxIndex16Vertices);
+    s.meshes.push_back(big);
+    conditionGeometry(s);
+    LodOptions o;
+    o.levels = 3;
+    const LodStats stats = buildLods(s, o);
+    ASSERT_GT(stats.meshesWithLods, 1u);
+    ASSERT_FALSE(s.meshes.back().lods.empty());
+    expectRoundTrip(s, "lods");
+    std::vector<uint8_t> bytes;
+    std::string why;
+    ASSERT_TRUE(encodePackage(s, bytes, why)) << why;
+    PackageContents c;
+    ASSERT_TRUE(inspectPackage(bytes.data(), bytes.size(), "lods.breach", c, why)) << why;
+    const json doc = json::parse(c.json);
+    for (size_t i = 0; i < s.meshes.size(); ++i) {
+        const json& m = doc["meshes"][i];
+        EXPECT_EQ(m.contains("lods"), !s.meshes[i].lods.empty()) << i << ": the key only where there is a chain";
+        if (!m.contains("lods")) continue;
+        uint64_t next = m["indices"].get<uint64_t>() + m["index_count"].get<uint64_t>();
+        for (const json& l : m["lods"]) { // each level right after the one before
+            EXPECT_EQ(l["indices"].get<uint64_t>(), next);
+            next += l["index_count"].get<uint64_t>();
+        }
+    }
+    // A Scene breaking the chain's rules is refused by the writer, as the reader would refuse it.
+    Scene bad = s;
+    bad.meshes[0].lods.push_back(bad.meshes[0].lods.back());
+    EXPECT_FALSE(encodePackage(bad, bytes, why));
+    EXPECT_EQ(why.rfind("package: meshes[0].lods[", 0), 0u) << why;
+}
+
+// --simplify-lods N as a user runs it: every mesh carries at most N levels that load back; out of range is one line
+// and exit 2.
+TEST(Package, ConditionSimplifyLods) {
+    TempDir d;
+    const std::string exe = BREACH_CONDITION_EXE, spec = "synthetic:objects=30,meshes=5,seed=2";
+    auto run = [&](const std::string& args, const std::string& pkg) {
+        const std::string err = pkg + ".err";
+        const int rc = std::system((exe + " '" + spec + "' -o " + pkg + " " + args + " >" + pkg + ".out 2>" + err).c_str());
+        std::ifstream in(err);
+        return std::make_pair(WEXITSTATUS(rc), std::string((std::istreambuf_iterator<char>(in)), {}));
+    };
+    const std::string pkg = d.file("lods.breach");
+    const auto [rc, err] = run("--simplify-lods 3", pkg);
+    ASSERT_EQ(rc, 0) << err;
+    EXPECT_NE(err.find("  lods "), std::string::npos) << err;
+    std::ifstream out(pkg + ".out");
+    const std::string summary((std::istreambuf_iterator<char>(out)), {});
+    EXPECT_NE(summary.find("level 3"), std::string::npos) << summary;
+    Scene s;
+    const ImportResult r = loadScene(pkg, s);
+    ASSERT_TRUE(r.ok) << r.error;
+    size_t withLods = 0;
+    for (const Mesh& m : s.meshes) {
+        EXPECT_LE(m.lods.size(), 3u) << m.name;
+        withLods += !m.lods.empty();
+    }
+    EXPECT_GT(withLods, 0u);
+    const auto [bad, badErr] = run("--simplify-lods 99", d.file("bad.breach"));
+    EXPECT_EQ(bad, 2);
+    EXPECT_EQ(badErr, "error: --simplify-lods: expected a level count 0..16\n");
     EXPECT_FALSE(fs::exists(d.file("bad.breach")));
 }

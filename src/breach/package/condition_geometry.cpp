@@ -4,6 +4,7 @@
 #include <meshoptimizer.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -173,6 +174,7 @@ void conditionMesh(Mesh& mesh, bool blended, bool measure, MeshGeometryStats& ms
 
     start = Clock::now();
     const size_t n = mesh.positions.size();
+    mesh.lods.clear(); // over the old vertex numbering (condition_geometry.h: buildLods runs after)
     std::vector<uint32_t> ordered;
     if (blended) {
         ms.order = TriangleOrder::KeptBlended;
@@ -255,6 +257,10 @@ uint64_t meshContentHash(const Mesh& mesh) {
 }
 
 bool sameMeshContent(const Mesh& a, const Mesh& b) {
+    if (a.lods.size() != b.lods.size()) return false;
+    for (size_t k = 0; k < a.lods.size(); ++k)
+        if (!sameBytes(a.lods[k].indices, b.lods[k].indices) || std::memcmp(&a.lods[k].error, &b.lods[k].error, sizeof(float)) != 0)
+            return false;
     return a.material == b.material && sameBytes(a.positions, b.positions) && sameBytes(a.normals, b.normals) &&
            sameBytes(a.uvs, b.uvs) && sameBytes(a.indices, b.indices);
 }
@@ -315,6 +321,76 @@ GeometryStats conditionGeometry(Scene& scene, const GeometryOptions& options, co
     stats.boundsMs = t.bounds;
     stats.analyzeMs = t.analyze;
     stats.overdrawMs = t.overdraw;
+    stats.totalMs = msSince(start);
+    return stats;
+}
+
+LodStats buildLods(Scene& scene, const LodOptions& options, const LodProgress& progress) {
+    assert(options.ratio > 0.0f && options.ratio < 1.0f && options.minReduction > 0.0f && options.minReduction < 1.0f);
+    const auto start = Clock::now();
+    LodStats stats;
+    const uint32_t levels = std::min(options.levels, geometry::kMaxLodLevels);
+    const std::vector<bool> blended = blendedMeshes(scene);
+    std::vector<uint32_t> scratch;
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        Mesh& mesh = scene.meshes[i];
+        mesh.lods.clear();
+        if (mesh.indices.empty() || !optimizable(mesh)) {
+            ++stats.skippedMeshes;
+            if (progress) progress(i + 1, scene.meshes.size());
+            continue;
+        }
+        const size_t n = mesh.positions.size(), base = mesh.indices.size();
+        const float scale = meshopt_simplifyScale(&mesh.positions[0].x, n, sizeof(glm::vec3));
+        size_t previous = base;
+        float previousError = 0.0f;
+        double fraction = 1.0; // ratio^k by repeated multiplication: the same on every libm
+        for (uint32_t k = 1; k <= levels; ++k) {
+            fraction *= double(options.ratio);
+            const size_t target = size_t(double(base) * fraction) / 3 * 3;
+            scratch.resize(base); // the worst case is the input's size, not the target's (meshoptimizer.h)
+            float relative = 0.0f;
+            auto t = Clock::now();
+            const size_t count = meshopt_simplify(scratch.data(), mesh.indices.data(), base, &mesh.positions[0].x, n,
+                                                  sizeof(glm::vec3), target, options.maxError, 0, &relative);
+            stats.simplifyMs += msSince(t);
+            const float error = std::max(previousError, relative * scale);
+            // Strictly fewer triangles by construction: minReduction < 1 and the count is a multiple of 3.
+            if (count == 0 || double(count) > double(options.minReduction) * double(previous) || count >= previous ||
+                !std::isfinite(error)) {
+                ++stats.shortChains;
+                break;
+            }
+            MeshLod lod;
+            lod.indices.resize(count);
+            t = Clock::now();
+            if (blended[i]) std::copy(scratch.begin(), scratch.begin() + long(count), lod.indices.begin());
+            else meshopt_optimizeVertexCache(lod.indices.data(), scratch.data(), count, n);
+            stats.optimizeMs += msSince(t);
+            lod.error = error;
+            if (stats.levels.size() <= k) stats.levels.resize(k + 1);
+            LodLevelStats& ls = stats.levels[k];
+            ++ls.meshes;
+            ls.triangles += count / 3;
+            ls.maxError = std::max(ls.maxError, error);
+            ls.maxRelativeError = std::max(ls.maxRelativeError, relative);
+            mesh.lods.push_back(std::move(lod));
+            previous = count;
+            previousError = error;
+        }
+        stats.meshesWithLods += !mesh.lods.empty();
+        if (progress) progress(i + 1, scene.meshes.size());
+    }
+    if (stats.levels.empty()) stats.levels.resize(1);
+    for (const Mesh& mesh : scene.meshes) {
+        if (mesh.indices.empty() || !optimizable(mesh)) continue;
+        ++stats.levels[0].meshes;
+        stats.levels[0].triangles += mesh.triangleCount();
+        for (size_t k = 0; k < stats.levels.size(); ++k) {
+            const size_t level = std::min(k, mesh.lods.size());
+            stats.levels[k].drawnTriangles += level == 0 ? mesh.triangleCount() : mesh.lods[level - 1].indices.size() / 3;
+        }
+    }
     stats.totalMs = msSince(start);
     return stats;
 }

@@ -1,6 +1,7 @@
 // Geometry conditioning for breach-condition (issue #11): meshes identical in every attribute are merged, then each
 // mesh is reordered with meshoptimizer (post-transform vertex cache, overdraw, vertex fetch) and its bounds are
-// recomputed. GL-free and deterministic: the same Scene gives the same bytes on every run.
+// recomputed; optionally each mesh gets a LOD chain (meshopt_simplify). GL-free and deterministic: the same Scene
+// gives the same bytes on every run.
 #pragma once
 
 #include "breach/scene/scene.h"
@@ -31,12 +32,16 @@ constexpr float kOverdrawThreshold = 1.05f;
 // so a scene of more meshes than this (GeometryOptions::overdrawMaxMeshes) measures every k-th mesh only, k the
 // smallest stride that keeps the count under it (1.5 s at most). GeometryStats says how many were left out.
 constexpr size_t kOverdrawMaxMeshes = 2048;
+// The most LOD levels a mesh may carry (beyond level 0): PackageLimits::maxLodsPerMesh's default. At ratio 0.5, 16
+// levels take a mesh of 2^32 indices down to a few thousand triangles.
+constexpr uint32_t kMaxLodLevels = 16;
 } // namespace geometry
 
 // Candidate finder for deduplication: a 64-bit hash of everything that makes two meshes the same (vertex count,
 // positions, normals, UVs, indices, default material; not the name, not the derived bounds).
 uint64_t meshContentHash(const Mesh& mesh);
-// The byte comparison that confirms a merge: the same fields, bit for bit (so -0.0f and 0.0f differ).
+// The byte comparison that confirms a merge: the same fields, LOD chains included, bit for bit (so -0.0f and 0.0f
+// differ).
 bool sameMeshContent(const Mesh& a, const Mesh& b);
 
 struct GeometryOptions {
@@ -101,7 +106,8 @@ struct GeometryStats {
 // Per mesh, in order: progress(done, total) after each mesh is optimized, total = meshes after deduplication.
 using GeometryProgress = std::function<void(size_t done, size_t total)>;
 
-// Conditions scene.meshes in place and remaps scene.objects[].mesh.
+// Conditions scene.meshes in place and remaps scene.objects[].mesh. Meshes it reorders lose their LOD chain (their
+// vertex numbering changed): buildLods runs after it.
 // Dedup (first): meshes identical in every attribute become one, the first occurrence kept, the rest in their order;
 // objects point at the kept mesh. Optimize (then, once per remaining mesh): meshopt_optimizeVertexCache, then
 // meshopt_optimizeOverdraw, then meshopt_optimizeVertexFetchRemap applied to positions, normals and UVs alike; a
@@ -111,5 +117,47 @@ using GeometryProgress = std::function<void(size_t done, size_t total)>;
 // for the same drawn vertices; the sphere (Ritter, which depends on vertex order) is the tighter of the recomputed
 // one and the input's, where the input's still encloses every position: conditioning never loosens a bound.
 GeometryStats conditionGeometry(Scene& scene, const GeometryOptions& options = {}, const GeometryProgress& progress = {});
+
+struct LodOptions {
+    uint32_t levels = 0;  // at most this many levels per mesh, 0..geometry::kMaxLodLevels (more: that many; 0: chains cleared)
+    float ratio = 0.5f;   // level k aims at ratio^k of level 0's index count; in (0, 1)
+    // meshopt_simplify's target_error, relative to the mesh's extent (meshopt_simplifyScale): a level stops where
+    // collapsing further would move the surface more than this. 1 %, meshoptimizer's README value for LOD chains
+    // (niagara uses the same): the error is stored, so a selector may take a level wherever its error projects under
+    // a pixel; a looser bound would only add levels for meshes a few pixels across, where the silhouette goes first.
+    float maxError = 1e-2f;
+    // A level is kept only when it has at most this fraction of the previous level's triangles (0.9: at least 10 %
+    // fewer); otherwise the mesh's chain ends there. A level that barely reduces costs memory and buys nothing.
+    float minReduction = 0.9f;
+};
+
+struct LodLevelStats {
+    size_t meshes = 0;           // meshes that have this level (level 0: every mesh with indices)
+    uint64_t triangles = 0;      // sum over those meshes
+    // Sum over every mesh with indices of its triangles at this level or, where its chain is shorter, at its last
+    // level: what drawing "level k everywhere" costs.
+    uint64_t drawnTriangles = 0;
+    float maxError = 0.0f;       // the largest MeshLod::error at this level (object space)
+    float maxRelativeError = 0.0f; // the same relative to each mesh's extent (meshopt's result_error)
+};
+
+struct LodStats {
+    std::vector<LodLevelStats> levels; // [0] = level 0, then one per level that some mesh has
+    size_t meshesWithLods = 0;
+    size_t shortChains = 0;      // chains that ended before options.levels (simplification stalled at maxError)
+    size_t skippedMeshes = 0;    // no indices, or the mesh breaks Scene's invariants: no chain
+    double simplifyMs = 0, optimizeMs = 0, totalMs = 0;
+};
+
+using LodProgress = std::function<void(size_t done, size_t total)>;
+
+// Per mesh with indices (options.levels > 0): level k = meshopt_simplify of level 0 to ratio^k of its index count
+// within maxError (each level from level 0, not from the level before: its result_error is then the distance from the
+// full-detail surface, not a sum of steps, and nothing accumulates), then meshopt_optimizeVertexCache (not for meshes
+// drawn with a blended material, which keep the order simplification leaves: level 0's). The chain ends at the first
+// level with less than (1 - minReduction) fewer triangles than the level before, or none at all. MeshLod::error =
+// result_error x meshopt_simplifyScale, made non-decreasing along the chain (max with the level before). Vertices,
+// level 0 and bounds are unchanged. Deterministic. progress(done, total) after each mesh.
+LodStats buildLods(Scene& scene, const LodOptions& options, const LodProgress& progress = {});
 
 } // namespace breach

@@ -77,6 +77,7 @@ struct PackageLimits {
     uint64_t maxObjects = 1ull << 24, maxLights = 1ull << 16, maxCameras = 1ull << 16;
     uint64_t maxVerticesPerMesh = 0xFFFFFFFFull;  // u32 indices
     uint64_t maxIndicesPerMesh = 0xFFFFFFFFull;
+    uint64_t maxLodsPerMesh = 16;                 // levels after level 0 (breach-condition --simplify-lods 0..16)
     uint32_t maxTextureDimension = 16384;         // as ImportLimits
     uint64_t maxTextureBytes = 256ull << 20;      // per texture
     uint64_t maxTotalTextureBytes = 1024ull << 20; // over all textures (shared texel ranges count once per texture)

@@ -338,11 +338,41 @@ template <typename T> void copyFinite(std::vector<T>& out, const uint8_t* src, u
         if (!std::isfinite(f[i])) throw Failure(path, "element " + std::to_string(i / (sizeof(T) / sizeof(float))) + " is not finite");
 }
 
+// The pool's indices are u32 (one index type per multi-draw): u16 ones are widened here, in the same pass as the
+// range check the renderer relies on. out is sized already.
+void copyIndices(std::vector<uint32_t>& out, const uint8_t* x, uint64_t indexSize, uint64_t vertices, const std::string& path) {
+    uint32_t worst = 0;
+    size_t worstAt = 0;
+    if (indexSize == 2) {
+        for (size_t k = 0; k < out.size(); ++k) {
+            const uint32_t e = uint32_t(x[2 * k]) | uint32_t(x[2 * k + 1]) << 8;
+            out[k] = e;
+            if (e >= worst) {
+                if (e >= vertices && worst < vertices) worstAt = k;
+                worst = std::max(worst, e);
+            }
+        }
+    } else if (!out.empty()) {
+        std::memcpy(out.data(), x, out.size() * 4);
+        for (size_t k = 0; k < out.size(); ++k) {
+            const uint32_t e = out[k];
+            if (e >= vertices && worst < vertices) worstAt = k;
+            worst = std::max(worst, e);
+        }
+    }
+    if (!out.empty() && worst >= vertices)
+        throw Failure(path, "index " + std::to_string(out[worstAt]) + " at " + std::to_string(worstAt) + " >= vertex count " +
+                                std::to_string(vertices));
+}
+
+// A float as the shortest text that reads back as the same double (as the JSON writer prints it).
+std::string shortest(float f) { return json(double(f)).dump(); }
+
 Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArraySection& nrm, ArraySection& uv,
               ArraySection& idx2, ArraySection& idx4, const PackageLimits& limits) {
     const std::string path = at("meshes", i);
     expectObject(v, path, {"name", "material", "vertex_count", "index_count", "positions", "normals", "uvs", "indices",
-                           "index_size", "bounds", "sphere"});
+                           "index_size", "bounds", "sphere", "lods"});
     Mesh m;
     m.name = text(v, path, "name");
     m.material = int(reference(v, path, "material", s.materials.size(), "material", true));
@@ -369,37 +399,47 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
     const uint8_t* t = nullptr;
     if (find(v, "normals")) n = range(nrm, unsignedKey(v, path, "normals", UINT64_MAX), vertices, member(path, "normals"), "normals");
     if (find(v, "uvs")) t = range(uv, unsignedKey(v, path, "uvs", UINT64_MAX), vertices, member(path, "uvs"), "uvs");
-    const uint8_t* x = range(indexSize == 2 ? idx2 : idx4, unsignedKey(v, path, "indices", UINT64_MAX), indices,
-                             member(path, "indices"), "indices");
+    ArraySection& indexSection = indexSize == 2 ? idx2 : idx4;
+    const uint8_t* x = range(indexSection, unsignedKey(v, path, "indices", UINT64_MAX), indices, member(path, "indices"), "indices");
+
+    // The LOD chain (optional: absent = none): its ranges count against the same section claim as level 0's.
+    std::vector<const uint8_t*> lodBytes;
+    if (find(v, "lods")) {
+        const json& chain = array(v, path, "lods", limits.maxLodsPerMesh);
+        if (chain.empty()) throw Failure(member(path, "lods"), "empty (a mesh without levels leaves the key out)");
+        uint64_t previous = indices;
+        float previousError = 0.0f;
+        for (size_t k = 0; k < chain.size(); ++k) {
+            const json& l = chain[k];
+            const std::string lp = at(member(path, "lods"), k);
+            expectObject(l, lp, {"indices", "index_count", "error"});
+            const uint64_t count = unsignedKey(l, lp, "index_count", limits.maxIndicesPerMesh);
+            if (count % 3 != 0) throw Failure(member(lp, "index_count"), std::to_string(count) + " is not a multiple of 3");
+            MeshLod lod;
+            lod.error = floatKey(l, lp, "error");
+            atLeastZero(lod.error, member(lp, "error"));
+            if (lod.error < previousError)
+                throw Failure(member(lp, "error"), shortest(lod.error) + " is less than the " + shortest(previousError) +
+                                                       " of the level before");
+            if (count == 0) throw Failure(member(lp, "index_count"), "0 (a level has at least one triangle)");
+            if (count >= previous)
+                throw Failure(member(lp, "index_count"), std::to_string(count) + " is not less than the " +
+                                                             std::to_string(previous) + " of the level before");
+            lodBytes.push_back(range(indexSection, unsignedKey(l, lp, "indices", UINT64_MAX), count, member(lp, "indices"), "indices"));
+            lod.indices.resize(size_t(count));
+            m.lods.push_back(std::move(lod));
+            previous = count;
+            previousError = m.lods.back().error;
+        }
+    }
 
     copyFinite(m.positions, p, vertices, member(path, "positions"));
     if (n) copyFinite(m.normals, n, vertices, member(path, "normals"));
     if (t) copyFinite(m.uvs, t, vertices, member(path, "uvs"));
     m.indices.resize(size_t(indices));
-    // The pool's indices are u32 (one index type per multi-draw): u16 ones are widened here, in the same pass as
-    // the range check the renderer relies on.
-    uint32_t worst = 0;
-    size_t worstAt = 0;
-    if (indexSize == 2) {
-        for (size_t k = 0; k < m.indices.size(); ++k) {
-            const uint32_t e = uint32_t(x[2 * k]) | uint32_t(x[2 * k + 1]) << 8;
-            m.indices[k] = e;
-            if (e >= worst) {
-                if (e >= vertices && worst < vertices) worstAt = k;
-                worst = std::max(worst, e);
-            }
-        }
-    } else if (indices) {
-        std::memcpy(m.indices.data(), x, size_t(indices) * 4);
-        for (size_t k = 0; k < m.indices.size(); ++k) {
-            const uint32_t e = m.indices[k];
-            if (e >= vertices && worst < vertices) worstAt = k;
-            worst = std::max(worst, e);
-        }
-    }
-    if (!m.indices.empty() && worst >= vertices)
-        throw Failure(member(path, "indices"), "index " + std::to_string(m.indices[worstAt]) + " at " + std::to_string(worstAt) +
-                                                   " >= vertex count " + std::to_string(vertices));
+    copyIndices(m.indices, x, indexSize, vertices, member(path, "indices"));
+    for (size_t k = 0; k < m.lods.size(); ++k)
+        copyIndices(m.lods[k].indices, lodBytes[k], indexSize, vertices, member(at(member(path, "lods"), k), "indices"));
     return m;
 }
 

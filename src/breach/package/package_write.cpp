@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -58,6 +59,31 @@ uint64_t textureHash(const Texture& t) {
     return uint64_t(crc32(t.rgba8.data(), t.rgba8.size())) << 32 | crc32(t.mips.data(), t.mips.size());
 }
 
+// The chain's rules as the reader checks them (docs/package.md), so that what this writes always reads back.
+void checkLods(const Mesh& m, const std::string& path) {
+    const uint64_t maxLods = PackageLimits{}.maxLodsPerMesh; // what a default reader accepts
+    if (m.lods.size() > maxLods)
+        throw WriteFailure(path + ".lods: " + std::to_string(m.lods.size()) + " levels, over the limit of " +
+                           std::to_string(maxLods));
+    size_t previous = m.indices.size();
+    float previousError = 0.0f;
+    for (size_t k = 0; k < m.lods.size(); ++k) {
+        const MeshLod& l = m.lods[k];
+        const std::string p = path + ".lods[" + std::to_string(k) + "]";
+        if (l.indices.size() % 3 != 0 || l.indices.empty() || l.indices.size() >= previous)
+            throw WriteFailure(p + ".indices: " + std::to_string(l.indices.size()) +
+                               " indices: not a non-empty triangle list with fewer indices than the level before");
+        if (!(std::isfinite(l.error) && l.error >= previousError))
+            throw WriteFailure(p + ".error: not finite, negative or less than the level before's");
+        for (size_t k2 = 0; k2 < l.indices.size(); ++k2)
+            if (l.indices[k2] >= m.positions.size())
+                throw WriteFailure(p + ".indices: index " + std::to_string(l.indices[k2]) + " at " + std::to_string(k2) +
+                                   " >= vertex count " + std::to_string(m.positions.size()));
+        previous = l.indices.size();
+        previousError = l.error;
+    }
+}
+
 json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNormal, uint64_t firstUv, uint64_t firstIndex,
               bool index16) {
     const std::string path = at("meshes", i);
@@ -80,6 +106,17 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
               {"sphere", {{"center", f3(m.sphere.center)}, {"radius", double(m.sphere.radius)}}}};
     if (m.hasNormals()) j["normals"] = firstNormal;
     if (m.hasUvs()) j["uvs"] = firstUv;
+    // Present only for a mesh with a chain: a package without LODs is the bytes it was before LODs existed.
+    checkLods(m, path);
+    if (!m.lods.empty()) {
+        json lods = json::array();
+        uint64_t first = firstIndex + m.indices.size(); // each level right after the one before, in the same section
+        for (const MeshLod& l : m.lods) {
+            lods.push_back({{"indices", first}, {"index_count", uint64_t(l.indices.size())}, {"error", double(l.error)}});
+            first += l.indices.size();
+        }
+        j["lods"] = std::move(lods);
+    }
     return j;
 }
 
@@ -155,21 +192,27 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
         appendBytes(pos, m.positions);
         appendBytes(nrm, m.normals);
         appendBytes(uv, m.uvs);
-        if (index16) {
-            const size_t base = idx2.size();
-            idx2.resize(base + m.indices.size() * 2);
-            for (size_t k = 0; k < m.indices.size(); ++k) {
-                if (m.indices[k] >= m.positions.size())
-                    throw WriteFailure(at("meshes", i) + ".indices: index " + std::to_string(m.indices[k]) + " at " +
-                                       std::to_string(k) + " >= vertex count " + std::to_string(m.positions.size()));
-                idx2[base + 2 * k] = uint8_t(m.indices[k]);
-                idx2[base + 2 * k + 1] = uint8_t(m.indices[k] >> 8);
+        // Level 0, then its LOD levels (checked in meshJson), in the mesh's index section.
+        for (size_t k = 0; k < m.indices.size(); ++k)
+            if (m.indices[k] >= m.positions.size())
+                throw WriteFailure(at("meshes", i) + ".indices: index " + std::to_string(m.indices[k]) + " at " +
+                                   std::to_string(k) + " >= vertex count " + std::to_string(m.positions.size()));
+        auto store = [&](const std::vector<uint32_t>& v) {
+            if (index16) {
+                const size_t base = idx2.size();
+                idx2.resize(base + v.size() * 2);
+                for (size_t k = 0; k < v.size(); ++k) {
+                    idx2[base + 2 * k] = uint8_t(v[k]);
+                    idx2[base + 2 * k + 1] = uint8_t(v[k] >> 8);
+                }
+                indices16 += v.size();
+            } else {
+                appendBytes(idx4, v);
+                indices32 += v.size();
             }
-            indices16 += m.indices.size();
-        } else {
-            appendBytes(idx4, m.indices);
-            indices32 += m.indices.size();
-        }
+        };
+        store(m.indices);
+        for (const MeshLod& l : m.lods) store(l.indices);
         vertices += m.positions.size();
         normals += m.normals.size();
         uvs += m.uvs.size();

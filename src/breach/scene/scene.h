@@ -23,6 +23,15 @@ struct Sphere {
     float radius = 0.0f;
 };
 
+// One coarser level of a mesh (breach-condition --simplify-lods, package/condition_geometry.h buildLods): a triangle
+// list over the mesh's own vertices, and how far it may stray from level 0.
+struct MeshLod {
+    std::vector<uint32_t> indices; // triangle list, every index < the mesh's positions.size()
+    // Object-space distance: meshopt_simplify's relative error x meshopt_simplifyScale (the mesh's extent), measured
+    // against level 0. Finite, >= 0. A selector projects it to pixels to pick a level (issue #12).
+    float error = 0.0f;
+};
+
 // One triangle list with one material (a glTF primitive). Attributes the source lacks stay empty:
 // the renderer stores and shades only what a mesh has.
 struct Mesh {
@@ -34,6 +43,10 @@ struct Mesh {
     Aabb bounds;                      // object space, of positions
     Sphere sphere;                    // object space, encloses every position
     int material = -1;                // default material of the primitive (index into Scene::materials), -1 = none
+    // Coarser levels after `indices` (level 0), each over the same vertices: at most 16 (PackageLimits), index counts
+    // strictly decreasing (level 0's included) and > 0, errors non-decreasing. Empty = no chain. The renderers draw
+    // level 0 only for now; whatever reorders or drops vertices must drop or remap these.
+    std::vector<MeshLod> lods;
 
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
     bool hasNormals() const { return !normals.empty(); }
