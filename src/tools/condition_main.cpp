@@ -13,6 +13,7 @@
 #include "breach/package/package.h"
 #include "breach/platform/files.h"
 #include "breach/scene/texture_mips.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <nlohmann/json.hpp>
 
@@ -264,6 +265,13 @@ int main(int argc, char** argv) {
             std::printf("  %-12s %12zu kept their triangle order (alpha-blended)\n", "", g.blendedMeshes);
         }
         std::printf("  %-12s %12zu of %zu meshes (2-byte indices)\n", "u16 indices", g.u16Meshes, scene.meshes.size());
+        // What the renderer's mesh pool will hold for this scene in each vertex format (vertex/vertex_format.h).
+        for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
+            const PoolBytes b = poolBytes(scene, f);
+            std::printf("  %-12s %12.2f bytes per vertex on the GPU, %s (vertex stream %llu, UV streams %llu, indices %llu)\n",
+                        "mesh pool", b.perVertex(), vertexFormatName(f), (unsigned long long)b.vertexBytes,
+                        (unsigned long long)b.uvBytes, (unsigned long long)b.indexBytes);
+        }
         if (lodOptions.levels > 0) {
             // "drawn": every mesh at this level or its last one (what drawing level k everywhere costs).
             std::printf("  %-12s %8s %12s %12s %8s %12s %10s   (ratio %.2f, error bound %g of the extent)\n", "lods",

@@ -109,7 +109,8 @@ class FrameState : public GlTest {};
 
 TEST_P(Frame, TwoViewsInOneFrameEachEqualItselfAlone) {
     const std::string renderer = GetParam();
-    const Scene s = bucketScene(1500);
+    // 600 objects cover every pipeline bucket many times over; more only lengthen CI (15 s a run at 1 500 under ASan).
+    const Scene s = bucketScene(600);
     // Static: with the synthetic sun's shadow maps, which each view plans for its own camera (so two views of a frame
     // each look as they would alone). Animated (the anchor and record uploads under motion): without them.
     Scene unshadowed = s;
@@ -136,7 +137,7 @@ TEST_P(Frame, TwoViewsInOneFrameEachEqualItselfAlone) {
 
 TEST_P(GpuDrivenFrame, ObjectRecordsAreUploadedOncePerFrameWhateverTheViews) {
     const std::string renderer = GetParam();
-    Scene s = bucketScene(1500);
+    Scene s = bucketScene(600);
     // The record upload is what is counted; shadow passes (the synthetic sun casts) would only add draw time and GL
     // calls to the printed counts (docs/ARCHITECTURE.md "Cost of the shape" quotes them without shadows).
     for (Light& l : s.lights) l.castShadows = false;

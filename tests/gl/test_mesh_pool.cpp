@@ -246,6 +246,32 @@ TEST_F(MeshPoolTest, UploadSceneAllocatesOnceAndExactly) {
     for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, uint32_t(i), s.meshes[i]);
 }
 
+// poolBytes (vertex/vertex_format.h, what breach-condition prints) is what uploadScene stores, in both formats, on
+// the pool scene and on real scenes whose meshes mix UV encodings (the milk truck's atlas, BoxTextured).
+TEST_F(MeshPoolTest, PoolBytesIsWhatUploadSceneStores) {
+    std::vector<Scene> scenes;
+    scenes.push_back(poolScene());
+    for (const std::string& path : {assimpModel("BoxTextured-glTF/BoxTextured.gltf"),
+                                    sharedScene("cesium-milk-truck/CesiumMilkTruck.gltf")}) {
+        if (!path.empty()) scenes.push_back(loadOrFail(path));
+    }
+    for (const Scene& s : scenes) {
+        SCOPED_TRACE(s.source);
+        for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
+            MeshPool pool;
+            std::string why;
+            ASSERT_TRUE(pool.create(VertexLayout::forScene(s, f), 0, 0, why)) << why;
+            std::vector<uint32_t> ids;
+            ASSERT_TRUE(pool.uploadScene(s, ids, why)) << why;
+            const MeshPool::PoolStats st = pool.stats();
+            const PoolBytes b = poolBytes(s, f);
+            EXPECT_EQ(b.vertexBytes, st.vertexWordsUsed * 4) << vertexFormatName(f);
+            EXPECT_EQ(b.uvBytes, st.uvWordsUsed * 4) << vertexFormatName(f);
+            EXPECT_EQ(b.indexBytes, st.indicesUsed * 4) << vertexFormatName(f);
+        }
+    }
+}
+
 TEST_F(MeshPoolTest, UploadSceneRejectsUvsTheLayoutLacks) {
     const Scene s = poolScene();
     MeshPool pool;

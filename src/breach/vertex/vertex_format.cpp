@@ -153,6 +153,21 @@ UvEncoding chooseUvEncoding(const Mesh& mesh, VertexFormat format, float texelsP
     return e;
 }
 
+PoolBytes poolBytes(const Scene& scene, VertexFormat format) {
+    const VertexLayout layout = VertexLayout::forScene(scene, format);
+    const std::vector<float> texels = meshTexelsPerUv(scene);
+    PoolBytes b;
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        const Mesh& m = scene.meshes[i];
+        const uint64_t n = m.positions.size();
+        b.vertices += n;
+        b.vertexBytes += n * layout.strideWords * 4;
+        if (layout.hasUv) b.uvBytes += n * chooseUvEncoding(m, format, texels[i]).wordsPerVertex() * 4;
+        b.indexBytes += uint64_t(m.indices.size()) * 4;
+    }
+    return b;
+}
+
 std::vector<float> meshTexelsPerUv(const Scene& scene) {
     std::vector<float> out(scene.meshes.size(), 0.0f);
     for (const Object& o : scene.objects) {

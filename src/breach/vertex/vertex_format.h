@@ -93,6 +93,16 @@ glm::vec2 unpackHalf2(uint32_t word); // exact, as GLSL unpackHalf2x16
 uint32_t packUnorm2(glm::vec2 v);
 glm::vec2 unpackUnorm2(uint32_t word);
 
+// What MeshPool::uploadScene stores for a scene in a format, in bytes (its used words, not its capacity): the vertex
+// stream (strideWords per vertex), each mesh's UV stream (chosen by chooseUvEncoding with meshTexelsPerUv, none
+// where the layout has no UVs) and the u32 indices. GL-free, so breach-condition can print it.
+struct PoolBytes {
+    uint64_t vertices = 0;                               // vertex count over the scene's meshes (each mesh once)
+    uint64_t vertexBytes = 0, uvBytes = 0, indexBytes = 0;
+    double perVertex() const { return vertices ? double(vertexBytes + uvBytes) / double(vertices) : 0.0; }
+};
+PoolBytes poolBytes(const Scene& scene, VertexFormat format);
+
 // Appends mesh.positions.size() * layout.strideWords words (positions and normals). A mesh without normals gets
 // +Z (as the direct renderer does). UVs go to the mesh's UV stream (appendUvs).
 void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<uint32_t>& out);
