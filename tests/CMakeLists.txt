@@ -10,10 +10,12 @@ target_compile_definitions(breach-unit-tests PRIVATE
   BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}"
   BREACH_CONDITION_EXE="$<TARGET_FILE:breach-condition>")
 add_dependencies(breach-unit-tests breach-condition)
-# The test programs' own files at -O1: they are mostly GoogleTest macros, whose optimisation under the sanitizers was
-# most of the test build (5m10 -> 3m38 of CI's 15 minutes, measured on 2 cores); the code under test keeps the
-# preset's flags, and the tests' CPU references (cull_exact, light_grid_reference) stay optimised enough.
-set(BREACH_TEST_OPT $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O1>)
+# The test programs' own files at -O1 with line tables only (-g1, which sanitizer reports need): they are mostly
+# GoogleTest macros, whose optimised, fully debug-annotated build under the sanitizers was most of the test build
+# (5m10 -> 3m38 with -O1 -> 2m38 with -g1 too, of CI's 15 minutes, measured on 2 cores); the code under test keeps
+# the preset's flags (the asan preset: -O2 -g1), and the tests' CPU references (cull_exact, light_grid_reference)
+# stay optimised enough.
+set(BREACH_TEST_OPT $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O1 -g1>)
 target_compile_options(breach-unit-tests PRIVATE ${BREACH_TEST_OPT})
 gtest_discover_tests(breach-unit-tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
