@@ -242,8 +242,8 @@ int main(int argc, char** argv) {
             texels += t.rgba8.size();
             mipTexels += t.mips.size();
         }
-        PackageContents contents;
-        if (!inspectPackage(bytes.data(), bytes.size(), output, contents, why)) return fail(2, output, why);
+        std::vector<package::Section> sections;
+        if (!readSectionTable(bytes.data(), bytes.size(), output, sections, why)) return fail(2, output, why);
         std::printf("breach-condition: %s -> %s (%llu bytes)\n", input.c_str(), output.c_str(), (unsigned long long)bytes.size());
         std::printf("  %-12s %12zu (%zu imported, %zu identical merged)\n", "meshes", scene.meshes.size(), g.meshesIn,
                     g.duplicateMeshes);
@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
                         lodOptions.levels, lods.skippedMeshes);
         }
         std::printf("  %-8s %12s %12s\n", "section", "offset", "bytes");
-        for (const package::Section& s : contents.sections)
+        for (const package::Section& s : sections)
             std::printf("  %-8s %12llu %12llu\n", package::fourccName(s.kind).c_str(), (unsigned long long)s.offset,
                         (unsigned long long)s.size);
         std::printf("  ms: import %.1f, geometry %.1f, lods %.1f, encode %.1f, verify %.1f, write %.1f\n", importMs,

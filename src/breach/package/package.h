@@ -108,6 +108,11 @@ struct PackageLoadTimes {
 bool loadPackage(const std::string& path, Scene& out, std::string& why, PackageLoadTimes& times,
                  const PackageLimits& limits = {});
 
+// The section table alone (header and table checked, every checksum verified), without reading the JSON or the
+// arrays: for a tool that has loaded the package already and wants its layout. false + why as loadPackage.
+bool readSectionTable(const uint8_t* data, size_t size, const std::string& displayName,
+                      std::vector<package::Section>& out, std::string& why, const PackageLimits& limits = {});
+
 // What --dump shows, for a package that loadPackageFromMemory accepts: the section table and the JSON section with
 // the object table written out as its "objects" array (name, mesh, material, world), compact. false + why as
 // loadPackage.

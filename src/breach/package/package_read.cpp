@@ -28,6 +28,7 @@ using nlohmann::json;
 using strictjson::KeyChecker;
 using strictjson::escaped;
 using strictjson::member;
+using strictjson::validUtf8;
 using namespace package;
 
 struct Failure : std::runtime_error {
@@ -528,32 +529,6 @@ Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t&
     return t;
 }
 
-// RFC 3629 UTF-8 (no overlong forms, no surrogates, at most U+10FFFF): what the JSON library accepts for names.
-bool validUtf8(const uint8_t* p, size_t n) {
-    size_t i = 0;
-    while (i < n) {
-        const uint8_t c = p[i];
-        if (c < 0x80) {
-            ++i;
-            continue;
-        }
-        size_t len = 0;
-        uint32_t cp = 0, min = 0;
-        if ((c & 0xE0) == 0xC0) len = 2, cp = c & 0x1F, min = 0x80;
-        else if ((c & 0xF0) == 0xE0) len = 3, cp = c & 0x0F, min = 0x800;
-        else if ((c & 0xF8) == 0xF0) len = 4, cp = c & 0x07, min = 0x10000;
-        else return false;
-        if (len > n - i) return false;
-        for (size_t k = 1; k < len; ++k) {
-            if ((p[i + k] & 0xC0) != 0x80) return false;
-            cp = cp << 6 | (p[i + k] & 0x3F);
-        }
-        if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
-        i += len;
-    }
-    return true;
-}
-
 void readObjects(const json& doc, const uint8_t* data, const Container& c, const PackageLimits& limits, Scene& s) {
     const uint64_t count = unsignedKey(doc, "", "object_count", limits.maxObjects);
     const ArraySection objs = arraySection(data, c, kObjects, "OBJS");
@@ -759,6 +734,12 @@ bool loadPackage(const std::string& path, Scene& out, std::string& why, PackageL
 bool loadPackage(const std::string& path, Scene& out, std::string& why, const PackageLimits& limits) {
     PackageLoadTimes times;
     return loadPackage(path, out, why, times, limits);
+}
+
+bool readSectionTable(const uint8_t* data, size_t size, const std::string& displayName,
+                      std::vector<Section>& out, std::string& why, const PackageLimits& limits) {
+    out.clear();
+    return guarded(displayName, why, [&] { out = readContainer(data, size, limits).sections; });
 }
 
 bool inspectPackage(const uint8_t* data, size_t size, const std::string& displayName, PackageContents& out, std::string& why,

@@ -3,6 +3,7 @@
 #include "breach/package/package.h"
 
 #include "breach/platform/files.h"
+#include "breach/strictjson/strict_json.h"
 #include "breach/scene/texture_mips.h"
 
 #include <nlohmann/json.hpp>
@@ -274,15 +275,10 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
         std::memcpy(objs.data() + i * sizeof(ObjectRecord), &r, sizeof r); // little-endian host (docs/package.md)
         names.insert(names.end(), o.name.begin(), o.name.end());
     }
-    // NAME must be UTF-8 like every other name (the JSON dump throws on anything else): the same check, by the JSON
-    // library, as for the JSON section's names.
-    for (size_t i = 0; i < s.objects.size(); ++i) {
-        try {
-            (void)json(s.objects[i].name).dump();
-        } catch (const json::exception&) {
+    // NAME must be UTF-8 like every other name (the JSON dump throws on anything else), by the check the reader makes.
+    for (size_t i = 0; i < s.objects.size(); ++i)
+        if (!strictjson::validUtf8(reinterpret_cast<const uint8_t*>(s.objects[i].name.data()), s.objects[i].name.size()))
             throw WriteFailure(at("objects", i) + ".name: not UTF-8");
-        }
-    }
     for (const Light& l : s.lights) lights.push_back(lightJson(l));
     for (const Camera& c : s.cameras) cameras.push_back(cameraJson(c));
 

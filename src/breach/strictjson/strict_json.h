@@ -22,6 +22,10 @@ constexpr size_t kMaxQuoted = 64;
 // at a UTF-8 character boundary, with "...".
 std::string escaped(const std::string& text, size_t maxBytes = kMaxQuoted);
 
+// RFC 3629 UTF-8 (no overlong forms, no surrogates, at most U+10FFFF): what the JSON library accepts in strings, for
+// names that travel outside JSON (the package's NAME section) and must read back as JSON can write them.
+bool validUtf8(const uint8_t* p, size_t n);
+
 // "path.key" ("key" at the top level).
 inline std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
