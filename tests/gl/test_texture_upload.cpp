@@ -24,7 +24,7 @@ Texture randomTexture(uint32_t w, uint32_t h, bool srgb, uint32_t seed) {
     t.srgb = srgb;
     std::mt19937 rng(seed);
     t.rgba8.resize(size_t(w) * h * 4);
-    for (uint8_t& b : t.rgba8) b = uint8_t(rng());
+    for (uint8_t& b : t.rgba8.owned()) b = uint8_t(rng());
     return t;
 }
 
@@ -64,8 +64,8 @@ Scene uploadScene() {
 
 // What the GPU should hold: level 0, then the scene's chain or the one the upload makes with the scene's plan.
 std::vector<uint8_t> expectedLevel(const Texture& t, const MipChainPlan& plan, uint32_t level) {
-    if (level == 0) return t.rgba8;
-    const std::vector<uint8_t> chain = hasMipChain(t) ? t.mips : buildMipChain(t, plan);
+    if (level == 0) return t.rgba8.toVector();
+    const std::vector<uint8_t> chain = hasMipChain(t) ? t.mips.toVector() : buildMipChain(t, plan);
     const uint64_t at = mipLevelOffset(t.width, t.height, level);
     const uint64_t bytes = uint64_t(mipLevelSize(t.width, level)) * mipLevelSize(t.height, level) * 4;
     return std::vector<uint8_t>(chain.begin() + ptrdiff_t(at), chain.begin() + ptrdiff_t(at + bytes));

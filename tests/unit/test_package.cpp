@@ -306,6 +306,52 @@ TEST(Package, WritesAtomicallyAndLoadsThroughLoadScene) {
     EXPECT_EQ(why.rfind(d.file("no/such/dir/s.breach") + ": cannot write: ", 0), 0u) << why;
 }
 
+// loadPackage hands texels out of the file mapping (no copy); from memory the caller owns, it copies. A borrowed
+// texture outlives the Scene it came from, and changing it changes a copy, never the file or the other Scene.
+TEST(Package, TexelsAreBorrowedFromTheMappingAndCopiedOnChange) {
+    TempDir d;
+    Scene s;
+    Texture t;
+    t.name = "t";
+    t.width = 2;
+    t.height = 2;
+    t.rgba8 = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+    t.mips = {40, 41, 42, 43};
+    s.textures = {t};
+    const std::string path = d.file("t.breach");
+    std::string why;
+    ASSERT_TRUE(writePackage(s, path, why)) << why;
+    std::vector<uint8_t> file;
+    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, file, why)) << why;
+
+    Texture kept;
+    {
+        Scene a;
+        ASSERT_TRUE(loadPackage(path, a, why)) << why;
+        ASSERT_EQ(a.textures.size(), 1u);
+        EXPECT_TRUE(a.textures[0].rgba8.borrowed());
+        EXPECT_TRUE(a.textures[0].mips.borrowed());
+        EXPECT_TRUE(a.textures[0].rgba8 == t.rgba8);
+        EXPECT_TRUE(a.textures[0].mips == t.mips);
+        kept = a.textures[0];
+    } // the Scene and its own reference to the mapping are gone; kept's keep it alive (ASan would see a dangling read)
+    EXPECT_TRUE(kept.rgba8 == t.rgba8);
+    EXPECT_TRUE(kept.mips == t.mips);
+    Texture changed = kept;
+    changed.rgba8.owned()[0] = 99;
+    EXPECT_FALSE(changed.rgba8.borrowed());
+    EXPECT_EQ(changed.rgba8[0], 99);
+    EXPECT_EQ(kept.rgba8[0], 1) << "the change went to a copy";
+    std::vector<uint8_t> after;
+    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, after, why)) << why;
+    EXPECT_EQ(after, file) << "the mapping is private and read-only";
+
+    Scene m;
+    ASSERT_TRUE(loadPackageFromMemory(file.data(), file.size(), "t.breach", m, why)) << why;
+    EXPECT_FALSE(m.textures[0].rgba8.borrowed()) << "memory the caller owns is copied";
+    EXPECT_TRUE(m.textures[0].rgba8 == t.rgba8);
+}
+
 TEST(Package, RefusesAFifoWithoutBlockingAndMissingFiles) {
     TempDir d;
     const std::string fifo = d.file("fifo.breach");

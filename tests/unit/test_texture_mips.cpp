@@ -40,7 +40,7 @@ Texture checker(uint32_t size, bool srgb) {
     Texture t = makeTexture(size, size, srgb);
     for (uint32_t y = 0; y < size; ++y)
         for (uint32_t x = 0; x < size; ++x) {
-            uint8_t* p = &t.rgba8[(size_t(y) * size + x) * 4];
+            uint8_t* p = &t.rgba8.owned()[(size_t(y) * size + x) * 4];
             const uint8_t v = (x + y) % 2 ? 255 : 0;
             p[0] = p[1] = p[2] = v;
             p[3] = 255;
@@ -114,10 +114,10 @@ TEST(TextureMips, ConstantStaysConstantOnEveryLevel) {
                 Texture t = makeTexture(37, 6, usage == TextureUsage::Color);
                 t.wrapS = t.wrapT = wrap;
                 for (size_t i = 0; i < t.rgba8.size(); i += 4) {
-                    t.rgba8[i] = uint8_t(v);
-                    t.rgba8[i + 1] = uint8_t(255 - v);
-                    t.rgba8[i + 2] = uint8_t(v / 2);
-                    t.rgba8[i + 3] = uint8_t(255 - v / 3);
+                    t.rgba8.owned()[i] = uint8_t(v);
+                    t.rgba8.owned()[i + 1] = uint8_t(255 - v);
+                    t.rgba8.owned()[i + 2] = uint8_t(v / 2);
+                    t.rgba8.owned()[i + 3] = uint8_t(255 - v / 3);
                 }
                 const std::vector<uint8_t> chain = buildMipChain(t, {usage, kNoAlphaTest});
                 for (size_t i = 0; i < chain.size(); i += 4) {
@@ -130,8 +130,8 @@ TEST(TextureMips, ConstantStaysConstantOnEveryLevel) {
     // A constant unit normal (flat, +Z: 128, 128, 255 decodes to (0.004, 0.004, 1)) stays put too.
     Texture n = makeTexture(20, 9, false);
     for (size_t i = 0; i < n.rgba8.size(); i += 4) {
-        n.rgba8[i] = n.rgba8[i + 1] = 128;
-        n.rgba8[i + 2] = n.rgba8[i + 3] = 255;
+        n.rgba8.owned()[i] = n.rgba8.owned()[i + 1] = 128;
+        n.rgba8.owned()[i + 2] = n.rgba8.owned()[i + 3] = 255;
     }
     const std::vector<uint8_t> chain = buildMipChain(n, {TextureUsage::Normal, kNoAlphaTest});
     for (size_t i = 0; i < chain.size(); i += 4)
@@ -171,8 +171,8 @@ TEST(TextureMips, NormalMapsStayUnitLength) {
         Texture t = makeTexture(w, h, false);
         for (size_t i = 0; i < t.rgba8.size(); i += 4) {
             const glm::vec3 n = glm::normalize(glm::vec3(d(rng), d(rng), 0.3f + std::abs(d(rng))));
-            for (int c = 0; c < 3; ++c) t.rgba8[i + c] = uint8_t(std::lround((n[c] * 0.5f + 0.5f) * 255.0f));
-            t.rgba8[i + 3] = 255;
+            for (int c = 0; c < 3; ++c) t.rgba8.owned()[i + c] = uint8_t(std::lround((n[c] * 0.5f + 0.5f) * 255.0f));
+            t.rgba8.owned()[i + 3] = 255;
         }
         auto worst = [&](TextureUsage usage) {
             const std::vector<uint8_t> chain = buildMipChain(t, {usage, kNoAlphaTest});
@@ -197,8 +197,8 @@ TEST(TextureMips, AlphaTestCoverageIsKeptPerLevel) {
         Texture t = makeTexture(w, h);
         std::mt19937 rng(11);
         for (size_t i = 0; i < t.rgba8.size(); i += 4) {
-            t.rgba8[i] = uint8_t(rng());
-            t.rgba8[i + 3] = rng() % 100 < 30 ? 255 : 0;
+            t.rgba8.owned()[i] = uint8_t(rng());
+            t.rgba8.owned()[i + 3] = rng() % 100 < 30 ? 255 : 0;
         }
         auto coverage = [&](const std::vector<uint8_t>& chain, uint32_t l) {
             size_t pass = 0, n = 0;
@@ -207,7 +207,7 @@ TEST(TextureMips, AlphaTestCoverageIsKeptPerLevel) {
         };
         const std::vector<uint8_t> kept = buildMipChain(t, {TextureUsage::Color, 0.5f});
         const std::vector<uint8_t> plain = buildMipChain(t, {TextureUsage::Color, kNoAlphaTest});
-        const double c0 = coverage(t.rgba8, 0);
+        const double c0 = coverage(t.rgba8.toVector(), 0);
         EXPECT_NEAR(c0, 0.3, 0.02);
         double plainWorst = 0.0;
         for (uint32_t l = 1; l < mipLevelCount(w, h); ++l) {
@@ -229,7 +229,7 @@ TEST(TextureMips, WrapModesDecideTheBorders) {
     auto firstAndLast = [](uint32_t wrap, bool alongT) {
         Texture t = makeTexture(alongT ? 1 : 16, alongT ? 16 : 1, false);
         (alongT ? t.wrapT : t.wrapS) = wrap;
-        t.rgba8[15 * 4] = 255;
+        t.rgba8.owned()[15 * 4] = 255;
         const std::vector<uint8_t> chain = buildMipChain(t, {TextureUsage::Linear, kNoAlphaTest});
         return std::pair<int, int>(chain[0], chain[7 * 4]); // level 1: texels 0 and 7 of 8
     };
@@ -252,7 +252,7 @@ TEST(TextureMips, Deterministic) {
     std::mt19937 rng(5);
     auto noise = [&](uint32_t w, uint32_t h) {
         Texture t = makeTexture(w, h);
-        for (uint8_t& b : t.rgba8) b = uint8_t(rng());
+        for (uint8_t& b : t.rgba8.owned()) b = uint8_t(rng());
         return t;
     };
     Texture odd = noise(67, 45), even = noise(512, 384);

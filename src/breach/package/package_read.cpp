@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -486,7 +487,15 @@ uint32_t glEnum(const json& o, const std::string& path, const char* key, std::in
     throw Failure(member(path, key), std::to_string(v) + " is not one of " + list);
 }
 
-Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t& total, const PackageLimits& limits) {
+// Bytes of the package: borrowed from its mapping when keeper holds one (loadPackage), else copied (from memory the
+// caller owns).
+Bytes packageBytes(const uint8_t* first, uint64_t size, const std::shared_ptr<const void>& keeper) {
+    if (keeper) return Bytes::borrow(first, size_t(size), keeper);
+    return Bytes(std::vector<uint8_t>(first, first + size));
+}
+
+Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t& total, const PackageLimits& limits,
+                    const std::shared_ptr<const void>& keeper) {
     const std::string path = at("textures", i);
     expectObject(v, path, {"name", "width", "height", "format", "srgb", "wrap_s", "wrap_t", "min_filter", "mag_filter",
                            "levels", "texel_offset", "texel_bytes"});
@@ -524,8 +533,8 @@ Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t&
     if (offset > texl.elements || bytes > texl.elements - offset)
         throw Failure(path, "texels " + std::to_string(offset) + "+" + std::to_string(bytes) + " run past TEXL (" +
                                 std::to_string(texl.elements) + " bytes)");
-    t.rgba8.assign(texl.bytes + offset, texl.bytes + offset + level0);
-    if (levels > 1) t.mips.assign(texl.bytes + offset + level0, texl.bytes + offset + bytes);
+    t.rgba8 = packageBytes(texl.bytes + offset, level0, keeper);
+    if (levels > 1) t.mips = packageBytes(texl.bytes + offset + level0, bytes - level0, keeper);
     return t;
 }
 
@@ -622,7 +631,8 @@ json parseJson(const uint8_t* data, const Section& s, const PackageLimits& limit
     return json::parse(text, text + size);
 }
 
-void readDocument(const json& doc, const uint8_t* data, const Container& c, const PackageLimits& limits, Scene& s) {
+void readDocument(const json& doc, const uint8_t* data, const Container& c, const PackageLimits& limits, Scene& s,
+                  const std::shared_ptr<const void>& keeper) {
     if (!doc.is_object()) throw Failure("json", "the document is not an object");
     // The version first: a later version's new keys are not "unknown" to the reader of that version.
     const json& version = required(doc, "", "breach_package");
@@ -640,7 +650,7 @@ void readDocument(const json& doc, const uint8_t* data, const Container& c, cons
     const ArraySection texl = arraySection(data, c, kTexels, "TEXL");
     uint64_t textureBytes = 0;
     s.textures.reserve(textures.size());
-    for (size_t i = 0; i < textures.size(); ++i) s.textures.push_back(readTexture(textures[i], i, texl, textureBytes, limits));
+    for (size_t i = 0; i < textures.size(); ++i) s.textures.push_back(readTexture(textures[i], i, texl, textureBytes, limits, keeper));
     s.materials.reserve(materials.size());
     for (size_t i = 0; i < materials.size(); ++i) s.materials.push_back(readMaterial(materials[i], i, s.textures.size()));
     ArraySection pos = arraySection(data, c, kPositions, "POS3"), nrm = arraySection(data, c, kNormals, "NRM3"),
@@ -685,7 +695,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 bool load(const uint8_t* data, size_t size, const std::string& displayName, Scene& out, std::string& why,
-          const PackageLimits& limits, PackageLoadTimes& times) {
+          const PackageLimits& limits, PackageLoadTimes& times, const std::shared_ptr<const void>& keeper) {
     out = Scene{};
     return guarded(displayName, why, [&] {
         auto t = std::chrono::steady_clock::now();
@@ -696,7 +706,7 @@ bool load(const uint8_t* data, size_t size, const std::string& displayName, Scen
         times.jsonMs = msSince(t);
         t = std::chrono::steady_clock::now();
         Scene scene;
-        readDocument(doc, data, c, limits, scene);
+        readDocument(doc, data, c, limits, scene, keeper);
         scene.source = displayName;
         out = std::move(scene);
         times.copyMs = msSince(t);
@@ -714,21 +724,22 @@ json vec(const double* v, size_t n) {
 bool loadPackageFromMemory(const uint8_t* data, size_t size, const std::string& displayName, Scene& out, std::string& why,
                            const PackageLimits& limits) {
     PackageLoadTimes times;
-    return load(data, size, displayName, out, why, limits, times);
+    return load(data, size, displayName, out, why, limits, times, nullptr);
 }
 
 bool loadPackage(const std::string& path, Scene& out, std::string& why, PackageLoadTimes& times, const PackageLimits& limits) {
     out = Scene{};
     times = PackageLoadTimes{};
     const auto t = std::chrono::steady_clock::now();
-    platform::MappedFile file;
+    // Shared: the Scene's texels (and pool-layout vertices) borrow from the mapping, which lives as long as they do.
+    auto file = std::make_shared<platform::MappedFile>();
     std::string reason;
-    if (!file.open(path, limits.maxFileBytes, reason)) {
+    if (!file->open(path, limits.maxFileBytes, reason)) {
         why = failLine(path, "file", reason);
         return false;
     }
     times.mapMs = msSince(t);
-    return load(file.data(), file.size(), path, out, why, limits, times);
+    return load(file->data(), file->size(), path, out, why, limits, times, file);
 }
 
 bool loadPackage(const std::string& path, Scene& out, std::string& why, const PackageLimits& limits) {

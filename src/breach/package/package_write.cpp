@@ -48,12 +48,16 @@ const char* lightTypeName(LightType t) {
     }
 }
 
-template <typename T> void appendBytes(std::vector<uint8_t>& out, const std::vector<T>& v) {
-    if (v.empty()) return;
+void appendBytes(std::vector<uint8_t>& out, const void* data, size_t size) {
+    if (size == 0) return;
     const size_t at = out.size();
-    out.resize(at + v.size() * sizeof(T));
-    std::memcpy(out.data() + at, v.data(), v.size() * sizeof(T));
+    out.resize(at + size);
+    std::memcpy(out.data() + at, data, size);
 }
+template <typename T> void appendBytes(std::vector<uint8_t>& out, const std::vector<T>& v) {
+    appendBytes(out, v.data(), v.size() * sizeof(T));
+}
+void appendBytes(std::vector<uint8_t>& out, const Bytes& b) { appendBytes(out, b.data(), b.size()); }
 
 // Candidate finder for textures that share texels (equal bytes are confirmed by comparison): the CRC, 8 bytes a step.
 uint64_t textureHash(const Texture& t) {

@@ -73,11 +73,11 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
                 const Texture& t = scene.textures[members[layer]];
                 glTextureSubImage3D(arr.get(), 0, 0, 0, GLint(layer), GLsizei(t.width), GLsizei(t.height), 1,
                                     GL_RGBA, GL_UNSIGNED_BYTE, t.rgba8.data());
-                const std::vector<uint8_t>& chain = uploadChain(t, plans[members[layer]], scratch);
-                for (uint32_t l = 1; l < levels && !chain.empty(); ++l)
+                const uint8_t* chain = uploadChain(t, plans[members[layer]], scratch);
+                for (uint32_t l = 1; l < levels && chain; ++l)
                     glTextureSubImage3D(arr.get(), GLint(l), 0, 0, GLint(layer), GLsizei(mipLevelSize(t.width, l)),
                                         GLsizei(mipLevelSize(t.height, l)), 1, GL_RGBA, GL_UNSIGNED_BYTE,
-                                        chain.data() + mipLevelOffset(t.width, t.height, l));
+                                        chain + mipLevelOffset(t.width, t.height, l));
                 slots[members[layer]] = {uint32_t(arrays_.size()), uint32_t(layer), 0};
             }
             applySamplerState(arr.get(), first);

@@ -23,12 +23,12 @@ uint32_t storageLevels(const Texture& tex) {
     return usesMipmaps(tex) ? mipLevelCount(tex.width, tex.height) : 1u;
 }
 
-const std::vector<uint8_t>& uploadChain(const Texture& tex, const MipChainPlan& plan, std::vector<uint8_t>& scratch) {
+const uint8_t* uploadChain(const Texture& tex, const MipChainPlan& plan, std::vector<uint8_t>& scratch) {
     scratch.clear();
-    if (storageLevels(tex) <= 1) return scratch;
-    if (hasMipChain(tex)) return tex.mips;
+    if (storageLevels(tex) <= 1) return nullptr;
+    if (hasMipChain(tex)) return tex.mips.data();
     scratch = buildMipChain(tex, plan);
-    return scratch;
+    return scratch.empty() ? nullptr : scratch.data();
 }
 
 gl::Texture uploadTexture2D(const Texture& tex, const MipChainPlan& plan) {
@@ -42,11 +42,11 @@ gl::Texture uploadTexture2D(const Texture& tex, const MipChainPlan& plan) {
     glTextureSubImage2D(t.get(), 0, 0, 0, GLsizei(tex.width), GLsizei(tex.height), GL_RGBA, GL_UNSIGNED_BYTE,
                         tex.rgba8.data());
     std::vector<uint8_t> scratch;
-    const std::vector<uint8_t>& chain = uploadChain(tex, plan, scratch);
-    for (uint32_t l = 1; l < levels && !chain.empty(); ++l)
+    const uint8_t* chain = uploadChain(tex, plan, scratch);
+    for (uint32_t l = 1; l < levels && chain; ++l)
         glTextureSubImage2D(t.get(), GLint(l), 0, 0, GLsizei(mipLevelSize(tex.width, l)),
                             GLsizei(mipLevelSize(tex.height, l)), GL_RGBA, GL_UNSIGNED_BYTE,
-                            chain.data() + mipLevelOffset(tex.width, tex.height, l));
+                            chain + mipLevelOffset(tex.width, tex.height, l));
     applySamplerState(t.get(), tex);
     return t;
 }

@@ -23,8 +23,8 @@ gl::Texture uploadTexture2D(const Texture& tex);
 void applySamplerState(GLuint texture, const Texture& tex);
 
 // The storage levels of tex (1 when its sampler reads level 0 only) and levels 1.. to upload: tex.mips, or
-// scratch filled by buildMipChain when tex has none. Empty when only level 0 is stored.
+// scratch filled by buildMipChain when tex has none (the first byte of level 1; nullptr when only level 0 is stored).
 uint32_t storageLevels(const Texture& tex);
-const std::vector<uint8_t>& uploadChain(const Texture& tex, const MipChainPlan& plan, std::vector<uint8_t>& scratch);
+const uint8_t* uploadChain(const Texture& tex, const MipChainPlan& plan, std::vector<uint8_t>& scratch);
 
 } // namespace breach

@@ -2,6 +2,8 @@
 // World placement is kept in double so that scenes far from the origin can be made camera-relative before upload.
 #pragma once
 
+#include "breach/scene/bytes.h"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -59,10 +61,10 @@ enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 struct Texture {
     std::string name;
     uint32_t width = 0, height = 0;
-    std::vector<uint8_t> rgba8;       // width * height * 4: level 0
+    Bytes rgba8;                      // width * height * 4: level 0 (borrowed from the file mapping in a package's Scene)
     // Levels 1.. of the mip chain, concatenated, each max(1, w >> l) x max(1, h >> l) x 4 bytes (offsets:
     // mipLevelOffset in scene/texture_mips.h); empty = no chain (the upload makes one where the sampler needs it).
-    std::vector<uint8_t> mips;
+    Bytes mips;
     bool srgb = true;
     // Sampler state (GL enums as glTF uses them).
     uint32_t wrapS = 10497, wrapT = 10497;            // GL_REPEAT
