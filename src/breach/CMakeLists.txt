@@ -63,7 +63,7 @@ breach_module(vertex NO_GL DEPS scene)
 # packages; it needs only the plain-data scene and platform's file reads and atomic writes.
 # strictjson: the SAX pass and message quoting every parser of user JSON shares (lights files, package JSON).
 breach_module(strictjson NO_GL LIBS nlohmann_json::nlohmann_json)
-breach_module(package NO_GL DEPS scene platform strictjson
+breach_module(package NO_GL DEPS scene vertex platform strictjson
   PRIVATE_LIBS nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 breach_module(assets NO_GL DEPS scene platform package strictjson
   PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)

@@ -202,6 +202,15 @@ int main(int argc, char** argv) {
     startup.renderer = stage.ms();
     startup.shaders = gl::programBuildMs() - shadersBefore;
     startup.upload = std::max(0.0, startup.renderer - startup.shaders);
+    const Renderer::PoolUploads uploads = renderer->poolUploads();
+    startup.poolMeshesStored = uploads.stored;
+    startup.poolMeshesConverted = uploads.converted;
+    size_t carried = 0;
+    for (const Mesh& m : scene.meshes) carried += m.poolVertices.has_value();
+    if (carried && uploads.converted)
+        std::fprintf(stderr, "warning: %s: %zu meshes carry pool words in another vertex format than this run's; the mesh "
+                             "pool encoded them from the floats (breach-condition --vertex-format picks the stored one)\n",
+                     o.scene.c_str(), size_t(uploads.converted));
     GpuTimer gpu;
     gpu.create();
 

@@ -2,7 +2,8 @@
 // prints what a package holds. Steps: import (the importer every renderer uses, mip chains included), geometry
 // (meshoptimizer orders and identical-mesh merging: package/condition_geometry.h), encode, verify (the package read
 // back through the loader users run), write (atomic); with --simplify-lods N, a lods step after geometry
-// (meshopt_simplify chains with their errors, buildLods). Links only GL-free modules (assets, package, platform, scene): it runs on machines
+// (meshopt_simplify chains with their errors, buildLods); then vertices (the mesh pool's words for --vertex-format,
+// stored beside the floats). Links only GL-free modules (assets, package, platform, scene, vertex): it runs on machines
 // without any GL (tests/CMakeLists.txt checks the binary with ldd and nm).
 // Exit codes: 0 success, 2 bad input or arguments ("error: <what>: <why>").
 #include "common/cli.h"
@@ -29,14 +30,16 @@ namespace {
 const char* kUsage =
     "usage: breach-condition <file.gltf|file.glb|synthetic:objects=N,meshes=M[,seed=S][,lights=L]> -o <out.breach>\n"
     "                        [--lights lights.json] [--no-optimize] [--no-dedup] [--textures mips|base|none]\n"
-    "                        [--simplify-lods N] [--quiet]\n"
+    "                        [--simplify-lods N] [--vertex-format packed|float32] [--quiet]\n"
     "       breach-condition --dump <file.breach>   (JSON on stdout, section table on stderr)\n"
     "  --no-optimize   keep every mesh's triangle and vertex order as imported (no meshoptimizer passes)\n"
     "  --no-dedup      keep meshes that are identical in every attribute as separate meshes\n"
     "  --textures      mips: whole mip chains, made here (default); base: level 0 only (the loader makes the chains,\n"
     "                  the same bytes, at every load); none: no textures (materials keep their factors)\n"
     "  --simplify-lods up to N coarser levels per mesh (0..16, default 0: none), level k at about 0.5^k of the\n"
-    "                  triangles (meshopt_simplify, 1 % error bound), with their object-space errors\n";
+    "                  triangles (meshopt_simplify, 1 % error bound), with their object-space errors\n"
+    "  --vertex-format the mesh pool layout stored beside the floats (default packed, the renderers' default): the\n"
+    "                  GPU-driven renderers upload it without conversion when they run in that format\n";
 
 using cli::fail;
 
@@ -117,6 +120,7 @@ std::string fixed(double v, int digits) {
 
 int main(int argc, char** argv) {
     std::string input, output, lights, dumpPath, textures = "mips";
+    VertexFormat vertexFormat = VertexFormat::Packed;
     bool quiet = false;
     GeometryOptions geometry;
     LodOptions lodOptions;
@@ -143,6 +147,9 @@ int main(int argc, char** argv) {
             std::string n;
             if (!value(n) || !cli::parseUint(n, 0, geometry::kMaxLodLevels, lodOptions.levels))
                 return fail(2, a, "expected a level count 0.." + std::to_string(geometry::kMaxLodLevels));
+        } else if (a == "--vertex-format") {
+            std::string f;
+            if (!value(f) || !parseVertexFormat(f, vertexFormat)) return fail(2, a, "expected packed or float32");
         } else if (a == "--no-optimize") {
             geometry.optimize = false;
         } else if (a == "--no-dedup") {
@@ -184,6 +191,8 @@ int main(int argc, char** argv) {
     if (textureMode == TextureMode::None) dropTextures(scene);
     if (textureMode == TextureMode::Base)
         for (Texture& t : scene.textures) t.mips.clear();
+    // A package as input: its pool words are made again below, for this run's format and geometry.
+    for (Mesh& m : scene.meshes) m.poolVertices.reset();
     const double importMs = importStep.finish(std::to_string(scene.meshes.size()) + " meshes, " +
                                               std::to_string(scene.textures.size()) + " textures, " +
                                               std::to_string(scene.objects.size()) + " objects");
@@ -206,6 +215,14 @@ int main(int argc, char** argv) {
                                 std::to_string(lodTriangles) + " LOD triangles");
     }
 
+    // The mesh pool's words, after every step that changes vertices or textures (the UV stream depends on them).
+    Progress verticesStep("vertices", "", quiet);
+    encodePoolVertices(scene, vertexFormat);
+    uint64_t poolWordBytes = 0;
+    for (const Mesh& m : scene.meshes) poolWordBytes += m.poolVertices->vertexWords.size() + m.poolVertices->uvWords.size();
+    const double verticesMs = verticesStep.finish(std::string(vertexFormatName(vertexFormat)) + ", " +
+                                                  std::to_string(poolWordBytes) + " bytes of pool words");
+
     Progress encodeStep("encode", "", quiet);
     std::vector<uint8_t> bytes;
     std::string why;
@@ -226,7 +243,20 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s: the package read back encodes differently (this is a bug)\n", output.c_str());
         return 2;
     }
-    const double verifyMs = verifyStep.finish("reads back as the same scene");
+    // The stored pool words are the ones the renderer would make from the read-back floats.
+    const VertexLayout layout = VertexLayout::forScene(back, vertexFormat);
+    const std::vector<float> texelsPerUv = meshTexelsPerUv(back);
+    for (size_t i = 0; i < back.meshes.size(); ++i) {
+        const PoolVertices& a = *back.meshes[i].poolVertices;
+        const PoolVertices b = encodePoolVertices(back.meshes[i], layout, texelsPerUv[i]);
+        if (a.vertexWords != b.vertexWords || a.uvWords != b.uvWords || a.uv.format != b.uv.format ||
+            a.uv.offset != b.uv.offset || a.uv.step != b.uv.step) {
+            std::fprintf(stderr, "error: %s: meshes[%zu].pool: the stored words differ from a fresh encode (this is a bug)\n",
+                         output.c_str(), i);
+            return 2;
+        }
+    }
+    const double verifyMs = verifyStep.finish("reads back as the same scene, pool words as a fresh encode");
 
     Progress writeStep("write", "", quiet);
     if (!platform::writeFileAtomically(output, bytes.data(), bytes.size(), why)) return fail(2, output, why);
@@ -268,9 +298,10 @@ int main(int argc, char** argv) {
         // What the renderer's mesh pool will hold for this scene in each vertex format (vertex/vertex_format.h).
         for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
             const PoolBytes b = poolBytes(scene, f);
-            std::printf("  %-12s %12.2f bytes per vertex on the GPU, %s (vertex stream %llu, UV streams %llu, indices %llu)\n",
+            std::printf("  %-12s %12.2f bytes per vertex on the GPU, %s (vertex stream %llu, UV streams %llu, indices %llu)%s\n",
                         "mesh pool", b.perVertex(), vertexFormatName(f), (unsigned long long)b.vertexBytes,
-                        (unsigned long long)b.uvBytes, (unsigned long long)b.indexBytes);
+                        (unsigned long long)b.uvBytes, (unsigned long long)b.indexBytes,
+                        f == vertexFormat ? ", stored" : "");
         }
         if (lodOptions.levels > 0) {
             // "drawn": every mesh at this level or its last one (what drawing level k everywhere costs).
@@ -291,8 +322,8 @@ int main(int argc, char** argv) {
         for (const package::Section& s : sections)
             std::printf("  %-8s %12llu %12llu\n", package::fourccName(s.kind).c_str(), (unsigned long long)s.offset,
                         (unsigned long long)s.size);
-        std::printf("  ms: import %.1f, geometry %.1f, lods %.1f, encode %.1f, verify %.1f, write %.1f\n", importMs,
-                    geometryMs, lodsMs, encodeMs, verifyMs, writeMs);
+        std::printf("  ms: import %.1f, geometry %.1f, lods %.1f, vertices %.1f, encode %.1f, verify %.1f, write %.1f\n",
+                    importMs, geometryMs, lodsMs, verticesMs, encodeMs, verifyMs, writeMs);
     }
     return 0;
 }

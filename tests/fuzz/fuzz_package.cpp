@@ -4,6 +4,7 @@
 // renderer can trust, and must write and read back: anything else is a crash, so libFuzzer keeps the input.
 #include "breach/package/package.h"
 #include "breach/scene/texture_mips.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <cmath>
 #include <cstring>
@@ -41,6 +42,13 @@ void check(const breach::Scene& s) {
                 if (i >= n) __builtin_trap();
             previousCount = l.indices.size();
             previousError = l.error;
+        }
+        // Pool words (what MeshPool uploads unconverted): sized for the mesh in their format, agreeing with its floats.
+        if (m.poolVertices) {
+            const breach::PoolVertices& p = *m.poolVertices;
+            if (p.vertexWords.size() != n * breach::strideWords(p.format) * 4 || p.uvWords.size() != n * p.uv.wordsPerVertex() * 4)
+                __builtin_trap();
+            if (!breach::checkPoolVertices(m).empty()) __builtin_trap();
         }
     }
     for (const breach::Texture& t : s.textures)

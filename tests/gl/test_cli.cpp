@@ -73,7 +73,7 @@ TEST_F(Cli, ReportHasStartupStagesWithinTotal) {
         stages += s[k].get<double>();
     }
     ASSERT_TRUE(s.contains("total_ms") && s["total_ms"].is_number()) << s.dump();
-    EXPECT_EQ(s.size(), 8u) << s.dump();
+    EXPECT_EQ(s.size(), 10u) << s.dump();
     // The renderer stage splits into its shader build and the rest; both are parts of it.
     ASSERT_TRUE(s.contains("shaders_ms") && s.contains("upload_ms")) << s.dump();
     EXPECT_GT(s["shaders_ms"].get<double>(), 0.0) << "the renderer builds its programs in init";

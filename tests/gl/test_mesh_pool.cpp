@@ -272,6 +272,61 @@ TEST_F(MeshPoolTest, PoolBytesIsWhatUploadSceneStores) {
     }
 }
 
+// Pool words a package carries (Mesh::poolVertices, breach-condition --vertex-format) are uploaded as they are when
+// the pool has their format and encoded from the floats when not: either way the GPU holds what encoding the floats
+// gives, with the same records (UV stream choice included) as a pool fed the floats alone. A word changed on purpose
+// shows which path ran.
+TEST_F(MeshPoolTest, StoredPoolWordsUploadAsTheFloatsEncode) {
+    std::vector<Scene> scenes;
+    scenes.push_back(poolScene());
+    const std::string truck = sharedScene("cesium-milk-truck/CesiumMilkTruck.gltf");
+    if (!truck.empty()) scenes.push_back(loadOrFail(truck)); // unorm16 and float2 UV streams side by side
+    for (const Scene& base : scenes) {
+        SCOPED_TRACE(base.source);
+        for (VertexFormat stored : {VertexFormat::Packed, VertexFormat::Float32}) {
+            for (VertexFormat run : {VertexFormat::Packed, VertexFormat::Float32}) {
+                SCOPED_TRACE(std::string("stored ") + vertexFormatName(stored) + ", pool " + vertexFormatName(run));
+                Scene s = base;
+                encodePoolVertices(s, stored);
+                std::string why;
+                MeshPool floats, pool;
+                std::vector<uint32_t> floatIds, ids;
+                ASSERT_TRUE(floats.create(VertexLayout::forScene(base, run), 0, 0, why)) << why;
+                ASSERT_TRUE(floats.uploadScene(base, floatIds, why)) << why;
+                ASSERT_TRUE(pool.create(VertexLayout::forScene(s, run), 0, 0, why)) << why;
+                ASSERT_TRUE(pool.uploadScene(s, ids, why)) << why;
+                const MeshPool::PoolStats st = pool.stats();
+                EXPECT_EQ(st.meshesStored, stored == run ? s.meshes.size() : 0u);
+                EXPECT_EQ(st.meshesConverted, stored == run ? 0u : s.meshes.size());
+                EXPECT_EQ(floats.stats().meshesStored, 0u);
+                for (size_t i = 0; i < s.meshes.size(); ++i) {
+                    expectMeshOnGpu(pool, ids[i], s.meshes[i]);
+                    EXPECT_EQ(std::memcmp(&pool.record(ids[i]), &floats.record(floatIds[i]), sizeof(gpu::MeshRecord)), 0)
+                        << "mesh " << i << ": the record differs from the floats' pool";
+                }
+                // The first mesh with vertices, its first vertex's last word (a normal) changed in the stored words.
+                size_t m = 0;
+                while (m < s.meshes.size() && s.meshes[m].positions.empty()) ++m;
+                ASSERT_LT(m, s.meshes.size());
+                const uint32_t stride = strideWords(stored);
+                std::vector<uint8_t>& words = s.meshes[m].poolVertices->vertexWords.owned();
+                uint32_t word;
+                std::memcpy(&word, words.data() + (stride - 1) * 4, 4);
+                word ^= 0x00010001u;
+                std::memcpy(words.data() + (stride - 1) * 4, &word, 4);
+                MeshPool changed;
+                ASSERT_TRUE(changed.create(VertexLayout::forScene(s, run), 0, 0, why)) << why;
+                ASSERT_TRUE(changed.uploadScene(s, ids, why)) << why;
+                const uint32_t onGpu =
+                    readBack<uint32_t>(changed.vertexBuffer(), uint64_t(changed.record(ids[m]).range.z) * strideWords(run) +
+                                                                   strideWords(run) - 1, 1)[0];
+                if (stored == run) EXPECT_EQ(onGpu, word) << "the stored words were uploaded as they are";
+                else EXPECT_NE(onGpu, word) << "another format's words are not used";
+            }
+        }
+    }
+}
+
 TEST_F(MeshPoolTest, UploadSceneRejectsUvsTheLayoutLacks) {
     const Scene s = poolScene();
     MeshPool pool;

@@ -1,6 +1,7 @@
 // The .breach package renders as the glTF it came from, bit for bit: glTF -> render equals glTF -> package ->
 // loadScene -> render, through the direct and the GPU-driven renderer, and so does the package of the conditioned
-// scene (meshoptimizer orders, identical meshes merged, two LOD levels: package/condition_geometry.h); and breach-condition +
+// scene (meshoptimizer orders, identical meshes merged, two LOD levels: package/condition_geometry.h, the mesh pool's
+// words stored: vertex/vertex_format.h encodePoolVertices); and breach-condition +
 // breach-headless --scene x.breach writes the same PNG as breach-headless on the glTF.
 #include "gl_test.h"
 #include "cli_run.h"
@@ -8,6 +9,9 @@
 #include "breach/assets/scene_source.h"
 #include "breach/package/condition_geometry.h"
 #include "breach/package/package.h"
+#include "breach/vertex/vertex_format.h"
+
+#include <nlohmann/json.hpp>
 
 using namespace breach;
 using namespace breach::test;
@@ -53,6 +57,7 @@ TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
     LodOptions lods;
     lods.levels = 2; // stored, loaded and (until the LOD cull) not drawn: the pixels stay the glTF's
     buildLods(conditionedScene, lods);
+    encodePoolVertices(conditionedScene, VertexFormat::Packed); // what breach-condition stores: uploaded unconverted
     const std::string conditionedPkg = tempDir() + "/" + c.name + "-conditioned.breach";
     ASSERT_TRUE(writePackage(conditionedScene, conditionedPkg, why)) << why;
     const Scene conditioned = loadOrFail(conditionedPkg);
@@ -102,6 +107,26 @@ TEST(PackageCli, HeadlessRendersAConditionedPackageAsTheGltf) {
         EXPECT_TRUE(ia.rgba == ib.rgba) << "the package's frame differs from the glTF's";
         EXPECT_EQ(slurp(a), slurp(b)) << "the PNG files differ";
     }
+    // The report says how the GPU-driven renderer stored the meshes: the package's packed words as they are, the
+    // glTF's encoded; a run in the other format encodes the package's floats and warns that it did.
+    Scene packaged;
+    ASSERT_TRUE(loadScene(pkg, packaged).ok);
+    const uint64_t meshes = packaged.meshes.size();
+    const std::string report = tempDir() + "/pool.json";
+    auto pool = [&](const std::string& scene, const std::string& args, std::string& err) {
+        CliRun r = run(headless + " --renderer indirect --scene '" + scene + "' --out " + a + " --report " + report + " " + args);
+        EXPECT_EQ(r.code, 0) << r.err;
+        err = r.err;
+        const nlohmann::json j = nlohmann::json::parse(slurp(report));
+        return std::make_pair(j["startup"]["pool_meshes_stored"].get<uint64_t>(), j["startup"]["pool_meshes_converted"].get<uint64_t>());
+    };
+    std::string err;
+    EXPECT_EQ(pool(pkg, "", err), std::make_pair(meshes, uint64_t(0)));
+    EXPECT_EQ(err.find("pool words"), std::string::npos) << err;
+    EXPECT_EQ(pool(gltf, "", err).first, 0u);
+    EXPECT_EQ(pool(pkg, "--vertex-format float32", err), std::make_pair(uint64_t(0), meshes));
+    EXPECT_NE(err.find("warning: " + pkg + ": " + std::to_string(meshes) + " meshes carry pool words in another vertex format"),
+              std::string::npos) << err;
     // A damaged package: exit 2, one line naming the file and the section.
     const std::string bad = tempDir() + "/bad.breach";
     { std::FILE* f = std::fopen(bad.c_str(), "wb"); std::fputs("BREACHPK", f); std::fclose(f); }

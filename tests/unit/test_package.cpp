@@ -9,6 +9,7 @@
 #include "breach/package/package.h"
 #include "breach/platform/files.h"
 #include "breach/scene/texture_mips.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -65,6 +67,16 @@ void expectMeshEqual(const Mesh& a, const Mesh& b, const std::string& where) {
         EXPECT_FIELD(a.lods[k].indices, b.lods[k].indices, ".lods[" << k << "].indices");
         EXPECT_BITS(a.lods[k].error, b.lods[k].error, ".lods[" << k << "].error");
     }
+    EXPECT_FIELD(a.poolVertices.has_value(), b.poolVertices.has_value(), ".poolVertices");
+    if (a.poolVertices && b.poolVertices) {
+        const PoolVertices &x = *a.poolVertices, &y = *b.poolVertices;
+        EXPECT_FIELD(int(x.format), int(y.format), ".poolVertices.format");
+        EXPECT_FIELD(int(x.uv.format), int(y.uv.format), ".poolVertices.uv.format");
+        EXPECT_BITS(x.uv.offset, y.uv.offset, ".poolVertices.uv.offset");
+        EXPECT_BITS(x.uv.step, y.uv.step, ".poolVertices.uv.step");
+        EXPECT_TRUE(x.vertexWords == y.vertexWords) << where << ".poolVertices.vertexWords";
+        EXPECT_TRUE(x.uvWords == y.uvWords) << where << ".poolVertices.uvWords";
+    }
 }
 
 void expectMaterialEqual(const Material& a, const Material& b, const std::string& where) {
@@ -89,6 +101,7 @@ void expectTextureEqual(const Texture& a, const Texture& b, const std::string& w
     EXPECT_FIELD(a.width, b.width, ".width");
     EXPECT_FIELD(a.height, b.height, ".height");
     EXPECT_TRUE(a.rgba8 == b.rgba8) << where << ".rgba8";
+    EXPECT_TRUE(a.mips == b.mips) << where << ".mips";
     EXPECT_FIELD(a.srgb, b.srgb, ".srgb");
     EXPECT_FIELD(a.wrapS, b.wrapS, ".wrapS");
     EXPECT_FIELD(a.wrapT, b.wrapT, ".wrapT");
@@ -466,6 +479,8 @@ Scene smallScene() {
     c.name = "camera";
     c.position = {0, 1, 5};
     s.cameras = {c};
+    // Pool words as breach-condition stores them: the triangle's UVs as unorm16 (a 2x2 texture), the quad without.
+    encodePoolVertices(s, VertexFormat::Packed);
     return s;
 }
 
@@ -692,7 +707,7 @@ std::vector<Damaged> damagedPackages() {
     }
     d.push_back({"json_unknown_key", withDoc([](json& j) { j["meshes"][1]["lod"] = 1; }),
                  "meshes[1].lod: unknown key (expected name, material, vertex_count, index_count, positions, normals, uvs, "
-                 "indices, index_size, bounds, sphere, lods)"});
+                 "indices, index_size, bounds, sphere, lods, pool)"});
     d.push_back({"json_unknown_top_key", withDoc([](json& j) { j["animations"] = json::array(); }),
                  "animations: unknown key (expected breach_package, source, meshes, materials, textures, object_count, lights, "
                  "cameras)"});
@@ -843,6 +858,55 @@ std::vector<Damaged> damagedPackages() {
                      j["lights"] = many;
                  }),
                  "lights: 70000 elements, over the limit of 65536"});
+    // The meshes' pool words (VTXW: the triangle's 3 x 4 words, then the quad's 4 x 4; UVSW: the triangle's 3 codes).
+    d.push_back({"pool_unknown_key", withDoc([](json& j) { j["meshes"][0]["pool"]["stride"] = 4; }),
+                 "meshes[0].pool.stride: unknown key (expected format, vertex_words, uv_format, uv_words, uv_offset, uv_step)"});
+    d.push_back({"pool_bad_format", withDoc([](json& j) { j["meshes"][0]["pool"]["format"] = "half"; }),
+                 "meshes[0].pool.format: 'half' is not packed or float32"});
+    d.push_back({"pool_bad_uv_format", withDoc([](json& j) { j["meshes"][0]["pool"]["uv_format"] = "half2"; }),
+                 "meshes[0].pool.uv_format: 'half2' is not none, unorm16 or float2"});
+    d.push_back({"pool_words_past_section", withDoc([](json& j) { j["meshes"][0]["pool"]["vertex_words"] = 20; }),
+                 "meshes[0].pool.vertex_words: words 20..20+12 run past VTXW (28 words)"});
+    d.push_back({"pool_float32_words_past_section", withDoc([](json& j) { j["meshes"][1]["pool"]["format"] = "float32"; }),
+                 "meshes[1].pool.vertex_words: words 12..12+24 run past VTXW (28 words)"});
+    d.push_back({"pool_float2_words_past_section", withDoc([](json& j) {
+                     json& p = j["meshes"][0]["pool"];
+                     p["uv_format"] = "float2";
+                     p.erase("uv_offset");
+                     p.erase("uv_step");
+                 }),
+                 "meshes[0].pool.uv_words: words 0..0+6 run past UVSW (3 words)"});
+    d.push_back({"pool_uv_stream_missing", withDoc([](json& j) {
+                     json& p = j["meshes"][0]["pool"];
+                     p["uv_format"] = "none";
+                     p.erase("uv_words");
+                     p.erase("uv_offset");
+                     p.erase("uv_step");
+                 }),
+                 "meshes[0].pool: uv format: none for a mesh with UVs"});
+    d.push_back({"pool_uv_words_for_none", withDoc([](json& j) { j["meshes"][1]["pool"]["uv_words"] = 0; }),
+                 "meshes[1].pool.uv_words: present for uv_format none"});
+    d.push_back({"pool_uv_step_not_power_of_two", withDoc([](json& j) { j["meshes"][0]["pool"]["uv_step"][1] = 0.0001; }),
+                 "meshes[0].pool: uv decode: offset must be finite (|offset| <= 2^100) and step a power of two in [2^-40, 2^64]"});
+    d.push_back({"pool_uv_offset_missing", withDoc([](json& j) { j["meshes"][0]["pool"].erase("uv_offset"); }),
+                 "meshes[0].pool.uv_offset: required property missing"});
+    {
+        Parts p = split(good);
+        put32(p.of(package::kPoolVertices), (12 + 4 * 2 + 1) * 4, 0x3F800000u); // the quad's vertex 2, y: 1 instead of 2
+        d.push_back({"pool_position_not_the_meshes", assemble(p), "meshes[1].pool: vertex words: vertex 2's position is not the mesh's"});
+    }
+    {
+        Parts p = split(good);
+        put32(p.of(package::kPoolVertices), (4 * 1 + 3) * 4, encodeOctahedral({0, 1, 0})); // the triangle's vertex 1
+        d.push_back({"pool_normal_not_the_meshes", assemble(p),
+                     "meshes[0].pool: vertex words: vertex 1's normal is more than 0.1 degrees from the mesh's"});
+    }
+    {
+        Parts p = split(good);
+        put32(p.of(package::kPoolUvs), 2 * 4, 5u); // the triangle's vertex 2: (0, 1) coded as u = 5 steps, v = 0
+        d.push_back({"pool_uv_not_the_meshes", assemble(p),
+                     "meshes[0].pool: uv words: vertex 2's UV decodes more than half a step from the mesh's"});
+    }
     return d;
 }
 
@@ -996,12 +1060,25 @@ TEST(Package, ConditionOptionsDoWhatTheySay) {
     Scene s;
     ASSERT_TRUE(loadScene(plain, s).ok);
     imported.source = s.source;
-    expectScenesEqual(imported, s);
+    Scene importedPacked = imported;
+    encodePoolVertices(importedPacked, VertexFormat::Packed); // the default --vertex-format
+    expectScenesEqual(importedPacked, s);
+    const std::string wide = d.file("float32.breach");
+    ASSERT_EQ(condition("--no-optimize --no-dedup --vertex-format float32", wide).first, 0);
+    Scene w;
+    ASSERT_TRUE(loadScene(wide, w).ok);
+    Scene importedFloat = imported;
+    encodePoolVertices(importedFloat, VertexFormat::Float32);
+    importedFloat.source = w.source;
+    expectScenesEqual(importedFloat, w);
+    const auto [badFormat, badFormatErr] = condition("--vertex-format half", d.file("half.breach"));
+    EXPECT_EQ(badFormat, 2);
+    EXPECT_EQ(badFormatErr, "error: --vertex-format: expected packed or float32\n");
 
     const std::string conditioned = d.file("conditioned.breach");
     const auto [rc, err] = condition("", conditioned);
     ASSERT_EQ(rc, 0) << err;
-    for (const char* step : {"  import ", "  geometry ", "  encode ", "  verify ", "  write "})
+    for (const char* step : {"  import ", "  geometry ", "  vertices ", "  encode ", "  verify ", "  write "})
         EXPECT_NE(err.find(step), std::string::npos) << step << err;
     EXPECT_EQ(err.find('\r'), std::string::npos) << "no progress bar redraws when stderr is not a terminal";
     EXPECT_NE(readText(conditioned + ".out").find("ACMR"), std::string::npos);
@@ -1034,6 +1111,44 @@ TEST(Package, ConditionOptionsDoWhatTheySay) {
     EXPECT_EQ(bad, 2);
     EXPECT_EQ(badErr, "error: --textures: expected mips, base or none\n");
     EXPECT_FALSE(fs::exists(d.file("bad.breach")));
+}
+
+// Pool words (breach-condition --vertex-format) round-trip exactly in both formats, on scenes whose meshes take every
+// UV stream (none, unorm16, float2: the milk truck's atlas needs float2 for some meshes); the writer refuses words that
+// disagree with the floats, as the reader would.
+TEST(Package, RoundTripsPoolWordsInBothFormats) {
+    std::vector<NamedScene> scenes;
+    for (const NamedScene& n : testScenes())
+        if (!n.spec.empty() && (n.name == "synthetic-2000x10" || n.name == "box-textured" || n.name == "cesium-milk-truck" ||
+                                n.name == "mixed-uvs"))
+            scenes.push_back(n);
+    ASSERT_GE(scenes.size(), 1u);
+    std::set<UvFormat> uvFormats;
+    for (const NamedScene& n : scenes) {
+        for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
+            Scene s = load(n);
+            encodePoolVertices(s, f);
+            for (const Mesh& m : s.meshes) {
+                ASSERT_TRUE(m.poolVertices);
+                EXPECT_EQ(checkPoolVertices(m), "");
+                uvFormats.insert(m.poolVertices->uv.format);
+            }
+            expectRoundTrip(s, n.name + "-" + vertexFormatName(f));
+        }
+    }
+    EXPECT_TRUE(uvFormats.count(UvFormat::Float2) && uvFormats.count(UvFormat::Unorm16)) << "both UV streams were stored";
+
+    Scene s = smallScene();
+    std::vector<uint8_t> bytes;
+    std::string why;
+    Scene moved = s;
+    moved.meshes[1].positions[2].x += 1.0f; // the floats changed, the words did not
+    EXPECT_FALSE(encodePackage(moved, bytes, why));
+    EXPECT_EQ(why, "package: meshes[1].pool: vertex words: vertex 2's position is not the mesh's");
+    Scene cut = s;
+    cut.meshes[0].poolVertices->uvWords.resize(8);
+    EXPECT_FALSE(encodePackage(cut, bytes, why));
+    EXPECT_EQ(why, "package: meshes[0].pool: uv words: 8 bytes, not the 12 of 3 vertices");
 }
 
 // LOD chains (buildLods) round-trip exactly, in IDX2 after a small mesh's level 0 and in IDX4 after a large one's.

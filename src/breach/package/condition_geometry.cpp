@@ -206,6 +206,7 @@ void conditionMesh(Mesh& mesh, bool blended, bool measure, MeshGeometryStats& ms
     remapStream(mesh.positions, remap, unique);
     remapStream(mesh.normals, remap, unique);
     remapStream(mesh.uvs, remap, unique);
+    mesh.poolVertices.reset(); // words in the old vertex order: encodePoolVertices makes them again
     mesh.indices.resize(ordered.size());
     meshopt_remapIndexBuffer(mesh.indices.data(), ordered.data(), ordered.size(), remap.data());
     t.optimize += msSince(start);

@@ -5,8 +5,9 @@
 // Layout (little-endian): a 24-byte header ("BREACHPK", version, section count, file size), a section table of 32-byte
 // entries (fourcc, flags, offset, size, CRC-32, reserved), then the sections, 16-byte aligned, in increasing offset.
 // The "JSON" section describes meshes, materials, textures, lights and cameras; the array sections hold the bytes
-// (POS3, NRM3, UV_2, IDX2, IDX4, TEXL with whole mip chains) and the object table (OBJS, NAME): binary because a
-// scene of 10^5 objects is mostly objects, which as JSON text took a second to parse. Later format slices add
+// (POS3, NRM3, UV_2, IDX2, IDX4, TEXL with whole mip chains), the object table (OBJS, NAME): binary because a
+// scene of 10^5 objects is mostly objects, which as JSON text took a second to parse; and optionally each mesh's
+// vertices in the GPU mesh pool's layout (VTXW, UVSW: Mesh::poolVertices), which the renderer uploads unconverted. Later format slices add
 // section kinds, not a new format.
 //
 // Untrusted input never reaches an assert: every failure is one line, "<file>: <section or json path>: <why>", and
@@ -44,6 +45,8 @@ constexpr uint32_t kIndices = fourcc("IDX4");   // u32 per index, relative to th
 constexpr uint32_t kTexels = fourcc("TEXL");    // texel bytes (rgba8, rows top to bottom, level 0 then its mips)
 constexpr uint32_t kObjects = fourcc("OBJS");   // ObjectRecord per object
 constexpr uint32_t kNames = fourcc("NAME");     // the objects' names, UTF-8, concatenated in object order
+constexpr uint32_t kPoolVertices = fourcc("VTXW"); // mesh-pool vertex words (u32), per mesh in its "pool" format
+constexpr uint32_t kPoolUvs = fourcc("UVSW");      // mesh-pool UV stream words (u32), per mesh in its "pool" UV format
 
 // One object in OBJS (little-endian, 144 bytes): indices, the byte length of its name in NAME, then the world matrix
 // as 16 doubles, column-major (as glTF).

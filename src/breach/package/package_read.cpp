@@ -8,6 +8,7 @@
 
 #include "breach/platform/files.h"
 #include "breach/scene/texture_mips.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <nlohmann/json.hpp>
 
@@ -66,13 +67,14 @@ std::string sectionPath(size_t i, uint32_t kind) { return at("sections", i) + " 
 
 bool knownKind(uint32_t kind) {
     return kind == kJson || kind == kPositions || kind == kNormals || kind == kUvs || kind == kIndices16 ||
-           kind == kIndices || kind == kTexels || kind == kObjects || kind == kNames;
+           kind == kIndices || kind == kTexels || kind == kObjects || kind == kNames || kind == kPoolVertices ||
+           kind == kPoolUvs;
 }
 
 uint64_t elementSize(uint32_t kind) {
     if (kind == kPositions || kind == kNormals) return 12;
     if (kind == kUvs) return 8;
-    if (kind == kIndices) return 4;
+    if (kind == kIndices || kind == kPoolVertices || kind == kPoolUvs) return 4;
     if (kind == kIndices16) return 2;
     if (kind == kObjects) return sizeof(ObjectRecord);
     return 1;
@@ -370,11 +372,57 @@ void copyIndices(std::vector<uint32_t>& out, const uint8_t* x, uint64_t indexSiz
 // A float as the shortest text that reads back as the same double (as the JSON writer prints it).
 std::string shortest(float f) { return json(double(f)).dump(); }
 
+// Bytes of the package: borrowed from its mapping when keeper holds one (loadPackage), else copied (from memory the
+// caller owns).
+Bytes packageBytes(const uint8_t* first, uint64_t size, const std::shared_ptr<const void>& keeper) {
+    if (keeper) return Bytes::borrow(first, size_t(size), keeper);
+    return Bytes(std::vector<uint8_t>(first, first + size));
+}
+
+// A mesh's "pool" object: its vertices in a mesh-pool format, checked against the floats already read into m.
+void readPool(const json& v, const std::string& path, Mesh& m, ArraySection& words, ArraySection& uvWords,
+              const std::shared_ptr<const void>& keeper) {
+    expectObject(v, path, {"format", "vertex_words", "uv_format", "uv_words", "uv_offset", "uv_step"});
+    PoolVertices p;
+    const std::string format = text(v, path, "format");
+    if (!parseVertexFormat(format, p.format))
+        throw Failure(member(path, "format"), "'" + escaped(format) + "' is not packed or float32");
+    const std::string uvFormat = text(v, path, "uv_format");
+    if (uvFormat == "none") p.uv.format = UvFormat::None;
+    else if (uvFormat == "unorm16") p.uv.format = UvFormat::Unorm16;
+    else if (uvFormat == "float2") p.uv.format = UvFormat::Float2;
+    else throw Failure(member(path, "uv_format"), "'" + escaped(uvFormat) + "' is not none, unorm16 or float2");
+    const uint64_t n = m.positions.size();
+    const uint64_t count = n * strideWords(p.format);
+    const uint8_t* w = range(words, unsignedKey(v, path, "vertex_words", UINT64_MAX), count, member(path, "vertex_words"), "words");
+    p.vertexWords = packageBytes(w, count * 4, keeper);
+    if (p.uv.format != UvFormat::None) {
+        const uint64_t uvCount = n * p.uv.wordsPerVertex();
+        const uint8_t* u = range(uvWords, unsignedKey(v, path, "uv_words", UINT64_MAX), uvCount, member(path, "uv_words"), "words");
+        p.uvWords = packageBytes(u, uvCount * 4, keeper);
+    } else if (find(v, "uv_words")) {
+        throw Failure(member(path, "uv_words"), "present for uv_format none");
+    }
+    if (p.uv.format == UvFormat::Unorm16) {
+        double d[2];
+        numbers(v, path, "uv_offset", 2, true, d);
+        p.uv.offset = glm::vec2(float(d[0]), float(d[1]));
+        numbers(v, path, "uv_step", 2, true, d);
+        p.uv.step = glm::vec2(float(d[0]), float(d[1]));
+    } else {
+        for (const char* key : {"uv_offset", "uv_step"})
+            if (find(v, key)) throw Failure(member(path, key), "present for uv_format " + uvFormat);
+    }
+    m.poolVertices = std::move(p);
+    if (const std::string why = checkPoolVertices(m); !why.empty()) throw Failure(path, why);
+}
+
 Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArraySection& nrm, ArraySection& uv,
-              ArraySection& idx2, ArraySection& idx4, const PackageLimits& limits) {
+              ArraySection& idx2, ArraySection& idx4, ArraySection& poolWords, ArraySection& poolUvWords,
+              const PackageLimits& limits, const std::shared_ptr<const void>& keeper) {
     const std::string path = at("meshes", i);
     expectObject(v, path, {"name", "material", "vertex_count", "index_count", "positions", "normals", "uvs", "indices",
-                           "index_size", "bounds", "sphere", "lods"});
+                           "index_size", "bounds", "sphere", "lods", "pool"});
     Mesh m;
     m.name = text(v, path, "name");
     m.material = int(reference(v, path, "material", s.materials.size(), "material", true));
@@ -442,6 +490,7 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
     copyIndices(m.indices, x, indexSize, vertices, member(path, "indices"));
     for (size_t k = 0; k < m.lods.size(); ++k)
         copyIndices(m.lods[k].indices, lodBytes[k], indexSize, vertices, member(at(member(path, "lods"), k), "indices"));
+    if (const json* pool = find(v, "pool")) readPool(*pool, member(path, "pool"), m, poolWords, poolUvWords, keeper);
     return m;
 }
 
@@ -485,13 +534,6 @@ uint32_t glEnum(const json& o, const std::string& path, const char* key, std::in
     std::string list;
     for (uint32_t a : allowed) list += (list.empty() ? "" : ", ") + std::to_string(a);
     throw Failure(member(path, key), std::to_string(v) + " is not one of " + list);
-}
-
-// Bytes of the package: borrowed from its mapping when keeper holds one (loadPackage), else copied (from memory the
-// caller owns).
-Bytes packageBytes(const uint8_t* first, uint64_t size, const std::shared_ptr<const void>& keeper) {
-    if (keeper) return Bytes::borrow(first, size_t(size), keeper);
-    return Bytes(std::vector<uint8_t>(first, first + size));
 }
 
 Texture readTexture(const json& v, size_t i, const ArraySection& texl, uint64_t& total, const PackageLimits& limits,
@@ -655,10 +697,11 @@ void readDocument(const json& doc, const uint8_t* data, const Container& c, cons
     for (size_t i = 0; i < materials.size(); ++i) s.materials.push_back(readMaterial(materials[i], i, s.textures.size()));
     ArraySection pos = arraySection(data, c, kPositions, "POS3"), nrm = arraySection(data, c, kNormals, "NRM3"),
                  uv = arraySection(data, c, kUvs, "UV_2"), idx2 = arraySection(data, c, kIndices16, "IDX2"),
-                 idx4 = arraySection(data, c, kIndices, "IDX4");
+                 idx4 = arraySection(data, c, kIndices, "IDX4"), vtxw = arraySection(data, c, kPoolVertices, "VTXW"),
+                 uvsw = arraySection(data, c, kPoolUvs, "UVSW");
     s.meshes.reserve(meshes.size());
     for (size_t i = 0; i < meshes.size(); ++i)
-        s.meshes.push_back(readMesh(meshes[i], i, s, pos, nrm, uv, idx2, idx4, limits));
+        s.meshes.push_back(readMesh(meshes[i], i, s, pos, nrm, uv, idx2, idx4, vtxw, uvsw, limits, keeper));
     readObjects(doc, data, c, limits, s);
     s.lights.reserve(lights.size());
     for (size_t i = 0; i < lights.size(); ++i) s.lights.push_back(readLight(lights[i], i));

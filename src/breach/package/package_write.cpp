@@ -5,6 +5,7 @@
 #include "breach/platform/files.h"
 #include "breach/strictjson/strict_json.h"
 #include "breach/scene/texture_mips.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <nlohmann/json.hpp>
 
@@ -89,8 +90,29 @@ void checkLods(const Mesh& m, const std::string& path) {
     }
 }
 
+const char* uvFormatName(UvFormat f) {
+    switch (f) {
+    case UvFormat::Unorm16: return "unorm16";
+    case UvFormat::Float2: return "float2";
+    default: return "none";
+    }
+}
+
+// The mesh's pool words (Mesh::poolVertices) as its "pool" object, after the reader's own check of them.
+json poolJson(const Mesh& m, const std::string& path, uint64_t firstWord, uint64_t firstUvWord) {
+    const PoolVertices& p = *m.poolVertices;
+    if (const std::string why = checkPoolVertices(m); !why.empty()) throw WriteFailure(path + ".pool: " + why);
+    json j = {{"format", vertexFormatName(p.format)}, {"vertex_words", firstWord}, {"uv_format", uvFormatName(p.uv.format)}};
+    if (p.uv.format != UvFormat::None) j["uv_words"] = firstUvWord;
+    if (p.uv.format == UvFormat::Unorm16) {
+        j["uv_offset"] = json::array({double(p.uv.offset.x), double(p.uv.offset.y)});
+        j["uv_step"] = json::array({double(p.uv.step.x), double(p.uv.step.y)});
+    }
+    return j;
+}
+
 json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNormal, uint64_t firstUv, uint64_t firstIndex,
-              bool index16) {
+              bool index16, uint64_t firstPoolWord, uint64_t firstPoolUvWord) {
     const std::string path = at("meshes", i);
     const size_t n = m.positions.size();
     if (!m.normals.empty() && m.normals.size() != n)
@@ -111,6 +133,7 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
               {"sphere", {{"center", f3(m.sphere.center)}, {"radius", double(m.sphere.radius)}}}};
     if (m.hasNormals()) j["normals"] = firstNormal;
     if (m.hasUvs()) j["uvs"] = firstUv;
+    if (m.poolVertices) j["pool"] = poolJson(m, path, firstPoolWord, firstPoolUvWord);
     // Present only for a mesh with a chain: a package without LODs is the bytes it was before LODs existed.
     checkLods(m, path);
     if (!m.lods.empty()) {
@@ -185,7 +208,7 @@ void put64(std::vector<uint8_t>& b, size_t at, uint64_t v) {
 uint64_t alignUp(uint64_t v) { return (v + kAlignment - 1) / kAlignment * kAlignment; }
 
 void encode(const Scene& s, std::vector<uint8_t>& out) {
-    std::vector<uint8_t> pos, nrm, uv, idx2, idx4, texl, objs, names;
+    std::vector<uint8_t> pos, nrm, uv, idx2, idx4, texl, objs, names, poolWords, poolUvWords;
     json meshes = json::array(), materials = json::array(), textures = json::array(), lights = json::array(),
          cameras = json::array();
     uint64_t vertices = 0, normals = 0, uvs = 0, indices16 = 0, indices32 = 0;
@@ -193,7 +216,12 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
         const Mesh& m = s.meshes[i];
         // u16 where every index fits: half the index bytes on disk (the loader widens them for the u32 pool).
         const bool index16 = m.positions.size() <= kMaxIndex16Vertices;
-        meshes.push_back(meshJson(m, i, vertices, normals, uvs, index16 ? indices16 : indices32, index16));
+        meshes.push_back(meshJson(m, i, vertices, normals, uvs, index16 ? indices16 : indices32, index16,
+                                  poolWords.size() / 4, poolUvWords.size() / 4));
+        if (m.poolVertices) {
+            appendBytes(poolWords, m.poolVertices->vertexWords);
+            appendBytes(poolUvWords, m.poolVertices->uvWords);
+        }
         appendBytes(pos, m.positions);
         appendBytes(nrm, m.normals);
         appendBytes(uv, m.uvs);
@@ -296,8 +324,8 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
     // Fixed order; empty array sections are left out (an absent section reads as an empty one).
     std::vector<std::pair<uint32_t, const std::vector<uint8_t>*>> sections = {{kJson, &jsonBytes}};
     for (auto [kind, bytes] : {std::pair<uint32_t, const std::vector<uint8_t>*>{kPositions, &pos}, {kNormals, &nrm},
-                               {kUvs, &uv}, {kIndices16, &idx2}, {kIndices, &idx4}, {kTexels, &texl},
-                               {kObjects, &objs}, {kNames, &names}})
+                               {kUvs, &uv}, {kIndices16, &idx2}, {kIndices, &idx4}, {kPoolVertices, &poolWords},
+                               {kPoolUvs, &poolUvWords}, {kTexels, &texl}, {kObjects, &objs}, {kNames, &names}})
         if (!bytes->empty()) sections.emplace_back(kind, bytes);
 
     uint64_t offset = alignUp(kHeaderBytes + kSectionEntryBytes * sections.size());

@@ -165,7 +165,9 @@ std::string FrameReport::toJson(const RunInfo& info) const {
         j["startup"] = {{"open_ms", startup_.open},         {"lights_ms", startup_.lights},
                         {"context_ms", startup_.context},   {"renderer_ms", startup_.renderer},
                         {"shaders_ms", startup_.shaders},   {"upload_ms", startup_.upload},
-                        {"first_frame_ms", startup_.firstFrame}, {"total_ms", startup_.total}};
+                        {"first_frame_ms", startup_.firstFrame}, {"total_ms", startup_.total},
+                        {"pool_meshes_stored", startup_.poolMeshesStored},
+                        {"pool_meshes_converted", startup_.poolMeshesConverted}};
     return j.dump(2) + "\n";
 }
 
@@ -198,8 +200,9 @@ std::string FrameReport::toText(const RunInfo& info) const {
         const StartupTimes& t = startup_;
         std::snprintf(line, sizeof line,
                       "  startup ms: open %.1f, lights %.1f, context %.1f, renderer %.1f (shaders %.1f, upload %.1f), "
-                      "first frame %.1f, total %.1f\n",
-                      t.open, t.lights, t.context, t.renderer, t.shaders, t.upload, t.firstFrame, t.total);
+                      "first frame %.1f, total %.1f; pool meshes stored %llu, converted %llu\n",
+                      t.open, t.lights, t.context, t.renderer, t.shaders, t.upload, t.firstFrame, t.total,
+                      (unsigned long long)t.poolMeshesStored, (unsigned long long)t.poolMeshesConverted);
         out += line;
     }
     return out;

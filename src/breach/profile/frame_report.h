@@ -52,6 +52,9 @@ struct StartupTimes {
     double upload = 0;     // of renderer: the rest (target, buffers, textures, the scene's records; to glFinish)
     double firstFrame = 0; // frame 0 through the frame loop, to glFinish (llvmpipe JITs shader variants here)
     double total = 0;      // from the start of main() to the end of the first frame
+    // Meshes the GPU-driven renderers' pool uploaded as a package stored them (no conversion) and meshes it encoded
+    // from the floats (a glTF, or a package conditioned for the other vertex format); 0 and 0 for direct.
+    uint64_t poolMeshesStored = 0, poolMeshesConverted = 0;
 };
 
 struct RunInfo {

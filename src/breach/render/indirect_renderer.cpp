@@ -40,6 +40,11 @@ DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
     return DrawPath::Mdi;
 }
 
+Renderer::PoolUploads IndirectRenderer::poolUploads() const {
+    const MeshPool::PoolStats s = scene_.pool().stats();
+    return {s.meshesStored, s.meshesConverted};
+}
+
 std::string IndirectRenderer::pathName() const {
     switch (path_) {
     case DrawPath::Mdic: return "mdic";

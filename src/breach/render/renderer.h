@@ -65,6 +65,12 @@ public:
     }
     // The draw path in use after init (resolved from Auto), for reports.
     virtual std::string pathName() const { return "direct"; }
+    // How init stored the scene's meshes in a GPU mesh pool: as the words a package carried for the pool's format
+    // (Mesh::poolVertices) or encoded from the floats. Zero for a renderer without a pool (direct keeps floats).
+    struct PoolUploads {
+        uint64_t stored = 0, converted = 0;
+    };
+    virtual PoolUploads poolUploads() const { return {}; }
     const FrameContext& frame() const { return frame_; }
 
 protected:

@@ -115,6 +115,8 @@ void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, ui
 }
 
 UvEncoding MeshPool::encodingFor(const Mesh& mesh, float texelsPerUv) const {
+    // Words made offline for this layout are stored as they are, with the UV stream chosen then.
+    if (poolVerticesFit(mesh, layout_)) return mesh.poolVertices->uv;
     // A layout without UVs has shaders that decode none: store none rather than words nothing reads.
     return layout_.hasUv ? chooseUvEncoding(mesh, layout_.format, texelsPerUv) : UvEncoding{};
 }
@@ -122,6 +124,7 @@ UvEncoding MeshPool::encodingFor(const Mesh& mesh, float texelsPerUv) const {
 uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     require(bool(vertices_), "add before create", 0);
     const uint64_t vcount = mesh.positions.size(), icount = mesh.indices.size();
+    const bool stored = poolVerticesFit(mesh, layout_);
     const UvEncoding uv = encodingFor(mesh, texelsPerUv);
     const uint64_t uvcount = vcount * uv.wordsPerVertex();
     const uint32_t id = freeIds_.empty() ? uint32_t(records_.size()) : *freeIds_.begin();
@@ -134,19 +137,35 @@ uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     slot.uvCount = uvcount;
     slot.indexCount = icount;
     slot.uv = uv;
+    // A mesh's pool words are checked against its floats where they come from a file (package reader), so their
+    // sizes hold; a mismatch here is a caller that built PoolVertices by hand and broke them.
+    require(!stored || (mesh.poolVertices->vertexWords.size() == vcount * layout_.strideWords * 4 &&
+                        mesh.poolVertices->uvWords.size() == uvcount * 4),
+            "add of a mesh whose pool words do not match its vertex count", id);
     if (vcount) {
         slot.vertexOffset = *vertexRanges_.allocate(vcount);
-        std::vector<uint32_t> words;
-        appendVertices(mesh, layout_, words);
-        glNamedBufferSubData(vertices_.get(), GLintptr(slot.vertexOffset * layout_.strideWords * 4),
-                             GLsizeiptr(words.size() * 4), words.data());
+        const GLintptr at = GLintptr(slot.vertexOffset * layout_.strideWords * 4);
+        if (stored) {
+            glNamedBufferSubData(vertices_.get(), at, GLsizeiptr(mesh.poolVertices->vertexWords.size()),
+                                 mesh.poolVertices->vertexWords.data());
+        } else {
+            std::vector<uint32_t> words;
+            appendVertices(mesh, layout_, words);
+            glNamedBufferSubData(vertices_.get(), at, GLsizeiptr(words.size() * 4), words.data());
+        }
     }
     if (uvcount) {
         slot.uvOffset = *uvRanges_.allocate(uvcount);
-        std::vector<uint32_t> words;
-        appendUvs(mesh, uv, words);
-        glNamedBufferSubData(uvs_.get(), GLintptr(slot.uvOffset * 4), GLsizeiptr(words.size() * 4), words.data());
+        if (stored) {
+            glNamedBufferSubData(uvs_.get(), GLintptr(slot.uvOffset * 4), GLsizeiptr(uvcount * 4),
+                                 mesh.poolVertices->uvWords.data());
+        } else {
+            std::vector<uint32_t> words;
+            appendUvs(mesh, uv, words);
+            glNamedBufferSubData(uvs_.get(), GLintptr(slot.uvOffset * 4), GLsizeiptr(words.size() * 4), words.data());
+        }
     }
+    ++(stored ? storedAdds_ : convertedAdds_);
     if (icount) {
         slot.indexOffset = *indexRanges_.allocate(icount);
         // Mesh-local indices as they are: the draw's baseVertex (or gl_VertexID with it) adds the vertex offset.
@@ -275,6 +294,8 @@ MeshPool::PoolStats MeshPool::stats() const {
     s.vertexFragmentation = vertexRanges_.fragmentation();
     s.indexFragmentation = indexRanges_.fragmentation();
     s.tableBytes = tableCapacity_ * kRecordBytes;
+    s.meshesStored = storedAdds_;
+    s.meshesConverted = convertedAdds_;
     return s;
 }
 

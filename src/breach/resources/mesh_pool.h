@@ -27,6 +27,9 @@ public:
         uint32_t vertexFreeBlocks = 0, indexFreeBlocks = 0;
         double vertexFragmentation = 0.0, indexFragmentation = 0.0;
         uint64_t tableBytes = 0;  // mesh table capacity in bytes
+        // Adds so far whose vertices were uploaded as the mesh carried them (Mesh::poolVertices in this layout's
+        // format: a package conditioned for it) and adds that encoded the floats.
+        uint64_t meshesStored = 0, meshesConverted = 0;
         uint64_t bytes() const;   // GPU memory of all four buffers
     };
 
@@ -49,8 +52,9 @@ public:
     // Uploads one mesh and returns its id (the lowest free one: ids of removed meshes are reused). A full buffer
     // is reallocated at about twice the size with its contents copied, so earlier meshes keep their offsets.
     // texelsPerUv: the largest texture dimension the mesh is drawn with, which chooses its UV format
-    // (chooseUvEncoding); a layout without UVs stores none. kNoMesh when the mesh cannot fit under the limits
-    // above (nothing changes then).
+    // (chooseUvEncoding); a layout without UVs stores none. A mesh with pool words that fit the layout
+    // (poolVerticesFit: a package conditioned for this format) is uploaded as those words, with their UV stream,
+    // without conversion. kNoMesh when the mesh cannot fit under the limits above (nothing changes then).
     uint32_t add(const Mesh& mesh, float texelsPerUv = kDefaultTexelsPerUv);
     // Frees the mesh's ranges and zeroes its record (indexCount 0), so a stale draw draws nothing. The id must be
     // live: anything else is a caller bug and aborts.
@@ -100,6 +104,7 @@ private:
     std::set<uint32_t> freeIds_;
     uint32_t liveCount_ = 0;
     uint64_t generation_ = 0;
+    uint64_t storedAdds_ = 0, convertedAdds_ = 0;
 };
 
 } // namespace breach

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "breach/scene/bytes.h"
+#include "breach/scene/vertex_encoding.h"
 
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,10 @@ struct Mesh {
     // strictly decreasing (level 0's included) and > 0, errors non-decreasing. Empty = no chain. The renderers draw
     // level 0 only for now; whatever reorders or drops vertices must drop or remap these.
     std::vector<MeshLod> lods;
+    // The vertices already in a mesh-pool format (a package's, scene/vertex_encoding.h); empty = none, the pool
+    // encodes the floats. Whatever changes positions, normals or UVs (or the textures that choose the UV format)
+    // must reset it.
+    std::optional<PoolVertices> poolVertices;
 
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
     bool hasNormals() const { return !normals.empty(); }

@@ -292,4 +292,100 @@ void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<ui
     }
 }
 
+namespace {
+
+Bytes wordBytes(const std::vector<uint32_t>& words) {
+    std::vector<uint8_t> b(words.size() * 4);
+    if (!b.empty()) std::memcpy(b.data(), words.data(), b.size()); // little-endian host (docs/package.md)
+    return Bytes(std::move(b));
+}
+
+uint32_t wordAt(const Bytes& b, size_t i) {
+    uint32_t w;
+    std::memcpy(&w, b.data() + i * 4, 4);
+    return w;
+}
+
+bool isPowerOfTwo(float f) {
+    int e = 0;
+    return std::isfinite(f) && f > 0.0f && std::frexp(f, &e) == 0.5f;
+}
+
+} // namespace
+
+PoolVertices encodePoolVertices(const Mesh& mesh, const VertexLayout& layout, float texelsPerUv) {
+    PoolVertices p;
+    p.format = layout.format;
+    p.uv = layout.hasUv ? chooseUvEncoding(mesh, layout.format, texelsPerUv) : UvEncoding{};
+    std::vector<uint32_t> words;
+    appendVertices(mesh, layout, words);
+    p.vertexWords = wordBytes(words);
+    words.clear();
+    appendUvs(mesh, p.uv, words);
+    p.uvWords = wordBytes(words);
+    return p;
+}
+
+void encodePoolVertices(Scene& scene, VertexFormat format) {
+    const VertexLayout layout = VertexLayout::forScene(scene, format);
+    const std::vector<float> texels = meshTexelsPerUv(scene);
+    for (size_t i = 0; i < scene.meshes.size(); ++i)
+        scene.meshes[i].poolVertices = encodePoolVertices(scene.meshes[i], layout, texels[i]);
+}
+
+bool poolVerticesFit(const Mesh& mesh, const VertexLayout& layout) {
+    return mesh.poolVertices && mesh.poolVertices->format == layout.format &&
+           (layout.hasUv || mesh.poolVertices->uv.format == UvFormat::None);
+}
+
+std::string checkPoolVertices(const Mesh& mesh) {
+    if (!mesh.poolVertices) return {};
+    const PoolVertices& p = *mesh.poolVertices;
+    const size_t n = mesh.positions.size();
+    const uint32_t stride = strideWords(p.format);
+    if (p.vertexWords.size() != n * stride * 4)
+        return "vertex words: " + std::to_string(p.vertexWords.size()) + " bytes, not the " +
+               std::to_string(n * stride * 4) + " of " + std::to_string(n) + " " + vertexFormatName(p.format) + " vertices";
+    if (mesh.hasUvs() != (p.uv.format != UvFormat::None))
+        return std::string("uv format: ") + (mesh.hasUvs() ? "none for a mesh with UVs" : "a UV stream for a mesh without UVs");
+    if (p.uvWords.size() != n * p.uv.wordsPerVertex() * 4)
+        return "uv words: " + std::to_string(p.uvWords.size()) + " bytes, not the " +
+               std::to_string(n * p.uv.wordsPerVertex() * 4) + " of " + std::to_string(n) + " vertices";
+    if (p.uv.format == UvFormat::Unorm16)
+        for (int a = 0; a < 2; ++a)
+            if (!std::isfinite(p.uv.offset[a]) || std::fabs(p.uv.offset[a]) > 0x1p100f || !isPowerOfTwo(p.uv.step[a]) ||
+                double(p.uv.step[a]) < kMinUvStep || p.uv.step[a] > 0x1p64f)
+                return "uv decode: offset must be finite (|offset| <= 2^100) and step a power of two in [2^-40, 2^64]";
+    const bool normals = mesh.normals.size() == n;
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec3& pos = mesh.positions[i];
+        const glm::vec3 nrm = normals ? mesh.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+        const size_t w = i * stride;
+        if (wordAt(p.vertexWords, w) != floatBits(pos.x) || wordAt(p.vertexWords, w + 1) != floatBits(pos.y) ||
+            wordAt(p.vertexWords, w + 2) != floatBits(pos.z))
+            return "vertex words: vertex " + std::to_string(i) + "'s position is not the mesh's";
+        if (p.format == VertexFormat::Float32) {
+            if (wordAt(p.vertexWords, w + 3) != floatBits(nrm.x) || wordAt(p.vertexWords, w + 4) != floatBits(nrm.y) ||
+                wordAt(p.vertexWords, w + 5) != floatBits(nrm.z))
+                return "vertex words: vertex " + std::to_string(i) + "'s normal is not the mesh's";
+        } else {
+            // The encoder's code is within ~0.003 degrees of the normal; a tenth of a degree is far outside that.
+            const float len = glm::length(nrm);
+            if (len > 0.5f && !(glm::dot(decodeOctahedral(wordAt(p.vertexWords, w + 3)), nrm / len) >= 0.9999985f))
+                return "vertex words: vertex " + std::to_string(i) + "'s normal is more than 0.1 degrees from the mesh's";
+        }
+        if (p.uv.format == UvFormat::Float2) {
+            if (wordAt(p.uvWords, 2 * i) != floatBits(mesh.uvs[i].x) || wordAt(p.uvWords, 2 * i + 1) != floatBits(mesh.uvs[i].y))
+                return "uv words: vertex " + std::to_string(i) + "'s UV is not the mesh's";
+        } else if (p.uv.format == UvFormat::Unorm16) {
+            const uint32_t code = wordAt(p.uvWords, i);
+            const glm::vec2 d = decodeUv(p.uv, &code);
+            for (int a = 0; a < 2; ++a)
+                if (!(std::fabs(double(d[a]) - double(mesh.uvs[i][a])) <= 0.5 * double(p.uv.step[a])))
+                    return "uv words: vertex " + std::to_string(i) + "'s UV decodes more than half a step from the mesh's";
+        }
+    }
+    return {};
+}
+
 } // namespace breach

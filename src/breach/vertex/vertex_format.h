@@ -5,6 +5,7 @@
 #pragma once
 
 #include "breach/scene/scene.h"
+#include "breach/scene/vertex_encoding.h"
 
 #include <glm/glm.hpp>
 
@@ -14,8 +15,6 @@
 #include <vector>
 
 namespace breach {
-
-enum class VertexFormat { Packed, Float32 };
 
 // "packed" or "float32"; false on anything else (out is left alone).
 bool parseVertexFormat(const std::string& name, VertexFormat& out);
@@ -37,20 +36,6 @@ struct VertexLayout {
     static VertexLayout forScene(const Scene& scene, VertexFormat format);
     // VERTEX_STRIDE, VERTEX_PACKED, VERTEX_HAS_UV for vertex_fetch.glsl.
     std::vector<std::pair<std::string, std::string>> shaderDefines() const;
-};
-
-// One mesh's UV stream (values are gpu::kUv* of glsl/shared/constants.h, stored in MeshRecord.uv.x).
-enum class UvFormat : uint32_t {
-    None = 0,    // no UVs: no words
-    Unorm16 = 1, // 1 word per vertex: codes qu | qv << 16; uv = offset + float(q) * step, per axis
-    Float2 = 2,  // 2 words per vertex: u, v float bits (exact)
-};
-
-struct UvEncoding {
-    UvFormat format = UvFormat::None;
-    glm::vec2 offset{0.0f}; // Unorm16: the mesh's lowest UV, rounded down to a multiple of step
-    glm::vec2 step{0.0f};   // Unorm16: a power of two, the smallest whose 65536 codes cover the mesh's UV range
-    uint32_t wordsPerVertex() const { return format == UvFormat::Unorm16 ? 1u : format == UvFormat::Float2 ? 2u : 0u; }
 };
 
 // The per-mesh rule. Unorm16 codes over the mesh's own UV rectangle decode to offset + code * step, exactly (step is
@@ -106,5 +91,21 @@ PoolBytes poolBytes(const Scene& scene, VertexFormat format);
 // Appends mesh.positions.size() * layout.strideWords words (positions and normals). A mesh without normals gets
 // +Z (as the direct renderer does). UVs go to the mesh's UV stream (appendUvs).
 void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<uint32_t>& out);
+
+// A mesh's pool words (Mesh::poolVertices) for a layout: appendVertices, and appendUvs with the UV stream
+// MeshPool::add would choose for texelsPerUv (none where the layout has no UVs).
+PoolVertices encodePoolVertices(const Mesh& mesh, const VertexLayout& layout, float texelsPerUv);
+// Every mesh's, as MeshPool::uploadScene would write them for this scene (VertexLayout::forScene, meshTexelsPerUv):
+// what breach-condition --vertex-format stores.
+void encodePoolVertices(Scene& scene, VertexFormat format);
+// Whether a pool of this layout uploads mesh.poolVertices as they are (same format; UV words only where the layout
+// decodes UVs); else it encodes the floats.
+bool poolVerticesFit(const Mesh& mesh, const VertexLayout& layout);
+// "" when mesh.poolVertices is absent or agrees with the mesh's floats; else why, without the mesh's path. Sizes;
+// positions bit for bit; Float32 normals bit for bit (+Z for a mesh without normals), packed ones within 0.1 degrees
+// of a normal of length > 0.5; Float2 UVs bit for bit, Unorm16 ones decoding within half a step, with a finite
+// offset and a power-of-two step in [2^-40, 2^64]; a UV stream exactly when the mesh has UVs. What the package
+// reader and writer require, so a package's pool words draw what its floats say.
+std::string checkPoolVertices(const Mesh& mesh);
 
 } // namespace breach
