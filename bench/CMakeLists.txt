@@ -21,7 +21,8 @@ target_compile_definitions(breach-bench PRIVATE BREACH_HAVE_COMMIT_HEADER=1)
 add_executable(breach-load-bench load/load_main.cpp)
 target_compile_options(breach-load-bench PRIVATE ${BREACH_WARNINGS})
 target_include_directories(breach-load-bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(breach-load-bench PRIVATE breach_assets breach_package breach_platform nlohmann_json::nlohmann_json)
+target_link_libraries(breach-load-bench PRIVATE breach_assets breach_package breach_platform breach_vertex
+  nlohmann_json::nlohmann_json)
 
 if(BREACH_TESTS)
   enable_testing() # the top level enables testing after add_subdirectory(bench): do it here too

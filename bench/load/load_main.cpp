@@ -1,11 +1,14 @@
 // breach-load-bench: loadScene (assets/scene_source.h), the library call every program opens scenes with, timed
 // in-process: N runs per scene source, one JSON line per source on stdout. bench/load-bench runs it on each test
-// scene's glTF and on its .breach package. It needs no GL (it links what breach-condition links).
+// scene's glTF and on its .breach package; after each load it also times encodePoolVertices in both formats (what a
+// mesh pool spends encoding floats, which a package's stored pool words save). It needs no GL (it links what
+// breach-condition links).
 // Exit codes: 0 success, 2 bad arguments or a scene that does not load ("error: <what>: <why>").
 #include "common/cli.h"
 
 #include "breach/assets/scene_source.h"
 #include "breach/profile/cpu_timer.h"
+#include "breach/vertex/vertex_format.h"
 
 #include <nlohmann/json.hpp>
 
@@ -52,8 +55,9 @@ int main(int argc, char** argv) {
     if (specs.empty()) return cli::fail(2, "arguments", "at least one scene is required");
 
     for (const std::string& spec : specs) {
-        std::vector<double> ms;
+        std::vector<double> ms, encodePacked, encodeFloat32;
         nlohmann::json counts;
+        size_t carried = 0;
         for (uint32_t r = 0; r < runs; ++r) {
             // A fresh Scene each run, destroyed after the clock stops: freeing the last run is not this run's load.
             Scene scene;
@@ -64,6 +68,16 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "error: %s\n", result.error.c_str());
                 return 2;
             }
+            // What a mesh pool spends encoding this scene's floats (the renderer's upload without stored pool words):
+            // the work a package's stored words save, per format.
+            if (r == 0)
+                for (const Mesh& m : scene.meshes) carried += m.poolVertices.has_value();
+            CpuTimer encode;
+            encodePoolVertices(scene, VertexFormat::Packed);
+            encodePacked.push_back(encode.ms());
+            encode.reset();
+            encodePoolVertices(scene, VertexFormat::Float32);
+            encodeFloat32.push_back(encode.ms());
             if (r > 0) continue;
             uint64_t vertices = 0, texelBytes = 0;
             for (const Mesh& m : scene.meshes) vertices += m.positions.size();
@@ -77,7 +91,9 @@ int main(int argc, char** argv) {
         nlohmann::json line = {{"scene", spec},           {"runs", runs},
                                {"runs_ms", ms},            {"median_ms", median(ms)},
                                {"min_ms", *std::min_element(ms.begin(), ms.end())},
-                               {"first_ms", ms.front()}, {"loaded", counts}};
+                               {"first_ms", ms.front()}, {"loaded", counts},
+                               {"pool_encode_ms", {{"packed", median(encodePacked)}, {"float32", median(encodeFloat32)}}},
+                               {"meshes_with_pool_words", carried}};
         std::printf("%s\n", line.dump().c_str());
         std::fflush(stdout);
     }
