@@ -14,6 +14,7 @@ layout(std430, binding = kStatsBinding) buffer Stats { CullStats stats; };
 layout(location = kLocSlotCount) uniform uint u_slotCount;
 layout(location = kLocCullEnabled) uniform uint u_cullEnabled;
 layout(location = kLocDirectWrite) uniform uint u_directWrite; // 1: MDI rung
+layout(location = kLocLodErrorPx) uniform float u_lodErrorPx;  // 0: level 0 always
 
 shared uint s_scan[kCullGroupSize];
 shared uint s_tris[kCullGroupSize];
@@ -23,16 +24,19 @@ void main() {
     uint lid = gl_LocalInvocationID.x;
     uint object = slot < u_slotCount ? cullList[slot] : kNoObject;
     bool visible = false;
-    uint tris = 0u;
+    uint tris = 0u, level = 0u;
+    uvec2 range = uvec2(0u);
     MeshRecord m;
     if (object != kNoObject) {
         ObjectRecord o = objects[object];
         m = meshes[o.ids.x];
         visible = (o.ids.z & kObjectSkip) == 0u && m.range.y > 0u && (u_cullEnabled == 0u || objectVisible(o, m));
-        tris = visible ? m.range.y / 3u : 0u;
+        if (visible) level = chooseLod(o, m, u_lodErrorPx);
+        range = lodRange(m, level);
+        tris = visible ? range.y / 3u : 0u;
     }
     if (u_directWrite != 0u && slot < u_slotCount) {
-        if (object != kNoObject) commands[slot] = DrawCommand(m.range.y, visible ? 1u : 0u, m.range.x, m.range.z, object);
+        if (object != kNoObject) commands[slot] = DrawCommand(range.y, visible ? 1u : 0u, range.x, m.range.z, object);
         else commands[slot] = DrawCommand(0u, 0u, 0u, 0u, 0u);
     }
     // Inclusive Hillis-Steele scan of visibility (and a plain sum of triangles) across the workgroup.
@@ -47,7 +51,7 @@ void main() {
         s_tris[lid] += t;
         barrier();
     }
-    if (slot < u_slotCount) slotRank[slot] = visible ? s_scan[lid] - 1u : kNoObject;
+    if (slot < u_slotCount) slotRank[slot] = visible ? (s_scan[lid] - 1u) | (level << kRankLodShift) : kNoObject;
     if (lid == kCullGroupSize - 1u) {
         groupCount[gl_WorkGroupID.x] = s_scan[lid];
         atomicAdd(stats.visible, s_scan[lid]);

@@ -8,6 +8,7 @@
 
 layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
 layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
+layout(std430, binding = kMeshLodBinding) readonly buffer MeshLods { MeshLodRecord meshLods[]; };
 
 vec3 objectRelativeTranslation(ObjectRecord o) { return o.translation.xyz - view.eyeFromAnchor.xyz; }
 
@@ -15,15 +16,49 @@ vec3 transformPoint(ObjectRecord o, vec3 p, vec3 rel) {
     return vec3(dot(o.row0.xyz, p), dot(o.row1.xyz, p), dot(o.row2.xyz, p)) + rel;
 }
 
+// An upper bound of the largest singular value of the object's 3x3 (Gershgorin on L^T L): how much it can stretch
+// a length. The largest column length alone is too small when the columns are not orthogonal (a sheared transform).
+float maxScale(ObjectRecord o) {
+    vec3 col0 = vec3(o.row0.x, o.row1.x, o.row2.x), col1 = vec3(o.row0.y, o.row1.y, o.row2.y),
+         col2 = vec3(o.row0.z, o.row1.z, o.row2.z);
+    float d01 = abs(dot(col0, col1)), d02 = abs(dot(col0, col2)), d12 = abs(dot(col1, col2));
+    return sqrt(max(dot(col0, col0) + d01 + d02, max(dot(col1, col1) + d01 + d12, dot(col2, col2) + d02 + d12)));
+}
+
+// The coarsest level of m whose object-space error, stretched by the transform (maxScale) and projected at the
+// nearest point of the object's bounding sphere, stays within errorPx pixels of this view; 0 (full detail) when
+// LOD is off (errorPx 0), the mesh has no chain, or the camera is inside the sphere. Errors are non-decreasing
+// along the chain, so the first level over the bound ends the search.
+uint chooseLod(ObjectRecord o, MeshRecord m, float errorPx) {
+    uint levels = m.lod.y;
+    if (levels == 0u || !(errorPx > 0.0)) return 0u;
+    float s = maxScale(o);
+    float pixelsPerUnit = view.lod.x;
+    if (view.lod.y != 0.0) {
+        vec3 c = transformPoint(o, m.sphere.xyz, objectRelativeTranslation(o));
+        float nearest = length(c) - m.sphere.w * s * (1.0 + 1e-5);
+        if (!(nearest > view.lod.z) || !(nearest > 0.0)) return 0u;
+        pixelsPerUnit /= nearest;
+    }
+    uint chosen = 0u;
+    for (uint k = 0u; k < levels; ++k) {
+        if (!(meshLods[m.lod.x + k].error * s * pixelsPerUnit <= errorPx)) break;
+        chosen = k + 1u;
+    }
+    return chosen;
+}
+
+// Index range (x first, y count) of level `level` of m (0: m.range.xy).
+uvec2 lodRange(MeshRecord m, uint level) {
+    if (level == 0u) return m.range.xy;
+    MeshLodRecord l = meshLods[m.lod.x + level - 1u];
+    return uvec2(l.firstIndex, l.indexCount);
+}
+
 bool objectVisible(ObjectRecord o, MeshRecord m) {
     vec3 rel = objectRelativeTranslation(o);
     vec3 c = transformPoint(o, m.sphere.xyz, rel);
-    vec3 col0 = vec3(o.row0.x, o.row1.x, o.row2.x), col1 = vec3(o.row0.y, o.row1.y, o.row2.y),
-         col2 = vec3(o.row0.z, o.row1.z, o.row2.z);
-    // Largest singular value, bounded (Gershgorin on L^T L): the largest column length alone is too small when
-    // the columns are not orthogonal (a sheared transform).
-    float d01 = abs(dot(col0, col1)), d02 = abs(dot(col0, col2)), d12 = abs(dot(col1, col2));
-    float s = sqrt(max(dot(col0, col0) + d01 + d02, max(dot(col1, col1) + d01 + d12, dot(col2, col2) + d02 + d12)));
+    float s = maxScale(o);
     // c is rounded from two float positions relative to the anchor (the object's and the eye's): their size sets
     // its error, not |c|.
     float anchorTerm = length(view.eyeFromAnchor.xyz);

@@ -7,6 +7,7 @@
 layout(local_size_x = kCullGroupSize) in;
 layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
 layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
+layout(std430, binding = kMeshLodBinding) readonly buffer MeshLods { MeshLodRecord meshLods[]; };
 layout(std430, binding = kBucketBinding) readonly buffer Buckets { BucketRecord buckets[]; };
 layout(std430, binding = kCullListBinding) readonly buffer CullList { uint cullList[]; };
 layout(std430, binding = kSlotPrefixBinding) readonly buffer SlotRank { uint slotRank[]; };
@@ -19,8 +20,9 @@ layout(location = kLocBucketCount) uniform uint u_bucketCount;
 void main() {
     uint slot = gl_GlobalInvocationID.x;
     if (slot >= u_slotCount) return;
-    uint rank = slotRank[slot];
-    if (rank == kNoObject) return;
+    uint entry = slotRank[slot];
+    if (entry == kNoObject) return;
+    uint rank = entry & kRankMask, level = entry >> kRankLodShift; // the level pass 1 chose
     uint group = gl_WorkGroupID.x;
     uint b = 0u;
     for (uint k = 0u; k < u_bucketCount; ++k)
@@ -29,5 +31,10 @@ void main() {
     if (local >= buckets[b].capacity) return; // counted as overflow by pass 2
     uint object = cullList[slot];
     MeshRecord m = meshes[objects[object].ids.x];
-    commands[buckets[b].firstSlot + local] = DrawCommand(m.range.y, 1u, m.range.x, m.range.z, object);
+    uvec2 range = m.range.xy;
+    if (level != 0u) {
+        MeshLodRecord l = meshLods[m.lod.x + level - 1u];
+        range = uvec2(l.firstIndex, l.indexCount);
+    }
+    commands[buckets[b].firstSlot + local] = DrawCommand(range.y, 1u, range.x, m.range.z, object);
 }

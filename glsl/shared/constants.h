@@ -31,6 +31,7 @@ BREACH_CONST uint kLightBinding = 19u;       // SSBO LightRecord[]: point and sp
 BREACH_CONST uint kLightTileBinding = 20u;   // SSBO uvec2[]: per screen tile (offset into the index list, count)
 BREACH_CONST uint kLightIndexBinding = 21u;  // SSBO uint[]: the tiles' light indices, ascending within a tile
 BREACH_CONST uint kLightStatsBinding = 22u;  // SSBO LightGridStats: index-list use and what did not fit
+BREACH_CONST uint kMeshLodBinding = 24u;     // SSBO MeshLodRecord[]: the meshes' LOD levels 1.. (MeshRecord.lod)
 BREACH_CONST uint kShadowBinding = 23u;      // SSBO ShadowBlock: a view's shadow lookups (header, records, per light)
 // light_cull.comp (render/light_grid.h): its uniform locations, and the texture unit the view's depth is read
 // from (a library unit like the bindings above: the pass binds it and does not restore a caller's texture there).
@@ -48,6 +49,10 @@ BREACH_CONST int kLocSlotCount = 0;          // uint: cull slots (all buckets, p
 BREACH_CONST int kLocCullEnabled = 1;        // uint: 0 keeps every object (culling off), still compacts
 BREACH_CONST int kLocDirectWrite = 2;        // uint: 1 on the MDI rung (each slot writes its own command)
 BREACH_CONST int kLocBucketCount = 3;        // uint: entries of BucketRecord[] in use
+// SlotRank entries: the visible slot's rank in its workgroup in the low bits, its LOD level from kRankLodShift up.
+BREACH_CONST uint kRankLodShift = 27u;
+BREACH_CONST uint kRankMask = (1u << 27u) - 1u;
+BREACH_CONST int kLocLodErrorPx = 4;         // float: the largest projected LOD error in pixels (0: level 0 always)
 // debug_lines.vert / .frag
 BREACH_CONST int kLocLineViewProj = 0;       // mat4: the view's viewProj (camera-relative world -> clip)
 BREACH_CONST int kLocLineColor = 1;          // vec4: linear colour

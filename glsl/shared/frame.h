@@ -18,6 +18,10 @@ struct ViewData {        // kViewBinding
     vec4 eyeFromAnchor;  // xyz: eye - the frame's anchor (see ObjectRecord), small by construction; w unused
     uvec4 params;        // x: debug view (kDebug*), y: frustum plane count, z: viewport width, w: viewport height
     vec4 planes[6];      // frustum in camera-relative world space: inside when dot(xyz, p) + w >= 0
+    // LOD selection: x pixels per world unit at distance 1 (perspective: height / 2 * projection[1][1], the
+    // focal length in pixels) or everywhere (orthographic: height / 2 * projection[1][1]); y 1 = perspective
+    // (divide by distance), 0 = orthographic; z the near distance (perspective), w unused.
+    vec4 lod;
 };
 
 BREACH_NAMESPACE_END
@@ -25,7 +29,8 @@ BREACH_NAMESPACE_END
 #ifndef BREACH_GLSL
 static_assert(sizeof(breach::gpu::FrameData) == 64, "FrameData must match std140");
 static_assert(offsetof(breach::gpu::FrameData, params) == 48, "FrameData.params offset");
-static_assert(sizeof(breach::gpu::ViewData) == 192, "ViewData must match std140");
+static_assert(sizeof(breach::gpu::ViewData) == 208, "ViewData must match std140");
+static_assert(offsetof(breach::gpu::ViewData, lod) == 192, "ViewData.lod offset");
 static_assert(offsetof(breach::gpu::ViewData, eyeFromAnchor) == 64, "ViewData.eyeFromAnchor offset");
 static_assert(offsetof(breach::gpu::ViewData, planes) == 96, "ViewData.planes offset");
 #endif

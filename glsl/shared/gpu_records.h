@@ -5,7 +5,8 @@
 
 BREACH_NAMESPACE_BEGIN
 
-// One mesh in the pool: its index range, vertex base, object-space bounds and where and how its UVs are stored.
+// One mesh in the pool: its index range, vertex base, object-space bounds, where and how its UVs are stored, and its
+// LOD chain (levels 1.. in MeshLodRecord[]; level 0 is range.xy).
 struct MeshRecord {
     uvec4 range;      // x firstIndex, y indexCount, z baseVertex (as uint; pools never exceed 2^31 vertices), w unused
     vec4 sphere;      // xyz centre, w radius
@@ -13,6 +14,16 @@ struct MeshRecord {
     vec4 aabbMax;     // xyz, w unused
     uvec4 uv;         // x UV format (kUvNone, kUvUnorm16, kUvFloat2), y first word of the mesh's UV stream, zw unused
     vec4 uvDecode;    // kUvUnorm16: xy offset, zw step; uv = offset + float(code) * step per axis (else zero)
+    uvec4 lod;        // x first MeshLodRecord of levels 1.., y their count (0: level 0 only), zw unused
+};
+
+// One coarser level of a mesh (kMeshLodBinding): a triangle list over the mesh's vertices, in the pool's index buffer,
+// and its object-space error (how far its surface may be from level 0's; non-decreasing along the chain).
+struct MeshLodRecord {
+    uint firstIndex;
+    uint indexCount;
+    float error;
+    uint unused;
 };
 
 // One object: the 3x3 linear part in rows and the translation relative to the frame's anchor, a point the
@@ -105,7 +116,8 @@ struct ObjectUpdate {
 BREACH_NAMESPACE_END
 
 #ifndef BREACH_GLSL
-static_assert(sizeof(breach::gpu::MeshRecord) == 96, "MeshRecord std430 size");
+static_assert(sizeof(breach::gpu::MeshRecord) == 112, "MeshRecord std430 size");
+static_assert(sizeof(breach::gpu::MeshLodRecord) == 16, "MeshLodRecord std430 size");
 static_assert(sizeof(breach::gpu::ObjectRecord) == 80, "ObjectRecord std430 size");
 static_assert(offsetof(breach::gpu::ObjectRecord, ids) == 64, "ObjectRecord.ids offset");
 static_assert(sizeof(breach::gpu::MaterialRecord) == 96, "MaterialRecord std430 size");

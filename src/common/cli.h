@@ -23,6 +23,17 @@ inline bool parseUint(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& 
     return true;
 }
 
+// A plain decimal number ("1", "0.5", ".25"; no sign, exponent, spaces, inf or nan), lo <= value <= hi.
+inline bool parseDecimal(const std::string& s, double lo, double hi, double& out) {
+    if (s.empty() || s.size() > 16 || s.find_first_not_of("0123456789.") != std::string::npos ||
+        s.find('.') != s.rfind('.') || s == ".")
+        return false;
+    const double v = std::strtod(s.c_str(), nullptr);
+    if (!(v >= lo && v <= hi)) return false;
+    out = v;
+    return true;
+}
+
 // "WxH" with each side in lo..hi.
 inline bool parseSize(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& w, uint32_t& h) {
     size_t x = s.find('x');

@@ -33,7 +33,7 @@ const char* kUsage =
     "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
     "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
     "         [--vertex-format packed|float32] [--textures auto|arrays|bindless] [--lights lights.json]\n"
-    "         [--shadows on|off] [--shadow-atlas N]\n"
+    "         [--shadows on|off] [--shadow-atlas N] [--lod-error-px X]\n"
     "         [--out frame.png] [--report report.json] [--quiet]\n";
 
 struct Options {
@@ -44,7 +44,7 @@ struct Options {
     DebugView debug = DebugView::None;
     bool animate = false, quiet = false;
     // Options given on the command line (not defaults): a renderer that cannot honour one is an error.
-    bool pathGiven = false, vertexFormatGiven = false, texturesGiven = false;
+    bool pathGiven = false, vertexFormatGiven = false, texturesGiven = false, lodGiven = false;
 };
 
 using cli::fail;
@@ -112,6 +112,11 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--shadow-atlas") {
             if (!parseUint(v, 256, 16384, o.render.shadowAtlasSize) || (o.render.shadowAtlasSize & (o.render.shadowAtlasSize - 1)))
                 return fail(2, a, "expected a power of two 256..16384, got '" + v + "'");
+        } else if (a == "--lod-error-px") {
+            double px = 0;
+            if (!cli::parseDecimal(v, 0.0, 1000.0, px)) return fail(2, a, "expected a number of pixels 0..1000, got '" + v + "'");
+            o.render.lodErrorPx = float(px);
+            o.lodGiven = true;
         } else if (a == "--lights") {
             o.lights = v; // docs/lights.md; read after the scene, before any GL
         } else if (a == "--out") {
@@ -136,6 +141,9 @@ int parseArgs(int argc, char** argv, Options& o) {
             return fail(2, "--textures", "the direct renderer binds one texture per draw; --textures selects the "
                                          "GPU-driven renderers' texture path");
     }
+    if (o.lodGiven && o.renderer != "indirect")
+        return fail(2, "--lod-error-px", "LOD levels are chosen by the GPU cull of the indirect renderer; " + o.renderer +
+                                             " draws level 0");
     if (o.renderer == "mdi-cpu" && o.render.path == DrawPath::Mdic)
         return fail(2, "--path", "mdi-cpu writes its commands on the CPU and knows their count: it draws with mdi or "
                                  "baseinstance, not mdic");
@@ -244,6 +252,7 @@ int main(int argc, char** argv) {
     run.width = o.width;
     run.height = o.height;
     run.animate = o.animate;
+    run.lodErrorPx = o.renderer == "indirect" ? o.render.lodErrorPx : 0.0f;
     if (!o.out.empty() && !writePng(o.out, frame, why)) return fail(2, "--out", why);
     if (!o.report.empty() && !writeFileAtomically(o.report, report.toJson(run), why)) return fail(2, "--report", why);
     if (!o.quiet) {

@@ -64,7 +64,7 @@ const char* kUsage =
     "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
     "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
-    "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--quiet]\n"
+    "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--lod-error-px X] [--quiet]\n"
     "  SCENE: file.gltf, file.glb, file.breach or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
     "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
@@ -83,6 +83,7 @@ struct Args {
     std::string scene = kDefaultScene, renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera, lights;
     uint32_t width = 1280, height = 720, frames = 0;
     bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false, shadows = true;
+    float lodErrorPx = 1.0f;
     int glDebug = -1; // -1: the build's default, 0 off, 1 on
 };
 
@@ -143,6 +144,10 @@ int parseArgs(int argc, char** argv, Args& a) {
         } else if (k == "--shadows") {
             if (v != "on" && v != "off") return fail(2, k, "expected on or off, got '" + v + "'");
             a.shadows = v == "on";
+        } else if (k == "--lod-error-px") {
+            double px = 0;
+            if (!cli::parseDecimal(v, 0.0, 1000.0, px)) return fail(2, k, "expected a number of pixels 0..1000, got '" + v + "'");
+            a.lodErrorPx = float(px);
         } else if (k == "--then-camera") {
             a.thenCamera = v;
         } else {
@@ -245,6 +250,7 @@ int main(int argc, char** argv) {
     ui.echoLog = !args.quiet;
     ui.renderer = args.renderer;
     ui.options.shadows = args.shadows;
+    ui.options.lodErrorPx = args.lodErrorPx;
     ui.vsync = args.vsync;
     ui.gpuName = info.renderer;
     // The callback goes in whenever the context has debug output (a debug context): its errors make exit code 3.

@@ -109,6 +109,14 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
         ImGui::EndDisabled();
         ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
                                               {{"none", CullMode::None}, {"frustum", CullMode::Frustum}});
+        ImGui::BeginDisabled(ui.renderer != "indirect");
+        ui.rebuildRenderer |= combo<float>("LOD error", ui.options.lodErrorPx,
+                                           {{"off (level 0)", 0.0f}, {"0.5 px", 0.5f}, {"1 px", 1.0f}, {"2 px", 2.0f},
+                                            {"4 px", 4.0f}});
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("the GPU cull draws each object's coarsest LOD level whose projected error stays within "
+                              "this (meshes with chains: breach-condition --simplify-lods)");
+        ImGui::EndDisabled();
         ImGui::Checkbox("freeze culling", &ui.freezeCulling);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("keep the last cull while the camera moves: what was culled shows");
         combo<DebugView>("debug view", ui.debug,

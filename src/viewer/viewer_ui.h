@@ -1,5 +1,5 @@
-// The viewer's Dear ImGui panel: the live switches (renderer, draw path, culling and freeze, vertex format,
-// texture path, debug view, synthetic scene), the stats (CPU ms per stage and GPU ms per pass as scrolling
+// The viewer's Dear ImGui panel: the live switches (renderer, draw path, culling and freeze, LOD error, vertex
+// format, texture path, debug view, synthetic scene), the stats (CPU ms per stage and GPU ms per pass as scrolling
 // graphs from the frame report, counters, fps) and the message log. It only reads and writes UiState; the
 // application acts on what changed.
 #pragma once
@@ -25,7 +25,7 @@ struct UiState {
     bool isSynthetic = false;
     SyntheticParams synthetic;
     // What the panel asks for this frame.
-    bool rebuildRenderer = false; // renderer, path, vertex format, texture path or culling changed
+    bool rebuildRenderer = false; // renderer, path, vertex format, texture path, culling or LOD error changed
     bool rebuildScene = false;    // synthetic parameters changed
     bool writeReport = false;
     bool frameScene = false;

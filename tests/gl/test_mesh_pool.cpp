@@ -327,6 +327,48 @@ TEST_F(MeshPoolTest, StoredPoolWordsUploadAsTheFloatsEncode) {
     }
 }
 
+// A mesh's LOD chain: its levels right after level 0 in the index buffer, one MeshLodRecord each (first index, count,
+// error), the record's lod field pointing at them; removing the mesh frees them for the next one; poolBytes counts them.
+TEST_F(MeshPoolTest, LodLevelsFollowLevelZeroWithTheirRecords) {
+    Scene s = poolScene();
+    s.meshes[1].lods = {MeshLod{{0, 1, 2}, 0.25f}, MeshLod{{2, 1, 0}, 0.5f}};
+    s.meshes[3].lods = {MeshLod{{0, 2, 1}, 0.125f}};
+    for (const Mesh& m : {s.meshes[1], s.meshes[3]}) ASSERT_GT(m.indices.size(), 3u);
+    MeshPool pool;
+    std::string why;
+    ASSERT_TRUE(pool.create(VertexLayout::forScene(s, VertexFormat::Packed), 0, 0, why)) << why;
+    std::vector<uint32_t> ids;
+    ASSERT_TRUE(pool.uploadScene(s, ids, why)) << why;
+    for (size_t i = 0; i < s.meshes.size(); ++i) {
+        SCOPED_TRACE("mesh " + std::to_string(i));
+        const Mesh& m = s.meshes[i];
+        expectMeshOnGpu(pool, ids[i], m);
+        const gpu::MeshRecord& r = pool.record(ids[i]);
+        ASSERT_EQ(r.lod.y, m.lods.size());
+        const auto records = readBack<gpu::MeshLodRecord>(pool.lodTable(), r.lod.x, r.lod.y);
+        uint32_t next = r.range.x + r.range.y;
+        for (size_t k = 0; k < m.lods.size(); ++k) {
+            EXPECT_EQ(records[k].firstIndex, next);
+            EXPECT_EQ(records[k].indexCount, m.lods[k].indices.size());
+            EXPECT_EQ(records[k].error, m.lods[k].error);
+            EXPECT_EQ(readBack<uint32_t>(pool.indexBuffer(), records[k].firstIndex, records[k].indexCount), m.lods[k].indices);
+            next += records[k].indexCount;
+        }
+    }
+    const MeshPool::PoolStats st = pool.stats();
+    EXPECT_EQ(st.lodRecordsUsed, 3u);
+    EXPECT_EQ(st.lodIndicesUsed, 9u);
+    EXPECT_EQ(poolBytes(s, VertexFormat::Packed).indexBytes, st.indicesUsed * 4);
+    pool.remove(ids[1]);
+    EXPECT_EQ(pool.stats().lodRecordsUsed, 1u);
+    EXPECT_EQ(pool.stats().lodIndicesUsed, 3u);
+    const uint32_t again = pool.add(s.meshes[1]);
+    ASSERT_NE(again, MeshPool::kNoMesh);
+    expectMeshOnGpu(pool, again, s.meshes[1]);
+    EXPECT_EQ(pool.record(again).lod.y, 2u);
+    EXPECT_EQ(pool.stats().lodRecordsUsed, 3u);
+}
+
 TEST_F(MeshPoolTest, UploadSceneRejectsUvsTheLayoutLacks) {
     const Scene s = poolScene();
     MeshPool pool;

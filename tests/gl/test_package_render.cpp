@@ -55,7 +55,7 @@ TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
     Scene conditionedScene = gltf;
     const GeometryStats g = conditionGeometry(conditionedScene);
     LodOptions lods;
-    lods.levels = 2; // stored, loaded and (until the LOD cull) not drawn: the pixels stay the glTF's
+    lods.levels = 2; // stored and loaded; drawn at level 0 here (LOD off), so the pixels stay the glTF's
     buildLods(conditionedScene, lods);
     encodePoolVertices(conditionedScene, VertexFormat::Packed); // what breach-condition stores: uploaded unconverted
     const std::string conditionedPkg = tempDir() + "/" + c.name + "-conditioned.breach";
@@ -66,6 +66,7 @@ TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
         RenderRequest req;
         req.renderer = renderer;
         req.camera = c.camera;
+        req.options.lodErrorPx = 0.0f; // level 0: the chains are stored and loaded (tests/gl/test_lod.cpp draws them)
         const RenderResult a = render(gltf, req), b = render(packaged, req), o = render(conditioned, req);
         ASSERT_GT(a.image.width, 0u);
         ASSERT_GT(contentPixels(a.image), 100u) << "the frame shows the scene";

@@ -123,7 +123,7 @@ std::string FrameReport::toJson(const RunInfo& info) const {
     j["run"] = {{"scene", info.scene},         {"renderer", info.renderer},     {"backend", info.backend},
                 {"gl_version", info.glVersion}, {"gl_renderer", info.glRenderer}, {"cull", info.cull},
                 {"path", info.path},           {"width", info.width},           {"height", info.height},
-                {"animate", info.animate},     {"frames", frames_.size()}};
+                {"animate", info.animate},     {"frames", frames_.size()},     {"lod_error_px", info.lodErrorPx}};
     auto passes = gpuPasses(frames_);
     nlohmann::json frames = nlohmann::json::array();
     for (size_t i = 0; i < frames_.size(); ++i) {

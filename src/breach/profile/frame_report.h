@@ -61,6 +61,7 @@ struct RunInfo {
     std::string scene, renderer, backend, glVersion, glRenderer, cull, path;
     uint32_t width = 0, height = 0;
     bool animate = false;
+    float lodErrorPx = 0.0f; // the GPU cull's LOD bound (0: level 0; renderers without a GPU cull draw level 0)
 };
 
 class FrameReport {

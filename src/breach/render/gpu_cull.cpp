@@ -61,7 +61,7 @@ bool GpuCuller::create(bool directWrite, std::string& why) {
     return bool(write_);
 }
 
-void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, uint64_t frame) const {
+void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, float lodErrorPx, uint64_t frame) const {
     const GLuint slotCount = scene.slotCount(), groups = scene.groupCount();
     const GLuint bucketCount = GLuint(scene.buckets().size());
     if (slotCount == 0) return;
@@ -80,6 +80,7 @@ void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, uin
     glUniform1ui(gpu::kLocSlotCount, slotCount);
     glUniform1ui(gpu::kLocCullEnabled, cull ? 1u : 0u);
     glUniform1ui(gpu::kLocDirectWrite, directWrite_ ? 1u : 0u);
+    glUniform1f(gpu::kLocLodErrorPx, lodErrorPx);
     glDispatchCompute(groups, 1, 1);
 
     if (!directWrite_) {

@@ -53,8 +53,9 @@ public:
     // directWrite: MDI rung (every slot writes its own command, instanceCount 0 when culled; no draw count).
     bool create(bool directWrite, std::string& why);
     // Runs the passes into out for frame (scene and view uniforms must be bound). cull=false keeps every object
-    // (culling off) but still compacts.
-    void dispatch(const GpuScene& scene, CullOutputs& out, bool cull, uint64_t frame) const;
+    // (culling off) but still compacts. lodErrorPx: each visible object draws the coarsest level of its mesh's LOD
+    // chain whose projected error stays within this many pixels of the bound view (0: level 0 always).
+    void dispatch(const GpuScene& scene, CullOutputs& out, bool cull, float lodErrorPx, uint64_t frame) const;
     // Counters of finished frames (wait = block for all in flight).
     static std::vector<CullCounters> collect(CullOutputs& out, bool wait);
 

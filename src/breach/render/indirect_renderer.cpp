@@ -186,7 +186,7 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
         GpuScope scope(frame_.timer, view.cullScope().c_str());
         scene_.bindForCull();
         view.bindUniforms();
-        culler_.dispatch(scene_, pv.gpu, cullOn, frame_.frame);
+        culler_.dispatch(scene_, pv.gpu, cullOn, options_.lodErrorPx, frame_.frame);
         stats.passes.push_back(view.cullScope());
     } else {
         pv.cpu.build(world, view.view(), scene_, pv.order, source_ == CommandSource::CpuInstanced, cullOn,
@@ -311,7 +311,7 @@ void IndirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& wor
                 vs.addCasters(c.frame, c.stats.visible, c.stats.triangles);
             spv.gpu.ensure(scene_, false);
             sv.bindUniforms();
-            culler_.dispatch(scene_, spv.gpu, cullOn, frame_.frame);
+            culler_.dispatch(scene_, spv.gpu, cullOn, options_.lodErrorPx, frame_.frame);
         } else {
             spv.cpu.build(world, sv.view(), scene_, spv.order, source_ == CommandSource::CpuInstanced, cullOn, visible,
                           triangles);

@@ -37,6 +37,11 @@ struct RenderOptions {
     // Shadow maps for the lights that cast them (Light::castShadows); false: no shadow pass whatever the scene says.
     bool shadows = true;
     uint32_t shadowAtlasSize = 0; // texels (a power of two); 0: 4096, or 2048 on a software rasteriser
+    // GPU-culled paths: each visible object draws the coarsest level of its mesh's LOD chain (Mesh::lods) whose
+    // object-space error, projected at the object's nearest point, is at most this many pixels of the view (shadow
+    // views: of their map). 0 = level 0 always. Meshes without a chain draw level 0 whatever this says; the direct,
+    // mdi-cpu and instanced renderers draw level 0.
+    float lodErrorPx = 1.0f;
 };
 
 } // namespace breach

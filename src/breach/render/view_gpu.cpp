@@ -3,6 +3,8 @@
 
 #include "shared/constants.h"
 
+#include <algorithm>
+
 namespace breach {
 
 gpu::ViewData makeViewData(const View& view, DebugView debug, const glm::dvec3& anchor) {
@@ -14,6 +16,11 @@ gpu::ViewData makeViewData(const View& view, DebugView debug, const glm::dvec3& 
         const Plane& p = view.planes[size_t(i)];
         d.planes[i] = i < view.planeCount ? glm::vec4(glm::vec3(p.n), float(p.d)) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     }
+    // Perspective projections put -z in w (projection[2][3] = -1); orthographic ones have 0 there. Either way
+    // projection[1][1] maps a world length (at distance 1, or anywhere) to half the viewport's height.
+    const bool perspective = view.projection[2][3] != 0.0;
+    d.lod = glm::vec4(float(0.5 * double(view.height) * view.projection[1][1]), perspective ? 1.0f : 0.0f,
+                      perspective ? std::max(view.znear, 0.0f) : 0.0f, 0.0f);
     return d;
 }
 

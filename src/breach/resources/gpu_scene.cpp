@@ -90,6 +90,7 @@ void GpuScene::update(const World& world, uint64_t frame, const glm::dvec3& anch
 void GpuScene::bindForCull() const {
     objects_.bind();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMeshBinding, pool_.meshTable());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMeshLodBinding, pool_.lodTable()); // LOD selection
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kBucketBinding, bucketTable_.get());
 }
 

@@ -47,7 +47,7 @@ public:
     // the object-translation origin the caller chose for this frame from its main view).
     void update(const World& world, uint64_t frame, const glm::dvec3& anchor);
 
-    // Binds what the cull passes read (objects, mesh table, bucket table) or what the draw pass reads (objects,
+    // Binds what the cull passes read (objects, mesh table, LOD table, bucket table) or what the draw pass reads (objects,
     // vertex pool, UV streams, mesh table, materials + textures, frame UBO).
     void bindForCull() const;
     void bindForDraw() const;

@@ -12,6 +12,7 @@ namespace breach {
 namespace {
 
 constexpr uint64_t kRecordBytes = sizeof(gpu::MeshRecord);
+constexpr uint64_t kLodBytes = sizeof(gpu::MeshLodRecord);
 constexpr uint64_t kMaxElements = 0x7FFFFFFFu; // baseVertex is a GLint; counts are GLsizei
 constexpr uint64_t kInitialRecords = 64;
 
@@ -38,23 +39,25 @@ uint64_t grownCapacity(uint64_t capacity, uint64_t need, uint64_t limit) {
 } // namespace
 
 uint64_t MeshPool::PoolStats::bytes() const {
-    return (vertexWordsCapacity + uvWordsCapacity + indicesCapacity) * 4 + tableBytes;
+    return (vertexWordsCapacity + uvWordsCapacity + indicesCapacity) * 4 + tableBytes + lodRecordsCapacity * kLodBytes;
 }
 
 bool MeshPool::create(const VertexLayout& layout, uint64_t initialVertexCapacity, uint64_t initialIndexCapacity,
-                      std::string& why, uint64_t initialUvWordCapacity) {
+                      std::string& why, uint64_t initialUvWordCapacity, uint64_t initialLodCapacity) {
     GLint64 maxBlock = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
     const uint64_t vertexBytes = uint64_t(layout.strideWords) * 4;
     const uint64_t maxVertices = std::min<uint64_t>(uint64_t(maxBlock) / vertexBytes, kMaxElements);
     const uint64_t maxUvWords = std::min<uint64_t>(uint64_t(maxBlock) / 4, kMaxElements);
+    const uint64_t maxLods = std::min<uint64_t>(uint64_t(maxBlock) / kLodBytes, kMaxElements);
     if (initialVertexCapacity > maxVertices || initialIndexCapacity > kMaxElements ||
-        initialUvWordCapacity > maxUvWords) {
+        initialUvWordCapacity > maxUvWords || initialLodCapacity > maxLods) {
         why = "mesh pool: " + std::to_string(initialVertexCapacity) + " vertices / " +
               std::to_string(initialIndexCapacity) + " indices / " + std::to_string(initialUvWordCapacity) +
               " UV words exceed the limit of " + std::to_string(maxVertices) +
               " vertices (GL_MAX_SHADER_STORAGE_BLOCK_SIZE " + std::to_string(maxBlock) + " bytes) / " +
-              std::to_string(kMaxElements) + " indices / " + std::to_string(maxUvWords) + " UV words";
+              std::to_string(kMaxElements) + " indices / " + std::to_string(maxUvWords) + " UV words (" +
+              std::to_string(initialLodCapacity) + " LOD levels, limit " + std::to_string(maxLods) + ")";
         return false;
     }
     const uint64_t generation = generation_; // survives re-creation: the buffers are new either way
@@ -65,6 +68,8 @@ bool MeshPool::create(const VertexLayout& layout, uint64_t initialVertexCapacity
     maxUvWords_ = maxUvWords;
     maxIndices_ = kMaxElements;
     maxRecords_ = std::max<uint64_t>(uint64_t(maxBlock) / kRecordBytes, 1);
+    maxLods_ = maxLods;
+    lodRanges_ = RangeAllocator(initialLodCapacity);
     vertexRanges_ = RangeAllocator(initialVertexCapacity);
     uvRanges_ = RangeAllocator(initialUvWordCapacity);
     indexRanges_ = RangeAllocator(initialIndexCapacity);
@@ -74,19 +79,20 @@ bool MeshPool::create(const VertexLayout& layout, uint64_t initialVertexCapacity
     uvs_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialUvWordCapacity, 1) * 4);
     indices_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialIndexCapacity, 1) * 4);
     table_ = reallocate(gl::Buffer(), 0, tableCapacity_ * kRecordBytes);
+    lods_ = reallocate(gl::Buffer(), 0, std::max<uint64_t>(initialLodCapacity, 1) * kLodBytes);
     ++generation_;
     return true;
 }
 
-bool MeshPool::fits(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records) const {
+bool MeshPool::fits(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records, uint64_t lods) const {
     auto partFits = [](const RangeAllocator& r, uint64_t need, uint64_t limit) {
         return need == 0 || r.largestFreeBlock() >= need || (need <= limit && r.capacity() <= limit - need);
     };
     return partFits(vertexRanges_, vertices, maxVertices_) && partFits(indexRanges_, indices, maxIndices_) &&
-           partFits(uvRanges_, uvWords, maxUvWords_) && records <= maxRecords_;
+           partFits(uvRanges_, uvWords, maxUvWords_) && partFits(lodRanges_, lods, maxLods_) && records <= maxRecords_;
 }
 
-void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records) {
+void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records, uint64_t lods) {
     const uint64_t vertexBytes = uint64_t(layout_.strideWords) * 4;
     if (vertices && vertexRanges_.largestFreeBlock() < vertices) {
         const uint64_t cap = grownCapacity(vertexRanges_.capacity(), vertices, maxVertices_);
@@ -106,6 +112,12 @@ void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, ui
         indexRanges_.grow(cap);
         ++generation_;
     }
+    if (lods && lodRanges_.largestFreeBlock() < lods) {
+        const uint64_t cap = grownCapacity(lodRanges_.capacity(), lods, maxLods_);
+        lods_ = reallocate(lods_, lodRanges_.capacity() * kLodBytes, cap * kLodBytes);
+        lodRanges_.grow(cap);
+        ++generation_;
+    }
     if (records > tableCapacity_) {
         const uint64_t cap = grownCapacity(tableCapacity_, records - tableCapacity_, maxRecords_);
         table_ = reallocate(table_, records_.size() * kRecordBytes, cap * kRecordBytes);
@@ -123,19 +135,22 @@ UvEncoding MeshPool::encodingFor(const Mesh& mesh, float texelsPerUv) const {
 
 uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     require(bool(vertices_), "add before create", 0);
-    const uint64_t vcount = mesh.positions.size(), icount = mesh.indices.size();
+    const uint64_t vcount = mesh.positions.size(), level0 = mesh.indices.size(), lcount = mesh.lods.size();
+    uint64_t icount = level0; // level 0, then every LOD level, in one range
+    for (const MeshLod& l : mesh.lods) icount += l.indices.size();
     const bool stored = poolVerticesFit(mesh, layout_);
     const UvEncoding uv = encodingFor(mesh, texelsPerUv);
     const uint64_t uvcount = vcount * uv.wordsPerVertex();
     const uint32_t id = freeIds_.empty() ? uint32_t(records_.size()) : *freeIds_.begin();
-    if (!fits(vcount, icount, uvcount, uint64_t(id) + 1)) return kNoMesh;
-    reserve(vcount, icount, uvcount, uint64_t(id) + 1);
+    if (!fits(vcount, icount, uvcount, uint64_t(id) + 1, lcount)) return kNoMesh;
+    reserve(vcount, icount, uvcount, uint64_t(id) + 1, lcount);
 
     Slot slot;
     slot.live = true;
     slot.vertexCount = vcount;
     slot.uvCount = uvcount;
     slot.indexCount = icount;
+    slot.lodCount = lcount;
     slot.uv = uv;
     // A mesh's pool words are checked against its floats where they come from a file (package reader), so their
     // sizes hold; a mismatch here is a caller that built PoolVertices by hand and broke them.
@@ -166,15 +181,30 @@ uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
         }
     }
     ++(stored ? storedAdds_ : convertedAdds_);
+    std::vector<gpu::MeshLodRecord> lodRecords;
     if (icount) {
         slot.indexOffset = *indexRanges_.allocate(icount);
         // Mesh-local indices as they are: the draw's baseVertex (or gl_VertexID with it) adds the vertex offset.
-        glNamedBufferSubData(indices_.get(), GLintptr(slot.indexOffset * 4), GLsizeiptr(icount * 4),
-                             mesh.indices.data());
+        if (level0)
+            glNamedBufferSubData(indices_.get(), GLintptr(slot.indexOffset * 4), GLsizeiptr(level0 * 4),
+                                 mesh.indices.data());
+        uint64_t at = slot.indexOffset + level0;
+        for (const MeshLod& l : mesh.lods) {
+            glNamedBufferSubData(indices_.get(), GLintptr(at * 4), GLsizeiptr(l.indices.size() * 4), l.indices.data());
+            lodRecords.push_back({uint32_t(at), uint32_t(l.indices.size()), l.error, 0u});
+            at += l.indices.size();
+        }
+        lodIndicesUsed_ += icount - level0;
+    }
+    if (lcount) {
+        slot.lodOffset = *lodRanges_.allocate(lcount);
+        glNamedBufferSubData(lods_.get(), GLintptr(slot.lodOffset * kLodBytes), GLsizeiptr(lcount * kLodBytes),
+                             lodRecords.data());
     }
 
     gpu::MeshRecord r{};
-    r.range = glm::uvec4(uint32_t(slot.indexOffset), uint32_t(icount), uint32_t(slot.vertexOffset), 0u);
+    r.range = glm::uvec4(uint32_t(slot.indexOffset), uint32_t(level0), uint32_t(slot.vertexOffset), 0u);
+    r.lod = glm::uvec4(uint32_t(slot.lodOffset), uint32_t(lcount), 0u, 0u);
     r.sphere = glm::vec4(mesh.sphere.center, mesh.sphere.radius);
     r.aabbMin = glm::vec4(mesh.bounds.min, 0.0f);
     r.aabbMax = glm::vec4(mesh.bounds.max, 0.0f);
@@ -199,6 +229,8 @@ void MeshPool::remove(uint32_t id) {
     if (s.vertexCount) vertexRanges_.release(s.vertexOffset, s.vertexCount);
     if (s.uvCount) uvRanges_.release(s.uvOffset, s.uvCount);
     if (s.indexCount) indexRanges_.release(s.indexOffset, s.indexCount);
+    if (s.lodCount) lodRanges_.release(s.lodOffset, s.lodCount);
+    lodIndicesUsed_ -= s.indexCount - records_[id].range.y;
     s = Slot();
     records_[id] = gpu::MeshRecord{};
     records_[id].range = glm::uvec4(0u);
@@ -223,17 +255,19 @@ bool MeshPool::uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, s
         return false;
     }
     const std::vector<float> texels = meshTexelsPerUv(scene);
-    uint64_t totalV = 0, totalI = 0, totalUv = 0;
+    uint64_t totalV = 0, totalI = 0, totalUv = 0, totalLods = 0;
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& m = scene.meshes[i];
         totalV += m.positions.size();
         totalI += m.indices.size();
+        for (const MeshLod& l : m.lods) totalI += l.indices.size();
+        totalLods += m.lods.size();
         totalUv += m.positions.size() * encodingFor(m, texels[i]).wordsPerVertex();
     }
     const uint64_t records = records_.size() + scene.meshes.size();
     const bool ok = records_.empty() ? totalV <= maxVertices_ && totalI <= maxIndices_ && totalUv <= maxUvWords_ &&
-                                           records <= maxRecords_
-                                     : fits(totalV, totalI, totalUv, records);
+                                           records <= maxRecords_ && totalLods <= maxLods_
+                                     : fits(totalV, totalI, totalUv, records, totalLods);
     if (!ok) {
         why = "mesh pool: scene needs " + std::to_string(totalV) + " vertices, " + std::to_string(totalI) +
               " indices, " + std::to_string(totalUv) + " UV words and " + std::to_string(records) +
@@ -245,14 +279,14 @@ bool MeshPool::uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, s
     if (records_.empty()) {
         // Empty pool: replace the buffers by exactly sized ones instead of growing (and copying) them.
         const VertexLayout layout = layout_;
-        if (!create(layout, totalV, totalI, why, totalUv)) return false;
+        if (!create(layout, totalV, totalI, why, totalUv, totalLods)) return false;
         const uint64_t cap = std::max<uint64_t>(scene.meshes.size(), 1);
         if (cap != tableCapacity_) {
             table_ = reallocate(gl::Buffer(), 0, cap * kRecordBytes);
             tableCapacity_ = cap;
         }
     } else {
-        reserve(totalV, totalI, totalUv, records);
+        reserve(totalV, totalI, totalUv, records, totalLods);
     }
     const uint64_t generation = generation_;
     meshIds.clear();
@@ -279,6 +313,7 @@ void MeshPool::bind() const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, vertices_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kUvBinding, uvs_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMeshBinding, table_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMeshLodBinding, lods_.get());
 }
 
 MeshPool::PoolStats MeshPool::stats() const {
@@ -294,6 +329,9 @@ MeshPool::PoolStats MeshPool::stats() const {
     s.vertexFragmentation = vertexRanges_.fragmentation();
     s.indexFragmentation = indexRanges_.fragmentation();
     s.tableBytes = tableCapacity_ * kRecordBytes;
+    s.lodIndicesUsed = lodIndicesUsed_;
+    s.lodRecordsUsed = lodRanges_.used();
+    s.lodRecordsCapacity = lodRanges_.capacity();
     s.meshesStored = storedAdds_;
     s.meshesConverted = convertedAdds_;
     return s;

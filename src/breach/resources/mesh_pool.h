@@ -1,6 +1,7 @@
 // Every mesh of a scene in one vertex SSBO (pulled by vertex_fetch.glsl), one UV SSBO (each mesh's UV stream, in
-// the format chosen for that mesh: vertex/vertex_format.h) and one index buffer, sub-allocated, plus the mesh table
-// SSBO of gpu::MeshRecord. Work happens at load time or on change, never per frame.
+// the format chosen for that mesh: vertex/vertex_format.h) and one index buffer (each mesh's level 0, then its LOD
+// levels), sub-allocated, plus the mesh table SSBO of gpu::MeshRecord and the LOD table SSBO of gpu::MeshLodRecord
+// (the cull pass picks a level per object). Work happens at load time or on change, never per frame.
 #pragma once
 
 #include "breach/gl/handles.h"
@@ -23,14 +24,16 @@ public:
     struct PoolStats {
         uint64_t vertexWordsUsed = 0, vertexWordsCapacity = 0;
         uint64_t uvWordsUsed = 0, uvWordsCapacity = 0;
-        uint64_t indicesUsed = 0, indicesCapacity = 0;
+        uint64_t indicesUsed = 0, indicesCapacity = 0; // level 0 and LOD levels
+        uint64_t lodIndicesUsed = 0;                   // of indicesUsed: the LOD levels'
+        uint64_t lodRecordsUsed = 0, lodRecordsCapacity = 0;
         uint32_t vertexFreeBlocks = 0, indexFreeBlocks = 0;
         double vertexFragmentation = 0.0, indexFragmentation = 0.0;
         uint64_t tableBytes = 0;  // mesh table capacity in bytes
         // Adds so far whose vertices were uploaded as the mesh carried them (Mesh::poolVertices in this layout's
         // format: a package conditioned for it) and adds that encoded the floats.
         uint64_t meshesStored = 0, meshesConverted = 0;
-        uint64_t bytes() const;   // GPU memory of all four buffers
+        uint64_t bytes() const;   // GPU memory of all five buffers
     };
 
     MeshPool() = default;
@@ -42,7 +45,7 @@ public:
     // Capacities in vertices, indices and UV words (0 is allowed: the buffers then start at one element). false +
     // why when they exceed what the context can bind as one SSBO (GL_MAX_SHADER_STORAGE_BLOCK_SIZE) or 2^31 elements.
     bool create(const VertexLayout& layout, uint64_t initialVertexCapacity, uint64_t initialIndexCapacity,
-                std::string& why, uint64_t initialUvWordCapacity = 0);
+                std::string& why, uint64_t initialUvWordCapacity = 0, uint64_t initialLodCapacity = 0);
 
     // Sizes the buffers for the whole scene in one allocation (no growth while adding) and adds every mesh in
     // order: meshIds[i] is the id of scene.meshes[i], its UVs encoded for the textures the scene's objects draw it
@@ -67,14 +70,15 @@ public:
     uint32_t tableSize() const { return uint32_t(records_.size()); }
     const VertexLayout& layout() const { return layout_; }
 
-    // Vertex SSBO at kVertexBinding, UV SSBO at kUvBinding, mesh table at kMeshBinding. The index buffer goes on
-    // the renderer's VAO.
+    // Vertex SSBO at kVertexBinding, UV SSBO at kUvBinding, mesh table at kMeshBinding, LOD table at
+    // kMeshLodBinding. The index buffer goes on the renderer's VAO.
     void bind() const;
     GLuint indexBuffer() const { return indices_.get(); }
     GLuint vertexBuffer() const { return vertices_.get(); }
     GLuint uvBuffer() const { return uvs_.get(); }
     GLuint meshTable() const { return table_.get(); }
-    // Bumped whenever any of the four buffers is replaced: the renderer then re-attaches the element buffer.
+    GLuint lodTable() const { return lods_.get(); }
+    // Bumped whenever any of the five buffers is replaced: the renderer then re-attaches the element buffer.
     uint64_t generation() const { return generation_; }
 
     PoolStats stats() const;
@@ -83,22 +87,24 @@ private:
     struct Slot {
         uint64_t vertexOffset = 0, vertexCount = 0;
         uint64_t uvOffset = 0, uvCount = 0; // in words
-        uint64_t indexOffset = 0, indexCount = 0;
+        uint64_t indexOffset = 0, indexCount = 0; // level 0 and the LOD levels after it
+        uint64_t lodOffset = 0, lodCount = 0;     // MeshLodRecords
         UvEncoding uv;
         bool live = false;
     };
 
     // Grows each part so that the given extra counts fit without another reallocation; false if over a limit.
-    bool fits(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records) const;
-    void reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records);
+    bool fits(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records, uint64_t lods) const;
+    void reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records, uint64_t lods);
     UvEncoding encodingFor(const Mesh& mesh, float texelsPerUv) const;
     void writeRecord(uint32_t id);
 
     VertexLayout layout_;
-    gl::Buffer vertices_, uvs_, indices_, table_;
-    RangeAllocator vertexRanges_, uvRanges_, indexRanges_; // in vertices, words and indices
+    gl::Buffer vertices_, uvs_, indices_, table_, lods_;
+    RangeAllocator vertexRanges_, uvRanges_, indexRanges_, lodRanges_; // in vertices, words, indices, LOD records
     uint64_t tableCapacity_ = 0;                // records
-    uint64_t maxVertices_ = 0, maxUvWords_ = 0, maxIndices_ = 0, maxRecords_ = 0;
+    uint64_t maxVertices_ = 0, maxUvWords_ = 0, maxIndices_ = 0, maxRecords_ = 0, maxLods_ = 0;
+    uint64_t lodIndicesUsed_ = 0;
     std::vector<gpu::MeshRecord> records_;      // CPU copy of the table, one per id
     std::vector<Slot> slots_;
     std::set<uint32_t> freeIds_;

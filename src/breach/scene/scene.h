@@ -48,8 +48,9 @@ struct Mesh {
     Sphere sphere;                    // object space, encloses every position
     int material = -1;                // default material of the primitive (index into Scene::materials), -1 = none
     // Coarser levels after `indices` (level 0), each over the same vertices: at most 16 (PackageLimits), index counts
-    // strictly decreasing (level 0's included) and > 0, errors non-decreasing. Empty = no chain. The renderers draw
-    // level 0 only for now; whatever reorders or drops vertices must drop or remap these.
+    // strictly decreasing (level 0's included) and > 0, errors non-decreasing. Empty = no chain. The indirect
+    // renderer's GPU cull picks a level per object (RenderOptions::lodErrorPx); whatever reorders or drops vertices
+    // must drop or remap these.
     std::vector<MeshLod> lods;
     // The vertices already in a mesh-pool format (a package's, scene/vertex_encoding.h); empty = none, the pool
     // encodes the floats. Whatever changes positions, normals or UVs (or the textures that choose the UV format)

@@ -164,6 +164,7 @@ PoolBytes poolBytes(const Scene& scene, VertexFormat format) {
         b.vertexBytes += n * layout.strideWords * 4;
         if (layout.hasUv) b.uvBytes += n * chooseUvEncoding(m, format, texels[i]).wordsPerVertex() * 4;
         b.indexBytes += uint64_t(m.indices.size()) * 4;
+        for (const MeshLod& l : m.lods) b.indexBytes += uint64_t(l.indices.size()) * 4;
     }
     return b;
 }

@@ -80,7 +80,7 @@ glm::vec2 unpackUnorm2(uint32_t word);
 
 // What MeshPool::uploadScene stores for a scene in a format, in bytes (its used words, not its capacity): the vertex
 // stream (strideWords per vertex), each mesh's UV stream (chosen by chooseUvEncoding with meshTexelsPerUv, none
-// where the layout has no UVs) and the u32 indices. GL-free, so breach-condition can print it.
+// where the layout has no UVs) and the u32 indices (level 0 and the LOD levels). GL-free, so breach-condition can print it.
 struct PoolBytes {
     uint64_t vertices = 0;                               // vertex count over the scene's meshes (each mesh once)
     uint64_t vertexBytes = 0, uvBytes = 0, indexBytes = 0;
