@@ -305,15 +305,17 @@ int main(int argc, char** argv) {
         }
         if (lodOptions.levels > 0) {
             // "drawn": every mesh at this level or its last one (what drawing level k everywhere costs).
-            std::printf("  %-12s %8s %12s %12s %8s %12s %10s   (ratio %.2f, error bound %g of the extent)\n", "lods",
-                        "meshes", "triangles", "drawn", "of lvl 0", "max error", "relative", double(lodOptions.ratio),
-                        double(lodOptions.maxError));
+            std::printf("  %-12s %8s %12s %12s %8s %12s %10s %12s %8s   (ratio %.2f, error bound %g of the extent)\n",
+                        "lods", "meshes", "triangles", "drawn", "of lvl 0", "max error", "relative", "distance",
+                        "normal°", double(lodOptions.ratio), double(lodOptions.maxError));
             const double base = double(lods.levels[0].drawnTriangles);
             for (size_t k = 0; k < lods.levels.size(); ++k) {
                 const LodLevelStats& l = lods.levels[k];
-                std::printf("  %-12s %8zu %12llu %12llu %8.3f %12.6g %10.6f\n", ("level " + std::to_string(k)).c_str(),
-                            l.meshes, (unsigned long long)l.triangles, (unsigned long long)l.drawnTriangles,
-                            base > 0 ? double(l.drawnTriangles) / base : 0.0, double(l.maxError), double(l.maxRelativeError));
+                std::printf("  %-12s %8zu %12llu %12llu %8.3f %12.6g %10.6f %12.6g %8.2f\n",
+                            ("level " + std::to_string(k)).c_str(), l.meshes, (unsigned long long)l.triangles,
+                            (unsigned long long)l.drawnTriangles, base > 0 ? double(l.drawnTriangles) / base : 0.0,
+                            double(l.maxError), double(l.maxRelativeError), double(l.maxDistance),
+                            double(l.maxNormalRadians) * 57.29577951308232);
             }
             std::printf("  %-12s %12zu chains shorter than %u levels; %zu meshes without indices\n", "", lods.shortChains,
                         lodOptions.levels, lods.skippedMeshes);
@@ -322,8 +324,8 @@ int main(int argc, char** argv) {
         for (const package::Section& s : sections)
             std::printf("  %-8s %12llu %12llu\n", package::fourccName(s.kind).c_str(), (unsigned long long)s.offset,
                         (unsigned long long)s.size);
-        std::printf("  ms: import %.1f, geometry %.1f, lods %.1f, vertices %.1f, encode %.1f, verify %.1f, write %.1f\n",
-                    importMs, geometryMs, lodsMs, verticesMs, encodeMs, verifyMs, writeMs);
+        std::printf("  ms: import %.1f, geometry %.1f, lods %.1f (measuring %.1f), vertices %.1f, encode %.1f, verify %.1f, "
+                    "write %.1f\n", importMs, geometryMs, lodsMs, lods.measureMs, verticesMs, encodeMs, verifyMs, writeMs);
     }
     return 0;
 }

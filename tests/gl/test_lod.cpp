@@ -162,12 +162,11 @@ TEST_F(Lod, OffIsLevelZeroAndTrianglesFallWithTheThreshold) {
 }
 
 // The image error LOD costs, per threshold, against LOD off on scenes with chains (the synthetic slab and, where
-// they are on the machine, the reciprocating saw and 2CylinderEngine), with its bound at 1 px. The bound is what
-// meshoptimizer 0.18's position-only simplification gives (bench/RESULTS.md, "LOD"): silhouette pixels flip where an
-// edge moves by up to the threshold, and shading changes where a collapse makes a triangle interpolate other
-// normals (most differing pixels differ by a few levels: shading; the ones over 16 are mostly silhouettes). Measured
-// at 1 px on llvmpipe: 30.1-35.0 dB, 1.4-6.0 % of the content pixels over 16; the bound keeps a margin for other
-// rasterisers: at least 28 dB, at most 8 % of the content pixels differing by more than 16.
+// they are on the machine, the reciprocating saw and 2CylinderEngine), with its bound at 1 px. A level's stored
+// error counts the measured distance between the surfaces and the normals' deviation as a length
+// (package/lod_deviation.h), so what remains is mostly silhouette pixels that flip where an edge moves by up to the
+// threshold. Measured at 1 px on llvmpipe: 38.0-85.3 dB, 0-0.37 % of the content pixels over 16; the bound keeps a
+// margin for other rasterisers: at least 35 dB, at most 1 % of the content pixels differing by more than 16.
 TEST_F(Lod, ImageErrorPerThresholdWithinItsBoundAtOnePixel) {
     struct Case {
         std::string name, spec, camera;
@@ -192,8 +191,8 @@ TEST_F(Lod, ImageErrorPerThresholdWithinItsBoundAtOnePixel) {
                         (unsigned long long)on.counters.triangles, d.psnr, (unsigned long long)d.differingPixels,
                         (unsigned long long)content, (unsigned long long)d.pixelsOver(16));
             if (px == 1.0f) {
-                EXPECT_GE(d.psnr, 28.0) << "1 px";
-                EXPECT_LE(d.pixelsOver(16) * 100, content * 8) << "1 px";
+                EXPECT_GE(d.psnr, 35.0) << "1 px";
+                EXPECT_LE(d.pixelsOver(16) * 100, content) << "1 px";
             }
         }
     }

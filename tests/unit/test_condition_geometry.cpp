@@ -6,6 +6,7 @@
 // 0 untouched, no useless levels, deterministic.
 #include "breach/assets/scene_source.h"
 #include "breach/package/condition_geometry.h"
+#include "breach/package/lod_deviation.h"
 
 #include <gtest/gtest.h>
 
@@ -720,3 +721,45 @@ TEST(ConditionGeometry, LodChainsOfRealScenes) {
 }
 
 } // namespace
+
+// measureLodDeviation on cases with a known answer: a square of four triangles around a centre vertex and the two
+// triangles that replace it. Flat with flat normals: nothing strays. The centre raised by h: the distance is h (the
+// dropped vertex to the coarse plane). Flat, but the centre's normal tilted 60 degrees (a smooth-shaded bump the
+// coarse level no longer has): at the dropped centre the coarse surface's normal is +Z, so the angle is 60 degrees,
+// and as a length it is that angle times the coarse triangle's longest edge (the diagonal, 2 sqrt 2).
+TEST(ConditionGeometry, LodDeviationMeasuresDistanceAndNormals) {
+    Mesh m;
+    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {0, 0, 0}};
+    m.normals = std::vector<glm::vec3>(5, glm::vec3(0, 0, 1));
+    m.indices = {0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
+    const std::vector<uint32_t> coarse = {0, 1, 2, 0, 2, 3};
+    LodDeviation flat = measureLodDeviation(m, coarse);
+    EXPECT_NEAR(flat.distance, 0.0f, 1e-6f);
+    EXPECT_NEAR(flat.normalRadians, 0.0f, 1e-4f);
+    EXPECT_NEAR(flat.shadingLength, 0.0f, 1e-4f);
+
+    Mesh tent = m;
+    tent.positions[4].z = 0.25f;
+    const LodDeviation raised = measureLodDeviation(tent, coarse);
+    EXPECT_NEAR(raised.distance, 0.25f, 1e-5f);
+
+    Mesh bump = m;
+    const float tilt = 60.0f * 3.14159265f / 180.0f;
+    bump.normals[4] = glm::vec3(std::sin(tilt), 0.0f, std::cos(tilt));
+    const LodDeviation bent = measureLodDeviation(bump, coarse);
+    EXPECT_NEAR(bent.distance, 0.0f, 1e-6f);
+    EXPECT_NEAR(bent.normalRadians, tilt, 1e-4f);
+    EXPECT_NEAR(bent.shadingLength, tilt * 2.0f * std::sqrt(2.0f), 1e-3f);
+    // buildLods stores at least what it measures.
+    Scene s;
+    s.meshes = {bump};
+    computeBounds(s.meshes[0]);
+    LodOptions o;
+    o.levels = 1;
+    o.maxError = 1.0f;
+    buildLods(s, o);
+    ASSERT_EQ(s.meshes[0].lods.size(), 1u) << "four triangles become two";
+    const LodDeviation d = measureLodDeviation(s.meshes[0], s.meshes[0].lods[0].indices);
+    EXPECT_GE(s.meshes[0].lods[0].error, std::max(d.distance, d.shadingLength));
+    EXPECT_GT(s.meshes[0].lods[0].error, 2.9f) << "the bump's normal counts: 60 degrees (1.047 rad) times the diagonal";
+}

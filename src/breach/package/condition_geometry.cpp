@@ -1,5 +1,6 @@
 // Geometry conditioning (condition_geometry.h): dedup by hash + byte comparison, then meshoptimizer per mesh.
 #include "breach/package/condition_geometry.h"
+#include "breach/package/lod_deviation.h"
 
 #include <meshoptimizer.h>
 
@@ -355,7 +356,13 @@ LodStats buildLods(Scene& scene, const LodOptions& options, const LodProgress& p
             const size_t count = meshopt_simplify(scratch.data(), mesh.indices.data(), base, &mesh.positions[0].x, n,
                                                   sizeof(glm::vec3), target, options.maxError, 0, &relative);
             stats.simplifyMs += msSince(t);
-            const float error = std::max(previousError, relative * scale);
+            // What the level's error stands for: the measured distance between the surfaces (meshopt's quadric
+            // estimate bounds neither it nor shading) and the normals' deviation as a length (lod_deviation.h).
+            t = Clock::now();
+            const LodDeviation dev = measureLodDeviation(
+                mesh, std::vector<uint32_t>(scratch.begin(), scratch.begin() + long(count)), relative * scale);
+            stats.measureMs += msSince(t);
+            const float error = std::max({previousError, relative * scale, dev.distance, dev.shadingLength});
             // Strictly fewer triangles by construction: minReduction < 1 and the count is a multiple of 3.
             if (count == 0 || double(count) > double(options.minReduction) * double(previous) || count >= previous ||
                 !std::isfinite(error)) {
@@ -375,6 +382,8 @@ LodStats buildLods(Scene& scene, const LodOptions& options, const LodProgress& p
             ls.triangles += count / 3;
             ls.maxError = std::max(ls.maxError, error);
             ls.maxRelativeError = std::max(ls.maxRelativeError, relative);
+            ls.maxDistance = std::max(ls.maxDistance, dev.distance);
+            ls.maxNormalRadians = std::max(ls.maxNormalRadians, dev.normalRadians);
             mesh.lods.push_back(std::move(lod));
             previous = count;
             previousError = error;

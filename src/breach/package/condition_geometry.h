@@ -138,7 +138,9 @@ struct LodLevelStats {
     // level: what drawing "level k everywhere" costs.
     uint64_t drawnTriangles = 0;
     float maxError = 0.0f;       // the largest MeshLod::error at this level (object space)
-    float maxRelativeError = 0.0f; // the same relative to each mesh's extent (meshopt's result_error)
+    float maxRelativeError = 0.0f; // meshopt's result_error (relative to each mesh's extent)
+    float maxDistance = 0.0f;      // the largest measured distance between the level and level 0 (lod_deviation.h)
+    float maxNormalRadians = 0.0f; // the largest measured normal deviation
 };
 
 struct LodStats {
@@ -146,7 +148,7 @@ struct LodStats {
     size_t meshesWithLods = 0;
     size_t shortChains = 0;      // chains that ended before options.levels (simplification stalled at maxError)
     size_t skippedMeshes = 0;    // no indices, or the mesh breaks Scene's invariants: no chain
-    double simplifyMs = 0, optimizeMs = 0, totalMs = 0;
+    double simplifyMs = 0, optimizeMs = 0, measureMs = 0, totalMs = 0;
 };
 
 using LodProgress = std::function<void(size_t done, size_t total)>;
@@ -156,7 +158,9 @@ using LodProgress = std::function<void(size_t done, size_t total)>;
 // full-detail surface, not a sum of steps, and nothing accumulates), then meshopt_optimizeVertexCache (not for meshes
 // drawn with a blended material, which keep the order simplification leaves: level 0's). The chain ends at the first
 // level with less than (1 - minReduction) fewer triangles than the level before, or none at all. MeshLod::error =
-// result_error x meshopt_simplifyScale, made non-decreasing along the chain (max with the level before). Vertices,
+// the largest of result_error x meshopt_simplifyScale, the measured distance between the level's surface and level
+// 0's and the normals' deviation as a length (measureLodDeviation's shadingLength), made non-decreasing along the
+// chain (max with the level before). Vertices,
 // level 0 and bounds are unchanged. Deterministic. progress(done, total) after each mesh.
 LodStats buildLods(Scene& scene, const LodOptions& options, const LodProgress& progress = {});
 
