@@ -8,6 +8,7 @@
 #include "breach/gl/loader.h"
 #include "breach/gl/shader.h"
 #include "breach/image/image.h"
+#include "breach/package/condition_geometry.h"
 #include "breach/context/context.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/frame_report.h"
@@ -33,13 +34,14 @@ const char* kUsage =
     "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
     "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
     "         [--vertex-format packed|float32] [--textures auto|arrays|bindless] [--lights lights.json]\n"
-    "         [--shadows on|off] [--shadow-atlas N] [--lod-error-px X]\n"
+    "         [--shadows on|off] [--shadow-atlas N] [--lod-error-px X] [--simplify-lods N]\n"
     "         [--out frame.png] [--report report.json] [--quiet]\n";
 
 struct Options {
     std::string scene, renderer = "direct", camera = "auto", out, report, lights;
     context::Backend backend = context::Backend::Auto;
     uint32_t width = 1280, height = 720, frames = 1;
+    uint32_t simplifyLods = 0; // LOD chains built at load (0: the scene's own, a package's)
     RenderOptions render;
     DebugView debug = DebugView::None;
     bool animate = false, quiet = false;
@@ -117,6 +119,9 @@ int parseArgs(int argc, char** argv, Options& o) {
             if (!cli::parseDecimal(v, 0.0, 1000.0, px)) return fail(2, a, "expected a number of pixels 0..1000, got '" + v + "'");
             o.render.lodErrorPx = float(px);
             o.lodGiven = true;
+        } else if (a == "--simplify-lods") {
+            if (!parseUint(v, 1, geometry::kMaxLodLevels, o.simplifyLods))
+                return fail(2, a, "expected a level count 1.." + std::to_string(geometry::kMaxLodLevels) + ", got '" + v + "'");
         } else if (a == "--lights") {
             o.lights = v; // docs/lights.md; read after the scene, before any GL
         } else if (a == "--out") {
@@ -182,6 +187,15 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "error: %s\n", read.error.c_str());
             return 2;
         }
+    }
+
+    if (o.simplifyLods > 0) {
+        // Chains at load (a package conditioned with --simplify-lods brings its own, which this replaces).
+        stage.reset();
+        LodOptions lods;
+        lods.levels = o.simplifyLods;
+        buildLods(scene, lods);
+        startup.lods = stage.ms();
     }
 
     View view;

@@ -7,6 +7,7 @@
 #include "common/cli.h"
 #include "viewer_ui.h"
 
+#include "breach/package/condition_geometry.h"
 #include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
@@ -64,7 +65,8 @@ const char* kUsage =
     "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
     "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
-    "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--lod-error-px X] [--quiet]\n"
+    "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--lod-error-px X]\n"
+    "         [--simplify-lods N] [--quiet]\n"
     "  SCENE: file.gltf, file.glb, file.breach or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
     "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
@@ -84,6 +86,7 @@ struct Args {
     uint32_t width = 1280, height = 720, frames = 0;
     bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false, shadows = true;
     float lodErrorPx = 1.0f;
+    uint32_t simplifyLods = 0;
     int glDebug = -1; // -1: the build's default, 0 off, 1 on
 };
 
@@ -148,6 +151,9 @@ int parseArgs(int argc, char** argv, Args& a) {
             double px = 0;
             if (!cli::parseDecimal(v, 0.0, 1000.0, px)) return fail(2, k, "expected a number of pixels 0..1000, got '" + v + "'");
             a.lodErrorPx = float(px);
+        } else if (k == "--simplify-lods") {
+            if (!parseUint(v, 1, geometry::kMaxLodLevels, a.simplifyLods))
+                return fail(2, k, "expected a level count 1.." + std::to_string(geometry::kMaxLodLevels) + ", got '" + v + "'");
         } else if (k == "--then-camera") {
             a.thenCamera = v;
         } else {
@@ -190,9 +196,15 @@ bool makeRenderer(Loaded& l, UiState& ui, GpuTimer& timer, std::string& why) {
     return true;
 }
 
-// A scene, with the --lights file added (to every scene the viewer opens, dropped ones included).
-ImportResult loadInto(const std::string& spec, const std::string& lights, Scene& scene) {
+// A scene, with the --lights file added and, with --simplify-lods N, LOD chains built (to every scene the viewer
+// opens, dropped ones included).
+ImportResult loadInto(const std::string& spec, const std::string& lights, uint32_t simplifyLods, Scene& scene) {
     ImportResult r = loadScene(spec, scene);
+    if (r.ok && simplifyLods > 0) {
+        LodOptions lods;
+        lods.levels = simplifyLods;
+        buildLods(scene, lods);
+    }
     if (r.ok && !lights.empty()) {
         ImportResult l = addLightsFile(lights, scene);
         if (!l.ok) {
@@ -214,7 +226,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, breachViewerOnStopSignal);
 
     auto scene = std::make_unique<Scene>();
-    ImportResult imported = loadInto(args.scene, args.lights, *scene);
+    ImportResult imported = loadInto(args.scene, args.lights, args.simplifyLods, *scene);
     for (const std::string& w : imported.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!imported.ok) {
         std::fprintf(stderr, "error: %s\n", imported.error.c_str());
@@ -378,9 +390,9 @@ int main(int argc, char** argv) {
     auto startLoad = [&](const std::string& spec) {
         loadingName = spec;
         ui.status = "loading " + spec + " ...";
-        loading = std::async(std::launch::async, [spec, lightsFile = args.lights] {
+        loading = std::async(std::launch::async, [spec, lightsFile = args.lights, lods = args.simplifyLods] {
             auto s = std::make_unique<Scene>();
-            ImportResult r = loadInto(spec, lightsFile, *s);
+            ImportResult r = loadInto(spec, lightsFile, lods, *s);
             return std::make_pair(std::move(r), std::move(s));
         });
     };

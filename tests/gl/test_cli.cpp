@@ -67,13 +67,13 @@ TEST_F(Cli, ReportHasStartupStagesWithinTotal) {
     ASSERT_TRUE(j.contains("startup")) << j.dump();
     const nlohmann::json& s = j["startup"];
     double stages = 0;
-    for (const char* k : {"open_ms", "lights_ms", "context_ms", "renderer_ms", "first_frame_ms"}) {
+    for (const char* k : {"open_ms", "lights_ms", "lods_ms", "context_ms", "renderer_ms", "first_frame_ms"}) {
         ASSERT_TRUE(s.contains(k) && s[k].is_number()) << k << ": " << s.dump();
         EXPECT_GE(s[k].get<double>(), 0.0) << k;
         stages += s[k].get<double>();
     }
     ASSERT_TRUE(s.contains("total_ms") && s["total_ms"].is_number()) << s.dump();
-    EXPECT_EQ(s.size(), 10u) << s.dump();
+    EXPECT_EQ(s.size(), 11u) << s.dump();
     // The renderer stage splits into its shader build and the rest; both are parts of it.
     ASSERT_TRUE(s.contains("shaders_ms") && s.contains("upload_ms")) << s.dump();
     EXPECT_GT(s["shaders_ms"].get<double>(), 0.0) << "the renderer builds its programs in init";

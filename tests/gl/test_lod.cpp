@@ -199,7 +199,8 @@ TEST_F(Lod, ImageErrorPerThresholdWithinItsBoundAtOnePixel) {
 }
 
 // As a user runs it: a package conditioned with --simplify-lods, breach-headless --lod-error-px: fewer triangles at
-// 4 px than at 0, the bound in the report's run section.
+// 4 px than at 0, the bound in the report's run section; and breach-headless --simplify-lods building the same
+// chains at load.
 TEST(LodCli, HeadlessDrawsFewerTrianglesWithAHigherBound) {
     const std::string pkg = tempDir() + "/lods.breach";
     CliRun cond = run(std::string(BREACH_CONDITION_EXE) + " synthetic:objects=400,meshes=6,seed=2 -o " + pkg +
@@ -218,4 +219,24 @@ TEST(LodCli, HeadlessDrawsFewerTrianglesWithAHigherBound) {
     const uint64_t off = triangles("0"), coarse = triangles("4");
     EXPECT_GT(off, 0u);
     EXPECT_LT(coarse, off);
+
+    // Chains built at load (--simplify-lods N), for a scene that has none: fewer triangles, the time in startup.
+    const std::string headless = std::string(BREACH_HEADLESS_EXE) + " --backend " + context::backendName(testBackend()) +
+                                 " --scene synthetic:objects=400,meshes=6,seed=2 --renderer indirect --size 160x90" +
+                                 " --camera eye=-5,3,-5,target=60,0,60 --quiet";
+    auto atLoad = [&](const std::string& args) {
+        const std::string report = tempDir() + "/lod-load.json";
+        CliRun r = run(headless + " " + args + " --report " + report);
+        EXPECT_EQ(r.code, 0) << r.err;
+        return nlohmann::json::parse(slurp(report));
+    };
+    const nlohmann::json plain = atLoad("--lod-error-px 4"), built = atLoad("--lod-error-px 4 --simplify-lods 3");
+    EXPECT_EQ(plain["frames"][0]["triangles"].get<uint64_t>(), off) << "a generated scene has no chains of its own";
+    // Not the package's count: breach-condition orders the meshes (meshoptimizer) before it simplifies them.
+    EXPECT_LT(built["frames"][0]["triangles"].get<uint64_t>(), off);
+    EXPECT_EQ(plain["startup"]["lods_ms"].get<double>(), 0.0);
+    EXPECT_GT(built["startup"]["lods_ms"].get<double>(), 0.0);
+    CliRun bad = run(headless + " --simplify-lods 0");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_EQ(bad.err, "error: --simplify-lods: expected a level count 1..16, got '0'\n");
 }

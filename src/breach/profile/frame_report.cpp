@@ -162,7 +162,7 @@ std::string FrameReport::toJson(const RunInfo& info) const {
     summary["counters"] = counters;
     j["summary"] = summary;
     if (hasStartup_)
-        j["startup"] = {{"open_ms", startup_.open},         {"lights_ms", startup_.lights},
+        j["startup"] = {{"open_ms", startup_.open},         {"lights_ms", startup_.lights}, {"lods_ms", startup_.lods},
                         {"context_ms", startup_.context},   {"renderer_ms", startup_.renderer},
                         {"shaders_ms", startup_.shaders},   {"upload_ms", startup_.upload},
                         {"first_frame_ms", startup_.firstFrame}, {"total_ms", startup_.total},
@@ -199,9 +199,9 @@ std::string FrameReport::toText(const RunInfo& info) const {
     if (hasStartup_) {
         const StartupTimes& t = startup_;
         std::snprintf(line, sizeof line,
-                      "  startup ms: open %.1f, lights %.1f, context %.1f, renderer %.1f (shaders %.1f, upload %.1f), "
+                      "  startup ms: open %.1f, lights %.1f, lods %.1f, context %.1f, renderer %.1f (shaders %.1f, upload %.1f), "
                       "first frame %.1f, total %.1f; pool meshes stored %llu, converted %llu\n",
-                      t.open, t.lights, t.context, t.renderer, t.shaders, t.upload, t.firstFrame, t.total,
+                      t.open, t.lights, t.lods, t.context, t.renderer, t.shaders, t.upload, t.firstFrame, t.total,
                       (unsigned long long)t.poolMeshesStored, (unsigned long long)t.poolMeshesConverted);
         out += line;
     }

@@ -45,6 +45,7 @@ Stat summarize(std::vector<double> values);
 struct StartupTimes {
     double open = 0;       // loadScene: import and validation of a glTF, read of a package, or the generator
     double lights = 0;     // the --lights file (0 without one)
+    double lods = 0;       // --simplify-lods: LOD chains built at load (0 without)
     double context = 0;    // GL context creation, entry points, debug output
     double renderer = 0;   // render target + Renderer::init, i.e. shader build and scene upload, which init
                            // interleaves (GpuScene::create builds a compute shader between uploads); to glFinish
