@@ -3,7 +3,8 @@
 claim of every run, on its rows: the CSV carries exactly the documented columns; no row has an error; every
 variant of the build measured a synthetic row; the GPU-driven renderer's GL calls per frame are the same at every
 object count of the sweep (static synthetic scenes, default rung); and its frame is within the stated image error
-of the direct renderer's on every row (PSNR, packed vertices: MIN_PSNR_PACKED; float32: MIN_PSNR_FLOAT32).
+of the direct renderer's on every row (PSNR, packed vertices: MIN_PSNR_PACKED; float32: MIN_PSNR_FLOAT32), and the LOD
+sweep's 1 px row within MIN_PSNR_LOD_1PX of its 0 px row.
 usage: check_quick.py BENCH OUTDIR"""
 import csv, json, os, shutil, subprocess, sys
 
@@ -11,9 +12,12 @@ import csv, json, os, shutil, subprocess, sys
 # (bench/RESULTS.md); the lowest packed row is the 100-mesh case.
 MIN_PSNR_PACKED = 50.0
 MIN_PSNR_FLOAT32 = 70.0
+# The LOD sweep at 1 px against 0 px (LOD off): measured 32.4 dB at 160x90 on llvmpipe (a flipped silhouette pixel
+# weighs 9x what it does in tests/gl/test_lod.cpp's 480x270 frames, whose bound is 35 dB).
+MIN_PSNR_LOD_1PX = 30.0
 
 COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant,path,scene,objects,meshes,lights,dynamic,"
-           "width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,cull_ms_median,"
+           "lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,cull_ms_median,"
            "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_shadows_ms_median,cpu_total_ms_median,cpu_total_ms_p95,"
            "cpu_total_ms_p99,frame_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_depth_ms_median,"
            "gpu_lights_ms_median,gpu_shadows_ms_median,gpu_draw_ms_median,gpu_frame_ms_median,"
@@ -59,13 +63,18 @@ def main():
         if row["variant"] == "direct" or row["error"] or row["psnr"] == "":
             continue
         psnr = float("inf") if row["psnr"] == "inf" else float(row["psnr"])
-        bound = MIN_PSNR_FLOAT32 if "float32" in row["note"] else MIN_PSNR_PACKED
+        if row["lod_px"] != "":  # the LOD sweep: against 0 px, bounded at 1 px (tests/gl/test_lod.cpp's bound)
+            if row["lod_px"] != "1":
+                continue
+            bound = MIN_PSNR_LOD_1PX
+        else:
+            bound = MIN_PSNR_FLOAT32 if "float32" in row["note"] else MIN_PSNR_PACKED
         checked += 1
         if psnr < bound:
             failures.append(f"{row['variant']} {row['path']} {row['scene']} objects={row['objects']} "
                             f"meshes={row['meshes']} {row['note']}: PSNR {psnr} dB < {bound} dB")
     print(f"bench.quick: {len(rows)} rows; indirect GL calls per frame {calls}; {checked} rows within the PSNR "
-          f"bounds (packed >= {MIN_PSNR_PACKED} dB, float32 >= {MIN_PSNR_FLOAT32} dB)")
+          f"bounds (packed >= {MIN_PSNR_PACKED} dB, float32 >= {MIN_PSNR_FLOAT32} dB, LOD at 1 px >= {MIN_PSNR_LOD_1PX} dB)")
     if failures:
         sys.exit("\n".join(failures) + f"\n--- stdout\n{r.stdout}")
 

@@ -6,6 +6,7 @@
 #include "run_variant.h"
 #include "sweep.h"
 
+#include "breach/package/condition_geometry.h"
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/gl/loader.h"
@@ -173,13 +174,19 @@ int main(int argc, char** argv) {
         for (const VariantSpec& v : c.variants) anyToRun |= v.skip.empty();
         if (anyToRun && !budgetLeft(0)) caseSkip = "skipped: time budget of " + formatCount(o.timeBudgetS) + " s";
         View view;
-        if (anyToRun && caseSkip.empty() && loadedSpec != c.scene) {
+        const std::string spec = c.scene + (c.lodLevels ? "#lods=" + std::to_string(c.lodLevels) : "");
+        if (anyToRun && caseSkip.empty() && loadedSpec != spec) {
             scene = std::make_unique<Scene>();
-            loadedSpec = c.scene;
+            loadedSpec = spec;
             ImportResult r = loadScene(c.scene, *scene);
             for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s: %s\n", c.scene.c_str(), w.c_str());
             if (!r.ok) caseSkip = "scene failed to load: " + r.error;
             else if (scene->objects.empty()) caseSkip = "scene has no drawable objects";
+            if (caseSkip.empty() && c.lodLevels) {
+                LodOptions lods; // as breach-condition --simplify-lods N would store them (without its mesh ordering)
+                lods.levels = c.lodLevels;
+                buildLods(*scene, lods);
+            }
             if (!caseSkip.empty()) loadedSpec.clear();
         }
         if (anyToRun && caseSkip.empty()) {
@@ -204,6 +211,11 @@ int main(int argc, char** argv) {
             Row row = base;
             row["variant"] = v.renderer;
             if (v.options.path != DrawPath::Auto) row["path"] = drawPathName(v.options.path);
+            if (c.lodLevels) {
+                char px[32];
+                std::snprintf(px, sizeof px, "%g", double(v.options.lodErrorPx));
+                row["lod_px"] = px;
+            }
             std::string skip = !v.skip.empty() ? v.skip : caseSkip;
             if (skip.empty() && !budgetLeft(lastSeconds))
                 skip = "skipped: time budget of " + formatCount(o.timeBudgetS) + " s";

@@ -22,6 +22,7 @@ std::string CaseSpec::label() const {
     if (objects) s += " objects=" + std::to_string(objects) + " meshes=" + std::to_string(meshes);
     if (lights) s += " lights=" + std::to_string(lights);
     if (shadows) s += " shadows=on";
+    if (lodLevels) s += " lods=" + std::to_string(lodLevels);
     return s + (dynamic ? " dynamic" : " static");
 }
 
@@ -122,6 +123,39 @@ public:
         }
     }
 
+    // LOD in the GPU cull: the scene with chains of 4 levels, indirect at 0 px (the reference: level 0) and the
+    // thresholds the issue asks for; triangles drawn, GPU ms and PSNR against 0 px per row.
+    std::vector<VariantSpec> lodVariants() const {
+        std::vector<VariantSpec> vs;
+        for (float px : {0.0f, 0.5f, 1.0f, 2.0f, 4.0f}) {
+            char note[32];
+            std::snprintf(note, sizeof note, "lod=%g px", double(px));
+            VariantSpec v = variant("indirect", note);
+            v.options.lodErrorPx = px;
+            vs.push_back(v);
+        }
+        return vs;
+    }
+    void lodSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
+        if (!wanted("indirect")) return;
+        for (uint64_t n : counts) {
+            CaseSpec c = synthetic(n, 10, false, lodVariants());
+            c.lodLevels = 4;
+            out.push_back(c);
+        }
+    }
+    void lodScene(std::vector<CaseSpec>& out, const std::string& dir, const std::string& rel, const std::string& camera) const {
+        const std::string path = dir + "/" + rel;
+        if (!wanted("indirect") || !fileExists(path)) return;
+        CaseSpec c;
+        c.scene = path;
+        c.sceneName = rel.substr(rel.find_last_of('/') + 1);
+        c.camera = camera;
+        c.lodLevels = 4;
+        c.variants = lodVariants();
+        out.push_back(c);
+    }
+
     // Static then dynamic of one synthetic scene (consecutive, so the scene is generated once).
     void staticAndDynamic(std::vector<CaseSpec>& out, uint64_t objects, uint32_t meshes, bool withPaths,
                           bool dynamicToo = true) const {
@@ -215,6 +249,7 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         b.realScenes(out, true);
         b.lightSweep(out, 1000, {20});
         b.shadowSweep(out, {1000});
+        b.lodSweep(out, {1000});
         if (config.profileOverhead) b.profileOverhead(out, 1000);
         return out;
     }
@@ -227,6 +262,10 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
     b.lightSweep(out, 16000, {20, 256, 4096});
     // 1c. Shadow maps: the sun's cascades against the object count.
     b.shadowSweep(out, {1000, 4000, 16000, 64000});
+    // 1d. LOD thresholds (issue #12) on the synthetic sweep and two real scenes with dense meshes.
+    b.lodSweep(out, {1000, 16000, 64000});
+    b.lodScene(out, config.scenesDir, "reciprocating-saw/ReciprocatingSaw.gltf", "auto");
+    b.lodScene(out, config.assimpDir, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto");
     // 2. Indirect-only extension (what the GPU-driven path is for).
     for (uint64_t n : {250000u, 1000000u}) b.staticAndDynamic(out, n, 10, true);
     // 3. Real scenes, with the vertex-format sub-case.

@@ -27,6 +27,7 @@ struct CaseSpec {
     uint32_t lights = 0;              // synthetic: point lights (Forward+ sweep)
     bool shadows = false;             // the shadow sweep: its variants render the sun's shadow maps (label shadows=on)
     bool dynamic = false;             // World::animate every frame
+    uint32_t lodLevels = 0;           // the LOD sweep: chains built at load (buildLods, this many levels; label lods=N)
     std::vector<VariantSpec> variants;
     std::string label() const;        // "synthetic objects=16000 meshes=10 static", "... shadows=on static"
 };
