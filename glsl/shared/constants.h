@@ -42,6 +42,10 @@ BREACH_CONST int kLocLightDepthOrigin = 3;   // ivec2: the view's lower-left pix
 BREACH_CONST int kLocLightViewFromClip = 4;  // mat4 (locations 4-7): inverse projection, clip -> view space
 BREACH_CONST int kLocLightViewFromWorld = 8; // mat4 (locations 8-11): rotation, camera-relative world -> view space
 BREACH_CONST int kLightDepthUnit = 24;       // texture unit of the view's depth, above every material unit
+BREACH_CONST int kHizDepthUnit = 26;         // depth_pyramid.comp: the depth texture level 0 is made from
+BREACH_CONST int kHizBelowImage = 0;         // depth_pyramid.comp: image unit of the level below (r32f, read)
+BREACH_CONST int kHizLevelImage = 1;         // depth_pyramid.comp: image unit of the level written (r32f)
+BREACH_CONST int kHizPyramidUnit = 27;       // hiz.glsl users: the pyramid (r32f, every level)
 
 // Uniform locations (explicit, so C++ sets them without glGetUniformLocation).
 // cull.comp / cull_scan.comp / cull_write.comp
@@ -53,12 +57,17 @@ BREACH_CONST int kLocBucketCount = 3;        // uint: entries of BucketRecord[] 
 BREACH_CONST uint kRankLodShift = 27u;
 BREACH_CONST uint kRankMask = (1u << 27u) - 1u;
 BREACH_CONST int kLocLodErrorPx = 4;         // float: the largest projected LOD error in pixels (0: level 0 always)
+// depth_pyramid.comp
+BREACH_CONST int kLocHizMode = 0;            // uint: 0 level 0 from the depth texture, 1 a level from the one below
+BREACH_CONST int kLocHizSourceSize = 1;      // ivec2: the depth texture's size (mode 0)
 // debug_lines.vert / .frag
 BREACH_CONST int kLocLineViewProj = 0;       // mat4: the view's viewProj (camera-relative world -> clip)
 BREACH_CONST int kLocLineColor = 1;          // vec4: linear colour
 // glsl/tests/*.comp
 BREACH_CONST int kLocTestCount = 0;          // uint: items the test shader processes
 BREACH_CONST int kLocTestMesh = 1;           // uint: mesh id (fetch_vertices.comp decodes one mesh per dispatch)
+BREACH_CONST int kLocTestLevels = 2;         // int: pyramid levels (hiz_query.comp)
+BREACH_CONST uint kTestInputBinding = 28u;   // SSBO: input of test-only shaders (glsl/tests/)
 // object_scatter.comp
 BREACH_CONST int kLocUpdateCount = 0;        // uint: ObjectUpdate records in this frame's slice
 // indirect.vert, "instanced" comparison variant
