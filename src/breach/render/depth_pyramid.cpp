@@ -18,13 +18,7 @@ uint32_t nextPowerOfTwo(uint32_t n) {
 bool DepthPyramid::create(std::string& why) {
     program_ = gl::buildProgram({{GL_COMPUTE_SHADER, "depth_pyramid.comp"}}, {}, why);
     if (!program_) return false;
-    GLuint s = 0;
-    glCreateSamplers(1, &s);
-    sampler_ = gl::Sampler(s);
-    // texelFetch ignores filtering, but a depth texture read through a sampler2D must not compare.
-    glSamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_NONE);
-    glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    sampler_ = gl::createDepthFetchSampler();
     return true;
 }
 

@@ -27,13 +27,7 @@ LightGrid::~LightGrid() {
 bool LightGrid::create(std::string& why) {
     program_ = gl::buildProgram({{GL_COMPUTE_SHADER, "light_cull.comp"}}, {}, why);
     if (!program_) return false;
-    GLuint s = 0;
-    glCreateSamplers(1, &s);
-    sampler_ = gl::Sampler(s);
-    // texelFetch ignores filtering, but a depth texture read through a sampler2D must not compare.
-    glSamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_NONE);
-    glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    sampler_ = gl::createDepthFetchSampler();
     stats_ = storage(sizeof(StatsBlock), 0);
     const GLbitfield rb = GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
     readback_ = storage(sizeof(StatsBlock) * kReadbackSlots, rb);
