@@ -161,8 +161,8 @@ TEST_F(Lod, OffIsLevelZeroAndTrianglesFallWithTheThreshold) {
     EXPECT_LT(previous * 2, off.counters.triangles) << "4 px draws less than half the triangles of level 0";
 }
 
-// The image error LOD costs, per threshold, against LOD off on scenes with chains (the synthetic slab and, where
-// they are on the machine, the reciprocating saw and 2CylinderEngine), with its bound at 1 px. A level's stored
+// The image error LOD costs, per threshold, against LOD off on scenes with chains (the synthetic slab and, where it
+// is on the machine, 2CylinderEngine), with its bound at 1 px. A level's stored
 // error counts the measured distance between the surfaces and the normals' deviation as a length
 // (package/lod_deviation.h), so what remains is mostly silhouette pixels that flip where an edge moves by up to the
 // threshold. Measured at 1 px on llvmpipe: 38.0-85.3 dB, 0-0.37 % of the content pixels over 16; the bound keeps a
@@ -171,10 +171,11 @@ TEST_F(Lod, ImageErrorPerThresholdWithinItsBoundAtOnePixel) {
     struct Case {
         std::string name, spec, camera;
     };
+    // (The reciprocating saw is in breach-bench's LOD sweep: measuring its chains costs this test's sanitized CI
+    // build more than the rest of it.)
     std::vector<Case> cases = {{"synthetic", "", "eye=-5,3,-5,target=60,0,60,yfov=50"}};
-    for (const auto& [name, path] : {std::pair<std::string, std::string>{"reciprocating-saw", sharedScene("reciprocating-saw/ReciprocatingSaw.gltf")},
-                                     {"2cylinder-engine", assimpModel("2CylinderEngine-glTF-Binary/2CylinderEngine.glb")}})
-        if (!path.empty()) cases.push_back({name, path, "auto"});
+    const std::string engine = assimpModel("2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+    if (!engine.empty()) cases.push_back({"2cylinder-engine", engine, "auto"});
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
         const Scene s = c.spec.empty() ? syntheticWithChains() : withChains(loadOrFail(c.spec));

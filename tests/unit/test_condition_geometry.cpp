@@ -713,9 +713,19 @@ TEST(ConditionGeometry, LodChainsOfRealScenes) {
                         double(stats.levels[k].maxError), double(stats.levels[k].maxRelativeError));
         std::printf("%-18s %zu meshes with levels, %zu short chains, simplify %.1f ms, cache %.1f ms, total %.1f ms\n",
                     "", stats.meshesWithLods, stats.shortChains, stats.simplifyMs, stats.optimizeMs, stats.totalMs);
+        // Deterministic: level 1 made again (alone: each level is simplified from level 0, so it is the same level)
+        // has the same indices and error. (LodChainsAreDeterministic compares whole chains; one level here keeps the
+        // sanitized CI build's time down: measuring the saw's levels is most of this test.)
         Scene again = before;
-        buildLods(again, o);
-        EXPECT_TRUE(lodBytes(again) == lodBytes(scene)) << "two runs differ";
+        LodOptions one = o;
+        one.levels = 1;
+        buildLods(again, one);
+        for (size_t i = 0; i < scene.meshes.size(); ++i) {
+            ASSERT_EQ(again.meshes[i].lods.empty(), scene.meshes[i].lods.empty()) << i;
+            if (scene.meshes[i].lods.empty()) continue;
+            EXPECT_EQ(again.meshes[i].lods[0].indices, scene.meshes[i].lods[0].indices) << i << ": two runs differ";
+            EXPECT_EQ(again.meshes[i].lods[0].error, scene.meshes[i].lods[0].error) << i << ": two runs differ";
+        }
     }
     if (done == 0) GTEST_SKIP() << "neither scene is on this machine";
 }
