@@ -32,7 +32,7 @@ if(BREACH_TESTS)
   add_test(NAME bench.quick
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.py $<TARGET_FILE:breach-bench>
             ${CMAKE_CURRENT_BINARY_DIR}/quick-test)
-  set_tests_properties(bench.quick PROPERTIES TIMEOUT 120 LABELS bench)
+  set_tests_properties(bench.quick PROPERTIES TIMEOUT 120 LABELS bench COST 900) # 25-35 s: started early
   # The load benchmark on two small scenes, one run each: it conditions, times both ways, reads every run's startup
   # section and finds the package's frame equal to the glTF's (bench/load-bench exits 1 otherwise).
   add_test(NAME bench.load_quick

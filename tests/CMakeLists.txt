@@ -73,6 +73,8 @@ if(TARGET breach-viewer)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.py $<TARGET_FILE:breach-viewer>
             $<TARGET_FILE:breach-headless> $<TARGET_FILE:breach-compare> ${CMAKE_SOURCE_DIR}
             ${CMAKE_BINARY_DIR}/viewer-test $<TARGET_FILE:breach-condition>)
-  set_tests_properties(viewer.xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS viewer
+  # COST: the longest single test (30-35 s in the sanitized build); started first, so a fresh clone's ctest -j does
+  # not end on it alone (it started last of 527 and ran by itself at the end).
+  set_tests_properties(viewer.xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS viewer COST 1000
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
