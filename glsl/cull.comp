@@ -30,8 +30,9 @@ void main() {
     if (object != kNoObject) {
         ObjectRecord o = objects[object];
         m = meshes[o.ids.x];
-        visible = (o.ids.z & kObjectSkip) == 0u && m.range.y > 0u && (u_cullEnabled == 0u || objectVisible(o, m));
-        if (visible) level = chooseLod(o, m, u_lodErrorPx);
+        ObjectSphere b = objectSphere(o, m);
+        visible = (o.ids.z & kObjectSkip) == 0u && m.range.y > 0u && (u_cullEnabled == 0u || objectVisible(o, m, b));
+        if (visible) level = chooseLod(m, b, u_lodErrorPx);
         range = lodRange(m, level);
         tris = visible ? range.y / 3u : 0u;
     }

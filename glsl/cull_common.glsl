@@ -5,10 +5,10 @@
 // factor).
 #include "frame_block.glsl"
 #include "shared/gpu_records.h"
+#include "mesh_lod.glsl"
 
 layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
 layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
-layout(std430, binding = kMeshLodBinding) readonly buffer MeshLods { MeshLodRecord meshLods[]; };
 
 vec3 objectRelativeTranslation(ObjectRecord o) { return o.translation.xyz - view.eyeFromAnchor.xyz; }
 
@@ -25,40 +25,46 @@ float maxScale(ObjectRecord o) {
     return sqrt(max(dot(col0, col0) + d01 + d02, max(dot(col1, col1) + d01 + d12, dot(col2, col2) + d02 + d12)));
 }
 
-// The coarsest level of m whose object-space error, stretched by the transform (maxScale) and projected at the
+// An object's bounding sphere in camera-relative world space: centre c (from the translation relative to the eye,
+// rel) and the transform's stretch bound s (maxScale); computed once per object and read by both tests below.
+struct ObjectSphere {
+    vec3 rel;
+    vec3 c;
+    float s;
+};
+
+ObjectSphere objectSphere(ObjectRecord o, MeshRecord m) {
+    ObjectSphere b;
+    b.rel = objectRelativeTranslation(o);
+    b.c = transformPoint(o, m.sphere.xyz, b.rel);
+    b.s = maxScale(o);
+    return b;
+}
+
+// The coarsest level of m whose object-space error, stretched by the transform (b.s) and projected at the
 // nearest point of the object's bounding sphere, stays within errorPx pixels of this view; 0 (full detail) when
 // LOD is off (errorPx 0), the mesh has no chain, or the camera is inside the sphere. Errors are non-decreasing
 // along the chain, so the first level over the bound ends the search.
-uint chooseLod(ObjectRecord o, MeshRecord m, float errorPx) {
+uint chooseLod(MeshRecord m, ObjectSphere b, float errorPx) {
     uint levels = m.lod.y;
     if (levels == 0u || !(errorPx > 0.0)) return 0u;
-    float s = maxScale(o);
     float pixelsPerUnit = view.lod.x;
     if (view.lod.y != 0.0) {
-        vec3 c = transformPoint(o, m.sphere.xyz, objectRelativeTranslation(o));
-        float nearest = length(c) - m.sphere.w * s * (1.0 + 1e-5);
+        float nearest = length(b.c) - m.sphere.w * b.s * (1.0 + 1e-5);
         if (!(nearest > view.lod.z) || !(nearest > 0.0)) return 0u;
         pixelsPerUnit /= nearest;
     }
     uint chosen = 0u;
     for (uint k = 0u; k < levels; ++k) {
-        if (!(meshLods[m.lod.x + k].error * s * pixelsPerUnit <= errorPx)) break;
+        if (!(meshLods[m.lod.x + k].error * b.s * pixelsPerUnit <= errorPx)) break;
         chosen = k + 1u;
     }
     return chosen;
 }
 
-// Index range (x first, y count) of level `level` of m (0: m.range.xy).
-uvec2 lodRange(MeshRecord m, uint level) {
-    if (level == 0u) return m.range.xy;
-    MeshLodRecord l = meshLods[m.lod.x + level - 1u];
-    return uvec2(l.firstIndex, l.indexCount);
-}
-
-bool objectVisible(ObjectRecord o, MeshRecord m) {
-    vec3 rel = objectRelativeTranslation(o);
-    vec3 c = transformPoint(o, m.sphere.xyz, rel);
-    float s = maxScale(o);
+bool objectVisible(ObjectRecord o, MeshRecord m, ObjectSphere b) {
+    vec3 rel = b.rel, c = b.c;
+    float s = b.s;
     // c is rounded from two float positions relative to the anchor (the object's and the eye's): their size sets
     // its error, not |c|.
     float anchorTerm = length(view.eyeFromAnchor.xyz);

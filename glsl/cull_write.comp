@@ -3,11 +3,11 @@
 // command buffer is in object order within each bucket and identical run to run.
 #include "shared/constants.h"
 #include "shared/gpu_records.h"
+#include "mesh_lod.glsl"
 
 layout(local_size_x = kCullGroupSize) in;
 layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
 layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
-layout(std430, binding = kMeshLodBinding) readonly buffer MeshLods { MeshLodRecord meshLods[]; };
 layout(std430, binding = kBucketBinding) readonly buffer Buckets { BucketRecord buckets[]; };
 layout(std430, binding = kCullListBinding) readonly buffer CullList { uint cullList[]; };
 layout(std430, binding = kSlotPrefixBinding) readonly buffer SlotRank { uint slotRank[]; };
@@ -31,10 +31,6 @@ void main() {
     if (local >= buckets[b].capacity) return; // counted as overflow by pass 2
     uint object = cullList[slot];
     MeshRecord m = meshes[objects[object].ids.x];
-    uvec2 range = m.range.xy;
-    if (level != 0u) {
-        MeshLodRecord l = meshLods[m.lod.x + level - 1u];
-        range = uvec2(l.firstIndex, l.indexCount);
-    }
+    uvec2 range = lodRange(m, level);
     commands[buckets[b].firstSlot + local] = DrawCommand(range.y, 1u, range.x, m.range.z, object);
 }
