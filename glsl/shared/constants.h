@@ -32,6 +32,8 @@ BREACH_CONST uint kLightTileBinding = 20u;   // SSBO uvec2[]: per screen tile (o
 BREACH_CONST uint kLightIndexBinding = 21u;  // SSBO uint[]: the tiles' light indices, ascending within a tile
 BREACH_CONST uint kLightStatsBinding = 22u;  // SSBO LightGridStats: index-list use and what did not fit
 BREACH_CONST uint kMeshLodBinding = 24u;     // SSBO MeshLodRecord[]: the meshes' LOD levels 1.. (MeshRecord.lod)
+BREACH_CONST uint kHistoryBinding = 25u;     // SSBO uint[]: per object, 1 = visible in the view's last frame (occlusion)
+BREACH_CONST uint kHistoryOutBinding = 26u;  // SSBO uint[]: the same, written by this frame's late occlusion phase
 BREACH_CONST uint kShadowBinding = 23u;      // SSBO ShadowBlock: a view's shadow lookups (header, records, per light)
 // light_cull.comp (render/light_grid.h): its uniform locations, and the texture unit the view's depth is read
 // from (a library unit like the bindings above: the pass binds it and does not restore a caller's texture there).
@@ -57,6 +59,11 @@ BREACH_CONST int kLocBucketCount = 3;        // uint: entries of BucketRecord[] 
 BREACH_CONST uint kRankLodShift = 27u;
 BREACH_CONST uint kRankMask = (1u << 27u) - 1u;
 BREACH_CONST int kLocLodErrorPx = 4;         // float: the largest projected LOD error in pixels (0: level 0 always)
+BREACH_CONST int kLocCullPhase = 5;          // uint (occlusion variant): kCullPhaseEarly or kCullPhaseLate
+BREACH_CONST int kLocBlendFirstSlot = 6;     // uint (occlusion variant): first slot of the blended bucket (or slot count)
+BREACH_CONST int kLocHizLevels = 7;          // int (occlusion variant, late): the pyramid's levels, 0 = no pyramid
+BREACH_CONST uint kCullPhaseEarly = 1u;
+BREACH_CONST uint kCullPhaseLate = 2u;
 // depth_pyramid.comp
 BREACH_CONST int kLocHizMode = 0;            // uint: 0 level 0 from the depth texture, 1 a level from the one below
 BREACH_CONST int kLocHizSourceSize = 1;      // ivec2: the depth texture's size (mode 0)
@@ -67,6 +74,8 @@ BREACH_CONST int kLocLineColor = 1;          // vec4: linear colour
 BREACH_CONST int kLocTestCount = 0;          // uint: items the test shader processes
 BREACH_CONST int kLocTestMesh = 1;           // uint: mesh id (fetch_vertices.comp decodes one mesh per dispatch)
 BREACH_CONST int kLocTestLevels = 2;         // int: pyramid levels (hiz_query.comp)
+BREACH_CONST int kLocTestMatrix = 3;         // mat4 (locations 3-6): a view's viewProj (project_box.comp)
+BREACH_CONST int kLocTestSize = 7;           // vec2: the viewport's size in pixels (project_box.comp)
 BREACH_CONST uint kTestInputBinding = 28u;   // SSBO: input of test-only shaders (glsl/tests/)
 // object_scatter.comp
 BREACH_CONST int kLocUpdateCount = 0;        // uint: ObjectUpdate records in this frame's slice

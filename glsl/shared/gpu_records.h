@@ -23,7 +23,7 @@ struct MeshLodRecord {
     uint firstIndex;
     uint indexCount;
     float error;
-    uint unused;
+    uint occluded;    // frustum-visible objects the occlusion cull found hidden and did not draw (0 without it)
 };
 
 // One object: the 3x3 linear part in rows and the translation relative to the frame's anchor, a point the
@@ -73,7 +73,7 @@ struct CullStats {
     uint visible;
     uint triangles;   // of visible objects; exact below 2^32 (the 10^6-object benchmark stays below it)
     uint overflow;    // commands that did not fit their bucket (never by construction; reported, not dropped silently)
-    uint unused;
+    uint occluded;    // frustum-visible objects the occlusion cull found hidden and did not draw (0 without it)
 };
 
 // One point or spot light (kLightBinding). Positions are relative to the frame's anchor, as object translations

@@ -154,8 +154,9 @@ int parseArgs(int argc, char** argv, Options& o) {
                                  "baseinstance, not mdic");
     if (o.renderer == "instanced" && o.pathGiven && o.render.path != DrawPath::Auto)
         return fail(2, "--path", "instanced issues one instanced draw per mesh: it has no multi-draw rung to choose");
-    if (o.render.cull == CullMode::Occlusion)
-        return fail(2, "--cull", "occlusion culling is not part of this build yet (frustum and none are)");
+    if (o.render.cull == CullMode::Occlusion && o.renderer != "indirect")
+        return fail(2, "--cull", "occlusion culling is a pass of the indirect renderer's GPU cull; " + o.renderer +
+                                     " culls the frustum only");
     return 0;
 }
 

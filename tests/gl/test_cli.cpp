@@ -97,7 +97,7 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
         {"--scene synthetic:objects=1,meshes=1 --camera eye=1,2,target=0,0,0", "error: --camera: eye and target need three finite numbers each, yfov one"},
         {"--scene " BREACH_SOURCE_DIR "/tests/corpus/missing_normals.gltf --camera gltf", "error: --camera: the scene has no camera"},
         {"--scene synthetic:objects=1,meshes=1 --wat", "error: arguments: unknown argument '--wat'"},
-        {"--scene synthetic:objects=1,meshes=1 --cull occlusion", "error: --cull: occlusion culling is not part of this build yet (frustum and none are)"},
+        {"--scene synthetic:objects=1,meshes=1 --cull occlusion", "error: --cull: occlusion culling is a pass of the indirect renderer's GPU cull; direct culls the frustum only"},
         {"--scene synthetic:objects=1,meshes=1 --renderer indirect --lod-error-px -1", "error: --lod-error-px: expected a number of pixels 0..1000, got '-1'"},
         {"--scene synthetic:objects=1,meshes=1 --lod-error-px 1", "error: --lod-error-px: LOD levels are chosen by the GPU cull of the indirect renderer; direct draws level 0"},
         {"--scene synthetic:objects=1", "error: synthetic:objects=1: objects=N and meshes=M are required"},

@@ -35,7 +35,7 @@ Stat summarize(std::vector<double> v) {
 
 namespace {
 const char* kCpuFields[] = {"package", "upload", "cull", "submit", "shadows", "cpu_total"};
-const char* kCounterFields[] = {"gl_calls", "draw_calls", "objects", "visible", "triangles"};
+const char* kCounterFields[] = {"gl_calls", "draw_calls", "objects", "visible", "triangles", "occluded"};
 
 double field(const FrameRecord& r, const std::string& f) {
     if (f == "package") return r.cpu.package;
@@ -49,6 +49,7 @@ double field(const FrameRecord& r, const std::string& f) {
     if (f == "objects") return double(r.counters.objects);
     if (f == "visible") return double(r.counters.visible);
     if (f == "triangles") return double(r.counters.triangles);
+    if (f == "occluded") return double(r.counters.occluded);
     if (f.rfind("gpu.", 0) == 0) {
         auto it = r.gpuMs.find(f.substr(4));
         return it == r.gpuMs.end() ? 0.0 : it->second;
@@ -81,16 +82,19 @@ void FrameReport::setGpu(uint64_t frame, const std::map<std::string, double>& pa
     for (auto& [k, v] : passes) frames_[it->second].gpuMs[k] = v;
 }
 
-void FrameReport::setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles) {
+void FrameReport::setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles,
+                          uint64_t occluded) {
     auto it = index_.find(frame);
     if (it == index_.end()) return;
     FrameRecord& r = frames_[it->second];
     ViewCounts& v = r.views[view];
     v.visible = visible;
     v.triangles = triangles;
+    v.occluded = occluded;
     if (view == r.mainView) {
         r.counters.visible = visible;
         r.counters.triangles = triangles;
+        r.counters.occluded = occluded;
     }
 }
 
@@ -133,7 +137,7 @@ std::string FrameReport::toJson(const RunInfo& info) const {
         for (auto& [k, v] : r.gpuMs) gpu[k] = v;
         nlohmann::json views = nlohmann::json::object();
         for (auto& [name, c] : r.views) {
-            views[name] = {{"visible", c.visible}, {"triangles", c.triangles}};
+            views[name] = {{"visible", c.visible}, {"triangles", c.triangles}, {"occluded", c.occluded}};
             if (c.hasLightGrid)
                 views[name]["light_grid"] = {{"listed", c.lights.listed}, {"dropped", c.lights.dropped},
                                              {"tiles_over_limit", c.lights.tilesOverLimit},
@@ -191,9 +195,9 @@ std::string FrameReport::toText(const RunInfo& info) const {
     if (!frames_.empty()) {
         const FrameCounters& c = frames_.back().counters;
         std::snprintf(line, sizeof line,
-                      "  last frame: gl_calls=%llu draw_calls=%llu objects=%llu visible=%llu triangles=%llu\n",
+                      "  last frame: gl_calls=%llu draw_calls=%llu objects=%llu visible=%llu triangles=%llu occluded=%llu\n",
                       (unsigned long long)c.glCalls, (unsigned long long)c.drawCalls, (unsigned long long)c.objects,
-                      (unsigned long long)c.visible, (unsigned long long)c.triangles);
+                      (unsigned long long)c.visible, (unsigned long long)c.triangles, (unsigned long long)c.occluded);
         out += line;
     }
     if (hasStartup_) {

@@ -18,7 +18,7 @@ struct LightGridCounts {
 };
 
 struct ViewCounts {
-    uint64_t visible = 0, triangles = 0;
+    uint64_t visible = 0, triangles = 0, occluded = 0;
     bool hasLightGrid = false;
     LightGridCounts lights;
     ShadowCounts shadows;
@@ -81,7 +81,7 @@ public:
     // GPU pass times of an earlier frame; passes of one frame may arrive in several batches: merged.
     void setGpu(uint64_t frame, const std::map<std::string, double>& passes);
     // Counters the GPU produced for an earlier frame of one view (GPU-driven renderer), merged in when they arrive.
-    void setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles);
+    void setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles, uint64_t occluded = 0);
     void setLateLights(uint64_t frame, const std::string& view, const LightGridCounts& lights);
     void setLateShadowCasters(uint64_t frame, const std::string& view, uint64_t casters, uint64_t triangles);
     const std::vector<FrameRecord>& frames() const { return frames_; }

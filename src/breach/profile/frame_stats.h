@@ -15,6 +15,7 @@ struct FrameCounters {
     uint64_t objects = 0;     // objects in the scene
     uint64_t visible = 0;     // objects that passed culling (main view)
     uint64_t triangles = 0;   // triangles submitted for the visible objects (main view)
+    uint64_t occluded = 0;    // --cull occlusion: objects in the main view's frustum found hidden, not drawn
 };
 
 // CPU milliseconds per stage (frame report names): package = per-view draw packages (CPU ordering of blended

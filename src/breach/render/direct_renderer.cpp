@@ -40,6 +40,10 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     const Scene& scene = world.scene();
     options_ = options;
     // Options for the GPU-driven renderer's pool and draw rungs mean nothing here: refuse them, do not ignore them.
+    if (options.cull == CullMode::Occlusion) {
+        why = "the direct renderer culls the frustum only (--cull occlusion is a pass of the indirect renderer)";
+        return false;
+    }
     if (options.path != DrawPath::Auto || options.vertexFormat != VertexFormatChoice::Packed ||
         options.textures != TextureChoice::Auto) {
         why = "the direct renderer takes no --path, --vertex-format or --textures (they select the GPU-driven "

@@ -91,7 +91,7 @@ uint64_t FrameLoop::collect(FrameReport& report, const std::vector<ViewGpu*>& vi
         for (auto& [frame, passes] : timer_->collect(wait)) report.setGpu(frame, passes);
     for (ViewGpu* v : views)
         for (const LateCounters& c : renderer_.collectLateCounters(*v, wait)) {
-            if (c.hasCull) report.setLate(c.frame, c.view, c.visible, c.triangles);
+            if (c.hasCull) report.setLate(c.frame, c.view, c.visible, c.triangles, c.occluded);
             if (c.hasShadowCasters) report.setLateShadowCasters(c.frame, c.view, c.shadowCasters, c.shadowCasterTriangles);
             if (c.hasLightGrid) {
                 report.setLateLights(c.frame, c.view, c.lights);

@@ -51,22 +51,30 @@ void CullOutputs::reorderBucket(const CullBucket& b, const std::vector<uint32_t>
         glNamedBufferSubData(ownList_.get(), GLintptr(b.firstSlot) * 4, GLsizeiptr(objects.size() * 4), objects.data());
 }
 
-bool GpuCuller::create(bool directWrite, std::string& why) {
+bool GpuCuller::create(bool directWrite, bool occlusion, std::string& why) {
     directWrite_ = directWrite;
     cull_ = gl::buildProgram({{GL_COMPUTE_SHADER, "cull.comp"}}, {}, why);
     if (!cull_) return false;
+    if (occlusion) {
+        cullOcclusion_ = gl::buildProgram({{GL_COMPUTE_SHADER, "cull.comp"}}, {{"CULL_OCCLUSION", "1"}}, why);
+        if (!cullOcclusion_) return false;
+    }
     scan_ = gl::buildProgram({{GL_COMPUTE_SHADER, "cull_scan.comp"}}, {}, why);
     if (!scan_) return false;
     write_ = gl::buildProgram({{GL_COMPUTE_SHADER, "cull_write.comp"}}, {}, why);
     return bool(write_);
 }
 
-void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, float lodErrorPx, uint64_t frame) const {
+void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, float lodErrorPx, uint64_t frame,
+                         const OcclusionPhase* occlusion) const {
     const GLuint slotCount = scene.slotCount(), groups = scene.groupCount();
     const GLuint bucketCount = GLuint(scene.buckets().size());
     if (slotCount == 0) return;
     const uint32_t zero = 0;
-    glClearNamedBufferData(out.stats_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    if (occlusion && occlusion->late && occlusion->early)
+        glCopyNamedBufferSubData(occlusion->early->stats_.get(), out.stats_.get(), 0, 0, sizeof(gpu::CullStats));
+    else
+        glClearNamedBufferData(out.stats_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCullListBinding, out.list(scene));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kSlotPrefixBinding, out.slotRank_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kGroupCountBinding, out.groupCount_.get());
@@ -76,12 +84,23 @@ void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, flo
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kStatsBinding, out.stats_.get());
 
     gl::StateScope state; // the program binding is the caller's again afterwards
-    state.useProgram(cull_.get());
+    state.useProgram(occlusion ? cullOcclusion_.get() : cull_.get());
     glUniform1ui(gpu::kLocSlotCount, slotCount);
-    glUniform1ui(gpu::kLocCullEnabled, cull ? 1u : 0u);
+    glUniform1ui(gpu::kLocCullEnabled, cull || occlusion ? 1u : 0u);
     glUniform1ui(gpu::kLocDirectWrite, directWrite_ ? 1u : 0u);
     glUniform1f(gpu::kLocLodErrorPx, lodErrorPx);
+    if (occlusion) {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kHistoryBinding, occlusion->history);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kHistoryOutBinding, occlusion->historyOut);
+        glUniform1ui(gpu::kLocCullPhase, occlusion->late ? gpu::kCullPhaseLate : gpu::kCullPhaseEarly);
+        glUniform1ui(gpu::kLocBlendFirstSlot, occlusion->blendFirstSlot);
+        const bool hiz = occlusion->late && occlusion->pyramid && occlusion->pyramidLevels > 0;
+        glUniform1i(gpu::kLocHizLevels, hiz ? GLint(occlusion->pyramidLevels) : 0);
+        // A texture is bound at the unit in every phase (the sampler must name a complete texture); read only late.
+        glBindTextureUnit(GLuint(gpu::kHizPyramidUnit), occlusion->pyramid);
+    }
     glDispatchCompute(groups, 1, 1);
+    if (occlusion) glBindTextureUnit(GLuint(gpu::kHizPyramidUnit), 0);
 
     if (!directWrite_) {
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -95,6 +114,7 @@ void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, flo
         glDispatchCompute(groups, 1, 1);
     }
     glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    if (occlusion && !occlusion->late) return; // the late phase reads the counters back, early's included
 
     // Counters to the readback ring; a fence says when they are there. Never overwrite an unread slot.
     if (out.pending_.size() >= size_t(CullOutputs::kReadbackSlots)) collect(out, true);

@@ -13,6 +13,19 @@
 
 namespace breach {
 
+class CullOutputs;
+
+// One phase of the two-phase occlusion cull (render/occlusion.h) for GpuCuller::dispatch.
+struct OcclusionPhase {
+    bool late = false;          // false: the early phase (last frame's visible solids); true: the late one
+    GLuint history = 0;         // uint per object: visible in the view's last frame (read by both phases)
+    GLuint historyOut = 0;      // this frame's visibility (written by the late phase)
+    GLuint pyramid = 0;         // late: the view's Hi-Z pyramid texture
+    uint32_t pyramidLevels = 0; // late: its levels (0: no pyramid, nothing is found occluded)
+    uint32_t blendFirstSlot = 0; // slots from here on belong to the blended bucket (the slot count if none)
+    const CullOutputs* early = nullptr; // late: the same frame's early outputs, whose counters it adds to
+};
+
 struct CullCounters {
     uint64_t frame = 0;
     gpu::CullStats stats{};
@@ -51,17 +64,21 @@ private:
 class GpuCuller {
 public:
     // directWrite: MDI rung (every slot writes its own command, instanceCount 0 when culled; no draw count).
-    bool create(bool directWrite, std::string& why);
+    // occlusion: also build the two-phase occlusion variant of pass 1.
+    bool create(bool directWrite, bool occlusion, std::string& why);
     // Runs the passes into out for frame (scene and view uniforms must be bound). cull=false keeps every object
     // (culling off) but still compacts. lodErrorPx: each visible object draws the coarsest level of its mesh's LOD
     // chain whose projected error stays within this many pixels of the bound view (0: level 0 always).
-    void dispatch(const GpuScene& scene, CullOutputs& out, bool cull, float lodErrorPx, uint64_t frame) const;
+    // occlusion: one phase of the occlusion cull (culling on): the early phase's counters are not read back, the
+    // late phase's are the frame's (early's added in).
+    void dispatch(const GpuScene& scene, CullOutputs& out, bool cull, float lodErrorPx, uint64_t frame,
+                  const OcclusionPhase* occlusion = nullptr) const;
     // Counters of finished frames (wait = block for all in flight).
     static std::vector<CullCounters> collect(CullOutputs& out, bool wait);
 
 private:
     bool directWrite_ = false;
-    gl::Program cull_, scan_, write_;
+    gl::Program cull_, cullOcclusion_, scan_, write_;
 };
 
 } // namespace breach

@@ -14,6 +14,15 @@
 
 namespace breach {
 
+namespace {
+BucketMask solidBuckets(BucketMask mask) {
+    BucketMask solid;
+    for (Bucket b : kSolidBuckets)
+        if (mask.has(b)) solid = solid | BucketMask::of(b);
+    return solid;
+}
+} // namespace
+
 struct IndirectRenderer::PerView : ViewState {
     CullOutputs gpu;            // GPU source: the view's commands, counts and counters
     CpuCommands cpu;            // CPU sources
@@ -29,6 +38,11 @@ struct IndirectRenderer::PerView : ViewState {
     };
     std::unique_ptr<Lighting> lighting;
     std::unique_ptr<ViewShadows> shadows; // a main view's shadow plan, shadow views and ShadowBlock
+    // --cull occlusion: history, pyramid and the late phase's outputs (render/occlusion.h).
+    std::unique_ptr<ViewOcclusion> occlusion;
+    uint64_t culledFrame = ~0ull; // the frame of the last cull: its draw runs the late phase
+    bool lateReady = false;       // the late outputs hold that cull's result (a frozen view draws them again)
+    bool warnedNoPyramid = false;
 };
 
 DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
@@ -86,9 +100,18 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
                   : options.textures == TextureChoice::Bindless ? TexturePath::Bindless
                                                                 : TexturePath::Auto;
     so.bindlessAvailable = info.has("GL_ARB_bindless_texture");
+    occlusion_ = options.cull == CullMode::Occlusion;
+    if (occlusion_ && source_ != CommandSource::Gpu) {
+        why = std::string("--cull occlusion needs the GPU cull: the ") + name() + " renderer builds its commands on the CPU";
+        return false;
+    }
     if (!scene_.create(world, so, why)) return false;
     poolGeneration_ = scene_.pool().generation();
-    if (source_ == CommandSource::Gpu && !culler_.create(path_ != DrawPath::Mdic, why)) return false;
+    if (source_ == CommandSource::Gpu && !culler_.create(path_ != DrawPath::Mdic, occlusion_, why)) return false;
+    if (occlusion_) {
+        ViewOcclusion probe; // each view builds its own; a shader that does not build is an init error
+        if (!probe.create(why)) return false;
+    }
 
     auto defines = scene_.pool().layout().shaderDefines();
     for (auto& d : scene_.materials().shaderDefines()) defines.push_back(d);
@@ -176,6 +199,16 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
     if (source_ == CommandSource::Gpu) {
         pv.gpu.ensure(scene_, hasBlend);
         if (hasBlend) pv.gpu.reorderBucket(*scene_.findBucket(Bucket::Blend), blend);
+        if (occlusion_) {
+            if (!pv.occlusion) {
+                pv.occlusion = std::make_unique<ViewOcclusion>();
+                std::string why;
+                if (!pv.occlusion->create(why)) throw std::runtime_error("occlusion: " + why); // built at init
+            }
+            CullOutputs& late = pv.occlusion->lateOutputs();
+            late.ensure(scene_, hasBlend);
+            if (hasBlend) late.reorderBucket(*scene_.findBucket(Bucket::Blend), blend);
+        }
     }
     stats.times.package += t.ms();
 
@@ -186,7 +219,16 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
         GpuScope scope(frame_.timer, view.cullScope().c_str());
         scene_.bindForCull();
         view.bindUniforms();
-        culler_.dispatch(scene_, pv.gpu, cullOn, options_.lodErrorPx, frame_.frame);
+        if (occlusion_) {
+            // The early phase; the late one runs in draw(), after the early draw made the depth it tests against.
+            pv.occlusion->beginFrame(uint32_t(scene.objects.size()));
+            const OcclusionPhase early = pv.occlusion->early(blendFirstSlot());
+            culler_.dispatch(scene_, pv.gpu, true, options_.lodErrorPx, frame_.frame, &early);
+            pv.culledFrame = frame_.frame;
+            pv.lateReady = false;
+        } else {
+            culler_.dispatch(scene_, pv.gpu, cullOn, options_.lodErrorPx, frame_.frame);
+        }
         stats.passes.push_back(view.cullScope());
     } else {
         pv.cpu.build(world, view.view(), scene_, pv.order, source_ == CommandSource::CpuInstanced, cullOn,
@@ -207,33 +249,89 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
     }
     view.updateUniforms(frame_.frame, frame_.anchor);
     const double shadowMs0 = stats.times.shadows; // the shadow passes count in shadows, not in submit
+    const double cullMs0 = stats.times.cull;      // the late occlusion phase counts in cull
     if (shadows_) shadowPasses(pv, view, world, stats);
     if (lightsTiled_) lightPrepass(pv, view, target, buckets, stats);
     GpuScope scope(frame_.timer, view.drawScope().c_str());
     {
         gl::StateScope state;
-        beginPass(state, target);
-        setDrawState(state);
-        scene_.bindForDraw();
-        view.bindUniforms();
-        state.useProgram(program_.get());
-        if (lightsTiled_) {
-            pv.lighting->grid.bindForDraw();
-            glUniform2i(gpu::kLocViewportOrigin, target.viewport.x, target.viewport.y);
+        beginColorPass(state, pv, view, target);
+        if (source_ != CommandSource::Gpu) {
+            submitCpu(state, pv, buckets, stats.counters.drawCalls, true);
+        } else if (!occlusion_) {
+            submitGpu(state, pv.gpu, buckets, stats.counters.drawCalls);
+        } else {
+            // Early set (solids visible last frame), then, once its depth is in the target, the late phase and
+            // its set (newly visible solids, every visible blended object). With Forward+ the pre-pass ran both.
+            submitGpu(state, pv.gpu, solidBuckets(buckets), stats.counters.drawCalls);
+            if (!lightsTiled_ && pv.culledFrame == frame_.frame) {
+                scope.end();
+                occlusionLate(pv, view, target, 0, stats);
+                scene_.bindForDraw(); // the cull bound its own buffers at the shared points
+                view.bindUniforms();
+                GpuScope late(frame_.timer, view.drawScope().c_str());
+                submitGpu(state, pv.occlusion->lateOutputs(), buckets, stats.counters.drawCalls);
+            } else if (pv.lateReady) {
+                submitGpu(state, pv.occlusion->lateOutputs(), buckets, stats.counters.drawCalls);
+            }
         }
-        if (shadows_) {
-            atlas_.bindForShading();
-            pv.shadows->bind();
-        }
-        state.bindVertexArray(vao_.get());
-        if (source_ == CommandSource::Gpu) submitGpu(state, pv, buckets, stats.counters.drawCalls);
-        else submitCpu(state, pv, buckets, stats.counters.drawCalls, true);
         if (shadows_) atlas_.unbind();
     }
     if (shadows_ && view.debugView() == DebugView::ShadowAtlas) atlas_.drawDebug(target, pv.shadows->block());
     scope.end();
     stats.passes.push_back(view.drawScope());
-    stats.times.submit += t.ms() - (stats.times.shadows - shadowMs0);
+    stats.times.submit += t.ms() - (stats.times.shadows - shadowMs0) - (stats.times.cull - cullMs0);
+}
+
+uint32_t IndirectRenderer::blendFirstSlot() const {
+    const CullBucket* b = scene_.findBucket(Bucket::Blend);
+    return b ? b->firstSlot : scene_.slotCount();
+}
+
+void IndirectRenderer::beginColorPass(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target) {
+    beginPass(state, target);
+    setDrawState(state);
+    scene_.bindForDraw();
+    view.bindUniforms();
+    state.useProgram(program_.get());
+    if (lightsTiled_) {
+        pv.lighting->grid.bindForDraw();
+        glUniform2i(gpu::kLocViewportOrigin, target.viewport.x, target.viewport.y);
+    }
+    if (shadows_) {
+        atlas_.bindForShading();
+        pv.shadows->bind();
+    }
+    state.bindVertexArray(vao_.get());
+}
+
+void IndirectRenderer::occlusionLate(PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture,
+                                     FrameStats& stats) {
+    ViewOcclusion& occ = *pv.occlusion;
+    CpuTimer t;
+    {
+        GpuScope scope(frame_.timer, view.hizScope().c_str());
+        if (depthTexture) {
+            occ.buildFromTexture(depthTexture, uint32_t(std::max(1, target.viewport.z)),
+                                 uint32_t(std::max(1, target.viewport.w)));
+        } else {
+            std::string why;
+            if (!occ.buildFromTarget(target, why) && !pv.warnedNoPyramid) {
+                pv.warnedNoPyramid = true;
+                warn("view " + view.name() + ": no occlusion culling (" + why + "); every object in the frustum is drawn");
+            }
+        }
+        stats.passes.push_back(view.hizScope());
+    }
+    {
+        GpuScope scope(frame_.timer, view.cullScope().c_str());
+        scene_.bindForCull();
+        view.bindUniforms();
+        const OcclusionPhase late = occ.late(blendFirstSlot(), pv.gpu);
+        culler_.dispatch(scene_, occ.lateOutputs(), true, options_.lodErrorPx, frame_.frame, &late);
+        pv.lateReady = true;
+    }
+    stats.times.cull += t.ms();
 }
 
 void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask,
@@ -266,12 +364,21 @@ void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget
         state.useProgram(depthProgram_.get());
         state.bindVertexArray(vao_.get());
         // Blended objects are not in the depth: they are drawn over what is behind them.
-        BucketMask solid;
-        for (Bucket b : kSolidBuckets)
-            if (mask.has(b)) solid = solid | BucketMask::of(b);
+        const BucketMask solid = solidBuckets(mask);
         uint64_t draws = 0;
-        if (source_ == CommandSource::Gpu) submitGpu(state, pv, solid, draws);
+        if (source_ == CommandSource::Gpu) submitGpu(state, pv.gpu, solid, draws);
         else submitCpu(state, pv, solid, draws, false);
+        if (occlusion_ && pv.culledFrame == frame_.frame) {
+            // The pre-pass depth of the early set is the pyramid's source; the late set's depth joins it after.
+            scope.end();
+            occlusionLate(pv, view, depthTarget, L.depth.get(), stats);
+            scene_.bindForDraw();
+            view.bindUniforms();
+            GpuScope late(frame_.timer, view.depthScope().c_str());
+            submitGpu(state, pv.occlusion->lateOutputs(), solid, draws);
+        } else if (occlusion_ && pv.lateReady) {
+            submitGpu(state, pv.occlusion->lateOutputs(), solid, draws);
+        }
         stats.counters.drawCalls += draws;
         stats.passes.push_back(view.depthScope());
     }
@@ -330,7 +437,7 @@ void IndirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& wor
             PerView& spv = perView(sv);
             beginPass(state, atlas_.tileTarget(plan.views[k].rect));
             sv.bindUniforms();
-            if (source_ == CommandSource::Gpu) submitGpu(state, spv, casters, draws);
+            if (source_ == CommandSource::Gpu) submitGpu(state, spv.gpu, casters, draws);
             else submitCpu(state, spv, casters, draws, true);
         }
     }
@@ -358,9 +465,9 @@ void endBucket(gl::StateScope& s, Bucket b) {
 }
 } // namespace
 
-void IndirectRenderer::submitGpu(gl::StateScope& state, const PerView& pv, BucketMask mask, uint64_t& draws) const {
-    state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, pv.gpu.commandBuffer());
-    if (path_ == DrawPath::Mdic) state.bindBuffer(GL_PARAMETER_BUFFER_ARB, pv.gpu.drawCountBuffer());
+void IndirectRenderer::submitGpu(gl::StateScope& state, const CullOutputs& cull, BucketMask mask, uint64_t& draws) const {
+    state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, cull.commandBuffer());
+    if (path_ == DrawPath::Mdic) state.bindBuffer(GL_PARAMETER_BUFFER_ARB, cull.drawCountBuffer());
     const auto& buckets = scene_.buckets();
     for (size_t k = 0; k < buckets.size(); ++k) {
         const CullBucket& b = buckets[k];
@@ -415,9 +522,18 @@ std::vector<LateCounters> IndirectRenderer::collectLateCounters(ViewGpu& view, b
     std::vector<LateCounters> out;
     PerView& pv = perView(view);
     // CPU sources count their culling on the CPU and report it with the frame.
+    // With occlusion the late phase reads back the frame's counters (the early phase's added in).
     if (source_ == CommandSource::Gpu)
-        for (const CullCounters& c : GpuCuller::collect(pv.gpu, wait))
-            out.push_back({c.frame, view.name(), c.stats.visible, c.stats.triangles, c.stats.overflow, true, false, {}});
+        for (const CullCounters& c : GpuCuller::collect(pv.occlusion ? pv.occlusion->lateOutputs() : pv.gpu, wait)) {
+            LateCounters lc;
+            lc.frame = c.frame;
+            lc.view = view.name();
+            lc.visible = c.stats.visible;
+            lc.triangles = c.stats.triangles;
+            lc.overflow = c.stats.overflow;
+            lc.occluded = c.stats.occluded;
+            out.push_back(lc);
+        }
     if (pv.shadows) {
         ViewShadows& vs = *pv.shadows;
         for (size_t k = 0; k < vs.createdViews(); ++k)

@@ -17,6 +17,7 @@
 #include "breach/gl/loader.h"
 #include "breach/render/cpu_commands.h"
 #include "breach/render/gpu_cull.h"
+#include "breach/render/occlusion.h"
 #include "breach/render/renderer.h"
 #include "breach/render/shadow_pass.h"
 #include "breach/resources/gpu_scene.h"
@@ -55,7 +56,14 @@ public:
 private:
     struct PerView; // this renderer's state in a ViewGpu
     PerView& perView(ViewGpu& view);
-    void submitGpu(gl::StateScope& state, const PerView& pv, BucketMask mask, uint64_t& draws) const;
+    void submitGpu(gl::StateScope& state, const CullOutputs& cull, BucketMask mask, uint64_t& draws) const;
+    // The colour pass's state: target bound (and cleared as it says), raster state, scene and view bindings,
+    // the colour program and what it reads (light grid, shadows), the vertex array.
+    void beginColorPass(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target);
+    // --cull occlusion: the view's pyramid (from depthTexture, the Forward+ pre-pass's depth of the viewport's
+    // size, or else from target's depth), then the late cull phase. Once per cull: a frozen view reuses both.
+    void occlusionLate(PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture, FrameStats& stats);
+    uint32_t blendFirstSlot() const;
     // finish: the last submission of this view's CPU commands in the frame (releases their ring slice).
     void submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws, bool finish) const;
     // Forward+ (scenes with point/spot lights): depth of the opaque and masked buckets into the view's own depth
@@ -74,6 +82,7 @@ private:
     gl::Program depthProgram_; // the depth pre-pass and shadow depth passes; only with point/spot lights or shadows
     bool lightsTiled_ = false;
     bool shadows_ = false;
+    bool occlusion_ = false; // --cull occlusion (GPU source only)
     ShadowAtlas atlas_;
     ShadowSettings shadowSettings_;
     CasterBounds casterBounds_; // kept by updateScene

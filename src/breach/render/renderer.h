@@ -40,6 +40,7 @@ struct LateCounters {
     LightGridCounts lights;
     bool hasShadowCasters = false; // the casters the view's shadow views kept that frame, summed
     uint64_t shadowCasters = 0, shadowCasterTriangles = 0;
+    uint64_t occluded = 0; // --cull occlusion: objects in the frustum found hidden (not drawn)
 };
 
 class Renderer {

@@ -41,6 +41,8 @@ public:
     const std::string& lightScope() const { return lightScope_; }
     // Its shadow passes (every shadow view's cull and depth draw): "shadows.<name>".
     const std::string& shadowScope() const { return shadowScope_; }
+    // --cull occlusion: the copy of its depth and the Hi-Z pyramid built from it, "hiz.<name>".
+    const std::string& hizScope() const { return hizScope_; }
 
     // The camera for the coming frames; a new size regrows the renderer's size-dependent state.
     void setView(const View& view);
@@ -70,7 +72,7 @@ public:
     }
 
 private:
-    std::string name_, cullScope_, drawScope_, depthScope_, lightScope_, shadowScope_;
+    std::string name_, cullScope_, drawScope_, depthScope_, lightScope_, shadowScope_, hizScope_;
     View view_;
     DebugView debug_;
     UniformBuffer<gpu::ViewData> ubo_;
