@@ -66,7 +66,7 @@ const char* kUsage =
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
     "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
     "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--lod-error-px X]\n"
-    "         [--simplify-lods N] [--quiet]\n"
+    "         [--simplify-lods N] [--cull none|frustum|occlusion] [--quiet]\n"
     "  SCENE: file.gltf, file.glb, file.breach or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
     "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
     "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
@@ -76,6 +76,7 @@ const char* kUsage =
     "  SIGINT, SIGTERM: close the window as its close button does (exit code 0)\n"
     "  --drop FILE: open FILE after the first frame as a dropped file would be (scripted tests of drops)\n"
     "  --lights FILE: point/spot lights (and a sun) added to every scene opened (docs/lights.md)\n"
+    "  --cull: occlusion (two-phase Hi-Z) needs --renderer indirect; the panel switches it live\n"
     "  --freeze: freeze culling after the first frame; --then-camera: look through CAMERA from the second frame\n"
     "    (scripted runs of freeze culling: the frozen frustum and what it kept, seen from elsewhere)\n";
 
@@ -86,6 +87,7 @@ struct Args {
     uint32_t width = 1280, height = 720, frames = 0;
     bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false, shadows = true;
     float lodErrorPx = 1.0f;
+    CullMode cull = CullMode::Frustum;
     uint32_t simplifyLods = 0;
     int glDebug = -1; // -1: the build's default, 0 off, 1 on
 };
@@ -154,6 +156,8 @@ int parseArgs(int argc, char** argv, Args& a) {
         } else if (k == "--simplify-lods") {
             if (!parseUint(v, 1, geometry::kMaxLodLevels, a.simplifyLods))
                 return fail(2, k, "expected a level count 1.." + std::to_string(geometry::kMaxLodLevels) + ", got '" + v + "'");
+        } else if (k == "--cull") {
+            if (!parseCullMode(v, a.cull)) return fail(2, k, "expected none, frustum or occlusion, got '" + v + "'");
         } else if (k == "--then-camera") {
             a.thenCamera = v;
         } else {
@@ -162,6 +166,9 @@ int parseArgs(int argc, char** argv, Args& a) {
     }
     if (!a.screenshot.empty() && a.frames == 0) a.frames = 1;
     if (a.frames && a.screenshot.empty()) return fail(2, "--frames", "is for scripted runs: give --screenshot too");
+    if (a.cull == CullMode::Occlusion && a.renderer != "indirect")
+        return fail(2, "--cull", "occlusion culling is a pass of the indirect renderer's GPU cull; " + a.renderer +
+                                     " culls the frustum only");
     return 0;
 }
 
@@ -263,6 +270,7 @@ int main(int argc, char** argv) {
     ui.renderer = args.renderer;
     ui.options.shadows = args.shadows;
     ui.options.lodErrorPx = args.lodErrorPx;
+    ui.options.cull = args.cull;
     ui.vsync = args.vsync;
     ui.gpuName = info.renderer;
     // The callback goes in whenever the context has debug output (a debug context): its errors make exit code 3.

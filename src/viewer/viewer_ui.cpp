@@ -107,8 +107,21 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
                                                    {{"auto", TextureChoice::Auto}, {"arrays", TextureChoice::Arrays},
                                                     {"bindless", TextureChoice::Bindless}});
         ImGui::EndDisabled();
-        ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
-                                              {{"none", CullMode::None}, {"frustum", CullMode::Frustum}});
+        // Occlusion is a pass of the GPU cull: offered with the indirect renderer, and frustum again without it.
+        if (ui.renderer == "indirect")
+            ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
+                                                  {{"none", CullMode::None}, {"frustum", CullMode::Frustum},
+                                                   {"occlusion", CullMode::Occlusion}});
+        else
+            ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
+                                                  {{"none", CullMode::None}, {"frustum", CullMode::Frustum}});
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("occlusion: two-phase Hi-Z culling (what was visible last frame is drawn first; the rest "
+                              "is tested against the depth it made)");
+        if (ui.renderer != "indirect" && ui.options.cull == CullMode::Occlusion) {
+            ui.options.cull = CullMode::Frustum;
+            ui.rebuildRenderer = true;
+        }
         ImGui::BeginDisabled(ui.renderer != "indirect");
         ui.rebuildRenderer |= combo<float>("LOD error", ui.options.lodErrorPx,
                                            {{"off (level 0)", 0.0f}, {"0.5 px", 0.5f}, {"1 px", 1.0f}, {"2 px", 2.0f},
@@ -157,15 +170,18 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
             ImGui::Text("gl calls %llu  draw calls %llu", (unsigned long long)c.glCalls,
                         (unsigned long long)c.drawCalls);
             // visible/triangles of the GPU-driven renderer arrive a few frames late: show the newest known.
-            uint64_t visible = 0, triangles = 0;
+            uint64_t visible = 0, triangles = 0, occluded = 0;
             for (auto it = report.frames().rbegin(); it != report.frames().rend(); ++it)
                 if (it->counters.visible || it->counters.triangles) {
                     visible = it->counters.visible;
                     triangles = it->counters.triangles;
+                    occluded = it->counters.occluded;
                     break;
                 }
             ImGui::Text("visible %llu / %llu objects, %llu triangles", (unsigned long long)visible,
                         (unsigned long long)c.objects, (unsigned long long)triangles);
+            if (ui.options.cull == CullMode::Occlusion)
+                ImGui::Text("occluded %llu (in the frustum, hidden, not drawn)", (unsigned long long)occluded);
         }
         graph("cpu total", lastValues(report, "cpu_total"));
         graph("cpu upload", lastValues(report, "upload"));
@@ -180,6 +196,9 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
             graph("gpu shadows.main", lastValues(report, "gpu.shadows.main"));
         }
         for (const char* pass : {"frame", "upload", "cull.main", "draw.main"})
+            graph((std::string("gpu ") + pass).c_str(), lastValues(report, std::string("gpu.") + pass));
+        if (ui.options.cull == CullMode::Occlusion)
+            for (const char* pass : {"hiz.main"})
             graph((std::string("gpu ") + pass).c_str(), lastValues(report, std::string("gpu.") + pass));
         if (ImGui::Button("write frame report")) ui.writeReport = true;
     }

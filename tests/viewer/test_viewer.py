@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """CTest viewer.xvfb: breach-viewer as a user runs it, in a real window under Xvfb (started here) with Mesa.
-- scripted runs (--screenshot --frames 5 --hide-ui) on five scenes (two with shadow maps) equal breach-headless at
+- scripted runs (--screenshot --frames 5 --hide-ui) on six scenes (two with shadow maps, one with --cull occlusion) equal breach-headless at
   the same size and camera (and shadow-box conditioned to a .breach package, opened by the viewer, equals the
   glTF in breach-headless bit for bit), under the goldens' per-pixel bound (breach-compare --pixel-bound 2:2 --max-rmse 1.0);
 - with the panel on, the window shot differs from the scene shot inside the panel and nowhere else;
@@ -156,7 +156,10 @@ try:
               ("shadow-box", os.path.join(source, "assets", "scenes", "shadow-box.gltf"), "gltf",
                ["--lights", os.path.join(lights, "shadow-box.json")]),
               ("sponza-20-lights", os.path.join(source, "..", "shared", "scenes", "dabrovic-sponza", "sponza.gltf"),
-               "eye=-12,3,0,target=10,5,0,yfov=60", ["--lights", os.path.join(lights, "dabrovic-sponza.json")])]
+               "eye=-12,3,0,target=10,5,0,yfov=60", ["--lights", os.path.join(lights, "dabrovic-sponza.json")]),
+              # Occlusion culling (the panel's "culling" switch, --cull here): the wall hides the field behind it.
+              ("occlusion-wall", os.path.join(source, "assets", "scenes", "occlusion-wall.gltf"), "gltf",
+               ["--cull", "occlusion"])]
     truck = os.path.join(source, "..", "shared", "scenes", "cesium-milk-truck", "CesiumMilkTruck.gltf")
     if os.path.exists(truck):
         scenes[2] = ("truck", truck, "eye=4,2.2,6,target=0,1,0", [])
