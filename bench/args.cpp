@@ -13,6 +13,7 @@ const char* kUsage =
     "usage: breach-bench [--quick | --full] [--backend auto|osmesa|egl] [--size WxH] [--frames N] [--warmup N]\n"
     "         [--big-frames N] [--out DIR] [--machine NAME] [--variants direct,instanced,mdi-cpu,indirect]\n"
     "         [--max-objects N] [--time-budget-s S] [--scenes-dir DIR] [--assimp-dir DIR]\n"
+    "         [--assets-dir DIR]\n"
     "         [--filter TEXT] [--profile-overhead] [--gl-debug] [--images]\n"
     "  --quick            small sweep for CI (about a minute on llvmpipe); default is the full sweep\n"
     "  --size/--frames    default 1920x1080, 60 frames + 10 warmup on a hardware GPU; 320x180, 5 + 1 on llvmpipe\n"
@@ -103,6 +104,8 @@ int parseArgs(int argc, char** argv, BenchOptions& o) {
             o.scenesDir = v;
         } else if (a == "--assimp-dir") {
             o.assimpDir = v;
+        } else if (a == "--assets-dir") {
+            o.assetsDir = v;
         } else if (a == "--variants") {
             o.variants.clear();
             size_t start = 0;

@@ -14,7 +14,7 @@ struct BenchOptions {
     breach::context::Backend backend = breach::context::Backend::Auto;
     uint32_t width = 0, height = 0;          // 0: chosen from the device (see main.cpp)
     int64_t frames = -1, warmup = -1, bigFrames = -1; // -1: chosen from the device
-    std::string out = "out/bench", machine, scenesDir, assimpDir;
+    std::string out = "out/bench", machine, scenesDir, assimpDir, assetsDir;
     std::vector<std::string> variants;       // empty: all
     std::string filter;                      // run only cases whose label contains this ("objects=1000000 ")
     uint64_t maxObjects = 0;                 // 0: no limit

@@ -4,7 +4,9 @@ claim of every run, on its rows: the CSV carries exactly the documented columns;
 variant of the build measured a synthetic row; the GPU-driven renderer's GL calls per frame are the same at every
 object count of the sweep (static synthetic scenes, default rung); and its frame is within the stated image error
 of the direct renderer's on every row (PSNR, packed vertices: MIN_PSNR_PACKED; float32: MIN_PSNR_FLOAT32), and the LOD
-sweep's 1 px row within MIN_PSNR_LOD_1PX of its 0 px row.
+sweep's 1 px row within MIN_PSNR_LOD_1PX of its 0 px row; the occlusion sweep's (cull-sweep) occlusion rows without LOD
+within MIN_PSNR_OCCLUSION of frustum culling's frame, visible + occluded equal to the frustum row's visible, and
+objects found hidden on the wall scene.
 usage: check_quick.py BENCH OUTDIR"""
 import csv, json, os, shutil, subprocess, sys
 
@@ -15,13 +17,16 @@ MIN_PSNR_FLOAT32 = 70.0
 # The LOD sweep at 1 px against 0 px (LOD off): measured 32.4 dB at 160x90 on llvmpipe (a flipped silhouette pixel
 # weighs 9x what it does in tests/gl/test_lod.cpp's 480x270 frames, whose bound is 35 dB).
 MIN_PSNR_LOD_1PX = 30.0
+# Occlusion culling changes no pixel but depth ties (tests/gl/test_occlusion.cpp: within the goldens' 2:2 bound on
+# every golden scene; measured 0 pixels differ): 60 dB leaves room for a tie, never for a missing object.
+MIN_PSNR_OCCLUSION = 60.0
 
 COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant,path,scene,objects,meshes,lights,dynamic,"
-           "lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,cull_ms_median,"
+           "cull,lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,cull_ms_median,"
            "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_shadows_ms_median,cpu_total_ms_median,cpu_total_ms_p95,"
-           "cpu_total_ms_p99,frame_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_depth_ms_median,"
+           "cpu_total_ms_p99,frame_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_hiz_ms_median,gpu_depth_ms_median,"
            "gpu_lights_ms_median,gpu_shadows_ms_median,gpu_draw_ms_median,gpu_frame_ms_median,"
-           "gpu_frame_ms_p95,gl_calls,draw_calls,visible,triangles,shadow_views,shadow_casters,psnr,max_diff,note,"
+           "gpu_frame_ms_p95,gl_calls,draw_calls,visible,triangles,occluded,shadow_views,shadow_casters,psnr,max_diff,note,"
            "error").split(",")
 
 def main():
@@ -63,7 +68,9 @@ def main():
         if row["variant"] == "direct" or row["error"] or row["psnr"] == "":
             continue
         psnr = float("inf") if row["psnr"] == "inf" else float(row["psnr"])
-        if row["lod_px"] != "":  # the LOD sweep: against 0 px, bounded at 1 px (tests/gl/test_lod.cpp's bound)
+        if row["cull"] == "occlusion" and row["lod_px"] == "0":  # the occlusion sweep: against frustum culling
+            bound = MIN_PSNR_OCCLUSION
+        elif row["lod_px"] != "":  # the LOD sweep: against 0 px, bounded at 1 px (tests/gl/test_lod.cpp's bound)
             if row["lod_px"] != "1":
                 continue
             bound = MIN_PSNR_LOD_1PX
@@ -73,8 +80,23 @@ def main():
         if psnr < bound:
             failures.append(f"{row['variant']} {row['path']} {row['scene']} objects={row['objects']} "
                             f"meshes={row['meshes']} {row['note']}: PSNR {psnr} dB < {bound} dB")
+    # The occlusion sweep: the two phases partition what the frustum keeps; the wall hides its field.
+    occlusion_rows = 0
+    for row in rows:
+        if row["cull"] != "occlusion" or row["error"] or row["visible"] == "":
+            continue
+        frustum = [r for r in rows if r["scene"] == row["scene"] and r["objects"] == row["objects"]
+                   and r["cull"] == "frustum" and r["lod_px"] == row["lod_px"] and "cull=" in r["note"]]
+        occlusion_rows += 1
+        if not frustum or int(row["visible"]) + int(row["occluded"]) != int(frustum[0]["visible"]):
+            failures.append(f"occlusion {row['scene']} lod={row['lod_px']}: visible {row['visible']} + occluded "
+                            f"{row['occluded']} is not the frustum row's visible {frustum[0]['visible'] if frustum else '?'}")
+        if row["scene"] == "occlusion-wall.gltf" and not int(row["occluded"]) > 0:
+            failures.append(f"occlusion on the wall scene found nothing hidden: {row}")
+    if occlusion_rows < 4:
+        failures.append(f"only {occlusion_rows} occlusion rows measured (the wall scene and the synthetic one, LOD off and on)")
     print(f"bench.quick: {len(rows)} rows; indirect GL calls per frame {calls}; {checked} rows within the PSNR "
-          f"bounds (packed >= {MIN_PSNR_PACKED} dB, float32 >= {MIN_PSNR_FLOAT32} dB, LOD at 1 px >= {MIN_PSNR_LOD_1PX} dB)")
+          f"bounds (packed >= {MIN_PSNR_PACKED} dB, float32 >= {MIN_PSNR_FLOAT32} dB, LOD at 1 px >= {MIN_PSNR_LOD_1PX} dB, occlusion >= {MIN_PSNR_OCCLUSION} dB); {occlusion_rows} occlusion rows")
     if failures:
         sys.exit("\n".join(failures) + f"\n--- stdout\n{r.stdout}")
 

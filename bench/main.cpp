@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
     sc.maxObjects = o.maxObjects;
     sc.scenesDir = o.scenesDir;
     sc.assimpDir = o.assimpDir;
+    sc.assetsDir = o.assetsDir.empty() ? std::string(BREACH_SOURCE_DIR) + "/assets/scenes" : o.assetsDir;
     std::vector<CaseSpec> cases;
     for (CaseSpec& c : buildSweep(sc))
         if (o.filter.empty() || (c.label() + " ").find(o.filter) != std::string::npos) cases.push_back(std::move(c));
@@ -211,6 +212,7 @@ int main(int argc, char** argv) {
             Row row = base;
             row["variant"] = v.renderer;
             if (v.options.path != DrawPath::Auto) row["path"] = drawPathName(v.options.path);
+            row["cull"] = cullModeName(v.options.cull);
             if (c.lodLevels) {
                 char px[32];
                 std::snprintf(px, sizeof px, "%g", double(v.options.lodErrorPx));

@@ -13,12 +13,12 @@ namespace bench {
 const std::vector<std::string>& columns() {
     static const std::vector<std::string> c = {
         "machine", "date", "commit", "gl_vendor", "gl_renderer", "gl_version", "backend", "variant", "path", "scene",
-        "objects", "meshes", "lights", "dynamic", "lod_px", "width", "height", "frames", "package_ms_median", "package_ms_p95",
+        "objects", "meshes", "lights", "dynamic", "cull", "lod_px", "width", "height", "frames", "package_ms_median", "package_ms_p95",
         "upload_ms_median", "upload_ms_p95", "cull_ms_median", "cull_ms_p95", "submit_ms_median", "submit_ms_p95",
         "cpu_shadows_ms_median", "cpu_total_ms_median", "cpu_total_ms_p95", "cpu_total_ms_p99", "frame_ms_median",
-        "gpu_upload_ms_median", "gpu_cull_ms_median", "gpu_depth_ms_median", "gpu_lights_ms_median",
+        "gpu_upload_ms_median", "gpu_cull_ms_median", "gpu_hiz_ms_median", "gpu_depth_ms_median", "gpu_lights_ms_median",
         "gpu_shadows_ms_median", "gpu_draw_ms_median", "gpu_frame_ms_median", "gpu_frame_ms_p95", "gl_calls",
-        "draw_calls", "visible", "triangles", "shadow_views", "shadow_casters", "psnr", "max_diff", "note", "error"};
+        "draw_calls", "visible", "triangles", "occluded", "shadow_views", "shadow_casters", "psnr", "max_diff", "note", "error"};
     return c;
 }
 
@@ -27,7 +27,7 @@ namespace {
 // Columns written as JSON numbers (the rest are strings).
 bool numericColumn(const std::string& c) {
     static const std::set<std::string> text = {"machine",  "date",  "commit", "gl_vendor", "gl_renderer",
-                                               "gl_version", "backend", "variant", "path",    "scene",
+                                               "gl_version", "backend", "variant", "path",    "scene", "cull",
                                                "note", "error"};
     return text.count(c) == 0;
 }

@@ -107,7 +107,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     row["frame_ms_median"] = formatMs(summarize(std::vector<double>(wall.begin() + counts.warmup, wall.end())).median);
     // Timer scopes of the one view, "main"; the columns keep the pass names.
     const std::pair<const char*, const char*> passes[] = {
-        {"upload", "upload"}, {"cull", "cull.main"}, {"depth", "depth.main"}, {"lights", "lights.main"},
+        {"upload", "upload"}, {"cull", "cull.main"}, {"hiz", "hiz.main"}, {"depth", "depth.main"}, {"lights", "lights.main"},
         {"shadows", "shadows.main"}, {"draw", "draw.main"}, {"frame", "frame"}};
     for (const auto& [column, pass] : passes) {
         std::vector<double> g = gpuSeries(report, pass, counts.warmup);
@@ -116,7 +116,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         row[std::string("gpu_") + column + "_ms_median"] = formatMs(s.median);
         if (std::string(column) == "frame") row["gpu_frame_ms_p95"] = formatMs(s.p95);
     }
-    for (const char* f : {"gl_calls", "draw_calls", "visible", "triangles"})
+    for (const char* f : {"gl_calls", "draw_calls", "visible", "triangles", "occluded"})
         row[f] = formatCount(summarize(measured(report, f, counts.warmup)).median);
     row["frames"] = std::to_string(counts.frames);
     // Shadow counts of the last frame's main view (its casters arrive late from the GPU cull: in by the last collect).

@@ -3,6 +3,7 @@
 #include "sweep.h"
 
 #include "breach/platform/files.h"
+#include "breach/render/make_renderer.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -23,6 +24,7 @@ std::string CaseSpec::label() const {
     if (lights) s += " lights=" + std::to_string(lights);
     if (shadows) s += " shadows=on";
     if (lodLevels) s += " lods=" + std::to_string(lodLevels);
+    if (cullSweep) s += " cull-sweep";
     return s + (dynamic ? " dynamic" : " static");
 }
 
@@ -156,6 +158,49 @@ public:
         out.push_back(c);
     }
 
+    // Occlusion (issue #12): frustum and occlusion culling, each with LOD off and at 1 px, on scenes with 4-level
+    // chains: objects found hidden, triangles drawn, GPU ms per pass (hiz: the depth copy and the pyramid) and
+    // PSNR against the first variant (frustum, LOD off).
+    std::vector<VariantSpec> cullVariants() const {
+        std::vector<VariantSpec> vs;
+        for (breach::CullMode cull : {breach::CullMode::Frustum, breach::CullMode::Occlusion})
+            for (float px : {0.0f, 1.0f}) {
+                char note[64];
+                std::snprintf(note, sizeof note, "cull=%s lod=%g px", breach::cullModeName(cull), double(px));
+                VariantSpec v = variant("indirect", note);
+                v.options.cull = cull;
+                v.options.lodErrorPx = px;
+                vs.push_back(v);
+            }
+        return vs;
+    }
+    void occlusionSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
+        if (!wanted("indirect")) return;
+        for (uint64_t n : counts) {
+            CaseSpec c = synthetic(n, 10, false, cullVariants());
+            c.lodLevels = 4;
+            c.cullSweep = true;
+            out.push_back(c);
+        }
+    }
+    void occlusionScene(std::vector<CaseSpec>& out, const std::string& dir, const std::string& rel,
+                        const std::string& camera) const {
+        const std::string path = dir + "/" + rel;
+        if (!wanted("indirect")) return;
+        if (!fileExists(path)) {
+            std::fprintf(stderr, "note: %s is absent; its occlusion case is left out\n", path.c_str());
+            return;
+        }
+        CaseSpec c;
+        c.scene = path;
+        c.sceneName = rel.substr(rel.find_last_of('/') + 1);
+        c.camera = camera;
+        c.lodLevels = 4;
+        c.cullSweep = true;
+        c.variants = cullVariants();
+        out.push_back(c);
+    }
+
     // Static then dynamic of one synthetic scene (consecutive, so the scene is generated once).
     void staticAndDynamic(std::vector<CaseSpec>& out, uint64_t objects, uint32_t meshes, bool withPaths,
                           bool dynamicToo = true) const {
@@ -250,6 +295,8 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         b.lightSweep(out, 1000, {20});
         b.shadowSweep(out, {1000});
         b.lodSweep(out, {1000});
+        b.occlusionScene(out, config.assetsDir, "occlusion-wall.gltf", "gltf");
+        b.occlusionSweep(out, {1000});
         if (config.profileOverhead) b.profileOverhead(out, 1000);
         return out;
     }
@@ -266,6 +313,12 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
     b.lodSweep(out, {1000, 16000, 64000});
     b.lodScene(out, config.scenesDir, "reciprocating-saw/ReciprocatingSaw.gltf", "auto");
     b.lodScene(out, config.assimpDir, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto");
+    // 1e. Occlusion, with and without LOD: the wall scene, the synthetic sweep up to 10^6 objects, real scenes.
+    b.occlusionScene(out, config.assetsDir, "occlusion-wall.gltf", "gltf");
+    b.occlusionSweep(out, {16000, 64000, 1000000});
+    b.occlusionScene(out, config.assimpDir, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto");
+    b.occlusionScene(out, config.scenesDir, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60");
+    b.occlusionScene(out, config.scenesDir, "dungeon/level-dungeon.gltf", "auto");
     // 2. Indirect-only extension (what the GPU-driven path is for).
     for (uint64_t n : {250000u, 1000000u}) b.staticAndDynamic(out, n, 10, true);
     // 3. Real scenes, with the vertex-format sub-case.

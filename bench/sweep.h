@@ -28,6 +28,7 @@ struct CaseSpec {
     bool shadows = false;             // the shadow sweep: its variants render the sun's shadow maps (label shadows=on)
     bool dynamic = false;             // World::animate every frame
     uint32_t lodLevels = 0;           // the LOD sweep: chains built at load (buildLods, this many levels; label lods=N)
+    bool cullSweep = false;           // the occlusion sweep: frustum/occlusion x LOD off/1 px (label cull-sweep)
     std::vector<VariantSpec> variants;
     std::string label() const;        // "synthetic objects=16000 meshes=10 static", "... shadows=on static"
 };
@@ -38,6 +39,7 @@ struct SweepConfig {
     std::vector<std::string> variants; // empty: all four
     uint64_t maxObjects = 0;           // 0: no limit
     std::string scenesDir, assimpDir;  // where the real scenes are
+    std::string assetsDir;             // the project's own scenes (assets/scenes: the occlusion wall)
 };
 
 // The variant names in render order; direct first (its last frame is the reference image).
