@@ -1,5 +1,5 @@
 // Two-phase Hi-Z occlusion culling (render/occlusion.h, glsl/occlusion.glsl) against frustum culling alone:
-// - every golden scene on every rung: the same image within the goldens' per-pixel bound, and visible + occluded
+// - every golden scene on both cull code paths (mdi, mdic): the same image within the goldens' per-pixel bound, and visible + occluded
 //   = what the frustum keeps (the two phases partition it);
 // - the wall scene (assets/scenes/occlusion-wall.gltf): exactly the 10 objects in front of the wall are drawn and
 //   every field box in the frustum is found hidden, with the same image; the first frame (no history) hides
@@ -87,14 +87,15 @@ struct Rig {
 };
 } // namespace
 
-TEST_P(OcclusionScenes, SameImageAsFrustumCullingOnEveryRung) {
+TEST_P(OcclusionScenes, SameImageAsFrustumCullingOnBothCullPaths) {
     const TestScene& c = GetParam();
     std::string s = c.locate(c.path);
     if (s.empty()) GTEST_SKIP() << c.path << " is not on this machine";
     Scene scene = loadOrFail(s, testSceneLights(c));
     // Three frames: the first has no history (the late phase draws everything), the third draws from history.
     RenderResult frustum = render(scene, request(CullMode::Frustum, DrawPath::Mdi, 3, c.camera));
-    for (DrawPath p : {DrawPath::Mdi, DrawPath::Mdic, DrawPath::BaseInstance}) {
+    // Both cull code paths: MDI (pass 1 writes every slot's command) and MDIC (compaction); baseinstance culls as MDI.
+    for (DrawPath p : {DrawPath::Mdi, DrawPath::Mdic}) {
         RenderResult occ = render(scene, request(CullMode::Occlusion, p, 3, c.camera));
         ImageDiff d = diffImages(frustum.image, occ.image);
         expectWithin(d, kOcclusionBound, std::string(c.name) + " occlusion vs frustum, rung " + std::to_string(int(p)));
@@ -181,20 +182,22 @@ TEST_F(Occlusion, CameraPathsMatchFrustumCullingFrameByFrame) {
         Rig frustum, occ;
         ASSERT_TRUE(frustum.init(scene, CullMode::Frustum, 320, 240));
         ASSERT_TRUE(occ.init(scene, CullMode::Occlusion, 320, 240));
-        uint64_t occluded = 0;
+        uint64_t occluded = 0, mostPixels = 0;
         for (size_t f = 0; f < path.cameras.size(); ++f) {
             SCOPED_TRACE("frame " + std::to_string(f));
             const bool resized = path.name == "wall" && f + 3 >= path.cameras.size();
             const View v = makeView(path.cameras[f].first, path.cameras[f].second, glm::dvec3(0, 1, 0), 1.0f,
                                     resized ? 256 : 320, resized ? 160 : 240);
             Image a = frustum.frame(f, v), b = occ.frame(f, v);
-            expectWithin(diffImages(a, b), kOcclusionBound, "occlusion vs frustum");
+            const ImageDiff d = diffImages(a, b);
+            expectWithin(d, kOcclusionBound, "occlusion vs frustum");
+            mostPixels = std::max<uint64_t>(mostPixels, d.pixelsOver(0));
             FrameCounters cf = frustum.counters(), co = occ.counters();
             EXPECT_EQ(co.visible + co.occluded, cf.visible);
             occluded += co.occluded;
         }
-        std::printf("camera path %s: %zu frames, %llu objects found hidden in all\n", path.name.c_str(),
-                    path.cameras.size(), (unsigned long long)occluded);
+        std::printf("camera path %s: %zu frames, %llu objects found hidden in all, at most %llu pixels differ in a frame\n",
+                    path.name.c_str(), path.cameras.size(), (unsigned long long)occluded, (unsigned long long)mostPixels);
         if (path.hides) EXPECT_GT(occluded, 0u) << "the path never exercised the occlusion test";
     }
 }
