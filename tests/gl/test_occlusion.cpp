@@ -93,7 +93,7 @@ TEST_P(OcclusionScenes, SameImageAsFrustumCullingOnBothCullPaths) {
     if (s.empty()) GTEST_SKIP() << c.path << " is not on this machine";
     Scene scene = loadOrFail(s, testSceneLights(c));
     // Three frames: the first has no history (the late phase draws everything), the third draws from history.
-    RenderResult frustum = render(scene, request(CullMode::Frustum, DrawPath::Mdi, 3, c.camera));
+    RenderResult frustum = render(scene, request(CullMode::Frustum, DrawPath::Mdi, 1, c.camera)); // static: frame 0 is every frame
     // Both cull code paths: MDI (pass 1 writes every slot's command) and MDIC (compaction); baseinstance culls as MDI.
     for (DrawPath p : {DrawPath::Mdi, DrawPath::Mdic}) {
         RenderResult occ = render(scene, request(CullMode::Occlusion, p, 3, c.camera));

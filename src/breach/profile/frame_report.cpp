@@ -79,7 +79,8 @@ void FrameReport::keepLast(size_t n) {
 void FrameReport::setGpu(uint64_t frame, const std::map<std::string, double>& passes) {
     auto it = index_.find(frame);
     if (it == index_.end()) return;
-    for (auto& [k, v] : passes) frames_[it->second].gpuMs[k] = v;
+    // Adds: a pass timed twice in a frame (the occlusion draw: early and late set) may arrive in two collects.
+    for (auto& [k, v] : passes) frames_[it->second].gpuMs[k] += v;
 }
 
 void FrameReport::setLate(uint64_t frame, const std::string& view, uint64_t visible, uint64_t triangles,
