@@ -45,10 +45,10 @@ void DepthPyramid::build(GLuint depthTexture, uint32_t width, uint32_t height) {
     state.useProgram(program_.get());
     glBindTextureUnit(GLuint(gpu::kHizDepthUnit), depthTexture);
     glBindSampler(GLuint(gpu::kHizDepthUnit), sampler_.get());
+    glUniform2i(gpu::kLocHizSourceSize, GLint(width), GLint(height));
     for (uint32_t l = 0; l < levels_; ++l) {
         const uint32_t w = std::max(width_ >> l, 1u), h = std::max(height_ >> l, 1u);
-        glUniform1ui(gpu::kLocHizMode, l == 0 ? 0u : 1u);
-        glUniform2i(gpu::kLocHizSourceSize, GLint(width), GLint(height));
+        if (l <= 1) glUniform1ui(gpu::kLocHizMode, l == 0 ? 0u : 1u); // uniforms stay with the program
         if (l > 0) glBindImageTexture(GLuint(gpu::kHizBelowImage), pyramid_.get(), GLint(l - 1), GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
         glBindImageTexture(GLuint(gpu::kHizLevelImage), pyramid_.get(), GLint(l), GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
         glDispatchCompute((w + 7) / 8, (h + 7) / 8, 1);
