@@ -6,7 +6,8 @@
 //   nothing;
 // - camera paths frame by frame (walking, strafing past the wall's end, 90-degree turns, a teleport, a resize):
 //   every frame's image equals frustum culling's, so nothing pops in for a frame late;
-// - a frozen view and two views of one frame: each equals what it shows alone;
+// - a frozen view and two views of one frame: each equals what it shows alone; every object moving every frame,
+//   and an inset view drawn over the main view's loaded depth, equal frustum culling;
 // - projectBox (the screen rectangle and nearest depth of a box) against a double-precision projection of the
 //   box's corners and of points on its faces: it contains them all, and it refuses boxes that reach in front of
 //   the near plane or behind the eye;
@@ -14,6 +15,7 @@
 #include "cli_run.h"
 #include "gl_test.h"
 
+#include "breach/assets/synthetic.h"
 #include "breach/gl/handles.h"
 #include "breach/gl/shader.h"
 #include "breach/render/frame_loop.h"
@@ -370,4 +372,47 @@ TEST_F(Occlusion, HeadlessReportsTheOccludedCount) {
                    " --scene " + wallScene() + " --renderer mdi-cpu --cull occlusion --quiet");
     EXPECT_EQ(d.code, 2);
     EXPECT_NE(d.err.find("error: --cull: "), std::string::npos) << d.err;
+}
+
+TEST_F(Occlusion, MovingObjectsAndAnInsetOverLoadedDepthMatchFrustumCulling) {
+    // Every object moves every frame (last frame's history is about other positions): each frame equals frustum
+    // culling's. Then a picture-in-picture view drawn into a corner of the main view's target with its depth loaded
+    // (the inset's pyramid is built from that rectangle of the shared depth buffer): the composite equals frustum
+    // culling's composite.
+    SyntheticParams p;
+    p.objects = 800;
+    p.meshes = 10;
+    p.seed = 9;
+    const Scene scene = makeSyntheticScene(p);
+    const View main = makeView({-20, 2, 0}, {10, 1, 4}, {0, 1, 0}, 1.0f, 320, 240);
+    const View side = makeView({0, 30, 30}, {0, 0, 0}, {0, 1, 0}, 0.9f, 120, 90);
+    Rig frustum, occ;
+    ASSERT_TRUE(frustum.init(scene, CullMode::Frustum, 320, 240));
+    ASSERT_TRUE(occ.init(scene, CullMode::Occlusion, 320, 240));
+    uint64_t occluded = 0;
+    for (uint64_t f = 0; f < 4; ++f) {
+        SCOPED_TRACE("animated frame " + std::to_string(f));
+        frustum.world->animate(double(f) / 10.0);
+        occ.world->animate(double(f) / 10.0);
+        Image a = frustum.frame(f, main), b = occ.frame(f, main);
+        expectWithin(diffImages(a, b), kOcclusionBound, "occlusion vs frustum, animated");
+        occluded += occ.counters().occluded;
+    }
+    std::printf("animated: %llu objects found hidden over 4 frames\n", (unsigned long long)occluded);
+    EXPECT_GT(occluded, 0u);
+    std::vector<Image> composites;
+    for (Rig* r : {&frustum, &occ}) {
+        ViewGpu inset("inset");
+        inset.setView(side);
+        PassTarget corner = r->target.passTarget();
+        corner.viewport = glm::ivec4(190, 140, 120, 90);
+        corner.depth = LoadOp::Load; // the main view's depth stays: it occludes the inset's objects too
+        corner.color = LoadOp::Load;
+        r->view.setView(main);
+        for (uint64_t f = 10; f < 12; ++f)
+            r->report.add(r->loop->render(*r->world, f, {{&r->view, r->target.passTarget()}, {&inset, corner}}));
+        composites.push_back(r->target.readColor());
+        r->loop->collect(r->report, {&r->view, &inset}, true);
+    }
+    expectWithin(diffImages(composites[0], composites[1]), kOcclusionBound, "inset over loaded depth");
 }
