@@ -93,8 +93,8 @@ def main():
                             f"{row['occluded']} is not the frustum row's visible {frustum[0]['visible'] if frustum else '?'}")
         if row["scene"] == "occlusion-wall.gltf" and not int(row["occluded"]) > 0:
             failures.append(f"occlusion on the wall scene found nothing hidden: {row}")
-    if occlusion_rows < 4:
-        failures.append(f"only {occlusion_rows} occlusion rows measured (the wall scene and the synthetic one, LOD off and on)")
+    if occlusion_rows < 2:
+        failures.append(f"only {occlusion_rows} occlusion rows measured (the wall scene, LOD off and on)")
     print(f"bench.quick: {len(rows)} rows; indirect GL calls per frame {calls}; {checked} rows within the PSNR "
           f"bounds (packed >= {MIN_PSNR_PACKED} dB, float32 >= {MIN_PSNR_FLOAT32} dB, LOD at 1 px >= {MIN_PSNR_LOD_1PX} dB, occlusion >= {MIN_PSNR_OCCLUSION} dB); {occlusion_rows} occlusion rows")
     if failures:

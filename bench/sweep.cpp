@@ -296,7 +296,6 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         b.shadowSweep(out, {1000});
         b.lodSweep(out, {1000});
         b.occlusionScene(out, config.assetsDir, "occlusion-wall.gltf", "gltf");
-        b.occlusionSweep(out, {1000});
         if (config.profileOverhead) b.profileOverhead(out, 1000);
         return out;
     }

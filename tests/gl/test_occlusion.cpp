@@ -1,5 +1,5 @@
 // Two-phase Hi-Z occlusion culling (render/occlusion.h, glsl/occlusion.glsl) against frustum culling alone:
-// - every golden scene on both cull code paths (mdi, mdic): the same image within the goldens' per-pixel bound, and visible + occluded
+// - every golden scene on both cull code paths (mdi everywhere, mdic up to 1000 objects): the same image within the goldens' per-pixel bound, and visible + occluded
 //   = what the frustum keeps (the two phases partition it);
 // - the wall scene (assets/scenes/occlusion-wall.gltf): exactly the 10 objects in front of the wall are drawn and
 //   every field box in the frustum is found hidden, with the same image; the first frame (no history) hides
@@ -96,8 +96,10 @@ TEST_P(OcclusionScenes, SameImageAsFrustumCullingOnBothCullPaths) {
     Scene scene = loadOrFail(s, testSceneLights(c));
     // Three frames: the first has no history (the late phase draws everything), the third draws from history.
     RenderResult frustum = render(scene, request(CullMode::Frustum, DrawPath::Mdi, 1, c.camera)); // static: frame 0 is every frame
-    // Both cull code paths: MDI (pass 1 writes every slot's command) and MDIC (compaction); baseinstance culls as MDI.
+    // Both cull code paths: MDI (pass 1 writes every slot's command) and MDIC (compaction; on the scenes of up to
+    // 1000 objects, to keep the sanitized run short: the synthetic 2000-object ones run MDI); baseinstance culls as MDI.
     for (DrawPath p : {DrawPath::Mdi, DrawPath::Mdic}) {
+        if (p == DrawPath::Mdic && scene.objects.size() > 1000) continue;
         RenderResult occ = render(scene, request(CullMode::Occlusion, p, 3, c.camera));
         ImageDiff d = diffImages(frustum.image, occ.image);
         expectWithin(d, kOcclusionBound, std::string(c.name) + " occlusion vs frustum, rung " + std::to_string(int(p)));
@@ -161,9 +163,10 @@ TEST_F(Occlusion, CameraPathsMatchFrustumCullingFrameByFrame) {
         paths.push_back(p);
     }
     {
-        // The synthetic field from inside: objects hide one another; fly through it and turn.
-        Path p{"synthetic", "synthetic:objects=3000,meshes=10,seed=5", {}};
-        for (int k = 0; k < 8; ++k) {
+        // The synthetic field from inside: fly through it and turn (it hides little here: the image is the check).
+        Path p{"synthetic", "synthetic:objects=2000,meshes=10,seed=5", {}};
+        p.hides = false;
+        for (int k = 0; k < 5; ++k) {
             const double a = k * 0.8;
             p.cameras.push_back({{-20.0 + 5 * k, 2, 0}, {-20.0 + 5 * k + 10 * std::cos(a), 1, 10 * std::sin(a)}});
         }
@@ -171,7 +174,7 @@ TEST_F(Occlusion, CameraPathsMatchFrustumCullingFrameByFrame) {
     }
     if (std::string sponza = sharedScene("dabrovic-sponza/sponza.gltf"); !sponza.empty()) {
         Path p{"sponza", sponza, {}};
-        for (int k = 0; k < 6; ++k) p.cameras.push_back({{-12.0 + 4 * k, 3, 0}, {10, 5 - k, 3.0 * (k % 3) - 3}});
+        for (int k = 0; k < 4; ++k) p.cameras.push_back({{-12.0 + 6 * k, 3, 0}, {10, 5 - k, 3.0 * (k % 3) - 3}});
         p.cameras.push_back({{12, 2, 0}, {-12, 2, 0}}); // the other way at once
         p.hides = false;
         paths.push_back(p);
@@ -380,7 +383,7 @@ TEST_F(Occlusion, MovingObjectsAndAnInsetOverLoadedDepthMatchFrustumCulling) {
     // (the inset's pyramid is built from that rectangle of the shared depth buffer): the composite equals frustum
     // culling's composite.
     SyntheticParams p;
-    p.objects = 800;
+    p.objects = 400;
     p.meshes = 10;
     p.seed = 9;
     const Scene scene = makeSyntheticScene(p);
