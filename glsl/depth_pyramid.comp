@@ -12,6 +12,7 @@ layout(r32f, binding = kHizBelowImage) uniform readonly image2D u_below;
 layout(r32f, binding = kHizLevelImage) uniform writeonly image2D u_level;
 layout(location = kLocHizMode) uniform uint u_mode;
 layout(location = kLocHizSourceSize) uniform ivec2 u_sourceSize;
+layout(location = kLocHizSourceOrigin) uniform ivec2 u_sourceOrigin; // the view's lower-left pixel in the texture
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -19,7 +20,7 @@ void main() {
     if (p.x >= size.x || p.y >= size.y) return;
     float d;
     if (u_mode == 0u) {
-        d = (p.x < u_sourceSize.x && p.y < u_sourceSize.y) ? texelFetch(u_depth, p, 0).r : 0.0;
+        d = (p.x < u_sourceSize.x && p.y < u_sourceSize.y) ? texelFetch(u_depth, u_sourceOrigin + p, 0).r : 0.0;
     } else {
         ivec2 below = imageSize(u_below);
         ivec2 q = min(2 * p, below - 1), r = min(2 * p + 1, below - 1);

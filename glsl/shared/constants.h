@@ -66,7 +66,8 @@ BREACH_CONST uint kCullPhaseEarly = 1u;
 BREACH_CONST uint kCullPhaseLate = 2u;
 // depth_pyramid.comp
 BREACH_CONST int kLocHizMode = 0;            // uint: 0 level 0 from the depth texture, 1 a level from the one below
-BREACH_CONST int kLocHizSourceSize = 1;      // ivec2: the depth texture's size (mode 0)
+BREACH_CONST int kLocHizSourceSize = 1;      // ivec2: the view's size in the depth texture (mode 0)
+BREACH_CONST int kLocHizSourceOrigin = 2;    // ivec2: the view's lower-left pixel in the depth texture (mode 0)
 // debug_lines.vert / .frag
 BREACH_CONST int kLocLineViewProj = 0;       // mat4: the view's viewProj (camera-relative world -> clip)
 BREACH_CONST int kLocLineColor = 1;          // vec4: linear colour

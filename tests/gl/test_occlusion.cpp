@@ -7,7 +7,8 @@
 // - camera paths frame by frame (walking, strafing past the wall's end, 90-degree turns, a teleport, a resize):
 //   every frame's image equals frustum culling's, so nothing pops in for a frame late;
 // - a frozen view and two views of one frame: each equals what it shows alone; every object moving every frame,
-//   and an inset view drawn over the main view's loaded depth, equal frustum culling;
+//   and an inset view drawn over the main view's loaded depth, equal frustum culling; a framebuffer whose depth is
+//   a renderbuffer (copied for the pyramid, not read in place) hides the same and draws the same;
 // - projectBox (the screen rectangle and nearest depth of a box) against a double-precision projection of the
 //   box's corners and of points on its faces: it contains them all, and it refuses boxes that reach in front of
 //   the near plane or behind the eye;
@@ -418,4 +419,42 @@ TEST_F(Occlusion, MovingObjectsAndAnInsetOverLoadedDepthMatchFrustumCulling) {
         r->loop->collect(r->report, {&r->view, &inset}, true);
     }
     expectWithin(diffImages(composites[0], composites[1]), kOcclusionBound, "inset over loaded depth");
+}
+
+TEST_F(Occlusion, ATargetWithARenderbufferDepthIsCopiedAndHidesTheSame) {
+    // RenderTarget's depth is a texture the pyramid reads in place; a caller's framebuffer with a depth-stencil
+    // renderbuffer takes the other path (a blit into a texture of the same format): same image, same count hidden.
+    Scene scene = loadOrFail(wallScene());
+    View v;
+    std::string why;
+    ASSERT_TRUE(makeViewFromArgument("gltf", scene, 320, 240, v, why)) << why;
+    gl::Texture color = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(color.get(), 1, GL_SRGB8_ALPHA8, 320, 240);
+    GLuint depth = 0;
+    glCreateRenderbuffers(1, &depth);
+    glNamedRenderbufferStorage(depth, GL_DEPTH24_STENCIL8, 320, 240);
+    gl::Framebuffer fbo = gl::createFramebuffer();
+    glNamedFramebufferTexture(fbo.get(), GL_COLOR_ATTACHMENT0, color.get(), 0);
+    glNamedFramebufferRenderbuffer(fbo.get(), GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+    ASSERT_EQ(glCheckNamedFramebufferStatus(fbo.get(), GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+    auto read = [&]() {
+        std::vector<uint8_t> px(320 * 240 * 4);
+        glGetTextureImage(color.get(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(px.size()), px.data());
+        return px;
+    };
+    std::vector<uint8_t> images[2];
+    uint64_t occluded[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        Rig r;
+        ASSERT_TRUE(r.init(scene, k ? CullMode::Occlusion : CullMode::Frustum, 320, 240));
+        r.view.setView(v);
+        for (uint64_t f = 0; f < 3; ++f)
+            r.report.add(r.loop->render(*r.world, f, {{&r.view, PassTarget::whole(fbo.get(), 320, 240)}}));
+        images[k] = read();
+        occluded[k] = r.counters().occluded;
+    }
+    glDeleteRenderbuffers(1, &depth);
+    EXPECT_EQ(images[0], images[1]);
+    EXPECT_EQ(occluded[0], 0u);
+    EXPECT_GT(occluded[1], 300u) << "the copied depth hides the field as the texture does";
 }

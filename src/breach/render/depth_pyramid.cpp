@@ -28,7 +28,7 @@ uint64_t DepthPyramid::bytes() const {
     return b;
 }
 
-void DepthPyramid::build(GLuint depthTexture, uint32_t width, uint32_t height) {
+void DepthPyramid::build(GLuint depthTexture, uint32_t width, uint32_t height, int originX, int originY) {
     if (!pyramid_ || width != sourceWidth_ || height != sourceHeight_) {
         sourceWidth_ = width;
         sourceHeight_ = height;
@@ -46,6 +46,7 @@ void DepthPyramid::build(GLuint depthTexture, uint32_t width, uint32_t height) {
     glBindTextureUnit(GLuint(gpu::kHizDepthUnit), depthTexture);
     glBindSampler(GLuint(gpu::kHizDepthUnit), sampler_.get());
     glUniform2i(gpu::kLocHizSourceSize, GLint(width), GLint(height));
+    glUniform2i(gpu::kLocHizSourceOrigin, originX, originY);
     for (uint32_t l = 0; l < levels_; ++l) {
         const uint32_t w = std::max(width_ >> l, 1u), h = std::max(height_ >> l, 1u);
         if (l <= 1) glUniform1ui(gpu::kLocHizMode, l == 0 ? 0u : 1u); // uniforms stay with the program

@@ -17,9 +17,10 @@ class DepthPyramid {
 public:
     // Builds the compute program; false + why on failure.
     bool create(std::string& why);
-    // Makes the pyramid of depthTexture (a depth texture of width x height, level 0 read with texelFetch);
-    // reallocates when the size changes. Ends with the barriers that make it readable by texelFetch.
-    void build(GLuint depthTexture, uint32_t width, uint32_t height);
+    // Makes the pyramid of the width x height rectangle of depthTexture whose lower-left texel is (originX,
+    // originY) (level 0 read with texelFetch); reallocates when the size changes. Ends with the barriers that make
+    // it readable by texelFetch.
+    void build(GLuint depthTexture, uint32_t width, uint32_t height, int originX = 0, int originY = 0);
 
     GLuint texture() const { return pyramid_.get(); }
     uint32_t levels() const { return levels_; }

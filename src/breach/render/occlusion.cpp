@@ -68,6 +68,32 @@ bool ViewOcclusion::buildFromTarget(const PassTarget& target, std::string& why) 
         why = "the target's depth is multisampled";
         return false;
     }
+    const glm::ivec4 vp = target.viewport;
+    const glm::ivec2 size(std::max(1, vp.z), std::max(1, vp.w));
+    // A depth-only 2D texture (RenderTarget's): the pyramid reads its viewport rectangle in place. No draw is in
+    // flight while the compute pass reads it, so this is no feedback loop; the copy below cost ~0.2 ms at 1080p on
+    // the H100 (bench/RESULTS.md).
+    if (type == GL_TEXTURE) {
+        GLint name = 0, level = -1, layered = GL_TRUE;
+        glGetNamedFramebufferAttachmentParameteriv(fb, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+        glGetNamedFramebufferAttachmentParameteriv(fb, attachment, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL, &level);
+        glGetNamedFramebufferAttachmentParameteriv(fb, attachment, GL_FRAMEBUFFER_ATTACHMENT_LAYERED, &layered);
+        GLint target2d = 0, internal = 0, w = 0, h = 0;
+        if (name > 0) {
+            glGetTextureParameteriv(GLuint(name), GL_TEXTURE_TARGET, &target2d);
+            glGetTextureLevelParameteriv(GLuint(name), 0, GL_TEXTURE_INTERNAL_FORMAT, &internal);
+            glGetTextureLevelParameteriv(GLuint(name), 0, GL_TEXTURE_WIDTH, &w);
+            glGetTextureLevelParameteriv(GLuint(name), 0, GL_TEXTURE_HEIGHT, &h);
+        }
+        const bool depthOnly = internal == GL_DEPTH_COMPONENT32F || internal == GL_DEPTH_COMPONENT24 ||
+                               internal == GL_DEPTH_COMPONENT16 || internal == GL_DEPTH_COMPONENT32;
+        const bool inside = vp.x >= 0 && vp.y >= 0 && vp.x + size.x <= w && vp.y + size.y <= h;
+        if (name > 0 && level == 0 && !layered && target2d == GL_TEXTURE_2D && depthOnly && inside) {
+            pyramid_.build(GLuint(name), uint32_t(size.x), uint32_t(size.y), vp.x, vp.y);
+            pyramidValid_ = true;
+            return true;
+        }
+    }
     // The copy's format must be the target's (a depth blit copies between equal formats only).
     GLenum format = 0;
     if (component == GL_FLOAT) format = stencil ? GL_DEPTH32F_STENCIL8 : GL_DEPTH_COMPONENT32F;
@@ -79,8 +105,6 @@ bool ViewOcclusion::buildFromTarget(const PassTarget& target, std::string& why) 
               ") has no copy format here";
         return false;
     }
-    const glm::ivec4 vp = target.viewport;
-    const glm::ivec2 size(std::max(1, vp.z), std::max(1, vp.w));
     if (!depth_ || format != depthFormat_ || size != depthSize_) {
         depth_ = gl::createTexture(GL_TEXTURE_2D);
         glTextureStorage2D(depth_.get(), 1, format, size.x, size.y);
