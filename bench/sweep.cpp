@@ -138,24 +138,39 @@ public:
         }
         return vs;
     }
-    void lodSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
+    // Synthetic cases and real scenes with 4-level LOD chains built at load, for the LOD and occlusion sweeps.
+    void chainSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts,
+                    const std::vector<VariantSpec>& variants, bool cullSweep) const {
         if (!wanted("indirect")) return;
         for (uint64_t n : counts) {
-            CaseSpec c = synthetic(n, 10, false, lodVariants());
+            CaseSpec c = synthetic(n, 10, false, variants);
             c.lodLevels = 4;
+            c.cullSweep = cullSweep;
             out.push_back(c);
         }
     }
-    void lodScene(std::vector<CaseSpec>& out, const std::string& dir, const std::string& rel, const std::string& camera) const {
+    void chainScene(std::vector<CaseSpec>& out, const std::string& dir, const std::string& rel, const std::string& camera,
+                    const std::vector<VariantSpec>& variants, bool cullSweep) const {
         const std::string path = dir + "/" + rel;
-        if (!wanted("indirect") || !fileExists(path)) return;
+        if (!wanted("indirect")) return;
+        if (!fileExists(path)) {
+            std::fprintf(stderr, "note: %s is absent; its %s case is left out\n", path.c_str(), cullSweep ? "occlusion" : "LOD");
+            return;
+        }
         CaseSpec c;
         c.scene = path;
         c.sceneName = rel.substr(rel.find_last_of('/') + 1);
         c.camera = camera;
         c.lodLevels = 4;
-        c.variants = lodVariants();
+        c.cullSweep = cullSweep;
+        c.variants = variants;
         out.push_back(c);
+    }
+    void lodSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
+        chainSweep(out, counts, lodVariants(), false);
+    }
+    void lodScene(std::vector<CaseSpec>& out, const std::string& dir, const std::string& rel, const std::string& camera) const {
+        chainScene(out, dir, rel, camera, lodVariants(), false);
     }
 
     // Occlusion (issue #12): frustum and occlusion culling, each with LOD off and at 1 px, on scenes with 4-level
@@ -175,30 +190,11 @@ public:
         return vs;
     }
     void occlusionSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
-        if (!wanted("indirect")) return;
-        for (uint64_t n : counts) {
-            CaseSpec c = synthetic(n, 10, false, cullVariants());
-            c.lodLevels = 4;
-            c.cullSweep = true;
-            out.push_back(c);
-        }
+        chainSweep(out, counts, cullVariants(), true);
     }
     void occlusionScene(std::vector<CaseSpec>& out, const std::string& dir, const std::string& rel,
                         const std::string& camera) const {
-        const std::string path = dir + "/" + rel;
-        if (!wanted("indirect")) return;
-        if (!fileExists(path)) {
-            std::fprintf(stderr, "note: %s is absent; its occlusion case is left out\n", path.c_str());
-            return;
-        }
-        CaseSpec c;
-        c.scene = path;
-        c.sceneName = rel.substr(rel.find_last_of('/') + 1);
-        c.camera = camera;
-        c.lodLevels = 4;
-        c.cullSweep = true;
-        c.variants = cullVariants();
-        out.push_back(c);
+        chainScene(out, dir, rel, camera, cullVariants(), true);
     }
 
     // Static then dynamic of one synthetic scene (consecutive, so the scene is generated once).

@@ -1,5 +1,8 @@
 """Shapes and camera orientation shared by the scene generators of assets/scenes/."""
+import base64
+import json
 import math
+import os
 import struct
 
 
@@ -70,3 +73,26 @@ def mesh_buffers(meshes, material_of):
         gmeshes.append({'name': name, 'primitives': [{'attributes': acc, 'indices': len(accessors) - 1,
                                                       'material': material_of[name]}]})
     return blob, views, accessors, gmeshes
+
+
+def write_gltf(path, generator, nodes, gmeshes, materials, camera, blob, views, accessors):
+    """Writes the scene (one scene of every node, one perspective camera: yfov radians, znear, zfar at 16:9, the
+    buffer embedded as a data: URI) to path, indented, with a final newline."""
+    yfov, znear, zfar = camera
+    gltf = {
+        'asset': {'version': '2.0', 'generator': generator},
+        'scene': 0,
+        'scenes': [{'nodes': list(range(len(nodes)))}],
+        'nodes': nodes,
+        'meshes': gmeshes,
+        'materials': materials,
+        'cameras': [{'type': 'perspective', 'perspective': {'yfov': yfov, 'aspectRatio': 16 / 9,
+                                                            'znear': znear, 'zfar': zfar}}],
+        'buffers': [{'byteLength': len(blob),
+                     'uri': 'data:application/octet-stream;base64,' + base64.b64encode(bytes(blob)).decode()}],
+        'bufferViews': views,
+        'accessors': accessors,
+    }
+    with open(path, 'w') as f:
+        json.dump(gltf, f, indent=1)
+        f.write('\n')

@@ -10,12 +10,10 @@ draws the ground, the wall and the 8 front boxes (10 objects) and finds every fi
 with the same image as --cull frustum (tests/gl/test_occlusion.cpp). Nodes: ground, wall, front-0..7, then
 field-<row>-<column>. Units: metres, Y up; no lights (the default sun).
 """
-import base64
-import json
 import math
 import os
 
-from gltf_shapes import box, mesh_buffers, plane, quat_look
+from gltf_shapes import box, mesh_buffers, plane, quat_look, write_gltf
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -41,21 +39,6 @@ for row in range(16):
         nodes.append({'name': 'field-%d-%d' % (row, col), 'mesh': 3, 'translation': [-23 + 2 * col, 0.5, -20 - 2 * row]})
 objects = len(nodes)
 nodes.append({'name': 'camera', 'camera': 0, 'translation': eye, 'rotation': quat_look(eye, target)})
-gltf = {
-    'asset': {'version': '2.0', 'generator': 'breach assets/scenes/make_occlusion_wall.py'},
-    'scene': 0,
-    'scenes': [{'nodes': list(range(len(nodes)))}],
-    'nodes': nodes,
-    'meshes': gmeshes,
-    'materials': materials,
-    'cameras': [{'type': 'perspective', 'perspective': {'yfov': math.radians(60), 'aspectRatio': 16 / 9,
-                                                        'znear': 0.1, 'zfar': 500}}],
-    'buffers': [{'byteLength': len(blob),
-                 'uri': 'data:application/octet-stream;base64,' + base64.b64encode(bytes(blob)).decode()}],
-    'bufferViews': views,
-    'accessors': accessors,
-}
-with open(os.path.join(HERE, 'occlusion-wall.gltf'), 'w') as f:
-    json.dump(gltf, f, indent=1)
-    f.write('\n')
+write_gltf(os.path.join(HERE, 'occlusion-wall.gltf'), 'breach assets/scenes/make_occlusion_wall.py', nodes, gmeshes,
+           materials, (math.radians(60), 0.1, 500), blob, views, accessors)
 print('wrote occlusion-wall.gltf:', objects, 'objects,', len(blob), 'bytes of buffer')

@@ -5,12 +5,10 @@ A 30 x 30 m ground plane, a 2 m box on it, a 1 m box turned 30 degrees beside it
 camera's view whose sun shadow falls into it (the test that a caster the main view culls still casts). One camera,
 no lights: assets/lights/shadow-box.json adds the sun and a spot light, both casting shadows. Units: metres, Y up.
 """
-import base64
-import json
 import math
 import os
 
-from gltf_shapes import box, mesh_buffers, plane, quat_look
+from gltf_shapes import box, mesh_buffers, plane, quat_look, write_gltf
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -39,21 +37,6 @@ nodes = [
     {'name': 'pillar-outside-view', 'mesh': 3, 'translation': [20, 6, -1]},
     {'name': 'camera', 'camera': 0, 'translation': eye, 'rotation': quat_look(eye, target)},
 ]
-gltf = {
-    'asset': {'version': '2.0', 'generator': 'breach assets/scenes/make_shadow_box.py'},
-    'scene': 0,
-    'scenes': [{'nodes': list(range(len(nodes)))}],
-    'nodes': nodes,
-    'meshes': gmeshes,
-    'materials': materials,
-    'cameras': [{'type': 'perspective', 'perspective': {'yfov': math.radians(50), 'aspectRatio': 16 / 9,
-                                                        'znear': 0.1, 'zfar': 200}}],
-    'buffers': [{'byteLength': len(blob),
-                 'uri': 'data:application/octet-stream;base64,' + base64.b64encode(bytes(blob)).decode()}],
-    'bufferViews': views,
-    'accessors': accessors,
-}
-with open(os.path.join(HERE, 'shadow-box.gltf'), 'w') as f:
-    json.dump(gltf, f, indent=1)
-    f.write('\n')
+write_gltf(os.path.join(HERE, 'shadow-box.gltf'), 'breach assets/scenes/make_shadow_box.py', nodes, gmeshes,
+           materials, (math.radians(50), 0.1, 200), blob, views, accessors)
 print('wrote shadow-box.gltf:', len(blob), 'bytes of buffer')
