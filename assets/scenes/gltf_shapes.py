@@ -96,3 +96,9 @@ def write_gltf(path, generator, nodes, gmeshes, materials, camera, blob, views, 
     with open(path, 'w') as f:
         json.dump(gltf, f, indent=1)
         f.write('\n')
+
+
+def material(name, rgba, roughness):
+    """A non-metallic glTF material of one colour."""
+    return {'name': name, 'pbrMetallicRoughness': {'baseColorFactor': rgba, 'metallicFactor': 0,
+                                                   'roughnessFactor': roughness}}

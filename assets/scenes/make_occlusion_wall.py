@@ -13,7 +13,7 @@ field-<row>-<column>. Units: metres, Y up; no lights (the default sun).
 import math
 import os
 
-from gltf_shapes import box, mesh_buffers, plane, quat_look, write_gltf
+from gltf_shapes import box, material, mesh_buffers, plane, quat_look, write_gltf
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -21,14 +21,10 @@ meshes = {'ground': plane(200.0), 'wall': box(60, 12, 0.4), 'front': box(0.6, 0.
 blob, views, accessors, gmeshes = mesh_buffers(meshes, {'ground': 0, 'wall': 1, 'front': 2, 'field': 3})
 
 materials = [
-    {'name': 'ground', 'pbrMetallicRoughness': {'baseColorFactor': [0.55, 0.6, 0.5, 1], 'metallicFactor': 0,
-                                                'roughnessFactor': 0.9}},
-    {'name': 'wall', 'pbrMetallicRoughness': {'baseColorFactor': [0.75, 0.7, 0.62, 1], 'metallicFactor': 0,
-                                              'roughnessFactor': 0.8}},
-    {'name': 'front', 'pbrMetallicRoughness': {'baseColorFactor': [0.9, 0.42, 0.12, 1], 'metallicFactor': 0,
-                                               'roughnessFactor': 0.6}},
-    {'name': 'field', 'pbrMetallicRoughness': {'baseColorFactor': [0.15, 0.35, 0.85, 1], 'metallicFactor': 0,
-                                               'roughnessFactor': 0.5}},
+    material('ground', [0.55, 0.6, 0.5, 1], 0.9),
+    material('wall', [0.75, 0.7, 0.62, 1], 0.8),
+    material('front', [0.9, 0.42, 0.12, 1], 0.6),
+    material('field', [0.15, 0.35, 0.85, 1], 0.5),
 ]
 eye, target = [0.0, 1.7, 0.0], [0.0, 1.7, -10.0]
 nodes = [{'name': 'ground', 'mesh': 0}, {'name': 'wall', 'mesh': 1, 'translation': [0, 6, -10]}]

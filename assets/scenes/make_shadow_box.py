@@ -8,7 +8,7 @@ no lights: assets/lights/shadow-box.json adds the sun and a spot light, both cas
 import math
 import os
 
-from gltf_shapes import box, mesh_buffers, plane, quat_look, write_gltf
+from gltf_shapes import box, material, mesh_buffers, plane, quat_look, write_gltf
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -17,14 +17,10 @@ meshes = {'ground': plane(30.0), 'box2': box(2, 2, 2), 'box1': box(1, 1, 1), 'pi
 blob, views, accessors, gmeshes = mesh_buffers(meshes, {'ground': 0, 'box2': 1, 'box1': 2, 'pillar': 3})
 
 materials = [
-    {'name': 'ground', 'pbrMetallicRoughness': {'baseColorFactor': [0.7, 0.7, 0.68, 1], 'metallicFactor': 0,
-                                                'roughnessFactor': 0.9}},
-    {'name': 'orange', 'pbrMetallicRoughness': {'baseColorFactor': [0.9, 0.42, 0.12, 1], 'metallicFactor': 0,
-                                                'roughnessFactor': 0.6}},
-    {'name': 'blue', 'pbrMetallicRoughness': {'baseColorFactor': [0.15, 0.35, 0.85, 1], 'metallicFactor': 0,
-                                              'roughnessFactor': 0.5}},
-    {'name': 'white', 'pbrMetallicRoughness': {'baseColorFactor': [0.85, 0.85, 0.85, 1], 'metallicFactor': 0,
-                                               'roughnessFactor': 0.8}},
+    material('ground', [0.7, 0.7, 0.68, 1], 0.9),
+    material('orange', [0.9, 0.42, 0.12, 1], 0.6),
+    material('blue', [0.15, 0.35, 0.85, 1], 0.5),
+    material('white', [0.85, 0.85, 0.85, 1], 0.8),
 ]
 half30 = math.radians(15)
 eye, target = [0.0, 7.0, 12.0], [0.0, 0.5, 0.0]
