@@ -1,6 +1,6 @@
 // Two-phase Hi-Z occlusion culling (render/occlusion.h, glsl/occlusion.glsl) against frustum culling alone:
-// - every golden scene on both cull code paths (mdi everywhere, mdic up to 1000 objects): the same image within the goldens' per-pixel bound, and visible + occluded
-//   = what the frustum keeps (the two phases partition it);
+// - every golden scene on both cull code paths (mdi everywhere, mdic up to 1000 objects): the same image within
+//   the goldens' per-pixel bound, and visible + occluded = what the frustum keeps (the two phases partition it);
 // - the wall scene (assets/scenes/occlusion-wall.gltf): exactly the 10 objects in front of the wall are drawn and
 //   every field box in the frustum is found hidden, with the same image; the first frame (no history) hides
 //   nothing;
@@ -95,8 +95,9 @@ TEST_P(OcclusionScenes, SameImageAsFrustumCullingOnBothCullPaths) {
     std::string s = c.locate(c.path);
     if (s.empty()) GTEST_SKIP() << c.path << " is not on this machine";
     Scene scene = loadOrFail(s, testSceneLights(c));
-    // Three frames: the first has no history (the late phase draws everything), the third draws from history.
-    RenderResult frustum = render(scene, request(CullMode::Frustum, DrawPath::Mdi, 1, c.camera)); // static: frame 0 is every frame
+    // Occlusion runs three frames: the first has no history (the late phase draws everything), the third draws
+    // from history. Frustum culling of a static scene draws the same every frame: one is enough.
+    RenderResult frustum = render(scene, request(CullMode::Frustum, DrawPath::Mdi, 1, c.camera));
     // Both cull code paths: MDI (pass 1 writes every slot's command) and MDIC (compaction; on the scenes of up to
     // 1000 objects, to keep the sanitized run short: the synthetic 2000-object ones run MDI); baseinstance culls as MDI.
     for (DrawPath p : {DrawPath::Mdi, DrawPath::Mdic}) {
