@@ -38,7 +38,7 @@ const char* kUsage =
     "                  the same bytes, at every load); none: no textures (materials keep their factors)\n"
     "  --simplify-lods up to N coarser levels per mesh (0..16, default 0: none), level k at about 0.5^k of the\n"
     "                  triangles (meshopt_simplify, 1 % error bound), with their object-space errors\n"
-    "  --vertex-format the mesh pool layout stored beside the floats (default packed, the renderers' default): the\n"
+    "  --vertex-format the mesh pool layout stored beside the floats (default float32, the renderers' default): the\n"
     "                  GPU-driven renderers upload it without conversion when they run in that format\n";
 
 using cli::fail;
@@ -120,7 +120,7 @@ std::string fixed(double v, int digits) {
 
 int main(int argc, char** argv) {
     std::string input, output, lights, dumpPath, textures = "mips";
-    VertexFormat vertexFormat = VertexFormat::Packed;
+    VertexFormat vertexFormat = VertexFormat::Float32; // the renderers' default
     bool quiet = false;
     GeometryOptions geometry;
     LodOptions lodOptions;

@@ -86,7 +86,7 @@ void drawPanel(UiState& ui, const FrameReport& report, double fps) {
             // Options the new renderer does not take go back to their defaults (they would be refused).
             if (r == "direct" || r == "instanced") ui.options.path = DrawPath::Auto;
             if (r == "direct") {
-                ui.options.vertexFormat = VertexFormatChoice::Packed;
+                ui.options.vertexFormat = RenderOptions{}.vertexFormat;
                 ui.options.textures = TextureChoice::Auto;
             }
             if (r == "mdi-cpu" && ui.options.path == DrawPath::Mdic) ui.options.path = DrawPath::Auto;

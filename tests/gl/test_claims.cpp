@@ -109,7 +109,7 @@ TEST_F(RendererOptions, OptionsARendererCannotHonourAreRefused) {
     };
     RenderOptions path, format, textures, mdic, baseInstance;
     path.path = DrawPath::Mdi;
-    format.vertexFormat = VertexFormatChoice::Float32;
+    format.vertexFormat = VertexFormatChoice::Packed; // not the default
     textures.textures = TextureChoice::Arrays;
     mdic.path = DrawPath::Mdic;
     baseInstance.path = DrawPath::BaseInstance;

@@ -57,7 +57,7 @@ TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
     LodOptions lods;
     lods.levels = 2; // stored and loaded; drawn at level 0 here (LOD off), so the pixels stay the glTF's
     buildLods(conditionedScene, lods);
-    encodePoolVertices(conditionedScene, VertexFormat::Packed); // what breach-condition stores: uploaded unconverted
+    encodePoolVertices(conditionedScene, VertexFormat::Float32); // what breach-condition stores: uploaded unconverted
     const std::string conditionedPkg = tempDir() + "/" + c.name + "-conditioned.breach";
     ASSERT_TRUE(writePackage(conditionedScene, conditionedPkg, why)) << why;
     const Scene conditioned = loadOrFail(conditionedPkg);
@@ -108,7 +108,7 @@ TEST(PackageCli, HeadlessRendersAConditionedPackageAsTheGltf) {
         EXPECT_TRUE(ia.rgba == ib.rgba) << "the package's frame differs from the glTF's";
         EXPECT_EQ(slurp(a), slurp(b)) << "the PNG files differ";
     }
-    // The report says how the GPU-driven renderer stored the meshes: the package's packed words as they are, the
+    // The report says how the GPU-driven renderer stored the meshes: the package's float32 words as they are, the
     // glTF's encoded; a run in the other format encodes the package's floats and warns that it did.
     Scene packaged;
     ASSERT_TRUE(loadScene(pkg, packaged).ok);
@@ -125,7 +125,7 @@ TEST(PackageCli, HeadlessRendersAConditionedPackageAsTheGltf) {
     EXPECT_EQ(pool(pkg, "", err), std::make_pair(meshes, uint64_t(0)));
     EXPECT_EQ(err.find("pool words"), std::string::npos) << err;
     EXPECT_EQ(pool(gltf, "", err).first, 0u);
-    EXPECT_EQ(pool(pkg, "--vertex-format float32", err), std::make_pair(uint64_t(0), meshes));
+    EXPECT_EQ(pool(pkg, "--vertex-format packed", err), std::make_pair(uint64_t(0), meshes));
     EXPECT_NE(err.find("warning: " + pkg + ": " + std::to_string(meshes) + " meshes carry pool words in another vertex format"),
               std::string::npos) << err;
     // A damaged package: exit 2, one line naming the file and the section.

@@ -1060,17 +1060,17 @@ TEST(Package, ConditionOptionsDoWhatTheySay) {
     Scene s;
     ASSERT_TRUE(loadScene(plain, s).ok);
     imported.source = s.source;
-    Scene importedPacked = imported;
-    encodePoolVertices(importedPacked, VertexFormat::Packed); // the default --vertex-format
-    expectScenesEqual(importedPacked, s);
-    const std::string wide = d.file("float32.breach");
-    ASSERT_EQ(condition("--no-optimize --no-dedup --vertex-format float32", wide).first, 0);
-    Scene w;
-    ASSERT_TRUE(loadScene(wide, w).ok);
     Scene importedFloat = imported;
-    encodePoolVertices(importedFloat, VertexFormat::Float32);
-    importedFloat.source = w.source;
-    expectScenesEqual(importedFloat, w);
+    encodePoolVertices(importedFloat, VertexFormat::Float32); // the default --vertex-format
+    expectScenesEqual(importedFloat, s);
+    const std::string narrow = d.file("packed.breach");
+    ASSERT_EQ(condition("--no-optimize --no-dedup --vertex-format packed", narrow).first, 0);
+    Scene w;
+    ASSERT_TRUE(loadScene(narrow, w).ok);
+    Scene importedPacked = imported;
+    encodePoolVertices(importedPacked, VertexFormat::Packed);
+    importedPacked.source = w.source;
+    expectScenesEqual(importedPacked, w);
     const auto [badFormat, badFormatErr] = condition("--vertex-format half", d.file("half.breach"));
     EXPECT_EQ(badFormat, 2);
     EXPECT_EQ(badFormatErr, "error: --vertex-format: expected packed or float32\n");

@@ -44,7 +44,7 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
         why = "the direct renderer culls the frustum only (--cull occlusion is a pass of the indirect renderer)";
         return false;
     }
-    if (options.path != DrawPath::Auto || options.vertexFormat != VertexFormatChoice::Packed ||
+    if (options.path != DrawPath::Auto || options.vertexFormat != RenderOptions{}.vertexFormat ||
         options.textures != TextureChoice::Auto) {
         why = "the direct renderer takes no --path, --vertex-format or --textures (they select the GPU-driven "
               "renderers' rung, pool layout and texture path)";

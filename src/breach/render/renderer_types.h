@@ -32,7 +32,10 @@ enum class TextureChoice { Auto, Arrays, Bindless };
 struct RenderOptions {
     CullMode cull = CullMode::Frustum;
     DrawPath path = DrawPath::Auto;
-    VertexFormatChoice vertexFormat = VertexFormatChoice::Packed; // GPU-driven renderer's mesh pool layout
+    // GPU-driven renderer's mesh pool layout. float32 by default: on the H100 both formats draw at the same speed
+    // even at 78 M triangles (bench/RESULTS.md), and float32 is exact where packed shows atlas seams (the milk
+    // truck); packed saves a third of the vertex memory for scenes whose meshes need it.
+    VertexFormatChoice vertexFormat = VertexFormatChoice::Float32;
     TextureChoice textures = TextureChoice::Auto;
     // Shadow maps for the lights that cast them (Light::castShadows); false: no shadow pass whatever the scene says.
     bool shadows = true;

@@ -30,7 +30,7 @@ struct CullBucket {
 };
 
 struct GpuSceneOptions {
-    VertexFormat vertexFormat = VertexFormat::Packed;
+    VertexFormat vertexFormat = VertexFormat::Float32; // RenderOptions' default (render/renderer_types.h)
     TexturePath textures = TexturePath::Auto;
     bool bindlessAvailable = false;
 };
