@@ -264,16 +264,8 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
             // Early set (solids visible last frame), then, once its depth is in the target, the late phase and
             // its set (newly visible solids, every visible blended object). With Forward+ the pre-pass ran both.
             submitGpu(state, pv.gpu, solidBuckets(buckets), stats.counters.drawCalls);
-            if (!lightsTiled_ && pv.culledFrame == frame_.frame) {
-                scope.end();
-                occlusionLate(pv, view, target, 0, stats);
-                scene_.bindForDraw(); // the cull bound its own buffers at the shared points
-                view.bindUniforms();
-                GpuScope late(frame_.timer, view.drawScope().c_str());
-                submitGpu(state, pv.occlusion->lateOutputs(), buckets, stats.counters.drawCalls);
-            } else if (pv.lateReady) {
-                submitGpu(state, pv.occlusion->lateOutputs(), buckets, stats.counters.drawCalls);
-            }
+            drawLateSet(state, pv, view, target, 0, !lightsTiled_ && pv.culledFrame == frame_.frame, buckets, scope,
+                        view.drawScope(), stats.counters.drawCalls, stats);
         }
         if (shadows_) atlas_.unbind();
     }
@@ -303,6 +295,21 @@ void IndirectRenderer::beginColorPass(gl::StateScope& state, PerView& pv, ViewGp
         pv.shadows->bind();
     }
     state.bindVertexArray(vao_.get());
+}
+
+void IndirectRenderer::drawLateSet(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target,
+                                   GLuint depthTexture, bool runLate, BucketMask mask, GpuScope& scope,
+                                   const std::string& scopeName, uint64_t& draws, FrameStats& stats) {
+    if (runLate) {
+        scope.end(); // the pass's GPU time resumes after the late phase, under the same name
+        occlusionLate(pv, view, target, depthTexture, stats);
+        scene_.bindForDraw(); // the cull bound its own buffers at the shared points
+        view.bindUniforms();
+        GpuScope late(frame_.timer, scopeName.c_str());
+        submitGpu(state, pv.occlusion->lateOutputs(), mask, draws);
+    } else if (pv.lateReady) {
+        submitGpu(state, pv.occlusion->lateOutputs(), mask, draws); // a frozen view: its last cull's late set
+    }
 }
 
 void IndirectRenderer::occlusionLate(PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture,
@@ -368,17 +375,10 @@ void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget
         uint64_t draws = 0;
         if (source_ == CommandSource::Gpu) submitGpu(state, pv.gpu, solid, draws);
         else submitCpu(state, pv, solid, draws, false);
-        if (occlusion_ && pv.culledFrame == frame_.frame) {
-            // The pre-pass depth of the early set is the pyramid's source; the late set's depth joins it after.
-            scope.end();
-            occlusionLate(pv, view, depthTarget, L.depth.get(), stats);
-            scene_.bindForDraw();
-            view.bindUniforms();
-            GpuScope late(frame_.timer, view.depthScope().c_str());
-            submitGpu(state, pv.occlusion->lateOutputs(), solid, draws);
-        } else if (occlusion_ && pv.lateReady) {
-            submitGpu(state, pv.occlusion->lateOutputs(), solid, draws);
-        }
+        // The pre-pass depth of the early set is the pyramid's source; the late set's depth joins it after.
+        if (occlusion_)
+            drawLateSet(state, pv, view, depthTarget, L.depth.get(), pv.culledFrame == frame_.frame, solid, scope,
+                        view.depthScope(), draws, stats);
         stats.counters.drawCalls += draws;
         stats.passes.push_back(view.depthScope());
     }

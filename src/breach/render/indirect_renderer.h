@@ -18,6 +18,7 @@
 #include "breach/render/cpu_commands.h"
 #include "breach/render/gpu_cull.h"
 #include "breach/render/occlusion.h"
+#include "breach/profile/gpu_timer.h"
 #include "breach/render/renderer.h"
 #include "breach/render/shadow_pass.h"
 #include "breach/resources/gpu_scene.h"
@@ -63,6 +64,11 @@ private:
     // --cull occlusion: the view's pyramid (from depthTexture, the Forward+ pre-pass's depth of the viewport's
     // size, or else from target's depth), then the late cull phase. Once per cull: a frozen view reuses both.
     void occlusionLate(PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture, FrameStats& stats);
+    // Inside a pass that just drew the early set: the late phase (runLate: the view was culled this frame) and its
+    // set, or, for a frozen view, the last cull's late set. scope (named scopeName) is ended and resumed around it.
+    void drawLateSet(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture,
+                     bool runLate, BucketMask mask, GpuScope& scope, const std::string& scopeName, uint64_t& draws,
+                     FrameStats& stats);
     uint32_t blendFirstSlot() const;
     // finish: the last submission of this view's CPU commands in the frame (releases their ring slice).
     void submitCpu(gl::StateScope& state, PerView& pv, BucketMask mask, uint64_t& draws, bool finish) const;
