@@ -1,5 +1,6 @@
 # breach-bench: the frame-loop benchmark (own statistics, no Google Benchmark), bench/plot, and a CTest smoke run.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+find_package(TBB REQUIRED) # oneTBB (libtbb-dev): breach-upload-bench measures it against the library's TaskPool
 add_executable(breach-bench ${BENCH_SOURCES})
 target_compile_options(breach-bench PRIVATE ${BREACH_WARNINGS})
 target_link_libraries(breach-bench PRIVATE breach)
@@ -23,6 +24,13 @@ target_compile_options(breach-load-bench PRIVATE ${BREACH_WARNINGS})
 target_include_directories(breach-load-bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(breach-load-bench PRIVATE breach_assets breach_package breach_platform breach_vertex
   nlohmann_json::nlohmann_json)
+
+# breach-upload-bench: the fully dynamic frame's CPU work alone (memcpy bandwidth, packTransforms) on the TaskPool and
+# on oneTBB, into a persistently mapped buffer (bench/upload/upload_main.cpp).
+add_executable(breach-upload-bench upload/upload_main.cpp)
+target_compile_options(breach-upload-bench PRIVATE ${BREACH_WARNINGS})
+target_include_directories(breach-upload-bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(breach-upload-bench PRIVATE breach TBB::tbb)
 
 if(BREACH_TESTS)
   enable_testing() # the top level enables testing after add_subdirectory(bench): do it here too

@@ -51,10 +51,11 @@ void main() {
     uvec2 range = uvec2(0u);
     MeshRecord m;
     if (object != kNoObject) {
-        ObjectRecord o = objects[object];
-        m = meshes[o.ids.x];
+        ObjectTransform o = objects[object];
+        ObjectInfo info = objectInfos[object];
+        m = meshes[info.mesh];
         ObjectSphere b = objectSphere(o, m);
-        visible = (o.ids.z & kObjectSkip) == 0u && m.range.y > 0u && (u_cullEnabled == 0u || objectVisible(o, m, b));
+        visible = (info.flags & kObjectSkip) == 0u && m.range.y > 0u && (u_cullEnabled == 0u || objectVisible(o, m, b));
 #if CULL_OCCLUSION
         bool blended = slot >= u_blendFirstSlot;
         bool drawnEarly = !blended && history[object] != 0u;

@@ -7,18 +7,19 @@
 #include "shared/gpu_records.h"
 #include "mesh_lod.glsl"
 
-layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
+layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectTransform objects[]; };
+layout(std430, binding = kObjectInfoBinding) readonly buffer ObjectInfos { ObjectInfo objectInfos[]; };
 layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
 
-vec3 objectRelativeTranslation(ObjectRecord o) { return o.translation.xyz - view.eyeFromAnchor.xyz; }
+vec3 objectRelativeTranslation(ObjectTransform o) { return vec3(o.row0.w, o.row1.w, o.row2.w) - view.eyeFromAnchor.xyz; }
 
-vec3 transformPoint(ObjectRecord o, vec3 p, vec3 rel) {
+vec3 transformPoint(ObjectTransform o, vec3 p, vec3 rel) {
     return vec3(dot(o.row0.xyz, p), dot(o.row1.xyz, p), dot(o.row2.xyz, p)) + rel;
 }
 
 // An upper bound of the largest singular value of the object's 3x3 (Gershgorin on L^T L): how much it can stretch
 // a length. The largest column length alone is too small when the columns are not orthogonal (a sheared transform).
-float maxScale(ObjectRecord o) {
+float maxScale(ObjectTransform o) {
     vec3 col0 = vec3(o.row0.x, o.row1.x, o.row2.x), col1 = vec3(o.row0.y, o.row1.y, o.row2.y),
          col2 = vec3(o.row0.z, o.row1.z, o.row2.z);
     float d01 = abs(dot(col0, col1)), d02 = abs(dot(col0, col2)), d12 = abs(dot(col1, col2));
@@ -33,7 +34,7 @@ struct ObjectSphere {
     float s;
 };
 
-ObjectSphere objectSphere(ObjectRecord o, MeshRecord m) {
+ObjectSphere objectSphere(ObjectTransform o, MeshRecord m) {
     ObjectSphere b;
     b.rel = objectRelativeTranslation(o);
     b.c = transformPoint(o, m.sphere.xyz, b.rel);
@@ -62,7 +63,7 @@ uint chooseLod(MeshRecord m, ObjectSphere b, float errorPx) {
     return chosen;
 }
 
-bool objectVisible(ObjectRecord o, MeshRecord m, ObjectSphere b) {
+bool objectVisible(ObjectTransform o, MeshRecord m, ObjectSphere b) {
     vec3 rel = b.rel, c = b.c;
     float s = b.s;
     // c is rounded from two float positions relative to the anchor (the object's and the eye's): their size sets

@@ -6,7 +6,7 @@
 #include "mesh_lod.glsl"
 
 layout(local_size_x = kCullGroupSize) in;
-layout(std430, binding = kObjectBinding) readonly buffer Objects { ObjectRecord objects[]; };
+layout(std430, binding = kObjectInfoBinding) readonly buffer ObjectInfos { ObjectInfo objectInfos[]; };
 layout(std430, binding = kMeshBinding) readonly buffer Meshes { MeshRecord meshes[]; };
 layout(std430, binding = kBucketBinding) readonly buffer Buckets { BucketRecord buckets[]; };
 layout(std430, binding = kCullListBinding) readonly buffer CullList { uint cullList[]; };
@@ -30,7 +30,7 @@ void main() {
     uint local = groupOffset[group] + rank;
     if (local >= buckets[b].capacity) return; // counted as overflow by pass 2
     uint object = cullList[slot];
-    MeshRecord m = meshes[objects[object].ids.x];
+    MeshRecord m = meshes[objectInfos[object].mesh];
     uvec2 range = lodRange(m, level);
     commands[buckets[b].firstSlot + local] = DrawCommand(range.y, 1u, range.x, m.range.z, object);
 }

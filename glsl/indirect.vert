@@ -30,8 +30,9 @@ flat out uint v_uvFormat; // the mesh's: kUvNone is drawn untextured, as the dir
 
 void main() {
     uint object = OBJECT_INDEX;
-    ObjectRecord o = objects[object];
-    MeshRecord m = meshes[o.ids.x];
+    ObjectTransform o = objects[object];
+    ObjectInfo info = objectInfos[object];
+    MeshRecord m = meshes[info.mesh];
     PulledVertex v = fetchVertex(uint(gl_VertexID), m);
     vec3 p = transformPoint(o, v.position, objectRelativeTranslation(o));
     gl_Position = view.viewProj * vec4(p, 1.0);
@@ -45,6 +46,6 @@ void main() {
     v_normal = (det < 0.0 ? -1.0 : 1.0) * (cof * v.normal);
     v_uv = v.uv;
     v_object = object;
-    v_material = o.ids.y;
+    v_material = info.material;
     v_uvFormat = m.uv.x;
 }

@@ -11,7 +11,8 @@ BREACH_CONST uint kFrameBinding = 0u;        // UBO FrameData: per frame (lighti
 BREACH_CONST uint kViewBinding = 14u;        // UBO ViewData: per view (matrices, planes, anchor offset, debug view)
 BREACH_CONST uint kBucketBinding = 15u;      // SSBO BucketRecord[]: the cull layout's pipeline buckets
 BREACH_CONST uint kVertexBinding = 1u;       // SSBO uint[]: the mesh pool's packed vertices
-BREACH_CONST uint kObjectBinding = 2u;       // SSBO ObjectRecord[]
+BREACH_CONST uint kObjectBinding = 2u;       // SSBO ObjectTransform[]: per frame, the changed ones
+BREACH_CONST uint kObjectInfoBinding = 27u;  // SSBO ObjectInfo[]: mesh, material, flags per object
 BREACH_CONST uint kMeshBinding = 3u;         // SSBO MeshRecord[]
 BREACH_CONST uint kMaterialBinding = 4u;     // SSBO MaterialRecord[]
 BREACH_CONST uint kCullListBinding = 5u;     // SSBO uint[]: object index per cull slot (kNoObject = padding)
@@ -131,7 +132,7 @@ BREACH_CONST uint kUvNone = 0u;              // the mesh has no UVs: no words st
 BREACH_CONST uint kUvUnorm16 = 1u;           // one word per vertex: u, v as unorm16 codes over the mesh's UV rectangle
 BREACH_CONST uint kUvFloat2 = 2u;            // two words per vertex: u, v as float bits
 
-// Object flags (ObjectRecord.ids.z).
+// Object flags (ObjectInfo.flags).
 BREACH_CONST uint kObjectSkip = 1u;          // non-finite transform: never drawn (warned at upload)
 
 // Material flags (MaterialData.flags, and the direct renderer's u_materialFlags).

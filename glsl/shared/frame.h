@@ -15,7 +15,7 @@ struct FrameData {       // kFrameBinding
 
 struct ViewData {        // kViewBinding
     mat4 viewProj;       // projection * rotation: camera-relative world -> clip (reversed-Z)
-    vec4 eyeFromAnchor;  // xyz: eye - the frame's anchor (see ObjectRecord), small by construction; w unused
+    vec4 eyeFromAnchor;  // xyz: eye - the frame's anchor (see ObjectTransform), small by construction; w unused
     uvec4 params;        // x: debug view (kDebug*), y: frustum plane count, z: viewport width, w: viewport height
     vec4 planes[6];      // frustum in camera-relative world space: inside when dot(xyz, p) + w >= 0
     // LOD selection: x pixels per world unit at distance 1 (perspective: height / 2 * projection[1][1], the

@@ -26,17 +26,26 @@ struct MeshLodRecord {
     uint occluded;    // frustum-visible objects the occlusion cull found hidden and did not draw (0 without it)
 };
 
-// One object: the 3x3 linear part in rows and the translation relative to the frame's anchor, a point the
-// CPU keeps near the camera (world translations stay double on the CPU and are made relative before upload; the
+// One object's transform, the per-frame part of an object (ObjectInfo is the rest): the rows of its 3x4 affine
+// matrix, the 3x3 linear part in xyz and the translation relative to the frame's anchor in w. The anchor is a point
+// the CPU keeps near the camera (world translations stay double on the CPU and are made relative before upload; the
 // anchor moves, and every record is rewritten, only when the camera strays kRebaseDistance from it). The shader
 // subtracts the small float (eye - anchor), so positions 10^7 units from the origin keep their precision. A
 // float hi/lo pair per object was tried first: compilers reassociate it (llvmpipe did, even under `precise`).
-struct ObjectRecord {
-    vec4 row0;        // xyz: first row of the 3x3 linear part
+// 48 bytes: what a moving object costs per frame (it was 80 with the ids inside; scene/object_transforms.h writes it).
+struct ObjectTransform {
+    vec4 row0;        // xyz: first row of the 3x3 linear part, w: translation.x - anchor.x
     vec4 row1;
     vec4 row2;
-    vec4 translation; // xyz: world translation - anchor
-    uvec4 ids;        // x mesh, y material, z flags (kObject*), w unused
+};
+
+// What an object is, apart from where: written at creation; only the flags change, when the transform's
+// finiteness does (kObjectInfoBinding).
+struct ObjectInfo {
+    uint mesh;
+    uint material;
+    uint flags;       // kObject* flags
+    uint unused;
 };
 
 // Textures as a uvec2 each: (array slot, layer) on the arrays path, the bindless handle (lo, hi) on the bindless one;
@@ -109,8 +118,8 @@ struct LightGridStats {
 
 // A changed object on its way from the upload ring into the object buffer (object_scatter.comp).
 struct ObjectUpdate {
-    uvec4 target;     // x object index
-    ObjectRecord record;
+    uvec4 target;     // x object index, y its flags (ObjectInfo.flags), zw unused
+    ObjectTransform transform;
 };
 
 BREACH_NAMESPACE_END
@@ -118,14 +127,14 @@ BREACH_NAMESPACE_END
 #ifndef BREACH_GLSL
 static_assert(sizeof(breach::gpu::MeshRecord) == 112, "MeshRecord std430 size");
 static_assert(sizeof(breach::gpu::MeshLodRecord) == 16, "MeshLodRecord std430 size");
-static_assert(sizeof(breach::gpu::ObjectRecord) == 80, "ObjectRecord std430 size");
-static_assert(offsetof(breach::gpu::ObjectRecord, ids) == 64, "ObjectRecord.ids offset");
+static_assert(sizeof(breach::gpu::ObjectTransform) == 48, "ObjectTransform std430 size");
+static_assert(sizeof(breach::gpu::ObjectInfo) == 16, "ObjectInfo std430 size");
 static_assert(sizeof(breach::gpu::MaterialRecord) == 96, "MaterialRecord std430 size");
 static_assert(sizeof(breach::gpu::ShadowRecord) == 128, "ShadowRecord std430 size");
 static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
 static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");
 static_assert(sizeof(breach::gpu::CullStats) == 16, "CullStats std430 size");
-static_assert(sizeof(breach::gpu::ObjectUpdate) == 96, "ObjectUpdate std430 size");
+static_assert(sizeof(breach::gpu::ObjectUpdate) == 64, "ObjectUpdate std430 size");
 static_assert(sizeof(breach::gpu::LightRecord) == 64, "LightRecord std430 size");
 static_assert(sizeof(breach::gpu::LightGridStats) == 16, "LightGridStats std430 size");
 #endif

@@ -49,7 +49,7 @@ endfunction()
 
 # The graph, lowest layer first. Changing a DEPS list changes what the checker allows: say why in
 # docs/ARCHITECTURE.md.
-breach_module(platform NO_GL PRIVATE_LIBS ${CMAKE_DL_LIBS})
+breach_module(platform NO_GL LIBS Threads::Threads PRIVATE_LIBS ${CMAKE_DL_LIBS})
 breach_module(gl LIBS breach_glad)
 breach_module(context DEPS gl platform PRIVATE_LIBS PkgConfig::OSMESA)
 breach_module(image NO_GL PRIVATE_LIBS PkgConfig::STB)
@@ -68,7 +68,7 @@ breach_module(package NO_GL DEPS scene vertex platform strictjson
 breach_module(assets NO_GL DEPS scene platform package strictjson
   PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
-breach_module(resources DEPS gl scene vertex)
+breach_module(resources DEPS gl scene vertex platform)
 breach_module(render DEPS resources profile image gl scene)
 
 # Shaders come from the embedded copy below unless $BREACH_GLSL_DIR is set in the environment; the source folder's

@@ -142,7 +142,7 @@ TEST_P(GpuDrivenFrame, ObjectRecordsAreUploadedOncePerFrameWhateverTheViews) {
     // calls to the printed counts (docs/ARCHITECTURE.md "Cost of the shape" quotes them without shadows).
     for (Light& l : s.lights) l.castShadows = false;
     View a = mainCamera(s, 160, 120), b = sideCamera(s, 160, 120);
-    const uint64_t all = uint64_t(s.objects.size()) * sizeof(gpu::ObjectRecord);
+    const uint64_t all = uint64_t(s.objects.size()) * sizeof(gpu::ObjectTransform); // 48 bytes an object
     // Animated: every object changed, so each frame writes every record exactly once, with one view or two.
     ViewsRun one = renderViews(s, renderer, {a}, 4, true), two = renderViews(s, renderer, {a, b}, 4, true);
     EXPECT_EQ(one.uploadBytes, two.uploadBytes);

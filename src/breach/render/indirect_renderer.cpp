@@ -100,6 +100,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
                   : options.textures == TextureChoice::Bindless ? TexturePath::Bindless
                                                                 : TexturePath::Auto;
     so.bindlessAvailable = info.has("GL_ARB_bindless_texture");
+    so.uploadThreads = options.uploadThreads;
     occlusion_ = options.cull == CullMode::Occlusion;
     if (occlusion_ && source_ != CommandSource::Gpu) {
         why = std::string("--cull occlusion needs the GPU cull: the ") + name() + " renderer builds its commands on the CPU";

@@ -45,6 +45,9 @@ struct RenderOptions {
     // views: of their map). 0 = level 0 always. Meshes without a chain draw level 0 whatever this says; the direct,
     // mdi-cpu and instanced renderers draw level 0.
     float lodErrorPx = 1.0f;
+    // Threads that write the object transforms when (nearly) every object moved; 0: automatic (one on a machine
+    // of 2 cores or fewer, else up to cores - 1, one per 16 384 objects: resources/object_buffer.h).
+    unsigned uploadThreads = 0;
 };
 
 } // namespace breach

@@ -44,7 +44,7 @@ bool GpuScene::create(const World& world, const GpuSceneOptions& options, std::s
         materialOf[i] = scene.objects[i].material;
     }
     meshOf_ = meshOf;
-    if (!objects_.create(world, std::move(meshOf), std::move(materialOf), why)) return false;
+    if (!objects_.create(world, std::move(meshOf), std::move(materialOf), options.uploadThreads, why)) return false;
 
     frameUniforms_.create();
     frameUniforms_.write(makeFrameData(scene)); // lights are part of the scene: written once

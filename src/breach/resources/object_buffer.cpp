@@ -1,36 +1,23 @@
-// Object record upload through the persistent ring.
+// Object transform upload through the persistent ring; infos at creation and on finiteness changes.
 #include "breach/resources/object_buffer.h"
 
 #include "breach/gl/diagnostics.h"
 #include "breach/gl/shader.h"
+#include "breach/scene/object_transforms.h"
 #include "shared/constants.h"
 
 #include <algorithm>
-#include <cmath>
+#include <atomic>
 #include <cstring>
 
 namespace breach {
 
-gpu::ObjectRecord makeObjectRecord(const glm::dmat4& world, const glm::dvec3& anchor, uint32_t mesh,
-                                   uint32_t material) {
-    gpu::ObjectRecord r{};
-    bool finite = true;
-    for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(world[c][k]);
-    // glm is column-major: world[c][r]. Rows of the linear part go into row0..2.
-    r.row0 = glm::vec4(float(world[0][0]), float(world[1][0]), float(world[2][0]), 0.0f);
-    r.row1 = glm::vec4(float(world[0][1]), float(world[1][1]), float(world[2][1]), 0.0f);
-    r.row2 = glm::vec4(float(world[0][2]), float(world[1][2]), float(world[2][2]), 0.0f);
-    r.translation = glm::vec4(glm::vec3(glm::dvec3(world[3]) - anchor), 0.0f);
-    for (int k = 0; k < 3; ++k)
-        finite = finite && std::isfinite(r.row0[k]) && std::isfinite(r.row1[k]) && std::isfinite(r.row2[k]) &&
-                 std::isfinite(r.translation[k]);
-    r.ids = glm::uvec4(mesh, material, finite ? 0u : gpu::kObjectSkip, 0u);
-    if (!finite) {
-        // Never reaches a draw: the cull pass drops it; zeroed so no NaN is ever read on the GPU.
-        r.row0 = r.row1 = r.row2 = r.translation = glm::vec4(0.0f);
-    }
-    return r;
+static_assert(sizeof(gpu::ObjectTransform) == kTransformBytes, "packTransforms writes gpu::ObjectTransform");
+
+bool makeObjectTransform(const glm::dmat4& world, const glm::dvec3& anchor, gpu::ObjectTransform& out) {
+    uint8_t finite = 0;
+    packTransformsScalar(&world, 1, anchor, &out.row0.x, &finite);
+    return finite != 0;
 }
 
 std::string undrawableWarning(size_t objects) {
@@ -38,18 +25,36 @@ std::string undrawableWarning(size_t objects) {
                                      "not drawn";
 }
 
+unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
+    unsigned most = requested > 0 ? requested : (cores <= 2 ? 1u : cores - 1);
+    size_t byWork = std::max<size_t>(1, n / kUploadMinPerThread);
+    return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
+}
+
 bool ObjectBuffer::create(const World& world, std::vector<uint32_t> meshOfObject,
-                          std::vector<uint32_t> materialOfObject, std::string& why) {
+                          std::vector<uint32_t> materialOfObject, unsigned threads, std::string& why) {
     count_ = uint32_t(world.objectCount());
-    mesh_ = std::move(meshOfObject);
-    material_ = std::move(materialOfObject);
+    requestedThreads_ = threads;
     scatter_ = gl::buildProgram({{GL_COMPUTE_SHADER, "object_scatter.comp"}}, {}, why);
     if (!scatter_) return false;
-    objects_ = gl::createBuffer();
-    glNamedBufferStorage(objects_.get(), GLsizeiptr(std::max<size_t>(1, count_) * sizeof(gpu::ObjectRecord)), nullptr,
-                         0);
+    info_.assign(count_, gpu::ObjectInfo{});
+    for (uint32_t i = 0; i < count_; ++i) info_[i] = {meshOfObject[i], materialOfObject[i], 0u, 0u};
+    finite_.assign(count_, 1);
+    transforms_ = gl::createBuffer();
+    glNamedBufferStorage(transforms_.get(), GLsizeiptr(std::max<size_t>(1, count_) * sizeof(gpu::ObjectTransform)),
+                         nullptr, 0);
+    infos_ = gl::createBuffer();
+    glNamedBufferStorage(infos_.get(), GLsizeiptr(std::max<size_t>(1, count_) * sizeof(gpu::ObjectInfo)),
+                         count_ ? info_.data() : nullptr, GL_DYNAMIC_STORAGE_BIT);
     first_ = true;
+    skipped_ = 0;
     return true;
+}
+
+void ObjectBuffer::writeFlags(uint32_t first, uint32_t end) {
+    for (uint32_t i = first; i < end; ++i) info_[i].flags = finite_[i] ? 0u : gpu::kObjectSkip;
+    glNamedBufferSubData(infos_.get(), GLintptr(first * sizeof(gpu::ObjectInfo)),
+                         GLsizeiptr((end - first) * sizeof(gpu::ObjectInfo)), info_.data() + first);
 }
 
 uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
@@ -58,33 +63,55 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
     anchor_ = anchor;
     size_t n = full ? count_ : changed.size();
     if (n == 0 || count_ == 0) return 0;
-    size_t need = full ? n * sizeof(gpu::ObjectRecord) : n * sizeof(gpu::ObjectUpdate);
+    size_t need = full ? n * sizeof(gpu::ObjectTransform) : n * sizeof(gpu::ObjectUpdate);
     uint8_t* dst = ring_.begin(need);
     size_t sliceOffset = ring_.sliceOffset();
     if (full) {
-        auto* rec = reinterpret_cast<gpu::ObjectRecord*>(dst);
-        skipped_ = 0;
-        for (uint32_t i = 0; i < count_; ++i) {
-            rec[i] = makeObjectRecord(world.transform(i), anchor_, mesh_[i], material_[i]);
-            skipped_ += (rec[i].ids.z & gpu::kObjectSkip) ? 1u : 0u;
-        }
-        glCopyNamedBufferSubData(ring_.buffer(), objects_.get(), GLintptr(sliceOffset), 0,
-                                 GLsizeiptr(n * sizeof(gpu::ObjectRecord)));
+        // Sequential streaming writes, one contiguous part per thread. Each part also finds the objects whose
+        // finiteness changed (their flags are the only part of ObjectInfo that ever changes).
+        const unsigned threads = uploadThreads(n, platform::TaskPool::hardwareThreads(), requestedThreads_);
+        if (!pool_ || pool_->threads() != threads) pool_ = std::make_unique<platform::TaskPool>(threads);
+        lastThreads_ = threads;
+        std::atomic<size_t> bad{0};
+        std::atomic<uint32_t> lo{count_}, hi{0};
+        float* out = reinterpret_cast<float*>(dst);
+        const glm::dmat4* src = &world.transform(0);
+        scratch_.resize(count_);
+        pool_->parallelFor(n, kUploadMinPerThread, [&](size_t b, size_t e) {
+            bad += packTransforms(src + b, e - b, anchor_, out + b * kTransformFloats, scratch_.data() + b);
+            if (std::memcmp(scratch_.data() + b, finite_.data() + b, e - b) == 0) return;
+            size_t first = b, last = e;
+            while (scratch_[first] == finite_[first]) ++first;
+            while (scratch_[last - 1] == finite_[last - 1]) --last;
+            uint32_t l = lo.load(), h = hi.load();
+            while (uint32_t(first) < l && !lo.compare_exchange_weak(l, uint32_t(first))) {}
+            while (uint32_t(last) > h && !hi.compare_exchange_weak(h, uint32_t(last))) {}
+        });
+        finite_.swap(scratch_);
+        skipped_ = uint32_t(bad.load());
+        if (lo.load() < hi.load()) writeFlags(lo.load(), hi.load());
+        glCopyNamedBufferSubData(ring_.buffer(), transforms_.get(), GLintptr(sliceOffset), 0,
+                                 GLsizeiptr(n * sizeof(gpu::ObjectTransform)));
     } else {
         auto* up = reinterpret_cast<gpu::ObjectUpdate*>(dst);
         for (size_t k = 0; k < n; ++k) {
             uint32_t i = changed[k];
-            up[k].target = glm::uvec4(i, 0, 0, 0);
-            up[k].record = makeObjectRecord(world.transform(i), anchor_, mesh_[i], material_[i]);
-            // A partial update only learns about the objects it rewrites: enough to warn, not to count them all.
-            if (up[k].record.ids.z & gpu::kObjectSkip) skipped_ = std::max(skipped_, 1u);
+            gpu::ObjectUpdate u;
+            const bool ok = makeObjectTransform(world.transform(i), anchor_, u.transform);
+            u.target = glm::uvec4(i, ok ? 0u : gpu::kObjectSkip, 0u, 0u);
+            std::memcpy(&up[k], &u, sizeof u); // one sequential write per update into the mapped slice
+            if (finite_[i] != uint8_t(ok)) {
+                skipped_ += ok ? uint32_t(-1) : 1u;
+                finite_[i] = uint8_t(ok);
+                info_[i].flags = u.target.y; // the scatter pass writes it on the GPU
+            }
         }
         GLint previous = 0; // the scene update is a pass too: it leaves the caller's program bound
         glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
         glUseProgram(scatter_.get());
         glBindBufferRange(GL_SHADER_STORAGE_BUFFER, gpu::kUpdateBinding, ring_.buffer(), GLintptr(sliceOffset),
                           GLsizeiptr(n * sizeof(gpu::ObjectUpdate)));
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kObjectBinding, objects_.get());
+        bind();
         glUniform1ui(gpu::kLocUpdateCount, uint32_t(n));
         glDispatchCompute(GLuint((n + gpu::kScatterGroupSize - 1) / gpu::kScatterGroupSize), 1, 1);
         glUseProgram(GLuint(previous));
@@ -99,6 +126,9 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
     return uint32_t(n);
 }
 
-void ObjectBuffer::bind() const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kObjectBinding, objects_.get()); }
+void ObjectBuffer::bind() const {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kObjectBinding, transforms_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kObjectInfoBinding, infos_.get());
+}
 
 } // namespace breach

@@ -1,0 +1,213 @@
+// breach-upload-bench: the fully dynamic frame's CPU work in isolation. For each object count, into a persistently
+// mapped coherent GL buffer (what the upload ring is), it times in one process:
+//   memcpy    48 bytes an object copied from host memory: the bandwidth limit of writing the records
+//   pack      packTransforms (scene/object_transforms.h): 128-byte double matrices in, 48-byte records out
+// each on 1 thread and, split the same way, on the library's TaskPool and on oneTBB (tbb::parallel_for over a
+// task_arena of that many threads, static partitioner), for every thread count asked. A row's fraction is the
+// memcpy time of the same bytes on the same threads over its time. Runs are --gap-ms apart (default 4: the rest of a
+// frame), so worker threads are asleep at the start of each as they are in a frame loop: back to back, a pool
+// whose workers still spin would show no wake-up cost. Prints a table; writes upload.csv and upload.json into --out.
+// Exit codes: 0 success, 2 bad arguments or no GL context.
+#include "common/cli.h"
+
+#include "breach/context/context.h"
+#include "breach/gl/gl.h"
+#include "breach/platform/task_pool.h"
+#include "breach/profile/cpu_timer.h"
+#include "breach/scene/object_transforms.h"
+
+#include <nlohmann/json.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace breach;
+
+namespace {
+
+const char* kUsage =
+    "usage: breach-upload-bench [--objects N,N,...] [--threads T,T,...] [--reps R] [--gap-ms G] "
+    "[--backend auto|osmesa|egl] --out DIR\n";
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+bool parseList(const std::string& s, uint64_t lo, uint64_t hi, std::vector<uint64_t>& out) {
+    std::stringstream ss(s);
+    std::string item;
+    out.clear();
+    while (std::getline(ss, item, ',')) {
+        uint32_t v = 0;
+        if (!cli::parseUint(item, uint32_t(lo), uint32_t(hi), v)) return false;
+        out.push_back(v);
+    }
+    return !out.empty();
+}
+
+struct Row {
+    uint64_t objects;
+    std::string what, runner;
+    unsigned threads;
+    double ms, gbps, fraction;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<uint64_t> objects{64000, 250000, 1000000};
+    std::vector<uint64_t> threadCounts;
+    uint32_t reps = 30, gapMs = 4;
+    std::string outDir;
+    context::Backend backend = context::Backend::Auto;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (i + 1 >= argc) return cli::fail(2, a, "needs a value");
+        std::string v = argv[++i];
+        if (a == "--objects") {
+            if (!parseList(v, 1, 4000000, objects)) return cli::fail(2, a, "expected counts 1..4000000, got '" + v + "'");
+        } else if (a == "--threads") {
+            if (!parseList(v, 1, 256, threadCounts)) return cli::fail(2, a, "expected counts 1..256, got '" + v + "'");
+        } else if (a == "--reps") {
+            if (!cli::parseUint(v, 1, 10000, reps)) return cli::fail(2, a, "expected 1..10000, got '" + v + "'");
+        } else if (a == "--gap-ms") {
+            if (!cli::parseUint(v, 0, 1000, gapMs)) return cli::fail(2, a, "expected 0..1000, got '" + v + "'");
+        } else if (a == "--backend") {
+            if (!context::parseBackend(v, backend)) return cli::fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
+        } else if (a == "--out") {
+            outDir = v;
+        } else {
+            return cli::fail(2, "arguments", "unknown argument '" + a + "'");
+        }
+    }
+    if (outDir.empty()) return cli::fail(2, "arguments", "--out DIR is required");
+    const unsigned cores = platform::TaskPool::hardwareThreads();
+    if (threadCounts.empty()) {
+        for (unsigned t = 1; t < cores; t *= 2) threadCounts.push_back(t);
+        threadCounts.push_back(std::max(1u, cores - 1));
+        std::sort(threadCounts.begin(), threadCounts.end());
+        threadCounts.erase(std::unique(threadCounts.begin(), threadCounts.end()), threadCounts.end());
+    }
+
+    std::string why;
+    auto ctx = context::createHeadlessContext(backend, false, why);
+    if (!ctx) return cli::fail(2, "context", why);
+    const uint64_t most = *std::max_element(objects.begin(), objects.end());
+
+    // Source: random affine transforms far from the origin (the values do not change the work).
+    std::vector<glm::dmat4> world(most);
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> u(-1e4, 1e4);
+    for (auto& m : world) {
+        m = glm::dmat4(1.0);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r) m[c][r] = u(rng);
+    }
+    std::vector<float> host(most * kTransformFloats, 1.0f); // memcpy's source: records already made
+    std::vector<uint8_t> finite(most);
+
+    // The destination: one persistently mapped coherent buffer, as StreamRing makes them.
+    GLuint buffer = 0;
+    glCreateBuffers(1, &buffer);
+    const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+    const GLsizeiptr bytes = GLsizeiptr(most * kTransformBytes);
+    glNamedBufferStorage(buffer, bytes, nullptr, flags);
+    auto* mapped = static_cast<float*>(glMapNamedBufferRange(buffer, 0, bytes, flags));
+    if (!mapped) return cli::fail(2, "context", "glMapNamedBufferRange failed");
+
+    using Part = std::function<void(size_t, size_t)>;
+    std::vector<Row> rows;
+    std::printf("%-9s %-7s %-5s %7s %10s %9s %9s\n", "objects", "work", "lib", "threads", "ms median", "GB/s", "memcpy/x");
+    for (uint64_t n : objects) {
+        const double recordBytes = double(n) * double(kTransformBytes);
+        std::vector<double> memcpyMs(threadCounts.size() + 1, 0.0);
+        for (size_t ti = 0; ti < threadCounts.size(); ++ti) {
+            const unsigned t = unsigned(threadCounts[ti]);
+            platform::TaskPool pool(t);
+            tbb::task_arena arena{int(t)};
+            auto work = [&](const std::string& what) -> Part {
+                if (what == "memcpy")
+                    return [&](size_t b, size_t e) {
+                        std::memcpy(mapped + b * kTransformFloats, host.data() + b * kTransformFloats,
+                                    (e - b) * kTransformBytes);
+                    };
+                return [&](size_t b, size_t e) {
+                    packTransforms(world.data() + b, e - b, glm::dvec3(1.0, 2.0, 3.0), mapped + b * kTransformFloats,
+                                   finite.data() + b);
+                };
+            };
+            for (const std::string what : {"memcpy", "pack"}) {
+                const Part part = work(what);
+                for (const std::string lib : {"pool", "tbb"}) {
+                    if (t == 1 && lib == "tbb") continue; // one thread is one thread: the pool runs it inline
+                    std::vector<double> ms;
+                    for (uint32_t r = 0; r < reps + 2; ++r) {
+                        if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
+                        CpuTimer timer;
+                        if (lib == "pool") {
+                            pool.parallelFor(n, 1, part);
+                        } else {
+                            arena.execute([&] {
+                                tbb::parallel_for(tbb::blocked_range<size_t>(0, n, std::max<size_t>(1, n / t)),
+                                                  [&](const tbb::blocked_range<size_t>& range) {
+                                                      part(range.begin(), range.end());
+                                                  },
+                                                  tbb::static_partitioner());
+                            });
+                        }
+                        if (r >= 2) ms.push_back(timer.ms()); // two warm-up runs (page faults, thread start)
+                    }
+                    const double m = median(ms);
+                    if (what == "memcpy" && lib == "pool") memcpyMs[ti] = m;
+                    Row row{n, what, t == 1 ? "1 thread" : lib, t, m, recordBytes / (m * 1e6),
+                            memcpyMs[ti] > 0.0 ? memcpyMs[ti] / m : 0.0};
+                    rows.push_back(row);
+                    std::printf("%-9llu %-7s %-5s %7u %10.4f %9.2f %9.2f\n", (unsigned long long)n, what.c_str(),
+                                row.runner == "1 thread" ? "-" : lib.c_str(), t, m, row.gbps, row.fraction);
+                }
+            }
+        }
+    }
+    glUnmapNamedBuffer(buffer);
+    glDeleteBuffers(1, &buffer);
+
+    std::filesystem::create_directories(outDir);
+    std::ofstream csv(outDir + "/upload.csv");
+    csv << "objects,work,runner,threads,ms_median,record_gbps,memcpy_over_this,record_bytes,cores,context\n";
+    nlohmann::json js;
+    js["cores"] = cores;
+    js["context"] = ctx->description();
+    js["record_bytes"] = kTransformBytes;
+    js["source_bytes"] = sizeof(glm::dmat4);
+    js["gap_ms"] = gapMs;
+    for (const Row& r : rows) {
+        csv << r.objects << ',' << r.what << ',' << r.runner << ',' << r.threads << ',' << r.ms << ',' << r.gbps << ','
+            << r.fraction << ',' << kTransformBytes << ',' << cores << ",\"" << ctx->description() << "\"\n";
+        js["rows"].push_back({{"objects", r.objects}, {"work", r.what}, {"runner", r.runner}, {"threads", r.threads},
+                              {"ms_median", r.ms}, {"record_gbps", r.gbps}, {"memcpy_over_this", r.fraction}});
+    }
+    std::ofstream(outDir + "/upload.json") << js.dump(2) << "\n";
+    std::printf("cores %u, %s, runs %u ms apart; GB/s = 48-byte records written per second; memcpy/x = memcpy of the same bytes on the "
+                "same threads (pool) over this row's time\n",
+                cores, ctx->description().c_str(), gapMs);
+    return 0;
+}
