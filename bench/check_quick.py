@@ -22,7 +22,8 @@ MIN_PSNR_LOD_1PX = 30.0
 MIN_PSNR_OCCLUSION = 60.0
 
 COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant,path,scene,objects,meshes,lights,dynamic,"
-           "cull,lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,cull_ms_median,"
+           "cull,lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,upload_threads,"
+           "upload_limit_ms,cull_ms_median,"
            "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_shadows_ms_median,cpu_total_ms_median,cpu_total_ms_p95,"
            "cpu_total_ms_p99,frame_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_hiz_ms_median,gpu_depth_ms_median,"
            "gpu_lights_ms_median,gpu_shadows_ms_median,gpu_draw_ms_median,gpu_frame_ms_median,"
@@ -50,6 +51,18 @@ def main():
     for v in ("direct", "indirect", "mdi-cpu", "instanced"):
         if not any(row["variant"] == v and row["scene"] == "synthetic" and not row["error"] for row in rows):
             failures.append(f"no measured synthetic row for variant {v}")
+    # The GPU-idle rows see nothing; every fully dynamic row of a renderer with GPU object records says how many
+    # threads wrote them and what memcpy of the same bytes takes (the limit).
+    idle = [row for row in rows if "camera=idle" in row["note"] and not row["error"]]
+    if len(idle) < 4:
+        failures.append(f"only {len(idle)} camera=idle rows")
+    for row in idle:
+        if row["visible"] != "0":
+            failures.append(f"camera=idle row sees {row['visible']} objects: {row['variant']} {row['objects']}")
+    for row in rows:
+        if row["dynamic"] == "1" and row["variant"] != "direct" and not row["error"] and row["upload_ms_median"]:
+            if not (int(row["upload_threads"] or 0) >= 1 and float(row["upload_limit_ms"] or 0) > 0):
+                failures.append(f"dynamic row without upload threads or limit: {row['variant']} {row['objects']}")
     # GL calls flat in the object count: static synthetic scenes, one mesh count, the default rung.
     calls = {}
     for row in rows:

@@ -2,6 +2,7 @@
 // of the thesis, the indirect-only extension, real glTF scenes) and writes bench.csv / bench.json.
 // Exit codes: 0 ok, 1 a GL error happened (results still written), 2 bad arguments, 3 no usable GL context.
 #include "args.h"
+#include "membw.h"
 #include "results.h"
 #include "run_variant.h"
 #include "sweep.h"
@@ -14,11 +15,14 @@
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/frame_report.h"
 #include "breach/render/make_renderer.h"
+#include "breach/resources/object_buffer.h"
+#include "breach/scene/object_transforms.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #ifdef BREACH_HAVE_COMMIT_HEADER
@@ -156,6 +160,16 @@ int main(int argc, char** argv) {
         if (!out.write(w)) std::fprintf(stderr, "error: %s\n", w.c_str());
     };
 
+    // The upload's bandwidth limit per thread count, measured once in this run (48 MB: 10^6 records).
+    std::map<unsigned, double> memcpyGBps;
+    auto uploadLimit = [&](uint64_t objects, unsigned requested, Row& row) {
+        const unsigned t = uploadThreads(objects, platform::TaskPool::hardwareThreads(), requested);
+        if (!memcpyGBps.count(t)) memcpyGBps[t] = mappedMemcpyGBps(size_t(1000000) * kTransformBytes, t);
+        row["upload_threads"] = std::to_string(t);
+        if (memcpyGBps[t] > 0.0)
+            row["upload_limit_ms"] = formatMs(double(objects) * double(kTransformBytes) / (memcpyGBps[t] * 1e6));
+    };
+
     std::string loadedSpec;
     std::unique_ptr<Scene> scene;
     size_t run = 0, failed = 0;
@@ -233,6 +247,9 @@ int main(int argc, char** argv) {
             VariantResult res = runVariant(*scene, view, c, v, counts, target);
             lastSeconds = res.seconds;
             for (auto& [k, val] : res.row) row[k] = val;
+            // Fully dynamic rows of the renderers with GPU object records: the threads their upload ran on and the
+            // time memcpy takes to write the same 48-byte records on as many threads (the bandwidth limit).
+            if (c.dynamic && v.renderer != "direct" && res.ok) uploadLimit(objects, v.options.uploadThreads, row);
             std::fprintf(stderr, "%.1f s%s\n", res.seconds, res.ok ? "" : " (failed)");
             if (!res.ok) ++failed;
             if (o.images && res.ok && !res.image.rgba.empty()) {

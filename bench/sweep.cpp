@@ -25,6 +25,7 @@ std::string CaseSpec::label() const {
     if (shadows) s += " shadows=on";
     if (lodLevels) s += " lods=" + std::to_string(lodLevels);
     if (cullSweep) s += " cull-sweep";
+    if (idleCamera) s += " camera=idle";
     return s + (dynamic ? " dynamic" : " static");
 }
 
@@ -206,6 +207,27 @@ public:
         if (dynamicToo) out.push_back(synthetic(objects, meshes, true, standard(objects)));
     }
 
+    // The CPU cost without the GPU's (issue #13): static and dynamic with a camera that sees nothing, so frames are
+    // not throttled by a busy GPU; dynamic rows from 64 000 objects also on one upload thread (the thread sweep's
+    // other end; the automatic count is in the row's upload_threads).
+    void idleSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
+        for (uint64_t n : counts)
+            for (bool dynamic : {false, true}) {
+                std::vector<VariantSpec> vs = standard(n);
+                if (dynamic && n >= 64000 && wanted("indirect")) {
+                    VariantSpec one = variant("indirect", "upload-threads=1");
+                    one.options.uploadThreads = 1;
+                    vs.push_back(one);
+                }
+                for (VariantSpec& v : vs)
+                    if (v.skip.empty()) v.note = v.note.empty() ? "camera=idle" : "camera=idle; " + v.note;
+                CaseSpec c = synthetic(n, 10, dynamic, vs);
+                c.camera = "eye=0,100000,0,target=0,200000,0"; // far above the slab, looking up
+                c.idleCamera = true;
+                out.push_back(c);
+            }
+    }
+
     // A path-sweep-only scene: direct (reference, where allowed) and the three rungs.
     void pathsOnly(std::vector<CaseSpec>& out, uint64_t objects) const {
         std::vector<VariantSpec> vs;
@@ -292,6 +314,7 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         b.shadowSweep(out, {1000});
         b.lodSweep(out, {1000});
         b.occlusionScene(out, config.assetsDir, "occlusion-wall.gltf", "gltf");
+        b.idleSweep(out, {1000});
         if (config.profileOverhead) b.profileOverhead(out, 1000);
         return out;
     }
@@ -314,6 +337,8 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
     b.occlusionScene(out, config.assimpDir, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto");
     b.occlusionScene(out, config.scenesDir, "dabrovic-sponza/sponza.gltf", "eye=-12,3,0,target=10,5,0,yfov=60");
     b.occlusionScene(out, config.scenesDir, "dungeon/level-dungeon.gltf", "auto");
+    // 1f. The CPU alone: a camera that sees nothing, static and dynamic, up to 10^6 objects.
+    b.idleSweep(out, {1000, 16000, 64000, 250000, 1000000});
     // 2. Indirect-only extension (what the GPU-driven path is for).
     for (uint64_t n : {250000u, 1000000u}) b.staticAndDynamic(out, n, 10, true);
     // 3. Real scenes, with the vertex-format sub-case.
