@@ -56,6 +56,18 @@ def main():
     idle = [row for row in rows if "camera=idle" in row["note"] and not row["error"]]
     if len(idle) < 4:
         failures.append(f"only {len(idle)} camera=idle rows")
+    # The gl-profile rows: every GL call of a measured frame is in glcalls.csv (the frame's own calls, which gl_calls
+    # counts, and the loop's late readbacks between frames), each with a time.
+    with open(os.path.join(out, "glcalls.csv"), newline="") as f:
+        calls_rows = list(csv.DictReader(f))
+    for i, row in enumerate(rows, start=1):
+        if "gl-profile" not in row["note"] or row["error"]:
+            continue
+        mine = [c for c in calls_rows if int(c["row"]) == i]
+        total = sum(float(c["calls_per_frame"]) for c in mine)
+        if not mine or total < float(row["gl_calls"]) or any(float(c["us_per_frame"]) <= 0 for c in mine):
+            failures.append(f"gl-profile row {i} ({row['objects']} objects): {len(mine)} entry points, {total} calls "
+                            f"per frame against gl_calls {row['gl_calls']}")
     for row in idle:
         if row["visible"] != "0":
             failures.append(f"camera=idle row sees {row['visible']} objects: {row['variant']} {row['objects']}")

@@ -70,10 +70,13 @@ struct Output {
     std::string dir;
     Row header;
     std::vector<Row> rows;
+    // glcalls.csv: the gl-profile rows' per-call CPU time (the row's number in bench.csv order, then per entry point).
+    std::string calls = "row,variant,scene,objects,dynamic,note,call,calls_per_frame,us_per_frame\n";
     // Rewritten after every row, so a run cut short (time limit, crash) keeps what it measured.
     bool write(std::string& why) const {
         return writeFileAtomically(dir + "/bench.csv", csvText(rows), why) &&
-               writeFileAtomically(dir + "/bench.json", jsonText(header, rows), why);
+               writeFileAtomically(dir + "/bench.json", jsonText(header, rows), why) &&
+               writeFileAtomically(dir + "/glcalls.csv", calls, why);
     }
 };
 
@@ -250,6 +253,20 @@ int main(int argc, char** argv) {
             // Fully dynamic rows of the renderers with GPU object records: the threads their upload ran on and the
             // time memcpy takes to write the same 48-byte records on as many threads (the bandwidth limit).
             if (c.dynamic && v.renderer != "direct" && res.ok) uploadLimit(objects, v.options.uploadThreads, row);
+            if (!res.calls.empty()) {
+                double us = 0;
+                for (const gl::CallTime& t : res.calls) {
+                    char line[512];
+                    std::snprintf(line, sizeof line, "%zu,%s,%s,%s,%s,%s,%s,%.3f,%.4f\n", out.rows.size() + 1,
+                                  v.renderer.c_str(), c.sceneName.c_str(), row["objects"].c_str(), row["dynamic"].c_str(),
+                                  row["note"].c_str(), t.name.c_str(), double(t.calls) / counts.frames,
+                                  t.ns / 1000.0 / counts.frames);
+                    out.calls += line;
+                    us += t.ns / 1000.0 / counts.frames;
+                }
+                std::fprintf(stderr, "gl-profile: %zu entry points, %.2f us of GL calls per frame; top: %s %.2f us\n",
+                             res.calls.size(), us, res.calls[0].name.c_str(), res.calls[0].ns / 1000.0 / counts.frames);
+            }
             std::fprintf(stderr, "%.1f s%s\n", res.seconds, res.ok ? "" : " (failed)");
             if (!res.ok) ++failed;
             if (o.images && res.ok && !res.image.rgba.empty()) {

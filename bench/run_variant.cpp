@@ -82,10 +82,18 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         for (uint32_t f = 0; f < total; ++f) {
             // Same t at the same frame index for every variant, so their last frames show the same world.
             if (c.dynamic) world.animate(double(f) / 60.0);
+            if (v.glProfile && f == counts.warmup) {
+                gl::resetCallProfile();
+                gl::setCallProfiling(true);
+            }
             CpuTimer frameWall; // World::animate (the benchmark's simulation) is not part of the frame
             report.add(loop.render(world, f, {{&mainView, target.passTarget()}}));
             overflow += loop.collect(report, views, false);
             wall.push_back(frameWall.ms());
+        }
+        if (v.glProfile) {
+            gl::setCallProfiling(false);
+            res.calls = gl::callProfile();
         }
         res.image = target.readColor();
         overflow += loop.collect(report, views, true);

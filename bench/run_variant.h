@@ -4,6 +4,7 @@
 #include "results.h"
 #include "sweep.h"
 
+#include "breach/gl/loader.h"
 #include "breach/image/image.h"
 #include "breach/render/target.h"
 #include "breach/render/view.h"
@@ -20,6 +21,7 @@ struct VariantResult {
     bool ok = false;    // rendered every frame; image holds the last one
     breach::Image image;
     double seconds = 0; // wall time of the whole run, init included
+    std::vector<breach::gl::CallTime> calls; // VariantSpec::glProfile: per entry point over the measured frames
 };
 
 // Frames are paced like a swap chain with kFramesInFlight frames queued (a fence per frame), so frame_ms is the

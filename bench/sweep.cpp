@@ -219,6 +219,11 @@ public:
                     one.options.uploadThreads = 1;
                     vs.push_back(one);
                 }
+                if (wanted("indirect")) {
+                    VariantSpec prof = variant("indirect", "gl-profile");
+                    prof.glProfile = true;
+                    vs.push_back(prof);
+                }
                 for (VariantSpec& v : vs)
                     if (v.skip.empty()) v.note = v.note.empty() ? "camera=idle" : "camera=idle; " + v.note;
                 CaseSpec c = synthetic(n, 10, dynamic, vs);

@@ -16,6 +16,7 @@ struct VariantSpec {
     bool gpuTimer = true;             // false: no GpuTimer in the frame loop, no GPU scopes (profiling=off)
     std::string note;                 // goes to the row's note column
     std::string skip;                 // non-empty: not run, a row with this note instead
+    bool glProfile = false;           // time every GL call of the measured frames (glcalls.csv; adds ~2 clock reads a call)
 };
 
 struct CaseSpec {

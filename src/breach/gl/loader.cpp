@@ -1,10 +1,13 @@
 // GL loading and the call counter behind glad's debug hooks.
 #include "breach/gl/loader.h"
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <unordered_map>
 
 namespace breach::gl {
 namespace {
@@ -12,13 +15,25 @@ std::atomic<uint64_t> g_calls{0};
 
 std::atomic<bool> g_trace{false};
 
+// Per-call profile: one context per thread is how the library uses GL, so the profile is the calling thread's.
+thread_local bool t_profiling = false;
+thread_local std::chrono::steady_clock::time_point t_callStart;
+thread_local std::unordered_map<const char*, CallTime> t_profile; // glad passes each entry point's name literal
+
 void countCall(const char* name, GLADapiproc, int, ...) {
     g_calls.fetch_add(1, std::memory_order_relaxed);
     if (g_trace.load(std::memory_order_relaxed)) std::fprintf(stderr, "gl: %s\n", name);
+    if (t_profiling) t_callStart = std::chrono::steady_clock::now();
 }
 // glad's default post hook calls glGetError after every call, a pipeline stall on real drivers; errors are
 // reported through KHR_debug instead (gl/debug.h).
-void noPostCall(void*, const char*, GLADapiproc, int, ...) {}
+void postCall(void*, const char* name, GLADapiproc, int, ...) {
+    if (!t_profiling) return;
+    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t_callStart).count();
+    CallTime& c = t_profile[name];
+    ++c.calls;
+    c.ns += ns;
+}
 } // namespace
 
 bool loadGL(GLADloadfunc getProc, std::string& why) {
@@ -31,7 +46,7 @@ bool loadGL(GLADloadfunc getProc, std::string& why) {
     const char* trace = std::getenv("BREACH_GL_TRACE");
     g_trace = trace && std::string(trace) == "1";
     gladSetGLPreCallback(countCall);
-    gladSetGLPostCallback(noPostCall);
+    gladSetGLPostCallback(postCall);
     int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
     if (major < 4 || (major == 4 && minor < 5)) {
         why = "OpenGL 4.5 core is required, the context has " + std::to_string(major) + "." + std::to_string(minor);
@@ -41,6 +56,18 @@ bool loadGL(GLADloadfunc getProc, std::string& why) {
 }
 
 uint64_t callCount() { return g_calls.load(std::memory_order_relaxed); }
+
+void setCallProfiling(bool on) { t_profiling = on; }
+void resetCallProfile() { t_profile.clear(); }
+std::vector<CallTime> callProfile() {
+    std::vector<CallTime> out;
+    for (const auto& [name, c] : t_profile) {
+        out.push_back(c);
+        out.back().name = name;
+    }
+    std::sort(out.begin(), out.end(), [](const CallTime& a, const CallTime& b) { return a.ns > b.ns; });
+    return out;
+}
 
 ContextInfo queryContextInfo() {
     ContextInfo info;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace breach::gl {
 
@@ -16,6 +17,18 @@ bool loadGL(GLADloadfunc getProc, std::string& why);
 
 // GL calls made so far through the loader (monotonic, this thread's context).
 uint64_t callCount();
+
+// Per-call CPU time: while on, the loader's hooks time every GL call (steady_clock before and after, ~2 clock reads
+// a call added to what is measured) and add it to that entry point's total. Off by default; the benchmark turns
+// it on for its gl-profile rows. callProfile() lists the entry points called since resetCallProfile().
+struct CallTime {
+    std::string name;
+    uint64_t calls = 0;
+    double ns = 0.0;
+};
+void setCallProfiling(bool on);
+void resetCallProfile();
+std::vector<CallTime> callProfile(); // most time first
 
 struct ContextInfo {
     std::string version, renderer, vendor, glsl;
