@@ -69,7 +69,7 @@ breach_module(assets NO_GL DEPS scene platform package strictjson
   PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
 breach_module(resources DEPS gl scene vertex platform)
-breach_module(render DEPS resources profile image gl scene)
+breach_module(render DEPS resources profile image gl scene platform)
 
 # Shaders come from the embedded copy below unless $BREACH_GLSL_DIR is set in the environment; the source folder's
 # path stays defined for the module that loads shaders, as it was on the old single library.

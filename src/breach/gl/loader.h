@@ -35,6 +35,10 @@ struct ContextInfo {
     int major = 0, minor = 0;
     std::set<std::string> extensions;
     bool has(const std::string& ext) const { return extensions.count(ext) != 0; }
+    // Mesa's software rasterisers (llvmpipe, softpipe): the GL "GPU" is this machine's CPU.
+    bool software() const {
+        return renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+    }
 };
 ContextInfo queryContextInfo();
 

@@ -2,6 +2,7 @@
 #include "breach/render/indirect_renderer.h"
 
 #include "breach/gl/shader.h"
+#include "breach/platform/memory.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/gpu_timer.h"
 #include "breach/render/draw_order.h"
@@ -71,6 +72,9 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     const Scene& scene = world.scene();
     options_ = options;
     gl::ContextInfo info = gl::queryContextInfo();
+    // llvmpipe frees and reallocates vertex buffers per draw; with the heap trimmed at each free, the pulling draws
+    // spent a third of their frame faulting pages back in (platform/memory.h). 256 MiB of freed heap kept instead.
+    if (info.software()) platform::keepFreedHeapMemory(size_t(256) << 20);
     bool gl46 = info.major > 4 || (info.major == 4 && info.minor >= 6);
     bool hasCount = gl46 || info.has("GL_ARB_indirect_parameters");
     bool hasDrawParams = gl46 || info.has("GL_ARB_shader_draw_parameters");

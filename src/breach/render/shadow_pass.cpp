@@ -26,9 +26,7 @@ bool sceneCastsShadows(const Scene& scene) {
 uint32_t defaultShadowAtlasSize(const gl::ContextInfo& info) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
-    const bool software = info.renderer.find("llvmpipe") != std::string::npos ||
-                          info.renderer.find("softpipe") != std::string::npos;
-    uint32_t size = software ? 2048u : 4096u;
+    uint32_t size = info.software() ? 2048u : 4096u;
     while (size > 1 && size > uint32_t(std::max(1, maxSize))) size /= 2;
     return size;
 }
