@@ -21,7 +21,7 @@ MIN_PSNR_LOD_1PX = 30.0
 # every golden scene; measured 0 pixels differ): 60 dB leaves room for a tie, never for a missing object.
 MIN_PSNR_OCCLUSION = 60.0
 
-COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant,path,scene,objects,meshes,lights,dynamic,"
+COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant,path,vertex_fetch,scene,objects,meshes,lights,dynamic,"
            "cull,lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,upload_threads,"
            "upload_limit_ms,cull_ms_median,"
            "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_shadows_ms_median,cpu_total_ms_median,cpu_total_ms_p95,"

@@ -12,7 +12,7 @@ namespace bench {
 
 const std::vector<std::string>& columns() {
     static const std::vector<std::string> c = {
-        "machine", "date", "commit", "gl_vendor", "gl_renderer", "gl_version", "backend", "variant", "path", "scene",
+        "machine", "date", "commit", "gl_vendor", "gl_renderer", "gl_version", "backend", "variant", "path", "vertex_fetch", "scene",
         "objects", "meshes", "lights", "dynamic", "cull", "lod_px", "width", "height", "frames", "package_ms_median", "package_ms_p95",
         "upload_ms_median", "upload_ms_p95", "upload_threads", "upload_limit_ms", "cull_ms_median", "cull_ms_p95", "submit_ms_median", "submit_ms_p95",
         "cpu_shadows_ms_median", "cpu_total_ms_median", "cpu_total_ms_p95", "cpu_total_ms_p99", "frame_ms_median",
@@ -27,7 +27,7 @@ namespace {
 // Columns written as JSON numbers (the rest are strings).
 bool numericColumn(const std::string& c) {
     static const std::set<std::string> text = {"machine",  "date",  "commit", "gl_vendor", "gl_renderer",
-                                               "gl_version", "backend", "variant", "path",    "scene", "cull",
+                                               "gl_version", "backend", "variant", "path", "vertex_fetch", "scene", "cull",
                                                "note", "error"};
     return text.count(c) == 0;
 }

@@ -66,6 +66,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         return;
     }
     row["path"] = renderer->pathName();
+    row["vertex_fetch"] = renderer->vertexFetchName();
     GpuTimer gpu;
     if (v.gpuTimer) gpu.create();
     GpuTimer* timer = v.gpuTimer && gpu.enabled() ? &gpu : nullptr;

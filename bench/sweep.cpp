@@ -26,6 +26,7 @@ std::string CaseSpec::label() const {
     if (lodLevels) s += " lods=" + std::to_string(lodLevels);
     if (cullSweep) s += " cull-sweep";
     if (idleCamera) s += " camera=idle";
+    if (fetchSweep) s += " fetch-sweep";
     return s + (dynamic ? " dynamic" : " static");
 }
 
@@ -233,6 +234,24 @@ public:
             }
     }
 
+    // Vertex fetch (issue #13): the indirect renderer pulling its vertices and objects from storage buffers against
+    // fetching them as vertex attributes, same scene and camera; PSNR against direct where it runs (else the first).
+    void fetchSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
+        if (!wanted("indirect")) return;
+        for (uint64_t n : counts) {
+            std::vector<VariantSpec> vs;
+            if (wanted("direct") && n <= kPerObjectLimit) vs.push_back(variant("direct"));
+            for (breach::VertexFetch f : {breach::VertexFetch::Pull, breach::VertexFetch::Attributes}) {
+                VariantSpec v = variant("indirect", std::string("fetch=") + breach::vertexFetchName(f));
+                v.options.vertexFetch = f;
+                vs.push_back(v);
+            }
+            CaseSpec c = synthetic(n, 10, false, vs);
+            c.fetchSweep = true;
+            out.push_back(c);
+        }
+    }
+
     // A path-sweep-only scene: direct (reference, where allowed) and the three rungs.
     void pathsOnly(std::vector<CaseSpec>& out, uint64_t objects) const {
         std::vector<VariantSpec> vs;
@@ -263,8 +282,12 @@ public:
             packed.options.vertexFormat = VertexFormatChoice::Packed;
             VariantSpec f32 = variant("indirect", "vertex=float32");
             f32.options.vertexFormat = VertexFormatChoice::Float32;
+            f32.options.vertexFetch = breach::VertexFetch::Pull;
+            VariantSpec attributes = variant("indirect", "vertex=float32 fetch=attributes");
+            attributes.options.vertexFetch = breach::VertexFetch::Attributes;
             c.variants.push_back(packed);
             c.variants.push_back(f32);
+            c.variants.push_back(attributes);
         }
         if (!c.variants.empty()) out.push_back(c);
     }
@@ -320,6 +343,7 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
         b.lodSweep(out, {1000});
         b.occlusionScene(out, config.assetsDir, "occlusion-wall.gltf", "gltf");
         b.idleSweep(out, {1000});
+        b.fetchSweep(out, {1000});
         if (config.profileOverhead) b.profileOverhead(out, 1000);
         return out;
     }
@@ -344,6 +368,8 @@ std::vector<CaseSpec> buildSweep(const SweepConfig& config) {
     b.occlusionScene(out, config.scenesDir, "dungeon/level-dungeon.gltf", "auto");
     // 1f. The CPU alone: a camera that sees nothing, static and dynamic, up to 10^6 objects.
     b.idleSweep(out, {1000, 16000, 64000, 250000, 1000000});
+    // 1g. Vertex fetch: pulling against attributes.
+    b.fetchSweep(out, {1000, 16000, 64000, 250000});
     // 2. Indirect-only extension (what the GPU-driven path is for).
     for (uint64_t n : {250000u, 1000000u}) b.staticAndDynamic(out, n, 10, true);
     // 3. Real scenes, with the vertex-format sub-case.

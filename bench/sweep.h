@@ -30,6 +30,7 @@ struct CaseSpec {
     bool dynamic = false;             // World::animate every frame
     uint32_t lodLevels = 0;           // the LOD sweep: chains built at load (buildLods, this many levels; label lods=N)
     bool cullSweep = false;           // the occlusion sweep: frustum/occlusion x LOD off/1 px (label cull-sweep)
+    bool fetchSweep = false;          // pulling against attribute fetch (label fetch-sweep)
     bool idleCamera = false;          // camera=idle: looking away from everything (GPU idle; the CPU cost alone)
     std::vector<VariantSpec> variants;
     std::string label() const;        // "synthetic objects=16000 meshes=10 static", "... shadows=on static"

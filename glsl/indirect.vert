@@ -1,7 +1,8 @@
 #version 450 core
-// GPU-driven renderer, vertex stage: no vertex attributes. The object comes from the draw's baseInstance (the
-// cull pass put the object index there), its mesh record from the object record, the vertex is pulled from the
-// mesh pool by gl_VertexID (which already includes the command's baseVertex) and its UV from the mesh's UV stream.
+// GPU-driven renderer, vertex stage. Pulling (the default): no vertex attributes; the object comes from the draw's
+// baseInstance (the cull pass put the object index there), its mesh record from the object's info, the vertex is
+// pulled from the mesh pool by gl_VertexID (which already includes the command's baseVertex) and its UV from the
+// mesh's UV stream. Attribute fetch (VERTEX_FROM_ATTRIBUTES): the same data through one VAO, below.
 #if !OBJECT_FROM_ATTRIBUTE && !OBJECT_FROM_LIST
 #extension GL_ARB_shader_draw_parameters : require
 #endif
@@ -21,6 +22,21 @@ layout(location = kLocListOffset) uniform uint u_listOffset;
 #include "cull_common.glsl"
 #include "vertex_fetch.glsl"
 
+#if VERTEX_FROM_ATTRIBUTES
+// Attribute fetch (--vertex-fetch attributes, render/indirect_renderer.h): the same pool, bound as vertex buffers of
+// one VAO (gl_VertexID's baseVertex indexes them), and the object's records as instanced attributes at the
+// command's baseInstance. The same values as pulling them, so the same image; no storage-buffer read per vertex.
+layout(location = kAttribPosition) in vec3 a_position;
+layout(location = kAttribNormal) in vec3 a_normal;
+#if VERTEX_HAS_UV
+layout(location = kAttribUv) in vec2 a_uv;
+#endif
+layout(location = kAttribObjectRow0) in vec4 a_row0;
+layout(location = kAttribObjectRow0 + 1) in vec4 a_row1;
+layout(location = kAttribObjectRow0 + 2) in vec4 a_row2;
+layout(location = kAttribObjectInfo) in uvec4 a_info;
+#endif
+
 out vec3 v_position; // camera-relative world (the eye at the origin)
 out vec3 v_normal;
 out vec2 v_uv;
@@ -30,10 +46,23 @@ flat out uint v_uvFormat; // the mesh's: kUvNone is drawn untextured, as the dir
 
 void main() {
     uint object = OBJECT_INDEX;
+#if VERTEX_FROM_ATTRIBUTES
+    ObjectTransform o = ObjectTransform(a_row0, a_row1, a_row2);
+    ObjectInfo info = ObjectInfo(a_info.x, a_info.y, a_info.z, a_info.w);
+    PulledVertex v;
+    v.position = a_position;
+    v.normal = a_normal;
+#if VERTEX_HAS_UV
+    v.uv = a_uv;
+#else
+    v.uv = vec2(0.0);
+#endif
+#else
     ObjectTransform o = objects[object];
     ObjectInfo info = objectInfos[object];
     MeshRecord m = meshes[info.mesh];
     PulledVertex v = fetchVertex(uint(gl_VertexID), m);
+#endif
     vec3 p = transformPoint(o, v.position, objectRelativeTranslation(o));
     gl_Position = view.viewProj * vec4(p, 1.0);
     v_position = p;
@@ -47,5 +76,5 @@ void main() {
     v_uv = v.uv;
     v_object = object;
     v_material = info.material;
-    v_uvFormat = m.uv.x;
+    v_uvFormat = info.uvFormat;
 }

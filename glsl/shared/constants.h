@@ -95,10 +95,14 @@ BREACH_CONST int kLocEmissive = 9;           // vec3: emissive factor * strength
 // direct.frag and indirect.frag with Forward+: the view's viewport origin in the framebuffer (tiles count from it)
 BREACH_CONST int kLocViewportOrigin = 10;    // ivec2
 // Vertex attributes and fragment outputs.
-BREACH_CONST int kAttribPosition = 0;        // direct renderer: vec3
-BREACH_CONST int kAttribNormal = 1;          // direct renderer: vec3
-BREACH_CONST int kAttribUv = 2;              // direct renderer: vec2
-BREACH_CONST int kAttribObject = 0;          // GPU-driven renderer, baseinstance rung: uint object id per instance
+BREACH_CONST int kAttribPosition = 0;        // direct renderer, and the GPU-driven one's attribute fetch: vec3
+BREACH_CONST int kAttribNormal = 1;          // idem: vec3
+BREACH_CONST int kAttribUv = 2;              // idem: vec2
+// GPU-driven renderer, attribute fetch (--vertex-fetch attributes): the object's record as instanced attributes,
+// fetched at the command's baseInstance (the object index).
+BREACH_CONST int kAttribObjectRow0 = 3;      // vec4: ObjectTransform.row0 (row1, row2 at the next two locations)
+BREACH_CONST int kAttribObjectInfo = 6;      // uvec4: ObjectInfo (mesh, material, flags, the mesh's UV format)
+BREACH_CONST int kAttribObject = 7;          // GPU-driven renderer, baseinstance rung: uint object id per instance
 BREACH_CONST int kFragColor = 0;             // colour output of every draw shader
 // Texture units: the direct renderer's base colour texture, or the first of the GPU-driven renderer's arrays.
 BREACH_CONST int kBaseColorUnit = 0;

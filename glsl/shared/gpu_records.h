@@ -45,7 +45,7 @@ struct ObjectInfo {
     uint mesh;
     uint material;
     uint flags;       // kObject* flags
-    uint unused;
+    uint uvFormat;    // the mesh's UV format (MeshRecord.uv.x), for the attribute fetch, which reads no mesh record
 };
 
 // Textures as a uvec2 each: (array slot, layer) on the arrays path, the bindless handle (lo, hi) on the bindless one;

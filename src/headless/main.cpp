@@ -33,7 +33,8 @@ const char* kUsage =
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
     "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
     "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
-    "         [--vertex-format packed|float32] [--textures auto|arrays|bindless] [--lights lights.json]\n"
+    "         [--vertex-format packed|float32] [--vertex-fetch auto|pull|attributes] [--textures auto|arrays|bindless]\n"
+    "         [--lights lights.json]\n"
     "         [--shadows on|off] [--shadow-atlas N] [--lod-error-px X] [--simplify-lods N]\n"
     "         [--out frame.png] [--report report.json] [--quiet]\n";
 
@@ -46,6 +47,7 @@ struct Options {
     DebugView debug = DebugView::None;
     bool animate = false, quiet = false;
     // Options given on the command line (not defaults): a renderer that cannot honour one is an error.
+    bool vertexFetchGiven = false;
     bool pathGiven = false, vertexFormatGiven = false, texturesGiven = false, lodGiven = false;
 };
 
@@ -96,6 +98,10 @@ int parseArgs(int argc, char** argv, Options& o) {
             if (!parseDebugView(v, o.debug))
                 return fail(2, a, "expected none, normals, basecolor, depth, objectid, uv, light-tiles or shadow-atlas, "
                                   "got '" + v + "'");
+        } else if (a == "--vertex-fetch") {
+            if (!parseVertexFetch(v, o.render.vertexFetch))
+                return fail(2, a, "expected auto, pull or attributes, got '" + v + "'");
+            o.vertexFetchGiven = true;
         } else if (a == "--vertex-format") {
             if (v == "packed") o.render.vertexFormat = VertexFormatChoice::Packed;
             else if (v == "float32") o.render.vertexFormat = VertexFormatChoice::Float32;
@@ -142,6 +148,9 @@ int parseArgs(int argc, char** argv, Options& o) {
         if (o.vertexFormatGiven)
             return fail(2, "--vertex-format", "the direct renderer keeps float32 vertices per mesh; --vertex-format "
                                               "selects the GPU-driven renderers' mesh pool layout");
+        if (o.vertexFetchGiven)
+            return fail(2, "--vertex-fetch", "the direct renderer draws each mesh from its own vertex arrays; "
+                                             "--vertex-fetch selects how the GPU-driven renderers read the mesh pool");
         if (o.texturesGiven)
             return fail(2, "--textures", "the direct renderer binds one texture per draw; --textures selects the "
                                          "GPU-driven renderers' texture path");

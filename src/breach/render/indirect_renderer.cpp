@@ -16,6 +16,15 @@
 namespace breach {
 
 namespace {
+// Vertex buffer binding points of the renderer's VAO.
+constexpr GLuint kPoolBinding = 0;        // attribute fetch: the pool's vertices
+constexpr GLuint kUvAttributeBinding = 1; // attribute fetch: a UV per pool vertex
+constexpr GLuint kTransformBinding = 2;   // attribute fetch: ObjectTransform per instance
+constexpr GLuint kInfoBinding = 4;        // attribute fetch: ObjectInfo per instance
+constexpr GLuint kObjectIdBinding = 3;    // baseinstance rung: the object id per instance
+} // namespace
+
+namespace {
 BucketMask solidBuckets(BucketMask mask) {
     BucketMask solid;
     for (Bucket b : kSolidBuckets)
@@ -45,6 +54,13 @@ struct IndirectRenderer::PerView : ViewState {
     bool lateReady = false;       // the late outputs hold that cull's result (a frozen view draws them again)
     bool warnedNoPyramid = false;
 };
+
+VertexFetch IndirectRenderer::defaultFetch(const gl::ContextInfo& info) {
+    // llvmpipe: the same 17.5 M triangles (16 000 objects, 320x180) in 1 080 ms pulled against 670 ms as attributes
+    // (its vertex shader reads storage buffers lane by lane; vertex arrays are fetched in bulk). Elsewhere pulling
+    // until a GPU run says otherwise (bench/RESULTS.md).
+    return info.software() ? VertexFetch::Attributes : VertexFetch::Pull;
+}
 
 DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
     bool drawParams = info.has("GL_ARB_shader_draw_parameters") || info.major > 4 || (info.major == 4 && info.minor >= 6);
@@ -88,6 +104,20 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         return false;
     }
     path_ = options.path == DrawPath::Auto ? defaultPath(info) : options.path;
+    const bool float32 = options.vertexFormat == VertexFormatChoice::Float32;
+    fetch_ = options.vertexFetch != VertexFetch::Auto              ? options.vertexFetch
+             : float32 && source_ != CommandSource::CpuInstanced ? defaultFetch(info)
+                                                                  : VertexFetch::Pull;
+    if (fetch_ == VertexFetch::Attributes && !float32) {
+        why = "--vertex-fetch attributes reads the float32 pool as vertex arrays; the packed pool's octahedral normals "
+              "are decoded by pulling (--vertex-fetch pull, or --vertex-format float32)";
+        return false;
+    }
+    if (fetch_ == VertexFetch::Attributes && source_ == CommandSource::CpuInstanced) {
+        why = "--vertex-fetch attributes fetches the object's record at each command's baseInstance; the instanced "
+              "renderer's instances come from a list (--vertex-fetch pull)";
+        return false;
+    }
     if (source_ == CommandSource::CpuInstanced) path_ = DrawPath::Mdi; // plain instanced draws; no count, no draw id
     if (path_ == DrawPath::Mdic && !hasCount) {
         why = "--path mdic needs GL 4.6 or GL_ARB_indirect_parameters";
@@ -122,6 +152,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     for (auto& d : scene_.materials().shaderDefines()) defines.push_back(d);
     defines.push_back({"OBJECT_FROM_ATTRIBUTE", path_ == DrawPath::BaseInstance ? "1" : "0"});
     defines.push_back({"OBJECT_FROM_LIST", source_ == CommandSource::CpuInstanced ? "1" : "0"});
+    defines.push_back({"VERTEX_FROM_ATTRIBUTES", fetch_ == VertexFetch::Attributes ? "1" : "0"});
     // Forward+ only where the scene has point/spot lights: no pre-pass, no light grid, no light code otherwise.
     lightsTiled_ = scene_.lights().count() > 0;
     defines.push_back({"SCENE_LIGHTS", lightsTiled_ ? "1" : "0"});
@@ -156,13 +187,63 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         objectIds_ = gl::createBuffer();
         glNamedBufferStorage(objectIds_.get(), GLsizeiptr(ids.size() * 4), ids.data(), 0);
         const GLuint a = GLuint(gpu::kAttribObject);
-        glVertexArrayVertexBuffer(vao_.get(), 0, objectIds_.get(), 0, 4);
-        glVertexArrayBindingDivisor(vao_.get(), 0, 1);
+        glVertexArrayVertexBuffer(vao_.get(), kObjectIdBinding, objectIds_.get(), 0, 4);
+        glVertexArrayBindingDivisor(vao_.get(), kObjectIdBinding, 1);
         glEnableVertexArrayAttrib(vao_.get(), a);
         glVertexArrayAttribIFormat(vao_.get(), a, 1, GL_UNSIGNED_INT, 0);
-        glVertexArrayAttribBinding(vao_.get(), a, 0);
+        glVertexArrayAttribBinding(vao_.get(), a, kObjectIdBinding);
+    }
+    if (fetch_ == VertexFetch::Attributes) {
+        attachPoolAttributes();
+        // The object's transform rows and info, one element per instance: fetched at the command's baseInstance.
+        const ObjectBuffer& objects = scene_.objects();
+        glVertexArrayVertexBuffer(vao_.get(), kTransformBinding, objects.buffer(), 0, GLsizei(sizeof(gpu::ObjectTransform)));
+        glVertexArrayBindingDivisor(vao_.get(), kTransformBinding, 1);
+        for (GLuint row = 0; row < 3; ++row) {
+            const GLuint a = GLuint(gpu::kAttribObjectRow0) + row;
+            glEnableVertexArrayAttrib(vao_.get(), a);
+            glVertexArrayAttribFormat(vao_.get(), a, 4, GL_FLOAT, GL_FALSE, row * 16);
+            glVertexArrayAttribBinding(vao_.get(), a, kTransformBinding);
+        }
+        glVertexArrayVertexBuffer(vao_.get(), kInfoBinding, objects.infoBuffer(), 0, GLsizei(sizeof(gpu::ObjectInfo)));
+        glVertexArrayBindingDivisor(vao_.get(), kInfoBinding, 1);
+        const GLuint info = GLuint(gpu::kAttribObjectInfo);
+        glEnableVertexArrayAttrib(vao_.get(), info);
+        glVertexArrayAttribIFormat(vao_.get(), info, 4, GL_UNSIGNED_INT, 0);
+        glVertexArrayAttribBinding(vao_.get(), info, kInfoBinding);
     }
     return true;
+}
+
+void IndirectRenderer::attachPoolAttributes() {
+    const MeshPool& pool = scene_.pool();
+    const VertexLayout& layout = pool.layout();
+    glVertexArrayVertexBuffer(vao_.get(), kPoolBinding, pool.vertexBuffer(), 0, GLsizei(layout.strideWords * 4));
+    for (GLuint a : {GLuint(gpu::kAttribPosition), GLuint(gpu::kAttribNormal)}) {
+        glEnableVertexArrayAttrib(vao_.get(), a);
+        glVertexArrayAttribFormat(vao_.get(), a, 3, GL_FLOAT, GL_FALSE, a == GLuint(gpu::kAttribPosition) ? 0 : 12);
+        glVertexArrayAttribBinding(vao_.get(), a, kPoolBinding);
+    }
+    if (!layout.hasUv) return;
+    // The float32 pool's UV streams are float2 per vertex, each mesh's at its own offset: copied on the GPU to the
+    // vertex index they belong to, so one attribute array serves every draw (baseVertex indexes it like the pool).
+    const GLsizeiptr bytes = GLsizeiptr(std::max<uint64_t>(1, pool.vertexCapacity()) * 8);
+    attributeUvs_ = gl::createBuffer();
+    glNamedBufferStorage(attributeUvs_.get(), bytes, nullptr, 0);
+    const float zero[2] = {0.0f, 0.0f};
+    glClearNamedBufferData(attributeUvs_.get(), GL_RG32F, GL_RG, GL_FLOAT, zero);
+    for (uint32_t id = 0; id < pool.tableSize(); ++id) {
+        const uint64_t n = pool.vertexCount(id);
+        const gpu::MeshRecord& r = pool.record(id);
+        if (n == 0 || r.uv.x != gpu::kUvFloat2) continue;
+        glCopyNamedBufferSubData(pool.uvBuffer(), attributeUvs_.get(), GLintptr(uint64_t(r.uv.y) * 4),
+                                 GLintptr(uint64_t(r.range.z) * 8), GLsizeiptr(n * 8));
+    }
+    const GLuint a = GLuint(gpu::kAttribUv);
+    glVertexArrayVertexBuffer(vao_.get(), kUvAttributeBinding, attributeUvs_.get(), 0, 8);
+    glEnableVertexArrayAttrib(vao_.get(), a);
+    glVertexArrayAttribFormat(vao_.get(), a, 2, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao_.get(), a, kUvAttributeBinding);
 }
 
 IndirectRenderer::PerView& IndirectRenderer::perView(ViewGpu& view) {
@@ -250,6 +331,7 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
     CpuTimer t;
     if (scene_.pool().generation() != poolGeneration_) {
         glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());
+        if (fetch_ == VertexFetch::Attributes) attachPoolAttributes();
         poolGeneration_ = scene_.pool().generation();
     }
     view.updateUniforms(frame_.frame, frame_.anchor);

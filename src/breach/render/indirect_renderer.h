@@ -41,6 +41,7 @@ public:
               FrameStats& stats) override;
     std::vector<LateCounters> collectLateCounters(ViewGpu& view, bool wait) override;
     std::string pathName() const override;
+    std::string vertexFetchName() const override { return fetch_ == VertexFetch::Attributes ? "attributes" : "pull"; }
     PoolUploads poolUploads() const override;
 
     // For tests: the command buffer and per-bucket counts of the view's last cull (waits for the GPU).
@@ -53,6 +54,8 @@ public:
 
     // The rung Auto picks on this driver (from measurements in bench/RESULTS.md).
     static DrawPath defaultPath(const gl::ContextInfo& info);
+    // The vertex fetch Auto picks on this driver (idem).
+    static VertexFetch defaultFetch(const gl::ContextInfo& info);
 
 private:
     struct PerView; // this renderer's state in a ViewGpu
@@ -95,6 +98,11 @@ private:
     gl::VertexArray vao_;
     gl::Buffer objectIds_; // baseinstance rung: 0..N-1
     uint64_t poolGeneration_ = 0;
+    VertexFetch fetch_ = VertexFetch::Pull;
+    gl::Buffer attributeUvs_; // attribute fetch: a float2 UV per pool vertex (zeros for meshes without UVs)
+    // Attribute fetch: binds the pool's vertex buffer and attributeUvs_ (rebuilt from the UV streams) to the VAO;
+    // again whenever the pool's buffers are replaced.
+    void attachPoolAttributes();
 };
 
 } // namespace breach

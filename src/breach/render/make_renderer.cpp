@@ -40,6 +40,22 @@ const char* cullModeName(CullMode c) {
     }
 }
 
+bool parseVertexFetch(const std::string& s, VertexFetch& out) {
+    if (s == "auto") out = VertexFetch::Auto;
+    else if (s == "pull") out = VertexFetch::Pull;
+    else if (s == "attributes") out = VertexFetch::Attributes;
+    else return false;
+    return true;
+}
+
+const char* vertexFetchName(VertexFetch f) {
+    switch (f) {
+    case VertexFetch::Pull: return "pull";
+    case VertexFetch::Attributes: return "attributes";
+    default: return "auto";
+    }
+}
+
 const char* drawPathName(DrawPath p) {
     switch (p) {
     case DrawPath::Mdic: return "mdic";

@@ -15,5 +15,7 @@ bool parseCullMode(const std::string& s, CullMode& out);
 bool parseDrawPath(const std::string& s, DrawPath& out);
 const char* cullModeName(CullMode c);
 const char* drawPathName(DrawPath p);
+bool parseVertexFetch(const std::string& s, VertexFetch& out);
+const char* vertexFetchName(VertexFetch f);
 
 } // namespace breach

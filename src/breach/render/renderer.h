@@ -66,6 +66,9 @@ public:
     }
     // The draw path in use after init (resolved from Auto), for reports.
     virtual std::string pathName() const { return "direct"; }
+    // How the vertex shader reads vertices and objects: "pull" or "attributes" (GPU-driven renderers), "per-mesh"
+    // (the direct renderer: a VAO per mesh, the object in uniforms).
+    virtual std::string vertexFetchName() const { return "per-mesh"; }
     // How init stored the scene's meshes in a GPU mesh pool: as the words a package carried for the pool's format
     // (Mesh::poolVertices) or encoded from the floats. Zero for a renderer without a pool (direct keeps floats).
     struct PoolUploads {

@@ -27,6 +27,10 @@ bool parseDebugView(const std::string& name, DebugView& out);
 
 enum class VertexFormatChoice { Packed, Float32 };
 enum class TextureChoice { Auto, Arrays, Bindless };
+// How the GPU-driven renderers' vertex shader reads the mesh pool and the object records: pulled from storage
+// buffers by gl_VertexID and the object index, or fetched as vertex attributes of one VAO (the pool's vertices, a
+// per-vertex UV array, the object records as instanced attributes at baseInstance). Same values, same image.
+enum class VertexFetch { Auto, Pull, Attributes };
 
 // What a renderer is created with (per scene); per-view settings live in ViewGpu.
 struct RenderOptions {
@@ -48,6 +52,10 @@ struct RenderOptions {
     // Threads that write the object transforms when (nearly) every object moved; 0: automatic (one on a machine
     // of 2 cores or fewer, else up to cores - 1, one per 16 384 objects: resources/object_buffer.h).
     unsigned uploadThreads = 0;
+    // Auto: attributes on a software rasteriser (llvmpipe shades the attribute fetch's draws faster: bench/RESULTS.md),
+    // pulling elsewhere. Attributes need the float32 pool and an object index per command (not the instanced
+    // comparison variant, whose instances come from a list).
+    VertexFetch vertexFetch = VertexFetch::Auto;
 };
 
 } // namespace breach

@@ -64,6 +64,10 @@ public:
     void remove(uint32_t id);
 
     const gpu::MeshRecord& record(uint32_t id) const;
+    // Vertices of mesh id in the vertex buffer (from record(id).range.z on); 0 for an id that is not live.
+    uint64_t vertexCount(uint32_t id) const { return id < slots_.size() && slots_[id].live ? slots_[id].vertexCount : 0; }
+    // Vertices the vertex buffer holds room for.
+    uint64_t vertexCapacity() const { return vertexRanges_.capacity(); }
     // The UV stream format of a live mesh (also in its record: uv.x, uvDecode).
     const UvEncoding& uvEncoding(uint32_t id) const;
     uint32_t meshCount() const { return liveCount_; }

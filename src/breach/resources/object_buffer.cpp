@@ -31,14 +31,15 @@ unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
     return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
 }
 
-bool ObjectBuffer::create(const World& world, std::vector<uint32_t> meshOfObject,
-                          std::vector<uint32_t> materialOfObject, unsigned threads, std::string& why) {
+bool ObjectBuffer::create(const World& world, const std::vector<uint32_t>& meshOfObject,
+                          const std::vector<uint32_t>& materialOfObject, const std::vector<uint32_t>& uvFormatOfObject,
+                          unsigned threads, std::string& why) {
     count_ = uint32_t(world.objectCount());
     requestedThreads_ = threads;
     scatter_ = gl::buildProgram({{GL_COMPUTE_SHADER, "object_scatter.comp"}}, {}, why);
     if (!scatter_) return false;
     info_.assign(count_, gpu::ObjectInfo{});
-    for (uint32_t i = 0; i < count_; ++i) info_[i] = {meshOfObject[i], materialOfObject[i], 0u, 0u};
+    for (uint32_t i = 0; i < count_; ++i) info_[i] = {meshOfObject[i], materialOfObject[i], 0u, uvFormatOfObject[i]};
     finite_.assign(count_, 1);
     transforms_ = gl::createBuffer();
     glNamedBufferStorage(transforms_.get(), GLsizeiptr(std::max<size_t>(1, count_) * sizeof(gpu::ObjectTransform)),

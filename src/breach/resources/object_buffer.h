@@ -33,8 +33,10 @@ unsigned uploadThreads(size_t n, unsigned cores, unsigned requested);
 
 class ObjectBuffer {
 public:
-    // meshOfObject/materialOfObject: GPU ids per scene object. threads: see uploadThreads (0 = automatic).
-    bool create(const World& world, std::vector<uint32_t> meshOfObject, std::vector<uint32_t> materialOfObject,
+    // meshOfObject/materialOfObject: GPU ids per scene object; uvFormatOfObject: its mesh's UV format (kUv*).
+    // threads: see uploadThreads (0 = automatic).
+    bool create(const World& world, const std::vector<uint32_t>& meshOfObject,
+                const std::vector<uint32_t>& materialOfObject, const std::vector<uint32_t>& uvFormatOfObject,
                 unsigned threads, std::string& why);
     // Uploads what changed since the last call (everything on the first, or when the anchor moved). Returns the
     // number of records written. Objects with non-finite transforms are flagged kObjectSkip (never drawn); the
