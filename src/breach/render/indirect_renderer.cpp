@@ -56,7 +56,7 @@ struct IndirectRenderer::PerView : ViewState {
 };
 
 VertexFetch IndirectRenderer::defaultFetch(const gl::ContextInfo& info) {
-    // llvmpipe: the same 17.5 M triangles (16 000 objects, 320x180) in 1 080 ms pulled against 670 ms as attributes
+    // llvmpipe: the same 17.5 M triangles (16 000 objects, 320x180) in 1 075 ms pulled against 756 ms as attributes
     // (its vertex shader reads storage buffers lane by lane; vertex arrays are fetched in bulk). Elsewhere pulling
     // until a GPU run says otherwise (bench/RESULTS.md).
     return info.software() ? VertexFetch::Attributes : VertexFetch::Pull;
