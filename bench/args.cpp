@@ -114,7 +114,7 @@ int parseArgs(int argc, char** argv, BenchOptions& o) {
                 std::string name = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
                 const auto& all = allVariants();
                 if (std::find(all.begin(), all.end(), name) == all.end())
-                    return fail(a, "unknown variant '" + name + "' (direct, instanced, mdi-cpu, indirect)");
+                    return fail(a, "unknown variant '" + name + "' (direct, instanced, mdi-cpu, indirect, expand)");
                 o.variants.push_back(name);
                 if (comma == std::string::npos) break;
                 start = comma + 1;

@@ -27,7 +27,7 @@ COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant
            "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_shadows_ms_median,cpu_total_ms_median,cpu_total_ms_p95,"
            "cpu_total_ms_p99,frame_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_hiz_ms_median,gpu_depth_ms_median,"
            "gpu_lights_ms_median,gpu_shadows_ms_median,gpu_draw_ms_median,gpu_frame_ms_median,"
-           "gpu_frame_ms_p95,gl_calls,draw_calls,visible,triangles,occluded,shadow_views,shadow_casters,psnr,max_diff,note,"
+           "gpu_frame_ms_p95,gl_calls,draw_calls,visible,triangles,expand_index_bytes,occluded,shadow_views,shadow_casters,psnr,max_diff,note,"
            "error").split(",")
 
 def main():
@@ -48,7 +48,7 @@ def main():
     for row in rows:
         if row["error"]:
             failures.append(f"error row: {row['variant']} {row['scene']} {row['objects']}: {row['error']}")
-    for v in ("direct", "indirect", "mdi-cpu", "instanced"):
+    for v in ("direct", "indirect", "mdi-cpu", "instanced", "expand"):
         if not any(row["variant"] == v and row["scene"] == "synthetic" and not row["error"] for row in rows):
             failures.append(f"no measured synthetic row for variant {v}")
     # The GPU-idle rows see nothing; every fully dynamic row of a renderer with GPU object records says how many

@@ -253,6 +253,9 @@ int main(int argc, char** argv) {
             // Fully dynamic rows of the renderers with GPU object records: the threads their upload ran on and the
             // time memcpy takes to write the same 48-byte records on as many threads (the bandwidth limit).
             if (c.dynamic && v.renderer != "direct" && res.ok) uploadLimit(objects, v.options.uploadThreads, row);
+            // The expand renderer writes every drawn index each frame: 3 per triangle, 4 bytes each.
+            if (v.renderer == "expand" && res.ok && !row["triangles"].empty())
+                row["expand_index_bytes"] = formatCount(std::stod(row["triangles"]) * 12.0);
             if (!res.calls.empty()) {
                 double us = 0;
                 for (const gl::CallTime& t : res.calls) {

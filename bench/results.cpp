@@ -18,7 +18,7 @@ const std::vector<std::string>& columns() {
         "cpu_shadows_ms_median", "cpu_total_ms_median", "cpu_total_ms_p95", "cpu_total_ms_p99", "frame_ms_median",
         "gpu_upload_ms_median", "gpu_cull_ms_median", "gpu_hiz_ms_median", "gpu_depth_ms_median", "gpu_lights_ms_median",
         "gpu_shadows_ms_median", "gpu_draw_ms_median", "gpu_frame_ms_median", "gpu_frame_ms_p95", "gl_calls",
-        "draw_calls", "visible", "triangles", "occluded", "shadow_views", "shadow_casters", "psnr", "max_diff", "note", "error"};
+        "draw_calls", "visible", "triangles", "expand_index_bytes", "occluded", "shadow_views", "shadow_casters", "psnr", "max_diff", "note", "error"};
     return c;
 }
 

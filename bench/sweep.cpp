@@ -14,7 +14,7 @@ using breach::DrawPath;
 using breach::VertexFormatChoice;
 
 const std::vector<std::string>& allVariants() {
-    static const std::vector<std::string> v = {"direct", "instanced", "mdi-cpu", "indirect"};
+    static const std::vector<std::string> v = {"direct", "instanced", "mdi-cpu", "indirect", "expand"};
     return v;
 }
 
@@ -60,7 +60,7 @@ public:
         for (const std::string& name : allVariants()) {
             if (!wanted(name)) continue;
             VariantSpec v = variant(name);
-            if (name != "indirect" && objects > kPerObjectLimit)
+            if (name != "indirect" && name != "expand" && objects > kPerObjectLimit)
                 v.skip = "skipped: per-object variants stop at " + std::to_string(kPerObjectLimit) + " objects";
             out.push_back(v);
         }

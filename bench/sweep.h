@@ -11,7 +11,7 @@
 namespace bench {
 
 struct VariantSpec {
-    std::string renderer;             // makeRenderer name: direct, instanced, mdi-cpu, indirect
+    std::string renderer;             // makeRenderer name: direct, instanced, mdi-cpu, indirect, expand
     breach::RenderOptions options;
     bool gpuTimer = true;             // false: no GpuTimer in the frame loop, no GPU scopes (profiling=off)
     std::string note;                 // goes to the row's note column

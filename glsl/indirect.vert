@@ -3,10 +3,11 @@
 // baseInstance (the cull pass put the object index there), its mesh record from the object's info, the vertex is
 // pulled from the mesh pool by gl_VertexID (which already includes the command's baseVertex) and its UV from the
 // mesh's UV stream. Attribute fetch (VERTEX_FROM_ATTRIBUTES): the same data through one VAO, below.
-#if !OBJECT_FROM_ATTRIBUTE && !OBJECT_FROM_LIST
+#if !OBJECT_FROM_ATTRIBUTE && !OBJECT_FROM_LIST && !EXPANDED_INDICES
 #extension GL_ARB_shader_draw_parameters : require
 #endif
 #include "shared/constants.h"
+#include "shared/gpu_records.h" // outside the #if below: the include guard would drop it where the branch is off
 #if OBJECT_FROM_ATTRIBUTE
 layout(location = kAttribObject) in uint a_object; // instanced attribute over 0..N-1: fetched at baseInstance + 0
 #define OBJECT_INDEX a_object
@@ -15,6 +16,12 @@ layout(location = kAttribObject) in uint a_object; // instanced attribute over 0
 layout(std430, binding = kInstanceListBinding) readonly buffer InstanceList { uint instanceObjects[]; };
 layout(location = kLocListOffset) uniform uint u_listOffset;
 #define OBJECT_INDEX instanceObjects[u_listOffset + uint(gl_InstanceID)]
+#elif EXPANDED_INDICES
+// The expand renderer (render/index_expansion.h): one index stream, each index (slot << localBits) | mesh-local
+// vertex; the slot's compacted command names the object and the mesh's base vertex.
+layout(std430, binding = kCommandBinding) readonly buffer ExpandedCommands { DrawCommand expandCommands[]; };
+layout(location = kLocExpandLocalBits) uniform uint u_localBits;
+#define OBJECT_INDEX expandCommands[uint(gl_VertexID) >> u_localBits].baseInstance
 #else
 #define OBJECT_INDEX uint(gl_BaseInstanceARB)
 #endif
@@ -61,7 +68,13 @@ void main() {
     ObjectTransform o = objects[object];
     ObjectInfo info = objectInfos[object];
     MeshRecord m = meshes[info.mesh];
-    PulledVertex v = fetchVertex(uint(gl_VertexID), m);
+#if EXPANDED_INDICES
+    uint vertexIndex = expandCommands[uint(gl_VertexID) >> u_localBits].baseVertex +
+                       (uint(gl_VertexID) & ((1u << u_localBits) - 1u));
+#else
+    uint vertexIndex = uint(gl_VertexID);
+#endif
+    PulledVertex v = fetchVertex(vertexIndex, m);
 #endif
     vec3 p = transformPoint(o, v.position, objectRelativeTranslation(o));
     gl_Position = view.viewProj * vec4(p, 1.0);

@@ -79,6 +79,15 @@ BREACH_CONST int kLocTestLevels = 2;         // int: pyramid levels (hiz_query.c
 BREACH_CONST int kLocTestMatrix = 3;         // mat4 (locations 3-6): a view's viewProj (project_box.comp)
 BREACH_CONST int kLocTestSize = 7;           // vec2: the viewport's size in pixels (project_box.comp)
 BREACH_CONST uint kTestInputBinding = 28u;   // SSBO: input of test-only shaders (glsl/tests/)
+// The expand renderer (render/index_expansion.h): the thesis's one index stream per frame.
+BREACH_CONST uint kExpandOffsetBinding = 29u; // SSBO uint[]: per cull slot, its command's first index in the bucket's region
+BREACH_CONST uint kExpandDrawBinding = 30u;   // SSBO DrawCommand[]: one per bucket, over its expanded indices
+BREACH_CONST uint kPoolIndexBinding = 31u;    // SSBO uint[]: the mesh pool's index buffer, read by the expansion
+BREACH_CONST uint kExpandIndexBinding = 32u;  // SSBO uint[]: the expanded indices, (slot << localBits) | vertex
+// expand_scan.comp / expand_write.comp / indirect.vert (EXPANDED_INDICES)
+BREACH_CONST int kLocExpandLocalBits = 2;    // uint: low bits of an expanded index that hold the mesh-local vertex
+BREACH_CONST int kLocExpandRowGroups = 4;    // uint (expand_write.comp): workgroups per row of the 2D dispatch
+BREACH_CONST int kLocExpandRegions = 8;      // uvec2[kMaxBuckets] (locations 8-15): each bucket's (first index, capacity)
 // object_scatter.comp
 BREACH_CONST int kLocUpdateCount = 0;        // uint: ObjectUpdate records in this frame's slice
 // indirect.vert, "instanced" comparison variant

@@ -15,6 +15,7 @@
 #include "breach/profile/gpu_timer.h"
 #include "breach/render/frame_loop.h"
 #include "breach/render/make_renderer.h"
+#include "breach/render/shadow_pass.h"
 #include "breach/render/target.h"
 
 #include <algorithm>
@@ -29,7 +30,7 @@ namespace {
 
 const char* kUsage =
     "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
-    "         [--renderer direct|indirect|mdi-cpu|instanced] [--backend auto|osmesa|egl] [--size WxH]\n"
+    "         [--renderer direct|indirect|mdi-cpu|instanced|expand] [--backend auto|osmesa|egl] [--size WxH]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
     "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
     "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
@@ -76,8 +77,8 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--scene") {
             o.scene = v;
         } else if (a == "--renderer") {
-            if (v != "direct" && v != "indirect" && v != "mdi-cpu" && v != "instanced")
-                return fail(2, a, "expected direct, indirect, mdi-cpu or instanced, got '" + v + "'");
+            if (v != "direct" && v != "indirect" && v != "mdi-cpu" && v != "instanced" && v != "expand")
+                return fail(2, a, "expected direct, indirect, mdi-cpu, instanced or expand, got '" + v + "'");
             o.renderer = v;
         } else if (a == "--backend") {
             if (!context::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
@@ -155,7 +156,7 @@ int parseArgs(int argc, char** argv, Options& o) {
             return fail(2, "--textures", "the direct renderer binds one texture per draw; --textures selects the "
                                          "GPU-driven renderers' texture path");
     }
-    if (o.lodGiven && o.renderer != "indirect")
+    if (o.lodGiven && o.renderer != "indirect" && o.renderer != "expand")
         return fail(2, "--lod-error-px", "LOD levels are chosen by the GPU cull of the indirect renderer; " + o.renderer +
                                              " draws level 0");
     if (o.renderer == "mdi-cpu" && o.render.path == DrawPath::Mdic)
@@ -163,6 +164,19 @@ int parseArgs(int argc, char** argv, Options& o) {
                                  "baseinstance, not mdic");
     if (o.renderer == "instanced" && o.pathGiven && o.render.path != DrawPath::Auto)
         return fail(2, "--path", "instanced issues one instanced draw per mesh: it has no multi-draw rung to choose");
+    if (o.render.vertexFetch == VertexFetch::Attributes) {
+        if (o.renderer == "instanced")
+            return fail(2, "--vertex-fetch", "instanced lists its instances' objects: attributes fetch the object at each "
+                                             "command's baseInstance (use pull)");
+        if (o.renderer == "expand")
+            return fail(2, "--vertex-fetch", "expand finds the object from each expanded index in the vertex shader: it "
+                                             "pulls (use pull or auto)");
+        if (o.render.vertexFormat == VertexFormatChoice::Packed)
+            return fail(2, "--vertex-fetch", "attributes read the float32 pool; the packed pool's octahedral normals "
+                                             "are decoded by pulling");
+    }
+    if (o.renderer == "expand" && o.pathGiven && o.render.path != DrawPath::Auto)
+        return fail(2, "--path", "expand draws one index stream per bucket: it has no multi-draw rung to choose");
     if (o.render.cull == CullMode::Occlusion && o.renderer != "indirect")
         return fail(2, "--cull", "occlusion culling is a pass of the indirect renderer's GPU cull; " + o.renderer +
                                      " culls the frustum only");
@@ -199,6 +213,9 @@ int main(int argc, char** argv) {
         }
     }
 
+    if (o.renderer == "expand" && o.render.shadows && sceneCastsShadows(scene))
+        return fail(2, "--renderer expand", "the scene's lights cast shadows and expand draws no shadow maps (it expands "
+                                            "the main view's commands only): add --shadows off");
     if (o.simplifyLods > 0) {
         // Chains at load (a package conditioned with --simplify-lods brings its own, which this replaces).
         stage.reset();
@@ -276,7 +293,7 @@ int main(int argc, char** argv) {
     run.width = o.width;
     run.height = o.height;
     run.animate = o.animate;
-    run.lodErrorPx = o.renderer == "indirect" ? o.render.lodErrorPx : 0.0f;
+    run.lodErrorPx = o.renderer == "indirect" || o.renderer == "expand" ? o.render.lodErrorPx : 0.0f;
     if (!o.out.empty() && !writePng(o.out, frame, why)) return fail(2, "--out", why);
     if (!o.report.empty() && !writeFileAtomically(o.report, report.toJson(run), why)) return fail(2, "--report", why);
     if (!o.quiet) {

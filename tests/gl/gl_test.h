@@ -2,6 +2,7 @@
 // a KHR_debug callback that fails the running test on any GL error, and rendering/golden helpers.
 #pragma once
 
+#include "breach/gl/diagnostics.h"
 #include "breach/image/image.h"
 #include "breach/context/context.h"
 #include "breach/render/renderer.h"
@@ -16,6 +17,19 @@
 #include <vector>
 
 namespace breach::test {
+
+// Counts the library's warnings while alive, and keeps them off stderr.
+class WarningCapture {
+public:
+    WarningCapture() {
+        previous_ = setWarningHandler([this](const std::string& w) { warnings.push_back(w); });
+    }
+    ~WarningCapture() { setWarningHandler(previous_); }
+    std::vector<std::string> warnings;
+
+private:
+    WarningHandler previous_;
+};
 
 // BREACH_TEST_BACKEND: osmesa (default) or egl.
 context::Backend testBackend();

@@ -25,19 +25,6 @@ Scene synthetic(uint32_t objects, uint32_t seed = 3) {
 
 const char* const kRenderers[] = {"direct", "indirect", "mdi-cpu", "instanced"};
 
-// Counts the library's warnings while alive, and keeps them off stderr.
-class WarningCapture {
-public:
-    WarningCapture() {
-        previous_ = setWarningHandler([this](const std::string& w) { warnings.push_back(w); });
-    }
-    ~WarningCapture() { setWarningHandler(previous_); }
-    std::vector<std::string> warnings;
-
-private:
-    WarningHandler previous_;
-};
-
 class Claims : public GlTest, public ::testing::WithParamInterface<const char*> {};
 class RendererOptions : public GlTest {};
 

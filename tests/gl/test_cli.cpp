@@ -92,7 +92,7 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
     } cases[] = {
         {"", "error: arguments: --scene is required"},
         {"--scene synthetic:objects=1,meshes=1 --size 0x10", "error: --size: expected WxH with each side 1..16384, got '0x10'"},
-        {"--scene synthetic:objects=1,meshes=1 --renderer fancy", "error: --renderer: expected direct, indirect, mdi-cpu or instanced, got 'fancy'"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer fancy", "error: --renderer: expected direct, indirect, mdi-cpu, instanced or expand, got 'fancy'"},
         {"--scene synthetic:objects=1,meshes=1 --frames -3", "error: --frames: expected a whole number 1..1000000, got '-3'"},
         {"--scene synthetic:objects=1,meshes=1 --camera eye=1,2,target=0,0,0", "error: --camera: eye and target need three finite numbers each, yfov one"},
         {"--scene " BREACH_SOURCE_DIR "/tests/corpus/missing_normals.gltf --camera gltf", "error: --camera: the scene has no camera"},
@@ -110,6 +110,14 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
         {"--scene synthetic:objects=1,meshes=1 --textures arrays", "error: --textures: the direct renderer"},
         {"--scene synthetic:objects=1,meshes=1 --renderer mdi-cpu --path mdic", "error: --path: mdi-cpu writes"},
         {"--scene synthetic:objects=1,meshes=1 --renderer instanced --path mdi", "error: --path: instanced issues"},
+        {"--scene synthetic:objects=1,meshes=1 --vertex-fetch pull", "error: --vertex-fetch: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer indirect --vertex-fetch fast", "error: --vertex-fetch: expected auto, pull or attributes, got 'fast'"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer instanced --vertex-fetch attributes", "error: --vertex-fetch: instanced lists"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer indirect --vertex-format packed --vertex-fetch attributes", "error: --vertex-fetch: attributes read the float32 pool"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer expand", "error: --renderer expand: the scene's lights cast shadows"}, // the synthetic sun casts
+        {"--scene synthetic:objects=1,meshes=1 --renderer expand --shadows off --path mdi", "error: --path: expand draws one index stream"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer expand --shadows off --vertex-fetch attributes", "error: --vertex-fetch: expand finds"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer expand --shadows off --cull occlusion", "error: --cull: occlusion culling is a pass of the indirect renderer's GPU cull; expand culls the frustum only"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.args);

@@ -35,6 +35,7 @@ BucketMask solidBuckets(BucketMask mask) {
 
 struct IndirectRenderer::PerView : ViewState {
     CullOutputs gpu;            // GPU source: the view's commands, counts and counters
+    ExpandedIndices expanded;   // the expand renderer: those commands as one index stream per bucket
     CpuCommands cpu;            // CPU sources
     std::array<std::vector<uint32_t>, kBucketCount> order; // slot order per bucket (blended: back to front)
     std::vector<double> blendDistances;
@@ -77,6 +78,7 @@ Renderer::PoolUploads IndirectRenderer::poolUploads() const {
 }
 
 std::string IndirectRenderer::pathName() const {
+    if (expand_) return "expand";
     switch (path_) {
     case DrawPath::Mdic: return "mdic";
     case DrawPath::BaseInstance: return "baseinstance";
@@ -104,10 +106,27 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         return false;
     }
     path_ = options.path == DrawPath::Auto ? defaultPath(info) : options.path;
+    if (expand_) {
+        // The cull compacts (as on the mdic rung) so the expansion finds each bucket's commands and their count.
+        if (options.path != DrawPath::Auto) {
+            why = "--renderer expand draws one index stream per bucket: it has no multi-draw rung to choose (--path)";
+            return false;
+        }
+        if (options.vertexFetch == VertexFetch::Attributes) {
+            why = "--renderer expand finds the object from each expanded index in the vertex shader: it pulls "
+                  "(--vertex-fetch pull or auto)";
+            return false;
+        }
+        if (options.cull == CullMode::Occlusion) {
+            why = "--renderer expand culls the frustum only (--cull occlusion is the indirect renderer's)";
+            return false;
+        }
+        path_ = DrawPath::Mdic;
+    }
     const bool float32 = options.vertexFormat == VertexFormatChoice::Float32;
-    fetch_ = options.vertexFetch != VertexFetch::Auto              ? options.vertexFetch
-             : float32 && source_ != CommandSource::CpuInstanced ? defaultFetch(info)
-                                                                  : VertexFetch::Pull;
+    fetch_ = options.vertexFetch != VertexFetch::Auto                          ? options.vertexFetch
+             : float32 && source_ != CommandSource::CpuInstanced && !expand_ ? defaultFetch(info)
+                                                                              : VertexFetch::Pull;
     if (fetch_ == VertexFetch::Attributes && !float32) {
         why = "--vertex-fetch attributes reads the float32 pool as vertex arrays; the packed pool's octahedral normals "
               "are decoded by pulling (--vertex-fetch pull, or --vertex-format float32)";
@@ -119,7 +138,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         return false;
     }
     if (source_ == CommandSource::CpuInstanced) path_ = DrawPath::Mdi; // plain instanced draws; no count, no draw id
-    if (path_ == DrawPath::Mdic && !hasCount) {
+    if (path_ == DrawPath::Mdic && !hasCount && !expand_) {
         why = "--path mdic needs GL 4.6 or GL_ARB_indirect_parameters";
         return false;
     }
@@ -143,6 +162,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     if (!scene_.create(world, so, why)) return false;
     poolGeneration_ = scene_.pool().generation();
     if (source_ == CommandSource::Gpu && !culler_.create(path_ != DrawPath::Mdic, occlusion_, why)) return false;
+    if (expand_ && !expander_.create(scene_, why)) return false;
     if (occlusion_) {
         ViewOcclusion probe; // each view builds its own; a shader that does not build is an init error
         if (!probe.create(why)) return false;
@@ -153,12 +173,18 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
     defines.push_back({"OBJECT_FROM_ATTRIBUTE", path_ == DrawPath::BaseInstance ? "1" : "0"});
     defines.push_back({"OBJECT_FROM_LIST", source_ == CommandSource::CpuInstanced ? "1" : "0"});
     defines.push_back({"VERTEX_FROM_ATTRIBUTES", fetch_ == VertexFetch::Attributes ? "1" : "0"});
+    defines.push_back({"EXPANDED_INDICES", expand_ ? "1" : "0"});
     // Forward+ only where the scene has point/spot lights: no pre-pass, no light grid, no light code otherwise.
     lightsTiled_ = scene_.lights().count() > 0;
     defines.push_back({"SCENE_LIGHTS", lightsTiled_ ? "1" : "0"});
     defines.push_back({"LIGHTS_TILED", lightsTiled_ ? "1" : "0"});
     // Shadows only where a light casts them (and --shadows is not off): no atlas, no shadow pass, no lookups else.
     shadows_ = options.shadows && sceneCastsShadows(scene);
+    if (expand_ && shadows_) {
+        why = "--renderer expand expands the main view's commands only: a scene whose lights cast shadows needs "
+              "--shadows off with it";
+        return false;
+    }
     defines.push_back({"SCENE_SHADOWS", shadows_ ? "1" : "0"});
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "indirect.vert"}, {GL_FRAGMENT_SHADER, "indirect.frag"}},
                                 defines, why);
@@ -179,6 +205,11 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         if (!probe.create(why)) return false;
     }
 
+    if (expand_) {
+        expandVao_ = gl::createVertexArray();
+        for (GLuint p : {program_.get(), depthProgram_.get()})
+            if (p) glProgramUniform1ui(p, gpu::kLocExpandLocalBits, expander_.localBits());
+    }
     vao_ = gl::createVertexArray();
     glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());
     if (path_ == DrawPath::BaseInstance) {
@@ -314,6 +345,7 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
             pv.lateReady = false;
         } else {
             culler_.dispatch(scene_, pv.gpu, cullOn, options_.lodErrorPx, frame_.frame);
+            if (expand_) expander_.dispatch(scene_, pv.gpu, pv.expanded);
         }
         stats.passes.push_back(view.cullScope());
     } else {
@@ -346,11 +378,11 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
         if (source_ != CommandSource::Gpu) {
             submitCpu(state, pv, buckets, stats.counters.drawCalls, true);
         } else if (!occlusion_) {
-            submitGpu(state, pv.gpu, buckets, stats.counters.drawCalls);
+            submitGpu(state, pv.gpu, buckets, stats.counters.drawCalls, expand_ ? &pv.expanded : nullptr);
         } else {
             // Early set (solids visible last frame), then, once its depth is in the target, the late phase and
             // its set (newly visible solids, every visible blended object). With Forward+ the pre-pass ran both.
-            submitGpu(state, pv.gpu, solidBuckets(buckets), stats.counters.drawCalls);
+            submitGpu(state, pv.gpu, solidBuckets(buckets), stats.counters.drawCalls, expand_ ? &pv.expanded : nullptr);
             drawLateSet(state, pv, view, target, 0, !lightsTiled_ && pv.culledFrame == frame_.frame, buckets, scope,
                         view.drawScope(), stats.counters.drawCalls, stats);
         }
@@ -460,7 +492,7 @@ void IndirectRenderer::lightPrepass(PerView& pv, ViewGpu& view, const PassTarget
         // Blended objects are not in the depth: they are drawn over what is behind them.
         const BucketMask solid = solidBuckets(mask);
         uint64_t draws = 0;
-        if (source_ == CommandSource::Gpu) submitGpu(state, pv.gpu, solid, draws);
+        if (source_ == CommandSource::Gpu) submitGpu(state, pv.gpu, solid, draws, expand_ ? &pv.expanded : nullptr);
         else submitCpu(state, pv, solid, draws, false);
         // The pre-pass depth of the early set is the pyramid's source; the late set's depth joins it after.
         if (occlusion_)
@@ -552,7 +584,26 @@ void endBucket(gl::StateScope& s, Bucket b) {
 }
 } // namespace
 
-void IndirectRenderer::submitGpu(gl::StateScope& state, const CullOutputs& cull, BucketMask mask, uint64_t& draws) const {
+void IndirectRenderer::submitGpu(gl::StateScope& state, const CullOutputs& cull, BucketMask mask, uint64_t& draws,
+                                 const ExpandedIndices* expanded) const {
+    if (expanded) {
+        // One indexed draw per bucket over its expanded indices; the vertex shader reads the cull's commands.
+        state.bindVertexArray(expandVao_.get());
+        glVertexArrayElementBuffer(expandVao_.get(), expanded->indexBuffer());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCommandBinding, cull.commandBuffer());
+        state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, expanded->drawBuffer());
+        const auto& buckets = scene_.buckets();
+        for (size_t k = 0; k < buckets.size(); ++k) {
+            if (!mask.has(buckets[k].bucket)) continue;
+            beginBucket(state, buckets[k].bucket);
+            glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                                   reinterpret_cast<const void*>(uintptr_t(k) * sizeof(gpu::DrawCommand)));
+            ++draws;
+            endBucket(state, buckets[k].bucket);
+        }
+        state.bindVertexArray(vao_.get());
+        return;
+    }
     state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, cull.commandBuffer());
     if (path_ == DrawPath::Mdic) state.bindBuffer(GL_PARAMETER_BUFFER_ARB, cull.drawCountBuffer());
     const auto& buckets = scene_.buckets();

@@ -17,6 +17,7 @@
 #include "breach/gl/loader.h"
 #include "breach/render/cpu_commands.h"
 #include "breach/render/gpu_cull.h"
+#include "breach/render/index_expansion.h"
 #include "breach/render/occlusion.h"
 #include "breach/profile/gpu_timer.h"
 #include "breach/render/renderer.h"
@@ -30,9 +31,15 @@ enum class CommandSource { Gpu, CpuMdi, CpuInstanced };
 
 class IndirectRenderer final : public Renderer {
 public:
-    explicit IndirectRenderer(CommandSource source = CommandSource::Gpu) : source_(source) {}
+    // expand: the thesis's draw method (GPU source only): the cull's commands expanded into one index stream per
+    // bucket, one glDrawElementsIndirect each (render/index_expansion.h).
+    explicit IndirectRenderer(CommandSource source = CommandSource::Gpu, bool expand = false)
+        : source_(source), expand_(expand && source == CommandSource::Gpu) {}
     const char* name() const override {
-        return source_ == CommandSource::Gpu ? "indirect" : source_ == CommandSource::CpuMdi ? "mdi-cpu" : "instanced";
+        return expand_ ? "expand"
+               : source_ == CommandSource::Gpu ? "indirect"
+               : source_ == CommandSource::CpuMdi ? "mdi-cpu"
+                                                  : "instanced";
     }
     bool init(const World& world, const RenderOptions& options, std::string& why) override;
     void updateScene(const World& world, const FrameContext& frame, FrameStats& stats) override;
@@ -60,7 +67,9 @@ public:
 private:
     struct PerView; // this renderer's state in a ViewGpu
     PerView& perView(ViewGpu& view);
-    void submitGpu(gl::StateScope& state, const CullOutputs& cull, BucketMask mask, uint64_t& draws) const;
+    // expanded: the expand renderer's indices of that cull (one indexed draw per bucket instead of a multi-draw).
+    void submitGpu(gl::StateScope& state, const CullOutputs& cull, BucketMask mask, uint64_t& draws,
+                   const ExpandedIndices* expanded = nullptr) const;
     // The colour pass's state: target bound (and cleared as it says), raster state, scene and view bindings,
     // the colour program and what it reads (light grid, shadows), the vertex array.
     void beginColorPass(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target);
@@ -83,6 +92,9 @@ private:
     void shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats);
 
     CommandSource source_;
+    bool expand_ = false;
+    IndexExpander expander_;
+    gl::VertexArray expandVao_; // the expand renderer's draws: the view's expanded indices as element buffer
     RenderOptions options_;
     DrawPath path_ = DrawPath::Mdi;
     GpuScene scene_;

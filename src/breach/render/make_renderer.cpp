@@ -11,7 +11,8 @@ std::unique_ptr<Renderer> makeRenderer(const std::string& name, std::string& why
     if (name == "indirect") return std::make_unique<IndirectRenderer>(CommandSource::Gpu);
     if (name == "mdi-cpu") return std::make_unique<IndirectRenderer>(CommandSource::CpuMdi);
     if (name == "instanced") return std::make_unique<IndirectRenderer>(CommandSource::CpuInstanced);
-    why = "unknown renderer '" + name + "' (direct, indirect, mdi-cpu, instanced)";
+    if (name == "expand") return std::make_unique<IndirectRenderer>(CommandSource::Gpu, true);
+    why = "unknown renderer '" + name + "' (direct, indirect, mdi-cpu, instanced, expand)";
     return nullptr;
 }
 
