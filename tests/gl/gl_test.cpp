@@ -2,6 +2,8 @@
 #include "gl_test.h"
 
 #include "breach/assets/lights_json.h"
+#include "breach/assets/synthetic.h"
+#include "breach/package/condition_geometry.h"
 #include "breach/assets/scene_source.h"
 #include "breach/gl/debug.h"
 #include "breach/render/frame_loop.h"
@@ -51,6 +53,28 @@ void GlTest::TearDown() {
     if (g_context) {
         EXPECT_EQ(gl::debugErrorCount(), errorsAtStart_) << "last GL error: " << gl::lastDebugError();
     }
+}
+
+std::string rendererParamName(const ::testing::TestParamInfo<const char*>& info) {
+    std::string n = info.param;
+    for (char& c : n)
+        if (c == '-') c = '_';
+    return n;
+}
+
+Scene everyBucketScene(uint32_t objects, uint32_t seed, uint32_t lodLevels) {
+    SyntheticParams p;
+    p.objects = objects;
+    p.meshes = 10;
+    p.seed = seed;
+    Scene s = makeSyntheticScene(p);
+    assignEveryPipelineBucket(s);
+    if (lodLevels > 0) {
+        LodOptions lods;
+        lods.levels = lodLevels;
+        buildLods(s, lods);
+    }
+    return s;
 }
 
 void assignEveryPipelineBucket(Scene& s) {

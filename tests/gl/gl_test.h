@@ -73,6 +73,13 @@ RenderResult render(const Scene& scene, const RenderRequest& req);
 // order are all exercised.
 void assignEveryPipelineBucket(Scene& s);
 
+// A synthetic scene (10 meshes) with every pipeline bucket (assignEveryPipelineBucket) and, when lodLevels > 0,
+// LOD chains of that many levels built at load.
+Scene everyBucketScene(uint32_t objects, uint32_t seed, uint32_t lodLevels);
+
+// Test names for suites parameterised by renderer name ("mdi-cpu" -> "mdi_cpu").
+std::string rendererParamName(const ::testing::TestParamInfo<const char*>& info);
+
 // Loads a scene from a spec (file or synthetic:); fails the test on error.
 Scene loadOrFail(const std::string& spec, const std::string& lights = "");
 

@@ -77,13 +77,7 @@ TEST_P(Claims, AnimateChangesTheFrameAndIsDeterministic) {
         << "the animated frame must differ from the static one";
 }
 
-INSTANTIATE_TEST_SUITE_P(Renderers, Claims, ::testing::ValuesIn(kRenderers),
-                         [](const ::testing::TestParamInfo<const char*>& i) {
-                             std::string n = i.param;
-                             for (char& c : n)
-                                 if (c == '-') c = '_';
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Renderers, Claims, ::testing::ValuesIn(kRenderers), rendererParamName);
 
 TEST_F(RendererOptions, OptionsARendererCannotHonourAreRefused) {
     Scene s = synthetic(20);

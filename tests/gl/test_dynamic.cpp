@@ -156,13 +156,5 @@ TEST_P(DynamicScene, AFewObjectsMovingEqualsTheStaticPath) {
     EXPECT_EQ(got.counters.visible, expected.counters.visible);
 }
 
-namespace {
-std::string rendererName(const ::testing::TestParamInfo<const char*>& info) {
-    std::string n = info.param;
-    for (char& c : n)
-        if (c == '-') c = '_';
-    return n;
-}
-} // namespace
 // The renderers that keep object records on the GPU (the direct renderer reads World itself).
-INSTANTIATE_TEST_SUITE_P(Renderers, DynamicScene, ::testing::Values("indirect", "mdi-cpu", "instanced"), rendererName);
+INSTANTIATE_TEST_SUITE_P(Renderers, DynamicScene, ::testing::Values("indirect", "mdi-cpu", "instanced"), rendererParamName);

@@ -46,15 +46,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ExpandScenes, ::testing::ValuesIn(testScenes())
                          [](const ::testing::TestParamInfo<TestScene>& i) { return testSceneParamName(i.param); });
 
 TEST_F(ExpandCases, EveryBucketLodsAndMotion) {
-    SyntheticParams p;
-    p.objects = 600;
-    p.meshes = 10;
-    p.seed = 4;
-    Scene s = makeSyntheticScene(p);
-    assignEveryPipelineBucket(s);
-    LodOptions lods;
-    lods.levels = 3;
-    buildLods(s, lods);
+    const Scene s = everyBucketScene(600, 4, 3);
     RenderRequest r;
     r.camera = "gltf";
     r.frames = 3;

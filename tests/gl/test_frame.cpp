@@ -239,14 +239,6 @@ TEST_P(Frame, ViewDrawnIntoARectangleOfAnotherTarget) {
 
 }
 
-namespace {
-std::string rendererParamName(const ::testing::TestParamInfo<const char*>& i) {
-    std::string n = i.param;
-    for (char& c : n)
-        if (c == '-') c = '_';
-    return n;
-}
-} // namespace
 INSTANTIATE_TEST_SUITE_P(Renderers, Frame, ::testing::Values("direct", "indirect", "mdi-cpu", "instanced"),
                          rendererParamName);
 // The direct renderer keeps no object records on the GPU: nothing to count there.

@@ -45,15 +45,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, VertexFetchScenes, ::testing::ValuesIn(testScen
                          [](const ::testing::TestParamInfo<TestScene>& i) { return testSceneParamName(i.param); });
 
 TEST_F(VertexFetchCases, EveryRungAndTheCpuCommandsAnimatedWithLods) {
-    SyntheticParams p;
-    p.objects = 600;
-    p.meshes = 10;
-    p.seed = 9;
-    Scene s = makeSyntheticScene(p);
-    assignEveryPipelineBucket(s);
-    LodOptions lods;
-    lods.levels = 3;
-    buildLods(s, lods);
+    const Scene s = everyBucketScene(600, 9, 3);
     struct Case {
         const char* renderer;
         DrawPath path;
