@@ -133,7 +133,8 @@ TEST(UploadThreads, OneOnTwoCoresElseOnePerSliceOfWork) {
     EXPECT_EQ(uploadThreads(1000000, 2, 0), 1u);
     EXPECT_EQ(uploadThreads(1000000, 1, 0), 1u);
     EXPECT_EQ(uploadThreads(1000000, 16, 0), 15u);
-    EXPECT_EQ(uploadThreads(64000, 16, 0), 3u);             // 64 000 / 16 384
+    EXPECT_EQ(uploadThreads(64000, 16, 0), 15u);            // 64 000 / 4 096 = 15: all but one core
+    EXPECT_EQ(uploadThreads(16000, 16, 0), 3u);             // 16 000 / 4 096
     EXPECT_EQ(uploadThreads(kUploadMinPerThread - 1, 16, 0), 1u);
     EXPECT_EQ(uploadThreads(1000000, 2, 8), 8u);            // requested: the bench's thread sweep
     EXPECT_EQ(uploadThreads(1000, 2, 8), 1u);               // never more than the work has slices

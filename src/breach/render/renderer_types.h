@@ -50,7 +50,7 @@ struct RenderOptions {
     // mdi-cpu and instanced renderers draw level 0.
     float lodErrorPx = 1.0f;
     // Threads that write the object transforms when (nearly) every object moved; 0: automatic (one on a machine
-    // of 2 cores or fewer, else up to cores - 1, one per 16 384 objects: resources/object_buffer.h).
+    // of 2 cores or fewer, else up to cores - 1, one per 4 096 objects: resources/object_buffer.h).
     unsigned uploadThreads = 0;
     // Auto: attributes on a software rasteriser (llvmpipe shades the attribute fetch's draws faster: bench/RESULTS.md),
     // pulling elsewhere. Attributes need the float32 pool and an object index per command (not the instanced

@@ -27,8 +27,11 @@ std::string undrawableWarning(size_t objects);
 
 // Threads for the full upload of n records on a machine with `cores` logical cores: 1 on 2 cores or fewer (the GL
 // driver's own threads, llvmpipe's rasteriser among them, need the other), else up to cores - 1, one per
-// kUploadMinPerThread records. requested > 0 overrides the core count (the bench's thread sweep).
-constexpr size_t kUploadMinPerThread = 16384;
+// kUploadMinPerThread records. requested > 0 overrides the core count (the bench's thread sweep). 4 096: on the
+// H100 host (16 cores) packing 64 000 records took 0.402 ms on 4 pool threads, 0.266 on 8 and 0.208 on 15
+// (breach-upload-bench, runs 4 ms apart so every loop wakes its workers; bench/RESULTS.md): more threads paid down
+// to 4 267 records each. It was 16 384 (3 threads at 64 000) when the frame rows were measured.
+constexpr size_t kUploadMinPerThread = 4096;
 unsigned uploadThreads(size_t n, unsigned cores, unsigned requested);
 
 class ObjectBuffer {
