@@ -58,8 +58,8 @@ struct IndirectRenderer::PerView : ViewState {
 
 VertexFetch IndirectRenderer::defaultFetch(const gl::ContextInfo& info) {
     // llvmpipe: the same 17.5 M triangles (16 000 objects, 320x180) in 1 075 ms pulled against 756 ms as attributes
-    // (its vertex shader reads storage buffers lane by lane; vertex arrays are fetched in bulk). Elsewhere pulling
-    // until a GPU run says otherwise (bench/RESULTS.md).
+    // (its vertex shader reads storage buffers lane by lane; vertex arrays are fetched in bulk). On the H100 pulling
+    // is the faster: 15.4 against 16.8 ms at 16 000 objects, 55.5 against 60.3 at 64 000 (bench/RESULTS.md).
     return info.software() ? VertexFetch::Attributes : VertexFetch::Pull;
 }
 
