@@ -52,9 +52,9 @@ struct RenderOptions {
     // Threads that write the object transforms when (nearly) every object moved; 0: automatic (one on a machine
     // of 2 cores or fewer, else up to cores - 1, one per 4 096 objects: resources/object_buffer.h).
     unsigned uploadThreads = 0;
-    // Auto: attributes on a software rasteriser (llvmpipe draws them in 21-28% less time), pulling elsewhere (the H100 draws
-    // pulled vertices 5-10% faster; bench/RESULTS.md). Attributes need the float32 pool and an object index per command (not the instanced
-    // comparison variant, whose instances come from a list).
+    // Auto: attributes on a software rasteriser (llvmpipe draws them in 21-28% less time), pulling elsewhere (the
+    // H100 draws pulled vertices 5-10% faster; bench/RESULTS.md). Attributes need the float32 pool and an object index
+    // per command (not the instanced comparison variant, whose instances come from a list).
     VertexFetch vertexFetch = VertexFetch::Auto;
 };
 
