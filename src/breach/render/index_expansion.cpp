@@ -50,6 +50,15 @@ bool IndexExpander::create(const GpuScene& scene, std::string& why) {
         regions_[k] = glm::uvec2(uint32_t(capacity_), uint32_t(cap));
         capacity_ += cap;
     }
+    // The layout is the scene's and fixed from here on: the passes' uniforms are set once, not per frame.
+    const uint32_t slotCount = std::max<uint32_t>(1, scene.slotCount());
+    rowGroups_ = std::min<uint32_t>(slotCount, 65535u);
+    glProgramUniform2uiv(scan_.get(), gpu::kLocExpandRegions, GLsizei(gpu::kMaxBuckets), &regions_[0].x);
+    glProgramUniform2uiv(write_.get(), gpu::kLocExpandRegions, GLsizei(gpu::kMaxBuckets), &regions_[0].x);
+    glProgramUniform1ui(write_.get(), gpu::kLocSlotCount, scene.slotCount());
+    glProgramUniform1ui(write_.get(), gpu::kLocBucketCount, GLuint(scene.buckets().size()));
+    glProgramUniform1ui(write_.get(), gpu::kLocExpandLocalBits, localBits_);
+    glProgramUniform1ui(write_.get(), gpu::kLocExpandRowGroups, rowGroups_);
     return true;
 }
 
@@ -76,17 +85,10 @@ void IndexExpander::dispatch(const GpuScene& scene, const CullOutputs& cull, Exp
     // The bucket table is bound by the cull (GpuScene::bindForCull); the cull's writes must be visible first.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     glUseProgram(scan_.get());
-    glUniform2uiv(gpu::kLocExpandRegions, GLsizei(gpu::kMaxBuckets), &regions_[0].x);
     glDispatchCompute(buckets, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     glUseProgram(write_.get());
-    const uint32_t row = std::min<uint32_t>(std::max<uint32_t>(1, slots), 65535u);
-    glUniform1ui(gpu::kLocSlotCount, slots);
-    glUniform1ui(gpu::kLocBucketCount, buckets);
-    glUniform1ui(gpu::kLocExpandLocalBits, localBits_);
-    glUniform1ui(gpu::kLocExpandRowGroups, row);
-    glUniform2uiv(gpu::kLocExpandRegions, GLsizei(gpu::kMaxBuckets), &regions_[0].x);
-    glDispatchCompute(row, (std::max<uint32_t>(1, slots) + row - 1) / row, 1);
+    glDispatchCompute(rowGroups_, (std::max<uint32_t>(1, slots) + rowGroups_ - 1) / rowGroups_, 1);
     // The draw reads the indices as an element array and the draws as indirect commands.
     glMemoryBarrier(GL_ELEMENT_ARRAY_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     glUseProgram(GLuint(previous));

@@ -34,14 +34,14 @@ public:
     // false + why when the scene's cull slots and largest mesh do not fit 32-bit indices together.
     bool create(const GpuScene& scene, std::string& why);
     // Expands cull's compacted commands into out (scene bucket table, draw counts and commands as the cull left
-    // them). Binds what it reads; leaves the program binding as it found it.
+    // them), for the scene create() planned. Binds what it reads; leaves the program binding as it found it.
     void dispatch(const GpuScene& scene, const CullOutputs& cull, ExpandedIndices& out) const;
     uint32_t localBits() const { return localBits_; }
     uint64_t capacity() const { return capacity_; } // indices, all regions
 
 private:
     gl::Program scan_, write_;
-    uint32_t localBits_ = 0;
+    uint32_t localBits_ = 0, rowGroups_ = 1; // rowGroups_: workgroups per row of the write pass's 2D dispatch
     uint64_t capacity_ = 0;
     std::array<glm::uvec2, gpu::kMaxBuckets> regions_{}; // per bucket (first index, capacity)
 };

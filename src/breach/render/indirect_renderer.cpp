@@ -8,6 +8,7 @@
 #include "breach/render/draw_order.h"
 #include "breach/gl/diagnostics.h"
 #include "breach/render/light_grid.h"
+#include "breach/render/make_renderer.h"
 #include "shared/constants.h"
 
 #include <algorithm>
@@ -76,6 +77,8 @@ Renderer::PoolUploads IndirectRenderer::poolUploads() const {
     const MeshPool::PoolStats s = scene_.pool().stats();
     return {s.meshesStored, s.meshesConverted};
 }
+
+std::string IndirectRenderer::vertexFetchName() const { return breach::vertexFetchName(fetch_); }
 
 std::string IndirectRenderer::pathName() const {
     if (expand_) return "expand";

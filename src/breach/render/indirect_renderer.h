@@ -48,7 +48,7 @@ public:
               FrameStats& stats) override;
     std::vector<LateCounters> collectLateCounters(ViewGpu& view, bool wait) override;
     std::string pathName() const override;
-    std::string vertexFetchName() const override { return fetch_ == VertexFetch::Attributes ? "attributes" : "pull"; }
+    std::string vertexFetchName() const override;
     PoolUploads poolUploads() const override;
 
     // For tests: the command buffer and per-bucket counts of the view's last cull (waits for the GPU).
