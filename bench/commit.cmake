@@ -1,5 +1,6 @@
 # Writes OUT with the short commit of SOURCE_DIR (or empty: breach-bench then uses $BREACH_COMMIT or "unknown").
 # configure_file leaves OUT untouched when the text is the same, so an unchanged HEAD rebuilds nothing.
+cmake_policy(VERSION 3.25) # script mode starts with no policies set (CMP0053: the escapes in the text below)
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${SOURCE_DIR}
   OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

@@ -134,8 +134,9 @@ TEST_P(BrokenModel, ImportsWithJustifiedResultOrFailsExactly) {
         EXPECT_TRUE(scene.objects.empty() && scene.meshes.empty());
     } else {
         EXPECT_TRUE(r.ok) << r.error;
-        if (GetParam().warning)
+        if (GetParam().warning) {
             EXPECT_NE(std::find(r.warnings.begin(), r.warnings.end(), path + ": " + GetParam().warning), r.warnings.end());
+        }
     }
 }
 

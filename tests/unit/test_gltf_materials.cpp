@@ -14,21 +14,21 @@
 
 namespace {
 
-const std::string kCorpus = BREACH_SOURCE_DIR "/tests/corpus/";
-const std::string kModels = "/usr/share/assimp/models/glTF2/";
+const std::string kMaterialsCorpus = BREACH_SOURCE_DIR "/tests/corpus/";
+const std::string kMaterialsModels = "/usr/share/assimp/models/glTF2/";
 
-bool exists(const std::string& path) {
+bool modelExists(const std::string& path) {
     struct stat st {};
     return stat(path.c_str(), &st) == 0;
 }
 
-#define REQUIRE_FILE(path) \
-    if (!exists(path)) GTEST_SKIP() << (path) << " is absent (apt-get install assimp-testmodels)"
+#define REQUIRE_MODEL_FILE(path) \
+    if (!modelExists(path)) GTEST_SKIP() << (path) << " is absent (apt-get install assimp-testmodels)"
 
 const std::string kTexcoordWarning = "only TEXCOORD_0 is supported; texture ignored";
 
 TEST(GltfMaterials, EverySlotWithItsEncodingAndOneImageUsedAsColourAndData) {
-    const std::string path = kCorpus + "pbr_textures.glb";
+    const std::string path = kMaterialsCorpus + "pbr_textures.glb";
     breach::Scene s;
     const breach::ImportResult r = breach::importGltf(path, s);
     ASSERT_TRUE(r.ok) << r.error;
@@ -96,7 +96,7 @@ TEST(GltfMaterials, EverySlotWithItsEncodingAndOneImageUsedAsColourAndData) {
 TEST(GltfMaterials, CopiesOfAnImageCountAgainstTheImageBudget) {
     // 3 images of 2x2 decode to 48 bytes; the Scene needs 64 (image 0 twice). A budget of 48 admits the decode and
     // stops the fourth texture: without the check, many samplers on one large image would multiply its memory.
-    const std::string path = kCorpus + "pbr_textures.glb";
+    const std::string path = kMaterialsCorpus + "pbr_textures.glb";
     breach::ImportLimits limits;
     limits.maxTotalImageBytes = 48;
     breach::Scene s;
@@ -109,7 +109,7 @@ TEST(GltfMaterials, CopiesOfAnImageCountAgainstTheImageBudget) {
 
 TEST(GltfMaterials, PunctualLightsCastShadowsWhenDirectionalOnly) {
     breach::Scene s;
-    const breach::ImportResult r = breach::importGltf(kCorpus + "lights_punctual.gltf", s);
+    const breach::ImportResult r = breach::importGltf(kMaterialsCorpus + "lights_punctual.gltf", s);
     ASSERT_TRUE(r.ok) << r.error;
     ASSERT_EQ(s.lights.size(), 3u);
     EXPECT_EQ(s.lights[0].name, "sun");
@@ -190,8 +190,8 @@ breach::Scene checkAgainstJson(const std::string& path, breach::ImportResult& r)
 
 TEST(GltfMaterials, ClearCoatTestAgainstItsJson) {
     // KHR_materials_clearcoat (ignored) over metallic-roughness materials with roughness, normal and emissive maps.
-    const std::string path = kModels + "ClearCoat-glTF/ClearCoatTest.gltf";
-    REQUIRE_FILE(path);
+    const std::string path = kMaterialsModels + "ClearCoat-glTF/ClearCoatTest.gltf";
+    REQUIRE_MODEL_FILE(path);
     breach::ImportResult r;
     const breach::Scene s = checkAgainstJson(path, r);
     ASSERT_EQ(s.materials.size(), 19u);
@@ -219,8 +219,8 @@ TEST(GltfMaterials, ClearCoatTestAgainstItsJson) {
 
 TEST(GltfMaterials, BoxTexcoordsDropsItsSecondUvSetTexture) {
     // The same glTF texture as base colour on TEXCOORD_0 and as metallic-roughness on TEXCOORD_1.
-    const std::string path = kModels + "BoxTexcoords-glTF/boxTexcoords.gltf";
-    REQUIRE_FILE(path);
+    const std::string path = kMaterialsModels + "BoxTexcoords-glTF/boxTexcoords.gltf";
+    REQUIRE_MODEL_FILE(path);
     breach::ImportResult r;
     const breach::Scene s = checkAgainstJson(path, r);
     ASSERT_EQ(s.materials.size(), 1u);

@@ -87,8 +87,9 @@ TEST(ObjectTransforms, NonFiniteRecordsAreZeroedAndCounted) {
     for (size_t i = 0; i < 12; ++i) {
         const bool bad = i == 1 || i == 3 || i == 5 || i == 7 || i == 9;
         EXPECT_EQ(fs[i], bad ? 0 : 1) << "object " << i;
-        if (bad)
+        if (bad) {
             for (size_t k = 0; k < kTransformFloats; ++k) EXPECT_EQ(simd[i * kTransformFloats + k], 0.0f);
+        }
     }
     gpu::ObjectTransform one;
     EXPECT_FALSE(makeObjectTransform(m[5], anchor, one));

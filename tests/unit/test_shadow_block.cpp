@@ -22,9 +22,9 @@ namespace {
 
 using breach::test::addBox;
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kBlockPi = 3.14159265358979323846;
 
-double deg(double d) { return d * kPi / 180.0; }
+double blockDeg(double d) { return d * kBlockPi / 180.0; }
 
 
 Light makeLight(LightType type, const glm::dvec3& pos, const glm::dvec3& dir, float range, bool cast) {
@@ -71,7 +71,7 @@ Scene streetCorner() {
 }
 
 View streetCornerView() {
-    return makeView(kFar + glm::dvec3(0, 4, 12), kFar + glm::dvec3(0, 1, -8), {0, 1, 0}, float(deg(60)), 1280, 720,
+    return makeView(kFar + glm::dvec3(0, 4, 12), kFar + glm::dvec3(0, 1, -8), {0, 1, 0}, float(blockDeg(60)), 1280, 720,
                     0.1f, 0.0f);
 }
 

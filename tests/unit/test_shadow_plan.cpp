@@ -21,9 +21,9 @@ namespace {
 
 using breach::test::addBox;
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPlanPi = 3.14159265358979323846;
 
-double deg(double d) { return d * kPi / 180.0; }
+double planDeg(double d) { return d * kPlanPi / 180.0; }
 
 // The margin of the tightest frustum plane (>= 0 inside), on camera-relative planes as the culling uses them.
 double frustumMargin(const View& v, const glm::dvec3& p) {
@@ -133,11 +133,11 @@ TEST(ShadowPlan, SpotViewContainsItsWholeConeUpToItsRange) {
     for (int trial = 0; trial < 60; ++trial) {
         const glm::dvec3 pos(u01(rng) * 100 - 50, u01(rng) * 20, u01(rng) * 100 - 50);
         const glm::dvec3 dir = randomUnit(rng);
-        const float outer = float(0.05 + u01(rng) * (deg(79.0) - 0.05));
+        const float outer = float(0.05 + u01(rng) * (planDeg(79.0) - 0.05));
         const float range = float(0.5 + u01(rng) * 150.0);
         Scene s;
         s.lights.push_back(spotLight(pos, dir, outer, range));
-        const View main = makeView(pos + glm::dvec3(0, 0, 3.0 * range), pos, glm::dvec3(0, 1, 0), float(deg(60)), 640,
+        const View main = makeView(pos + glm::dvec3(0, 0, 3.0 * range), pos, glm::dvec3(0, 1, 0), float(planDeg(60)), 640,
                                    480, 0.1f, 0.0f);
         const ShadowPlan plan = planShadows(s, main);
         ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed) << trial;
@@ -155,14 +155,14 @@ TEST(ShadowPlan, SpotViewContainsItsWholeConeUpToItsRange) {
         // The cone's boundary, past the near plane (a perspective view clips its apex: depth s cos(outer) >= zn).
         const double sMin = zn / std::cos(double(outer));
         for (int k = 0; k < 200; ++k) {
-            const double phi = u01(rng) * 2 * kPi, sdist = sMin + u01(rng) * (double(range) - sMin);
+            const double phi = u01(rng) * 2 * kPlanPi, sdist = sMin + u01(rng) * (double(range) - sMin);
             const glm::dvec3 ray = std::cos(double(outer)) * dir +
                                    std::sin(double(outer)) * (std::cos(phi) * a + std::sin(phi) * b);
             EXPECT_GE(frustumMargin(sv.view, pos + ray * sdist), -1e-9 * range) << trial << " " << k;
         }
         EXPECT_GE(frustumMargin(sv.view, pos + dir * double(range)), -1e-9 * range); // the far end of the axis
         // Tight: along the view's right axis the frustum ends at outer + the 1 degree margin.
-        const double past = double(outer) + deg(1.0) + 0.01;
+        const double past = double(outer) + planDeg(1.0) + 0.01;
         const glm::dvec3 side = std::cos(past) * dir + std::sin(past) * viewRight(sv.view);
         EXPECT_LT(frustumMargin(sv.view, pos + side * (0.5 * range)), 0.0) << trial;
     }
@@ -170,8 +170,8 @@ TEST(ShadowPlan, SpotViewContainsItsWholeConeUpToItsRange) {
 
 TEST(ShadowPlan, SpotWiderThanEightyDegreesGetsSixCubeFaces) {
     Scene s;
-    s.lights.push_back(spotLight({0, 0, 0}, {0, -1, 0}, float(deg(85)), 10.0f));
-    const View main = makeView({0, 0, 30}, {0, 0, 0}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 0.0f);
+    s.lights.push_back(spotLight({0, 0, 0}, {0, -1, 0}, float(planDeg(85)), 10.0f));
+    const View main = makeView({0, 0, 30}, {0, 0, 0}, {0, 1, 0}, float(planDeg(60)), 640, 480, 0.1f, 0.0f);
     const ShadowPlan plan = planShadows(s, main);
     ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
     EXPECT_EQ(plan.lights[0].kind, ShadowViewKind::CubeFace);
@@ -185,7 +185,7 @@ TEST(ShadowPlan, LightWithoutARangeShadowsCastersCloseToIt) {
     Light l = spotLight({0, 2, 0}, {0, -1, 0}, 0.5f, 0.0f);
     l.intensity = 500.0f;
     s.lights.push_back(l);
-    const View main = makeView({0, 3, 10}, {0, 0, 0}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 0.0f);
+    const View main = makeView({0, 3, 10}, {0, 0, 0}, {0, 1, 0}, float(planDeg(60)), 640, 480, 0.1f, 0.0f);
     const ShadowPlan plan = planShadows(s, main);
     ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
     const View& v = plan.views[size_t(plan.lights[0].firstSlot)].view;
@@ -207,7 +207,7 @@ TEST(ShadowPlan, CubeFacesFollowTheGlConventionAndCoverEveryDirectionOnce) {
     const glm::dvec3 pos(3, 4, -5);
     Scene s;
     s.lights.push_back(pointLight(pos, 20.0f));
-    const View main = makeView({0, 0, 60}, {0, 0, 0}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 0.0f);
+    const View main = makeView({0, 0, 60}, {0, 0, 0}, {0, 1, 0}, float(planDeg(60)), 640, 480, 0.1f, 0.0f);
     const ShadowPlan plan = planShadows(s, main);
     ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
     ASSERT_EQ(plan.lights[0].slotCount, 6u);
@@ -279,8 +279,8 @@ TEST(ShadowPlan, CascadeSplitsIncreaseAndShortRangesGetFewerCascades) {
     Scene s;
     s.lights.push_back(sun({0.3, -1, 0.2}));
     addBox(s, {0, -1, 0}, {600, 1, 600});
-    const View shortView = makeView({0, 1, 0}, {0, 1, -1}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 1.5f);
-    const View longView = makeView({0, 1, 0}, {0, 1, -1}, {0, 1, 0}, float(deg(60)), 640, 480, 0.1f, 0.0f);
+    const View shortView = makeView({0, 1, 0}, {0, 1, -1}, {0, 1, 0}, float(planDeg(60)), 640, 480, 0.1f, 1.5f);
+    const View longView = makeView({0, 1, 0}, {0, 1, -1}, {0, 1, 0}, float(planDeg(60)), 640, 480, 0.1f, 0.0f);
     const ShadowPlan ps = planShadows(s, shortView), pl = planShadows(s, longView);
     EXPECT_EQ(ps.lights[0].slotCount, 1u);
     EXPECT_EQ(pl.lights[0].slotCount, 4u);
@@ -316,7 +316,7 @@ TEST(ShadowPlan, CascadesCoverTheMainFrustumUpToTheShadowDistance) {
     for (int trial = 0; trial < 20; ++trial) {
         const glm::dvec3 eye(u01(rng) * 200 - 100, 1 + u01(rng) * 30, u01(rng) * 200 - 100);
         const glm::dvec3 fwd = randomUnit(rng);
-        const View main = makeView(eye, eye + fwd, {0, 1, 0}, float(deg(30 + u01(rng) * 60)),
+        const View main = makeView(eye, eye + fwd, {0, 1, 0}, float(planDeg(30 + u01(rng) * 60)),
                                    uint32_t(200 + u01(rng) * 1800), uint32_t(200 + u01(rng) * 1000),
                                    float(0.05 + u01(rng) * 0.5), 0.0f);
         glm::dvec3 ld = randomUnit(rng);
@@ -372,7 +372,7 @@ TEST(ShadowPlan, CascadesFitTheScenesDepthRange) {
     const glm::dvec3 centre(2.0, 1.0, -3.0), size(4.0, 2.0, 3.0);
     addBox(s, centre, size);
     const glm::dvec3 eye = centre + glm::dvec3(20.0, 15.0, 43.0); // 49.2 m away, looking slightly past the box
-    const View main = makeView(eye, centre + glm::dvec3(0.5, -0.25, 0.0), {0, 1, 0}, float(deg(60)), 1280, 720, 0.1f,
+    const View main = makeView(eye, centre + glm::dvec3(0.5, -0.25, 0.0), {0, 1, 0}, float(planDeg(60)), 1280, 720, 0.1f,
                                0.0f);
     auto cornerDepths = [&](const glm::dvec3& c, const glm::dvec3& sz, double& lo, double& hi) {
         lo = 1e300;
@@ -407,7 +407,7 @@ TEST(ShadowPlan, CascadesFitTheScenesDepthRange) {
                   0.0) << k;
 
     // The main view's far plane (and the shadow distance) still cut the range: the box spans past zfar.
-    const View cut = makeView(main.eye, centre + glm::dvec3(0.5, -0.25, 0.0), {0, 1, 0}, float(deg(60)), 1280, 720,
+    const View cut = makeView(main.eye, centre + glm::dvec3(0.5, -0.25, 0.0), {0, 1, 0}, float(planDeg(60)), 1280, 720,
                               0.1f, 50.0f);
     plan = planShadows(s, cut);
     ASSERT_EQ(plan.lights[0].status, ShadowStatus::Shadowed);
@@ -415,7 +415,7 @@ TEST(ShadowPlan, CascadesFitTheScenesDepthRange) {
     EXPECT_EQ(cascade(plan, 0, plan.lights[0].slotCount - 1)->splitFar, double(cut.zfar));
 
     // A scene entirely behind the camera: no depth range to shadow, the sun is out of view and has no views.
-    plan = planShadows(s, makeView(eye, eye + (eye - centre), {0, 1, 0}, float(deg(60)), 1280, 720, 0.1f, 0.0f));
+    plan = planShadows(s, makeView(eye, eye + (eye - centre), {0, 1, 0}, float(planDeg(60)), 1280, 720, 0.1f, 0.0f));
     EXPECT_EQ(plan.lights[0].status, ShadowStatus::OutOfView);
     EXPECT_EQ(plan.lights[0].firstSlot, -1);
     EXPECT_EQ(plan.lights[0].slotCount, 0u);
@@ -442,7 +442,7 @@ TEST(ShadowPlan, CascadeBoxKeepsItsSizeWhenTheCameraRotatesInPlace) {
     addSceneReach(s, eye, 300.0);
     ShadowPlan first;
     for (int k = 0; k < 50; ++k) {
-        const View main = makeView(eye, eye + randomUnit(rng), {0, 1, 0}, float(deg(55)), 1280, 720, 0.1f, 0.0f);
+        const View main = makeView(eye, eye + randomUnit(rng), {0, 1, 0}, float(planDeg(55)), 1280, 720, 0.1f, 0.0f);
         const ShadowPlan plan = planShadows(s, main);
         ASSERT_EQ(plan.lights[0].slotCount, 4u);
         if (k == 0) {
@@ -473,7 +473,7 @@ void expectWholeTexelSteps(const glm::dvec3& origin) {
     const glm::dvec3 step = glm::normalize(glm::dvec3(0.7, 0.1, -0.4));
     const glm::dvec3 p = origin + glm::dvec3(1.3, 0.2, -4.1); // a world point in the first cascade
     glm::dvec3 eye = origin + glm::dvec3(0.0, 2.0, 0.0);
-    const ShadowPlan base = planShadows(s, makeView(eye, eye + fwd, {0, 1, 0}, float(deg(55)), 1280, 720, 0.1f, 0.0f));
+    const ShadowPlan base = planShadows(s, makeView(eye, eye + fwd, {0, 1, 0}, float(planDeg(55)), 1280, 720, 0.1f, 0.0f));
     ASSERT_EQ(base.lights[0].slotCount, 4u);
     std::vector<glm::dvec2> start;
     for (uint32_t c = 0; c < 4; ++c) start.push_back(tileTexel(*cascade(base, 0, c), p));
@@ -486,7 +486,7 @@ void expectWholeTexelSteps(const glm::dvec3& origin) {
         eye += step * len;
         moved += len;
         const ShadowPlan plan =
-            planShadows(s, makeView(eye, eye + fwd, {0, 1, 0}, float(deg(55)), 1280, 720, 0.1f, 0.0f));
+            planShadows(s, makeView(eye, eye + fwd, {0, 1, 0}, float(planDeg(55)), 1280, 720, 0.1f, 0.0f));
         for (uint32_t c = 0; c < 4; ++c) {
             const glm::dvec2 d = tileTexel(*cascade(plan, 0, c), p) - start[c];
             EXPECT_NEAR(d.x, std::round(d.x), 1e-3) << "cascade " << c << " step " << k;
@@ -504,7 +504,7 @@ TEST(ShadowPlan, CasterBetweenTheLightAndTheSliceIsInsideTheCascade) {
     Scene s;
     s.lights.push_back(sun({0.3, -1.0, 0.2}));
     addBox(s, {0, -0.5, -40}, {200, 1, 200}); // ground, in view
-    const View main = makeView({0, 2, 0}, {0, 2, -1}, {0, 1, 0}, float(deg(60)), 800, 600, 0.1f, 0.0f);
+    const View main = makeView({0, 2, 0}, {0, 2, -1}, {0, 1, 0}, float(planDeg(60)), 800, 600, 0.1f, 0.0f);
     // Probe the first cascade's geometry without the caster, then put a caster above its slice, toward the light.
     const ShadowPlan probe = planShadows(s, main);
     const ShadowView& c0 = *cascade(probe, 0, 0);
@@ -617,7 +617,7 @@ Scene lightScene(std::mt19937& rng, int count, const glm::dvec3& origin = glm::d
 }
 
 View streetView(const glm::dvec3& origin = glm::dvec3(0.0)) {
-    return makeView(origin + glm::dvec3(0, 3, 5), origin + glm::dvec3(0, 2, -10), {0, 1, 0}, float(deg(60)), 1280, 720,
+    return makeView(origin + glm::dvec3(0, 3, 5), origin + glm::dvec3(0, 2, -10), {0, 1, 0}, float(planDeg(60)), 1280, 720,
                     0.1f, 0.0f);
 }
 
@@ -768,7 +768,7 @@ TEST(ShadowPlan, OnlyTheFirstDirectionalLightIsShadowed) {
 }
 
 TEST(ShadowPlan, TileSizeFollowsTheProjectedRangeSphere) {
-    const View main = makeView({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, float(deg(90)), 800, 600, 0.1f, 0.0f);
+    const View main = makeView({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, float(planDeg(90)), 800, 600, 0.1f, 0.0f);
     // R = 1 at d = 10: 2 / sqrt(99) * 300 px per unit of tangent.
     EXPECT_NEAR(projectedDiameterPixels(main, {0, 0, -10}, 1.0), 600.0 / std::sqrt(99.0), 1e-4);
     EXPECT_TRUE(std::isinf(projectedDiameterPixels(main, {0, 0, -0.5}, 1.0)));
@@ -874,7 +874,7 @@ TEST(ShadowPlan, TenMillionUnitsFromTheOriginPlansTheSame) {
     glm::dvec3 e0, e1;
     basis(d, e0, e1);
     for (int k = 0; k < 64; ++k) {
-        const double phi = 2 * kPi * k / 64.0, outer = double(l.outerCone);
+        const double phi = 2 * kPlanPi * k / 64.0, outer = double(l.outerCone);
         const glm::dvec3 ray = std::cos(outer) * d + std::sin(outer) * (std::cos(phi) * e0 + std::sin(phi) * e1);
         EXPECT_GE(frustumMargin(spot->view, l.position + ray * (0.5 + 0.5 * k / 64.0) * double(l.range)), -1e-9 * l.range);
     }

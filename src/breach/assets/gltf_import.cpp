@@ -23,8 +23,6 @@ namespace breach {
 namespace gltf {
 namespace {
 
-std::string at(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
-
 // Also escapes the other control bytes as \xNN: messages quote bytes of the file (stb_image names an unknown PNG chunk
 // by its 4 raw type bytes, tests/corpus/png_chunk_type_control_bytes.glb), and a terminal must not interpret them.
 std::string oneLine(std::string text) {

@@ -12,8 +12,6 @@ namespace breach::gltf {
 
 namespace {
 
-std::string at(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
-
 void checkRef(int index, size_t count, const std::string& path, const char* what) {
     if (index < 0 || size_t(index) >= count)
         throw ImportFailure(path, "index " + std::to_string(index) + " >= " + what + " count " + std::to_string(count));
@@ -275,6 +273,8 @@ void validateCamerasAndLights(const tinygltf::Model& model) {
 }
 
 } // namespace
+
+std::string at(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
 
 bool finiteAsFloat(double v) { return std::isfinite(v) && std::fabs(v) <= double(FLT_MAX); }
 

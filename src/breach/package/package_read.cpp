@@ -733,7 +733,7 @@ template <typename F> bool guarded(const std::string& displayName, std::string& 
     return false;
 }
 
-double msSince(std::chrono::steady_clock::time_point t0) {
+double msSinceStart(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -743,16 +743,16 @@ bool load(const uint8_t* data, size_t size, const std::string& displayName, Scen
     return guarded(displayName, why, [&] {
         auto t = std::chrono::steady_clock::now();
         const Container c = readContainer(data, size, limits);
-        times.checkMs = msSince(t);
+        times.checkMs = msSinceStart(t);
         t = std::chrono::steady_clock::now();
         const json doc = parseJson(data, *c.byKind(kJson), limits);
-        times.jsonMs = msSince(t);
+        times.jsonMs = msSinceStart(t);
         t = std::chrono::steady_clock::now();
         Scene scene;
         readDocument(doc, data, c, limits, scene, keeper);
         scene.source = displayName;
         out = std::move(scene);
-        times.copyMs = msSince(t);
+        times.copyMs = msSinceStart(t);
     });
 }
 
@@ -781,7 +781,7 @@ bool loadPackage(const std::string& path, Scene& out, std::string& why, PackageL
         why = failLine(path, "file", reason);
         return false;
     }
-    times.mapMs = msSince(t);
+    times.mapMs = msSinceStart(t);
     return load(file->data(), file->size(), path, out, why, limits, times, file);
 }
 

@@ -3,6 +3,8 @@
 
 #include "breach/assets/detail/gltf_guard.h"
 
+#include <string>
+
 namespace tinygltf {
 struct Accessor;
 }
@@ -20,5 +22,8 @@ bool finiteAsFloat(double v);
 // Bytes of one element (component size x component count), 0 for an unknown componentType or type.
 size_t elementSize(const tinygltf::Accessor& accessor);
 size_t componentSize(int componentType);
+
+// "array[i]": the JSON path of an element, as every importer message names it.
+std::string at(const char* array, size_t i);
 
 } // namespace breach::gltf
