@@ -10,7 +10,7 @@
 namespace bench {
 
 const char* kUsage =
-    "usage: breach-bench [--quick | --full] [--backend auto|osmesa|egl] [--size WxH] [--frames N] [--warmup N]\n"
+    "usage: breach-bench [--quick | --full] [--backend auto|osmesa|egl|wgl] [--size WxH] [--frames N] [--warmup N]\n"
     "         [--big-frames N] [--out DIR] [--machine NAME] [--variants direct,instanced,mdi-cpu,indirect]\n"
     "         [--max-objects N] [--time-budget-s S] [--scenes-dir DIR] [--assimp-dir DIR]\n"
     "         [--assets-dir DIR]\n"
@@ -70,7 +70,7 @@ int parseArgs(int argc, char** argv, BenchOptions& o) {
             return fail(a, "needs a value");
         } else if (a == "--backend") {
             if (!breach::context::parseBackend(v, o.backend))
-                return fail(a, "expected auto, osmesa or egl, got '" + v + "'");
+                return fail(a, "expected auto, osmesa, egl or wgl, got '" + v + "'");
         } else if (a == "--size") {
             size_t x = v.find('x');
             int64_t w = 0, h = 0;

@@ -40,7 +40,7 @@ namespace {
 
 const char* kUsage =
     "usage: breach-upload-bench [--objects N,N,...] [--threads T,T,...] [--reps R] [--gap-ms G] "
-    "[--backend auto|osmesa|egl] --out DIR\n";
+    "[--backend auto|osmesa|egl|wgl] --out DIR\n";
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
         } else if (a == "--gap-ms") {
             if (!cli::parseUint(v, 0, 1000, gapMs)) return cli::fail(2, a, "expected 0..1000, got '" + v + "'");
         } else if (a == "--backend") {
-            if (!context::parseBackend(v, backend)) return cli::fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
+            if (!context::parseBackend(v, backend)) return cli::fail(2, a, "expected auto, osmesa, egl or wgl, got '" + v + "'");
         } else if (a == "--out") {
             outDir = v;
         } else {

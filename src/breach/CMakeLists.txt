@@ -5,7 +5,12 @@
 # alone would let through: every module shares the include dir ${CMAKE_SOURCE_DIR}/src, so they would compile.
 
 # glad is generated code (scripts/gen-glad), so it is not a module: no project warnings, not scanned by the checker.
-add_library(breach_glad STATIC gl/glad/src/gl.c gl/glad/src/egl.c)
+# EGL is a Linux backend here: the Windows build loads GL through WGL (context/wgl.cpp) and has no egl.c.
+if(WIN32)
+  add_library(breach_glad STATIC gl/glad/src/gl.c)
+else()
+  add_library(breach_glad STATIC gl/glad/src/gl.c gl/glad/src/egl.c)
+endif()
 target_include_directories(breach_glad SYSTEM PUBLIC gl/glad/include)
 target_link_libraries(breach_glad PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(breach_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -35,6 +40,9 @@ function(breach_module name)
   # CONFIGURE_DEPENDS: a .cpp added to the folder joins its module at the next build, without a manual re-configure.
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER sources EXCLUDE REGEX "/gl/glad/")
+  if(BREACH_EXCLUDED_SOURCES)
+    list(FILTER sources EXCLUDE REGEX "${BREACH_EXCLUDED_SOURCES}")
+  endif()
   add_library(breach_${name} STATIC ${sources})
   target_include_directories(breach_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/glsl)
   target_compile_options(breach_${name} PRIVATE ${BREACH_WARNINGS})
@@ -47,11 +55,23 @@ function(breach_module name)
   endif()
 endfunction()
 
+# Sources of another system's backends: OSMesa and EGL are Linux's (the Windows build makes its context with WGL,
+# context/wgl.cpp, which builds everywhere: elsewhere it reports that opengl32.dll is missing).
+if(WIN32)
+  set(BREACH_EXCLUDED_SOURCES "/context/(osmesa|egl)[.]cpp$")
+  set(BREACH_OS_LIBS user32 gdi32)
+  set(BREACH_OSMESA_TARGET "")
+else()
+  set(BREACH_EXCLUDED_SOURCES "")
+  set(BREACH_OS_LIBS ${CMAKE_DL_LIBS})
+  set(BREACH_OSMESA_TARGET PkgConfig::OSMESA)
+endif()
+
 # The graph, lowest layer first. Changing a DEPS list changes what the checker allows: say why in
 # docs/ARCHITECTURE.md.
-breach_module(platform NO_GL LIBS Threads::Threads PRIVATE_LIBS ${CMAKE_DL_LIBS})
+breach_module(platform NO_GL LIBS Threads::Threads PRIVATE_LIBS ${BREACH_OS_LIBS})
 breach_module(gl LIBS breach_glad)
-breach_module(context DEPS gl platform PRIVATE_LIBS PkgConfig::OSMESA)
+breach_module(context DEPS gl platform PRIVATE_LIBS ${BREACH_OSMESA_TARGET})
 breach_module(image NO_GL PRIVATE_LIBS PkgConfig::STB)
 breach_module(scene NO_GL LIBS glm::glm)
 # Mip chains are the same bytes on every machine (scene/texture_mips.cpp): no a * b + c fused into an FMA where the
@@ -64,9 +84,10 @@ breach_module(vertex NO_GL DEPS scene)
 # strictjson: the SAX pass and message quoting every parser of user JSON shares (lights files, package JSON).
 breach_module(strictjson NO_GL LIBS nlohmann_json::nlohmann_json)
 breach_module(package NO_GL DEPS scene vertex platform strictjson
-  PRIVATE_LIBS nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
+  PRIVATE_LIBS nlohmann_json::nlohmann_json ${BREACH_MESHOPTIMIZER_TARGET})
+target_compile_definitions(breach_package PRIVATE BREACH_HAVE_MESHOPTIMIZER=${BREACH_HAVE_MESHOPTIMIZER})
 breach_module(assets NO_GL DEPS scene platform package strictjson
-  PRIVATE_LIBS TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::STB nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS TinyGLTF::TinyGLTF ${BREACH_MESHOPTIMIZER_TARGET} PkgConfig::STB nlohmann_json::nlohmann_json)
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
 breach_module(resources DEPS gl scene vertex platform)
 breach_module(render DEPS resources profile image gl scene platform)

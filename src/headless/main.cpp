@@ -30,7 +30,7 @@ namespace {
 
 const char* kUsage =
     "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
-    "         [--renderer direct|indirect|mdi-cpu|instanced|expand] [--backend auto|osmesa|egl] [--size WxH]\n"
+    "         [--renderer direct|indirect|mdi-cpu|instanced|expand] [--backend auto|osmesa|egl|wgl] [--size WxH]\n"
     "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
     "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
     "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
@@ -81,7 +81,7 @@ int parseArgs(int argc, char** argv, Options& o) {
                 return fail(2, a, "expected direct, indirect, mdi-cpu, instanced or expand, got '" + v + "'");
             o.renderer = v;
         } else if (a == "--backend") {
-            if (!context::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa or egl, got '" + v + "'");
+            if (!context::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa, egl or wgl, got '" + v + "'");
         } else if (a == "--size") {
             if (!cli::parseSize(v, 1, 16384, o.width, o.height))
                 return fail(2, a, "expected WxH with each side 1..16384, got '" + v + "'");
@@ -129,6 +129,9 @@ int parseArgs(int argc, char** argv, Options& o) {
         } else if (a == "--simplify-lods") {
             if (!parseUint(v, 1, geometry::kMaxLodLevels, o.simplifyLods))
                 return fail(2, a, "expected a level count 1.." + std::to_string(geometry::kMaxLodLevels) + ", got '" + v + "'");
+            if (!geometryConditioningAvailable())
+                return fail(2, a, "LOD chains are built with meshoptimizer, which this build does not have (the Windows "
+                                 "build: Debian ships no meshoptimizer source); use a package conditioned with LODs");
         } else if (a == "--lights") {
             o.lights = v; // docs/lights.md; read after the scene, before any GL
         } else if (a == "--out") {

@@ -22,8 +22,13 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#if __has_include(<backends/imgui_impl_glfw.h>) // Debian: /usr/include/imgui/backends
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#else // vcpkg installs the backends beside imgui.h
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#endif
 #include <imgui.h>
 
 #include <cctype>
@@ -156,6 +161,9 @@ int parseArgs(int argc, char** argv, Args& a) {
         } else if (k == "--simplify-lods") {
             if (!parseUint(v, 1, geometry::kMaxLodLevels, a.simplifyLods))
                 return fail(2, k, "expected a level count 1.." + std::to_string(geometry::kMaxLodLevels) + ", got '" + v + "'");
+            if (!geometryConditioningAvailable())
+                return fail(2, k, "LOD chains are built with meshoptimizer, which this build does not have (the Windows "
+                                 "build: Debian ships no meshoptimizer source); use a package conditioned with LODs");
         } else if (k == "--cull") {
             if (!parseCullMode(v, a.cull)) return fail(2, k, "expected none, frustum or occlusion, got '" + v + "'");
         } else if (k == "--then-camera") {

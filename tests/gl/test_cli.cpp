@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -198,6 +199,11 @@ TEST_F(Cli, UnusableBackendExitsThree) {
                 " --backend egl --scene synthetic:objects=1,meshes=1");
     EXPECT_EQ(r.code, 3) << r.err;
     EXPECT_EQ(r.err.rfind("error: backend egl: ", 0), 0u) << r.err;
+    // WGL is Windows's: here opengl32.dll is not there to load, which the one line says (tests/windows runs it).
+    r = run(std::string(BREACH_HEADLESS_EXE) + " --backend wgl --scene synthetic:objects=1,meshes=1");
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_EQ(r.err.rfind("error: backend wgl: cannot load opengl32.dll: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST_F(Cli, PointLightsAreShadedAndExtraSunsAreWarned) {

@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <dirent.h>
+#include "fifo.h"
+
 #include <set>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace {
 
@@ -107,13 +107,11 @@ const char* const kValidOrRepaired[] = {"missing_normals.gltf", "triangle.gltf",
 TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
     // The count the README and the notes quote comes from here, not from a hand count.
     std::set<std::string> files;
-    DIR* dir = opendir(kCorpus.c_str());
-    ASSERT_TRUE(dir);
-    while (dirent* e = readdir(dir)) {
-        std::string n = e->d_name;
+    ASSERT_TRUE(std::filesystem::is_directory(kCorpus));
+    for (const auto& e : std::filesystem::directory_iterator(kCorpus)) {
+        std::string n = e.path().filename().string();
         if (n.size() > 5 && (n.substr(n.size() - 5) == ".gltf" || n.substr(n.size() - 4) == ".glb")) files.insert(n);
     }
-    closedir(dir);
     std::set<std::string> named;
     for (const Hostile& h : kHostile) named.insert(h.file);
     const size_t exact = named.size();
@@ -127,33 +125,32 @@ TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
 }
 
 TEST(GltfCorpus, ImageUriNamingAFifoIsRejectedWithoutHanging) {
-    char dir[] = "/tmp/breach-fifo-XXXXXX";
-    ASSERT_NE(mkdtemp(dir), nullptr);
+    if (!breach::test::kHaveFifos) GTEST_SKIP() << "no FIFOs on this system";
+    const std::string dir = breach::test::makeTempFolder("breach-fifo");
+    ASSERT_FALSE(dir.empty());
     const std::string gltf = std::string(dir) + "/image_uri_fifo.gltf", fifo = std::string(dir) + "/fifo.png";
     {
         std::ifstream in(kCorpus + "image_uri_fifo.gltf", std::ios::binary);
         std::ofstream out(gltf, std::ios::binary);
         out << in.rdbuf();
     }
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    ASSERT_TRUE(breach::test::makeFifo(fifo));
     breach::Scene scene;
     const breach::ImportResult r = breach::importGltf(gltf, scene);
     EXPECT_EQ(r.error, gltf + ": images[0].uri: 'fifo.png' is not a regular file");
     EXPECT_TRUE(scene.objects.empty());
-    unlink(fifo.c_str());
-    unlink(gltf.c_str());
-    rmdir(dir);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(GltfCorpus, MainFileThatIsAFifoIsRejected) {
-    char dir[] = "/tmp/breach-fifo-XXXXXX";
-    ASSERT_NE(mkdtemp(dir), nullptr);
+    if (!breach::test::kHaveFifos) GTEST_SKIP() << "no FIFOs on this system";
+    const std::string dir = breach::test::makeTempFolder("breach-fifo");
+    ASSERT_FALSE(dir.empty());
     const std::string fifo = std::string(dir) + "/scene.gltf";
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    ASSERT_TRUE(breach::test::makeFifo(fifo));
     breach::Scene scene;
     EXPECT_EQ(breach::importGltf(fifo, scene).error, fifo + ": file: not a regular file");
-    unlink(fifo.c_str());
-    rmdir(dir);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(GltfCorpus, MissingNormalsAreGeneratedWithAWarning) {

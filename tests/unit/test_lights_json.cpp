@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include <dirent.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include "fifo.h"
+
+#include <filesystem>
 
 #include <cmath>
 #include <cstdio>
@@ -18,7 +18,7 @@
 
 namespace {
 
-const std::string kCorpus = BREACH_SOURCE_DIR "/tests/corpus/lights/";
+const std::string kLightsCorpus = BREACH_SOURCE_DIR "/tests/corpus/lights/";
 const std::string kAssets = BREACH_SOURCE_DIR "/assets/lights/";
 const char* const kEveryLightKey =
     "unknown key (expected name, type, position, color, intensity, range, direction, innerConeAngle, outerConeAngle, "
@@ -87,7 +87,7 @@ const char* const kValid[] = {"valid_minimal.json", "valid_defaults.json", "vali
 class BadLightsFile : public testing::TestWithParam<Bad> {};
 
 TEST_P(BadLightsFile, FailsWithExactMessageAndEmptyResult) {
-    const std::string path = kCorpus + GetParam().file;
+    const std::string path = kLightsCorpus + GetParam().file;
     breach::LightsFile file;
     file.lights.resize(2); // must be cleared, not left half-written
     file.replace = true;
@@ -106,13 +106,11 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadLightsFile, testing::ValuesIn(kBad), [](cons
 
 TEST(LightsCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
     std::set<std::string> files;
-    DIR* dir = opendir(kCorpus.c_str());
-    ASSERT_TRUE(dir);
-    while (dirent* e = readdir(dir)) {
-        const std::string n = e->d_name;
+    ASSERT_TRUE(std::filesystem::is_directory(kLightsCorpus));
+    for (const auto& e : std::filesystem::directory_iterator(kLightsCorpus)) {
+        const std::string n = e.path().filename().string();
         if (n.size() > 5 && n.substr(n.size() - 5) == ".json") files.insert(n);
     }
-    closedir(dir);
     std::set<std::string> named;
     for (const Bad& b : kBad) named.insert(b.file);
     for (const char* v : kValid) named.insert(v);
@@ -131,15 +129,15 @@ breach::LightsFile parse(const std::string& path) {
 }
 
 TEST(LightsJson, MinimalFileHasNothingAndChangesNothing) {
-    const breach::LightsFile file = parse(kCorpus + "valid_minimal.json");
-    EXPECT_EQ(file.source, kCorpus + "valid_minimal.json");
+    const breach::LightsFile file = parse(kLightsCorpus + "valid_minimal.json");
+    EXPECT_EQ(file.source, kLightsCorpus + "valid_minimal.json");
     EXPECT_FALSE(file.sun);
     EXPECT_TRUE(file.lights.empty());
     EXPECT_FALSE(file.replace);
 }
 
 TEST(LightsJson, EveryDefault) {
-    const breach::LightsFile file = parse(kCorpus + "valid_defaults.json");
+    const breach::LightsFile file = parse(kLightsCorpus + "valid_defaults.json");
     EXPECT_FALSE(file.replace);
     EXPECT_FALSE(file.sun);
     ASSERT_EQ(file.lights.size(), 2u);
@@ -175,7 +173,7 @@ TEST(LightsJson, EveryDefault) {
 }
 
 TEST(LightsJson, EveryKeyGiven) {
-    const breach::LightsFile file = parse(kCorpus + "valid_every_key.json");
+    const breach::LightsFile file = parse(kLightsCorpus + "valid_every_key.json");
     EXPECT_TRUE(file.replace);
     ASSERT_TRUE(file.sun);
     EXPECT_EQ(file.sun->name, "noon");
@@ -263,7 +261,7 @@ TEST(LightsJson, SizeLimitIsCheckedBeforeParsing) {
     breach::LightsFile file;
     EXPECT_EQ(parseText(R"({"version": 1, "lights": []})", file, limits).error,
               "mem.json: file: 28 bytes, over the limit of 16");
-    const std::string path = kCorpus + "valid_every_key.json";
+    const std::string path = kLightsCorpus + "valid_every_key.json";
     const breach::ImportResult r = breach::parseLightsFile(path, file, limits);
     EXPECT_EQ(r.error.rfind(path + ": file: ", 0), 0u) << r.error;
     EXPECT_NE(r.error.find(" bytes, over the limit of 16"), std::string::npos) << r.error;
@@ -290,18 +288,18 @@ TEST(LightsJson, MissingFileDirectoryAndFifoAreRefusedWithoutBlocking) {
     breach::LightsFile file;
     EXPECT_EQ(breach::parseLightsFile("/nonexistent/lights.json", file).error,
               "/nonexistent/lights.json: file: cannot open: No such file or directory");
-    EXPECT_EQ(breach::parseLightsFile(kCorpus, file).error, kCorpus + ": file: not a regular file");
-    char dir[] = "/tmp/breach-lights-fifo-XXXXXX";
-    ASSERT_NE(mkdtemp(dir), nullptr);
+    EXPECT_EQ(breach::parseLightsFile(kLightsCorpus, file).error, kLightsCorpus + ": file: not a regular file");
+    if (!breach::test::kHaveFifos) GTEST_SKIP() << "no FIFOs on this system (the missing file and folder were checked)";
+    const std::string dir = breach::test::makeTempFolder("breach-lights-fifo");
+    ASSERT_FALSE(dir.empty());
     const std::string fifo = std::string(dir) + "/lights.json";
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    ASSERT_TRUE(breach::test::makeFifo(fifo));
     EXPECT_EQ(breach::parseLightsFile(fifo, file).error, fifo + ": file: not a regular file");
-    unlink(fifo.c_str());
-    rmdir(dir);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(LightsJson, TruncatedInputsNeverCrash) {
-    std::ifstream in(kCorpus + "valid_every_key.json", std::ios::binary);
+    std::ifstream in(kLightsCorpus + "valid_every_key.json", std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (size_t n = 0; n + 1 < bytes.size(); ++n) { // every prefix but the whole file (and its final newline)
         breach::LightsFile file;
@@ -458,17 +456,15 @@ TEST(LightsAssets, ShadowTestHasTheSunAndOneSpotBothCastingShadows) {
 }
 
 TEST(LightsAssets, EveryFileInTheFolderParses) {
-    DIR* dir = opendir(kAssets.c_str());
-    ASSERT_TRUE(dir);
+    ASSERT_TRUE(std::filesystem::is_directory(kAssets));
     size_t n = 0;
-    while (dirent* e = readdir(dir)) {
-        const std::string name = e->d_name;
+    for (const auto& e : std::filesystem::directory_iterator(kAssets)) {
+        const std::string name = e.path().filename().string();
         if (name.size() < 5 || name.substr(name.size() - 5) != ".json") continue;
         SCOPED_TRACE(name);
         parse(kAssets + name);
         ++n;
     }
-    closedir(dir);
     EXPECT_EQ(n, 4u);
 }
 

@@ -27,7 +27,7 @@
 #include <sstream>
 #include <thread>
 
-#include <sys/stat.h> // mkfifo: the test makes a FIFO; the code under test does not need POSIX for it
+#include "fifo.h"
 
 using namespace breach;
 using nlohmann::json;
@@ -368,15 +368,18 @@ TEST(Package, TexelsAreBorrowedFromTheMappingAndCopiedOnChange) {
 TEST(Package, RefusesAFifoWithoutBlockingAndMissingFiles) {
     TempDir d;
     const std::string fifo = d.file("fifo.breach");
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
     Scene s;
-    ASSERT_TRUE(loadScene("synthetic:objects=5,meshes=1", s).ok);
     std::string why;
-    const auto t0 = std::chrono::steady_clock::now();
-    EXPECT_FALSE(loadPackage(fifo, s, why));
-    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
-    EXPECT_EQ(why, fifo + ": file: not a regular file");
-    EXPECT_TRUE(isEmpty(s));
+    if (breach::test::makeFifo(fifo)) {
+        ASSERT_TRUE(loadScene("synthetic:objects=5,meshes=1", s).ok);
+        const auto t0 = std::chrono::steady_clock::now();
+        EXPECT_FALSE(loadPackage(fifo, s, why));
+        EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+        EXPECT_EQ(why, fifo + ": file: not a regular file");
+        EXPECT_TRUE(isEmpty(s));
+    } else {
+        EXPECT_FALSE(breach::test::kHaveFifos) << "mkfifo failed";
+    }
     const ImportResult r = loadScene(d.file("missing.breach"), s);
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.error, d.file("missing.breach") + ": file: cannot open: No such file or directory");
@@ -384,6 +387,9 @@ TEST(Package, RefusesAFifoWithoutBlockingAndMissingFiles) {
 }
 
 TEST(Package, DumpPrintsTheJsonNamingEveryMeshAndObject) {
+#ifndef BREACH_CONDITION_EXE
+    GTEST_SKIP() << "breach-condition is not built here (no meshoptimizer)";
+#else
     TempDir d;
     const std::string exe = BREACH_CONDITION_EXE;
     for (const std::string& spec : {std::string("synthetic:objects=40,meshes=4,seed=3,lights=2"),
@@ -416,6 +422,7 @@ TEST(Package, DumpPrintsTheJsonNamingEveryMeshAndObject) {
     const std::string line((std::istreambuf_iterator<char>(e)), {});
     EXPECT_EQ(line, "error: " + bad + ": file: 6 bytes, shorter than the 24-byte header\n");
     EXPECT_EQ(fs::file_size(out), 0u);
+#endif
 }
 
 // ---- damaged packages -------------------------------------------------------------------------------------------
@@ -1037,6 +1044,9 @@ TEST(Package, StoresU16IndicesWhereAMeshAllowsThemAndU32Above) {
 // non-terminal stderr; --textures base stores level 0 only and the loader makes the same chains; --textures none
 // stores no textures and no references to them; a bad value is one line and exit 2.
 TEST(Package, ConditionOptionsDoWhatTheySay) {
+#ifndef BREACH_CONDITION_EXE
+    GTEST_SKIP() << "breach-condition is not built here (no meshoptimizer)";
+#else
     TempDir d;
     const std::string exe = BREACH_CONDITION_EXE;
     const std::string spec = ifExists("/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf");
@@ -1111,6 +1121,7 @@ TEST(Package, ConditionOptionsDoWhatTheySay) {
     EXPECT_EQ(bad, 2);
     EXPECT_EQ(badErr, "error: --textures: expected mips, base or none\n");
     EXPECT_FALSE(fs::exists(d.file("bad.breach")));
+#endif
 }
 
 // Pool words (breach-condition --vertex-format) round-trip exactly in both formats, on scenes whose meshes take every
@@ -1153,6 +1164,7 @@ TEST(Package, RoundTripsPoolWordsInBothFormats) {
 
 // LOD chains (buildLods) round-trip exactly, in IDX2 after a small mesh's level 0 and in IDX4 after a large one's.
 TEST(Package, RoundTripsLodChainsExactly) {
+    if (!geometryConditioningAvailable()) GTEST_SKIP() << "no meshoptimizer in this build: no LOD chains to make";
     Scene s;
     ASSERT_TRUE(loadScene("synthetic:objects=40,meshes=6,seed=4", s).ok);
     Mesh big; // more than 65536 vertices: u32 indices, its levels too
@@ -1201,6 +1213,9 @@ TEST(Package, RoundTripsLodChainsExactly) {
 // --simplify-lods N as a user runs it: every mesh carries at most N levels that load back; out of range is one line
 // and exit 2.
 TEST(Package, ConditionSimplifyLods) {
+#ifndef BREACH_CONDITION_EXE
+    GTEST_SKIP() << "breach-condition is not built here (no meshoptimizer)";
+#else
     TempDir d;
     const std::string exe = BREACH_CONDITION_EXE, spec = "synthetic:objects=30,meshes=5,seed=2";
     auto run = [&](const std::string& args, const std::string& pkg) {
@@ -1229,4 +1244,5 @@ TEST(Package, ConditionSimplifyLods) {
     EXPECT_EQ(bad, 2);
     EXPECT_EQ(badErr, "error: --simplify-lods: expected a level count 0..16\n");
     EXPECT_FALSE(fs::exists(d.file("bad.breach")));
+#endif
 }

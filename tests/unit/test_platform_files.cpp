@@ -3,25 +3,26 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
-#include <sys/stat.h> // mkfifo: the test makes a FIFO; the code under test does not need POSIX for it
+#include "fifo.h"
 
 using namespace breach::platform;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
+struct FilesTempDir {
     fs::path path;
-    TempDir() {
+    FilesTempDir() {
         path = fs::temp_directory_path() / ("breach-files-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
                                             "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(path);
         fs::create_directories(path);
     }
-    ~TempDir() { fs::remove_all(path); }
+    ~FilesTempDir() { fs::remove_all(path); }
     std::string file(const std::string& name, const std::string& bytes) const {
         std::ofstream(path / name, std::ios::binary) << bytes;
         return (path / name).string();
@@ -31,7 +32,7 @@ struct TempDir {
 } // namespace
 
 TEST(PlatformFiles, InfoTellsRegularFilesFromEverythingElse) {
-    TempDir d;
+    FilesTempDir d;
     const std::string f = d.file("a.bin", "12345");
     EXPECT_EQ(fileInfo(f).kind, FileKind::Regular);
     EXPECT_EQ(fileInfo(f).size, 5u);
@@ -39,13 +40,14 @@ TEST(PlatformFiles, InfoTellsRegularFilesFromEverythingElse) {
     const FileInfo missing = fileInfo((d.path / "nope").string());
     EXPECT_EQ(missing.kind, FileKind::Missing);
     EXPECT_EQ(missing.error, "No such file or directory");
+    if (!breach::test::kHaveFifos) GTEST_SKIP() << "no FIFOs on this system (regular files and folders were checked)";
     const std::string fifo = (d.path / "fifo").string();
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    ASSERT_TRUE(breach::test::makeFifo(fifo));
     EXPECT_EQ(fileInfo(fifo).kind, FileKind::Other);
 }
 
 TEST(PlatformFiles, ReadsWholeFilesAndRefusesWhatItMustNotWaitOn) {
-    TempDir d;
+    FilesTempDir d;
     std::vector<uint8_t> out;
     const std::string f = d.file("a.bin", std::string("ab\0cd", 5));
     ReadResult r = readRegularFile(f, 5, out);
@@ -56,8 +58,8 @@ TEST(PlatformFiles, ReadsWholeFilesAndRefusesWhatItMustNotWaitOn) {
     EXPECT_EQ(r.size, 5u);
     // A FIFO with no writer: a blocking open would hang this test forever.
     const std::string fifo = (d.path / "fifo").string();
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-    EXPECT_EQ(readRegularFile(fifo, 100, out).status, ReadStatus::NotRegular);
+    if (breach::test::makeFifo(fifo)) EXPECT_EQ(readRegularFile(fifo, 100, out).status, ReadStatus::NotRegular);
+    else EXPECT_FALSE(breach::test::kHaveFifos) << "mkfifo failed";
     EXPECT_EQ(readRegularFile(d.path.string(), 100, out).status, ReadStatus::NotRegular);
     r = readRegularFile((d.path / "nope").string(), 100, out);
     EXPECT_EQ(r.status, ReadStatus::CannotOpen);
@@ -67,7 +69,7 @@ TEST(PlatformFiles, ReadsWholeFilesAndRefusesWhatItMustNotWaitOn) {
 }
 
 TEST(PlatformFiles, BelowMeansStrictlyInsideAfterResolvingLinks) {
-    TempDir d;
+    FilesTempDir d;
     fs::create_directories(d.path / "assets" / "sub");
     fs::create_directories(d.path / "assets-other");
     const std::string inside = d.file("assets/sub/t.png", "x");
@@ -81,8 +83,17 @@ TEST(PlatformFiles, BelowMeansStrictlyInsideAfterResolvingLinks) {
     EXPECT_FALSE(isBelow("", base));
     EXPECT_FALSE(isBelow(canonicalPath(inside), ""));
     // A link inside the folder that points out of it resolves outside.
-    fs::create_symlink(sibling, d.path / "assets" / "link.png");
-    EXPECT_FALSE(isBelow(canonicalPath((d.path / "assets" / "link.png").string()), base));
+    std::error_code linkError;
+    fs::create_symlink(sibling, d.path / "assets" / "link.png", linkError);
+#if defined(_WIN32)
+    // Windows lets only privileged (or developer-mode) processes make symbolic links; Wine has none.
+    if (linkError) std::printf("symbolic link not made (%s): the link case is not checked here\n", linkError.message().c_str());
+#else
+    ASSERT_FALSE(linkError) << linkError.message();
+#endif
+    if (!linkError) {
+        EXPECT_FALSE(isBelow(canonicalPath((d.path / "assets" / "link.png").string()), base));
+    }
     EXPECT_EQ(canonicalPath((d.path / "assets" / "sub" / ".." / "sub" / "t.png").string()), canonicalPath(inside));
     EXPECT_TRUE(canonicalPath((d.path / "nope").string()).empty());
     EXPECT_TRUE(isBelow("/x", "/"));
@@ -91,7 +102,7 @@ TEST(PlatformFiles, BelowMeansStrictlyInsideAfterResolvingLinks) {
 TEST(PlatformFiles, HostNameIsNeverEmpty) { EXPECT_FALSE(hostName().empty()); }
 
 TEST(PlatformFiles, WritesAtomicallyOverAnOldFileAndLeavesNothingOnFailure) {
-    TempDir d;
+    FilesTempDir d;
     const std::string f = (d.path / "out.bin").string();
     std::string why;
     const std::vector<uint8_t> a = {1, 2, 3}, b = {4, 5};
@@ -116,4 +127,33 @@ TEST(PlatformFiles, WritesAtomicallyOverAnOldFileAndLeavesNothingOnFailure) {
     entries = 0;
     for (const auto& e : fs::directory_iterator(d.path)) entries += e.exists();
     EXPECT_EQ(entries, 2u) << "out.bin and dir.bin only";
+}
+
+TEST(PlatformFiles, MapsRegularFilesAndRefusesTheRest) {
+    FilesTempDir d;
+    std::string bytes(70000, '\0');
+    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = char(i * 7 + 3);
+    const std::string f = d.file("m.bin", bytes);
+    std::string why;
+    {
+        MappedFile m;
+        ASSERT_TRUE(m.open(f, bytes.size(), why)) << why;
+        EXPECT_TRUE(m.mapped()); // POSIX mmap, or the Windows file mapping: both systems here map
+        ASSERT_EQ(m.size(), bytes.size());
+        EXPECT_EQ(std::memcmp(m.data(), bytes.data(), bytes.size()), 0);
+        MappedFile moved(std::move(m));
+        EXPECT_EQ(moved.size(), bytes.size());
+        EXPECT_EQ(m.size(), 0u);
+        EXPECT_EQ(std::memcmp(moved.data(), bytes.data(), bytes.size()), 0);
+    }
+    MappedFile m;
+    EXPECT_FALSE(m.open(f, bytes.size() - 1, why));
+    EXPECT_EQ(why, "70000 bytes, over the limit of 69999");
+    EXPECT_FALSE(m.open(d.path.string(), 100, why));
+    EXPECT_EQ(why, "not a regular file");
+    EXPECT_FALSE(m.open((d.path / "nope").string(), 100, why));
+    EXPECT_EQ(why, "cannot open: No such file or directory");
+    ASSERT_TRUE(m.open(d.file("empty", ""), 0, why)) << why;
+    EXPECT_EQ(m.size(), 0u);
+    EXPECT_EQ(m.data(), nullptr);
 }

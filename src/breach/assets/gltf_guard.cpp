@@ -4,7 +4,7 @@
 #include "breach/platform/files.h"
 
 #include <tiny_gltf.h>
-#include <stb/stb_image.h>
+#include <stb_image.h> // Debian: -I/usr/include/stb (pkg-config stb); vcpkg: its include folder
 
 #include <algorithm>
 #include <cctype>

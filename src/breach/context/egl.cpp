@@ -3,6 +3,7 @@
 // The context is surfaceless (EGL_KHR_surfaceless_context); rendering goes to an FBO.
 #include "breach/context/context.h"
 
+#include "breach/context/detail/extensions.h"
 #include "breach/gl/loader.h"
 
 #include <glad/egl.h>
@@ -31,14 +32,6 @@ public:
     Backend backend() const override { return Backend::EGL; }
     std::string description() const override { return how; }
 };
-
-bool hasExtension(const char* list, const char* name) {
-    if (!list) return false;
-    size_t n = std::strlen(name);
-    for (const char* p = list; (p = std::strstr(p, name)); p += n)
-        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
-    return false;
-}
 
 // Sanitizer builds only: glvnd unloads Mesa's EGL vendor and DRI driver at exit, before LeakSanitizer reports,
 // so Mesa's own small exit-time leaks show up with unresolvable frames that no suppression can name. Keeping the

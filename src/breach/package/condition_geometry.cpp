@@ -2,7 +2,9 @@
 #include "breach/package/condition_geometry.h"
 #include "breach/package/lod_deviation.h"
 
+#if BREACH_HAVE_MESHOPTIMIZER
 #include <meshoptimizer.h>
+#endif
 
 #include <algorithm>
 #include <cassert>
@@ -18,8 +20,6 @@ static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::vec2) == 8, "mesh attribute
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 // FNV-1a's step over 64-bit words instead of bytes (a multiply per 8 bytes, not per byte: the reciprocating saw's
 // 5 MB of geometry hash and compare in under a millisecond), finished by murmur3's fmix64 so that the low bits the
@@ -52,6 +52,10 @@ struct ContentHash {
 template <typename T> bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
+
+#if BREACH_HAVE_MESHOPTIMIZER
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 // Scene's mesh invariants as meshoptimizer needs them (it asserts, or reads out of bounds without asserts).
 bool optimizable(const Mesh& m) {
@@ -235,6 +239,8 @@ void conditionMesh(Mesh& mesh, bool blended, bool measure, MeshGeometryStats& ms
     }
 }
 
+#endif // BREACH_HAVE_MESHOPTIMIZER
+
 } // namespace
 
 GeometryMetrics& GeometryMetrics::operator+=(const GeometryMetrics& o) {
@@ -266,6 +272,9 @@ bool sameMeshContent(const Mesh& a, const Mesh& b) {
     return a.material == b.material && sameBytes(a.positions, b.positions) && sameBytes(a.normals, b.normals) &&
            sameBytes(a.uvs, b.uvs) && sameBytes(a.indices, b.indices);
 }
+
+#if BREACH_HAVE_MESHOPTIMIZER
+bool geometryConditioningAvailable() { return true; }
 
 GeometryStats conditionGeometry(Scene& scene, const GeometryOptions& options, const GeometryProgress& progress) {
     const auto start = Clock::now();
@@ -404,5 +413,24 @@ LodStats buildLods(Scene& scene, const LodOptions& options, const LodProgress& p
     stats.totalMs = msSince(start);
     return stats;
 }
+
+#else
+// Built without meshoptimizer (the Windows cross-build: Debian ships no meshoptimizer source): the scene is left as
+// it is and every mesh counted as kept or skipped; callers ask geometryConditioningAvailable() first and refuse.
+bool geometryConditioningAvailable() { return false; }
+
+GeometryStats conditionGeometry(Scene& scene, const GeometryOptions&, const GeometryProgress&) {
+    GeometryStats stats;
+    stats.meshesIn = stats.meshesOut = scene.meshes.size();
+    stats.keptInputMeshes = scene.meshes.size();
+    return stats;
+}
+
+LodStats buildLods(Scene& scene, const LodOptions&, const LodProgress&) {
+    LodStats stats;
+    stats.skippedMeshes = scene.meshes.size();
+    return stats;
+}
+#endif // BREACH_HAVE_MESHOPTIMIZER
 
 } // namespace breach

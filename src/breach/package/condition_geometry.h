@@ -103,6 +103,10 @@ struct GeometryStats {
     double dedupMs = 0, optimizeMs = 0, boundsMs = 0, analyzeMs = 0, overdrawMs = 0, totalMs = 0;
 };
 
+// false in a build without meshoptimizer (the Windows cross-build): conditionGeometry and buildLods then leave the
+// scene as it is (every mesh counted kept / skipped), and the programs refuse the options that need them.
+bool geometryConditioningAvailable();
+
 // Per mesh, in order: progress(done, total) after each mesh is optimized, total = meshes after deduplication.
 using GeometryProgress = std::function<void(size_t done, size_t total)>;
 

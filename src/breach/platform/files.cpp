@@ -22,7 +22,18 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <cerrno>
+#include <cstring>
 #include <io.h> // _isatty
+#endif
+#if defined(_WIN32)
+#ifndef WIN32_LEAN_AND_MEAN
+#define WIN32_LEAN_AND_MEAN
+#endif
+#ifndef NOMINMAX
+#define NOMINMAX
+#endif
+#include <windows.h>
 #endif
 
 namespace breach::platform {
@@ -167,11 +178,13 @@ bool writeFileAtomically(const std::string& path, const uint8_t* data, size_t si
                             std::to_string(uint64_t(std::chrono::steady_clock::now().time_since_epoch().count())) + "-" +
                             std::to_string(++counter);
     {
+        errno = 0; // the C runtime's open under the stream sets it (ENOENT for a missing folder)
         std::ofstream o(fs::path(tmp), std::ios::binary | std::ios::trunc);
         if (!o || !o.write(reinterpret_cast<const char*>(data), std::streamsize(size)) || !o.flush()) {
+            const int error = errno;
             std::error_code ignored;
             fs::remove(tmp, ignored);
-            why = "cannot write: the file could not be written";
+            why = std::string("cannot write: ") + (error ? std::strerror(error) : "the file could not be written");
             return false;
         }
     }
@@ -237,6 +250,8 @@ MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
 void MappedFile::release() {
 #if BREACH_POSIX_FILES
     if (map_) ::munmap(map_, size_);
+#elif defined(_WIN32)
+    if (map_) UnmapViewOfFile(map_);
 #endif
     map_ = nullptr;
     data_ = nullptr;
@@ -278,6 +293,65 @@ bool MappedFile::open(const std::string& path, uint64_t maxBytes, std::string& w
     ::close(fd); // the mapping keeps the file
     if (p == MAP_FAILED) {
         why = std::string("cannot map: ") + std::strerror(error);
+        return false;
+    }
+    map_ = p;
+    data_ = static_cast<const uint8_t*>(p);
+    size_ = size_t(size);
+    return true;
+#elif defined(_WIN32)
+    // A read-only view of a file mapping. Windows keeps a mapped file from being replaced while the view lives (the
+    // package writer's rename then fails, saying so), which POSIX allows.
+    auto systemMessage = [](DWORD code) {
+        char buf[512] = {};
+        DWORD n = FormatMessageA(FORMAT_MESSAGE_FROM_SYSTEM | FORMAT_MESSAGE_IGNORE_INSERTS, nullptr, code, 0, buf,
+                                 sizeof buf, nullptr);
+        while (n && (buf[n - 1] == '\n' || buf[n - 1] == '\r' || buf[n - 1] == '.')) buf[--n] = 0;
+        return n ? std::string(buf) : "error " + std::to_string(unsigned(code));
+    };
+    const FileInfo info = fileInfo(path);
+    if (info.kind == FileKind::Missing) {
+        why = "cannot open: " + info.error;
+        return false;
+    }
+    if (info.kind != FileKind::Regular) {
+        why = "not a regular file";
+        return false;
+    }
+    HANDLE file = CreateFileW(fs::path(path).c_str(), GENERIC_READ, FILE_SHARE_READ | FILE_SHARE_DELETE, nullptr,
+                              OPEN_EXISTING, FILE_ATTRIBUTE_NORMAL, nullptr);
+    if (file == INVALID_HANDLE_VALUE) {
+        why = "cannot open: " + systemMessage(GetLastError());
+        return false;
+    }
+    LARGE_INTEGER li{};
+    if (GetFileType(file) != FILE_TYPE_DISK || !GetFileSizeEx(file, &li)) { // checked on the opened handle
+        CloseHandle(file);
+        why = "not a regular file";
+        return false;
+    }
+    const uint64_t size = uint64_t(li.QuadPart);
+    if (size > maxBytes || size > uint64_t(SIZE_MAX)) {
+        CloseHandle(file);
+        why = std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes);
+        return false;
+    }
+    if (size == 0) {
+        CloseHandle(file);
+        return true; // a mapping of length 0 is refused; an empty file is empty bytes
+    }
+    HANDLE mapping = CreateFileMappingW(file, nullptr, PAGE_READONLY, 0, 0, nullptr);
+    const DWORD mapError = GetLastError();
+    CloseHandle(file); // the mapping keeps the file
+    if (!mapping) {
+        why = "cannot map: " + systemMessage(mapError);
+        return false;
+    }
+    void* p = MapViewOfFile(mapping, FILE_MAP_READ, 0, 0, size_t(size));
+    const DWORD viewError = GetLastError();
+    CloseHandle(mapping); // the view keeps the mapping
+    if (!p) {
+        why = "cannot map: " + systemMessage(viewError);
         return false;
     }
     map_ = p;

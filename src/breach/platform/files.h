@@ -35,8 +35,8 @@ ReadResult readRegularFile(const std::string& path, uint64_t maxBytes, std::vect
 // "not a regular file", "<n> bytes, over the limit of <max>", "out of memory", "short read". false + why.
 bool readWholeFile(const std::string& path, uint64_t maxBytes, std::vector<uint8_t>& out, std::string& why);
 
-// A regular file mapped read-only (POSIX mmap, populated up front), or read whole where the platform has no mapping
-// here. Opening checks the type on the opened descriptor and never blocks, as readRegularFile. The bytes stay valid
+// A regular file mapped read-only (POSIX mmap, populated up front; on Windows a file mapping's view), or read whole
+// where the platform has neither. Opening checks the type on the opened descriptor and never blocks, as readRegularFile. The bytes stay valid
 // while the object lives. A file truncated by another process while mapped raises SIGBUS on access: the package
 // writer replaces files by rename (writeFileAtomically), so a file being read in place is never shortened.
 class MappedFile {
