@@ -63,7 +63,9 @@ void expectMeshOnGpu(const MeshPool& pool, uint32_t id, const Mesh& mesh) {
     // Its UV stream: only where the mesh (and the layout) has UVs, in the format its record names.
     const UvEncoding& uv = pool.uvEncoding(id);
     EXPECT_EQ(uv.format == UvFormat::None, !(mesh.hasUvs() && pool.layout().hasUv));
-    if (pool.layout().format == VertexFormat::Float32 && mesh.hasUvs()) EXPECT_EQ(uv.format, UvFormat::Float2);
+    if (pool.layout().format == VertexFormat::Float32 && mesh.hasUvs()) {
+        EXPECT_EQ(uv.format, UvFormat::Float2);
+    }
     EXPECT_EQ(r.uv.x, uint32_t(uv.format));
     EXPECT_EQ(glm::vec4(r.uvDecode), uv.format == UvFormat::Unorm16 ? glm::vec4(uv.offset, uv.step) : glm::vec4(0.0f));
     std::vector<uint32_t> uvWords;
@@ -119,8 +121,12 @@ TEST_F(MeshPoolTest, AddedMeshesReadBackAsTheCpuPacking) {
         }
         EXPECT_GT(formats[0], 0u) << "meshes without UVs";
         EXPECT_GT(formats[2], 0u) << "float2 UV streams";
-        if (f == VertexFormat::Packed) EXPECT_GT(formats[1], 0u) << "unorm16 UV streams";
-        if (f == VertexFormat::Float32) EXPECT_EQ(formats[1], 0u) << "float32 quantises nothing";
+        if (f == VertexFormat::Packed) {
+            EXPECT_GT(formats[1], 0u) << "unorm16 UV streams";
+        }
+        if (f == VertexFormat::Float32) {
+            EXPECT_EQ(formats[1], 0u) << "float32 quantises nothing";
+        }
         EXPECT_EQ(pool.meshCount(), s.meshes.size());
         EXPECT_EQ(pool.tableSize(), s.meshes.size());
         for (size_t i = 0; i < ids.size(); ++i) expectMeshOnGpu(pool, ids[i], s.meshes[i]);

@@ -205,7 +205,9 @@ TEST_F(Occlusion, CameraPathsMatchFrustumCullingFrameByFrame) {
         }
         std::printf("camera path %s: %zu frames, %llu objects found hidden in all, at most %llu pixels differ in a frame\n",
                     path.name.c_str(), path.cameras.size(), (unsigned long long)occluded, (unsigned long long)mostPixels);
-        if (path.hides) EXPECT_GT(occluded, 0u) << "the path never exercised the occlusion test";
+        if (path.hides) {
+            EXPECT_GT(occluded, 0u) << "the path never exercised the occlusion test";
+        }
     }
 }
 

@@ -26,15 +26,7 @@
 #include <cstring>
 #include <io.h> // _isatty
 #endif
-#if defined(_WIN32)
-#ifndef WIN32_LEAN_AND_MEAN
-#define WIN32_LEAN_AND_MEAN
-#endif
-#ifndef NOMINMAX
-#define NOMINMAX
-#endif
-#include <windows.h>
-#endif
+#include "breach/platform/detail/win32.h"
 
 namespace breach::platform {
 
@@ -302,13 +294,6 @@ bool MappedFile::open(const std::string& path, uint64_t maxBytes, std::string& w
 #elif defined(_WIN32)
     // A read-only view of a file mapping. Windows keeps a mapped file from being replaced while the view lives (the
     // package writer's rename then fails, saying so), which POSIX allows.
-    auto systemMessage = [](DWORD code) {
-        char buf[512] = {};
-        DWORD n = FormatMessageA(FORMAT_MESSAGE_FROM_SYSTEM | FORMAT_MESSAGE_IGNORE_INSERTS, nullptr, code, 0, buf,
-                                 sizeof buf, nullptr);
-        while (n && (buf[n - 1] == '\n' || buf[n - 1] == '\r' || buf[n - 1] == '.')) buf[--n] = 0;
-        return n ? std::string(buf) : "error " + std::to_string(unsigned(code));
-    };
     const FileInfo info = fileInfo(path);
     if (info.kind == FileKind::Missing) {
         why = "cannot open: " + info.error;
@@ -321,7 +306,7 @@ bool MappedFile::open(const std::string& path, uint64_t maxBytes, std::string& w
     HANDLE file = CreateFileW(fs::path(path).c_str(), GENERIC_READ, FILE_SHARE_READ | FILE_SHARE_DELETE, nullptr,
                               OPEN_EXISTING, FILE_ATTRIBUTE_NORMAL, nullptr);
     if (file == INVALID_HANDLE_VALUE) {
-        why = "cannot open: " + systemMessage(GetLastError());
+        why = "cannot open: " + win32ErrorText(GetLastError());
         return false;
     }
     LARGE_INTEGER li{};
@@ -344,14 +329,14 @@ bool MappedFile::open(const std::string& path, uint64_t maxBytes, std::string& w
     const DWORD mapError = GetLastError();
     CloseHandle(file); // the mapping keeps the file
     if (!mapping) {
-        why = "cannot map: " + systemMessage(mapError);
+        why = "cannot map: " + win32ErrorText(mapError);
         return false;
     }
     void* p = MapViewOfFile(mapping, FILE_MAP_READ, 0, 0, size_t(size));
     const DWORD viewError = GetLastError();
     CloseHandle(mapping); // the view keeps the mapping
     if (!p) {
-        why = "cannot map: " + systemMessage(viewError);
+        why = "cannot map: " + win32ErrorText(viewError);
         return false;
     }
     map_ = p;

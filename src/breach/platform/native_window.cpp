@@ -1,15 +1,9 @@
 // Win32 (user32, gdi32, kernel32) for the WGL context; dlopen elsewhere.
 #include "breach/platform/native_window.h"
 
-#if defined(_WIN32)
-#ifndef WIN32_LEAN_AND_MEAN
-#define WIN32_LEAN_AND_MEAN
-#endif
-#ifndef NOMINMAX
-#define NOMINMAX
-#endif
-#include <windows.h>
-#else
+#include "breach/platform/detail/win32.h"
+
+#if !defined(_WIN32)
 #include <dlfcn.h>
 #endif
 
@@ -19,15 +13,16 @@ namespace breach::platform {
 namespace {
 constexpr const char* kWindowClass = "breach-hidden-gl-window";
 
-std::string lastErrorText() {
-    DWORD code = GetLastError();
+std::string lastErrorText() { return win32ErrorText(GetLastError()); }
+} // namespace
+
+std::string win32ErrorText(DWORD code) {
     char buf[512] = {};
     DWORD n = FormatMessageA(FORMAT_MESSAGE_FROM_SYSTEM | FORMAT_MESSAGE_IGNORE_INSERTS, nullptr, code, 0, buf,
                              sizeof buf, nullptr);
-    while (n && (buf[n - 1] == '\n' || buf[n - 1] == '\r' || buf[n - 1] == '.')) buf[--n] = 0;
+    while (n && (buf[n - 1] == '\n' || buf[n - 1] == '\r' || buf[n - 1] == ' ' || buf[n - 1] == '.')) buf[--n] = 0;
     return (n ? std::string(buf) : std::string("error")) + " (" + std::to_string(unsigned(code)) + ")";
 }
-} // namespace
 
 HiddenGlWindow::~HiddenGlWindow() {
     if (dc_) ReleaseDC(static_cast<HWND>(window_), static_cast<HDC>(dc_));

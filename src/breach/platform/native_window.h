@@ -23,7 +23,7 @@ public:
     int pixelFormat() const { return format_; }
 
 private:
-    void* window_ = nullptr; // HWND
+    [[maybe_unused]] void* window_ = nullptr; // HWND (Windows only)
     void* dc_ = nullptr;     // HDC
     int format_ = 0;
 };
