@@ -3,6 +3,7 @@
 #                          would cost more than the tests), less test_condition_geometry.cpp (meshoptimizer, which
 #                          this build has not); the package tests that run breach-condition or build LOD chains skip.
 #   windows.imports        the .exe files import system DLLs only (the MinGW runtime is linked in statically).
+#   windows.rungs          every rung of the indirect renderer (mdic, mdi, baseinstance) draws the default's pixels.
 #   windows.golden.<name>  breach-headless.exe on each golden scene (direct, the goldens' renderer, and indirect,
 #                          the capability ladder on WGL), compared by breach-compare.exe with the GL goldens' bound.
 # GoogleTest is built from the source Debian's libgtest-dev ships (/usr/src/googletest).
@@ -72,3 +73,9 @@ foreach(line IN LISTS golden_lines)
     set_tests_properties(windows.golden.${name}.${renderer} PROPERTIES SKIP_RETURN_CODE 77 LABELS windows TIMEOUT 300)
   endforeach()
 endforeach()
+
+add_test(NAME windows.rungs
+  COMMAND ${CMAKE_COMMAND} -DWINE=${CMAKE_CROSSCOMPILING_EMULATOR} -DHEADLESS=$<TARGET_FILE:breach-headless>
+          -DCOMPARE=$<TARGET_FILE:breach-compare> -DOUT_DIR=${CMAKE_BINARY_DIR}/rungs-out
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/rungs.cmake)
+set_tests_properties(windows.rungs PROPERTIES LABELS windows TIMEOUT 300)
