@@ -2,6 +2,9 @@
 #   windows.unit           the unit tests as one breach-unit-tests.exe (one Wine process: starting Wine per test
 #                          would cost more than the tests), less test_condition_geometry.cpp (meshoptimizer, which
 #                          this build has not); the package tests that run breach-condition or build LOD chains skip.
+#   windows.gl.a/.b        breach-gl-tests.exe in-process on WGL: the context, goldens, indirect == direct, shadows,
+#                          shading, dynamic scenes, expand, culling accuracy, the light grid (windows.gl.rest, label
+#                          windows-long, has the other suites and is not run by scripts/test-windows).
 #   windows.imports        the .exe files import system DLLs only (the MinGW runtime is linked in statically).
 #   windows.rungs          every rung of the indirect renderer (mdic, mdi, baseinstance) draws the default's pixels.
 #   windows.golden.<name>  breach-headless.exe on each golden scene (direct, the goldens' renderer, and indirect,
@@ -29,15 +32,49 @@ target_compile_definitions(breach-unit-tests PRIVATE
 # What the .exe files import (no Wine needed): system DLLs only.
 add_test(NAME windows.imports
   COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP}
-          "-DEXES=$<TARGET_FILE:breach-headless>;$<TARGET_FILE:breach-compare>;$<TARGET_FILE:breach-unit-tests>"
+          "-DEXES=$<TARGET_FILE:breach-headless>;$<TARGET_FILE:breach-compare>;$<TARGET_FILE:breach-unit-tests>;$<TARGET_FILE:breach-gl-tests>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_imports.cmake)
 set_tests_properties(windows.imports PROPERTIES LABELS windows)
 
 if(NOT CMAKE_CROSSCOMPILING_EMULATOR)
   return()
 endif()
+# GL tests in-process on WGL (the same fixture: KHR_debug fails a test on any GL error): every file of tests/gl but
+# those that drive the command line through POSIX (popen, wait status, mkfifo: found by what they include); the
+# harness tests below cover the command line on Windows.
+set(gl_dir ${CMAKE_SOURCE_DIR}/tests/gl)
+file(GLOB GL_SOURCES CONFIGURE_DEPENDS ${gl_dir}/*.cpp)
+set(gl_windows_sources "")
+foreach(f IN LISTS GL_SOURCES)
+  file(STRINGS ${f} posix REGEX "cli_run[.]h|sys/wait[.]h|BREACH_HEADLESS_EXE|BREACH_CONDITION_EXE|mkfifo")
+  get_filename_component(n ${f} NAME)
+  if(posix OR n STREQUAL "cli_run.cpp")
+    list(APPEND gl_left_out ${n})
+  else()
+    list(APPEND gl_windows_sources ${f})
+  endif()
+endforeach()
+string(REPLACE ";" ", " gl_left_out_text "${gl_left_out}")
+message(STATUS "Windows GL tests leave out (command line through POSIX): ${gl_left_out_text}")
+add_executable(breach-gl-tests ${gl_windows_sources})
+target_compile_options(breach-gl-tests PRIVATE ${BREACH_WARNINGS})
+target_link_libraries(breach-gl-tests PRIVATE breach gtest_main)
+target_compile_definitions(breach-gl-tests PRIVATE
+  BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
 add_test(NAME windows.unit COMMAND breach-unit-tests --gtest_brief=1)
 set_tests_properties(windows.unit PROPERTIES LABELS windows TIMEOUT 600)
+# Under Wine all of breach-gl-tests.exe takes 98 s on this 2-core machine (139 tests), too much of CI's 15 minutes
+# beside the Linux run: scripts/test-windows runs two shards of the suites below (about 30 s each, in parallel)
+# and leaves windows.gl.rest (label windows-long: the frame-architecture, vertex-fetch, direct-invariant, mesh-pool
+# and claims suites, about 55 s) to `ctest --test-dir build/windows -L windows-long`.
+set(gl_shard_a "Context.*:Scenes/Golden.*:Indirect.*:Scenes/IndirectScenes.*:Renderers/Shadows.*:Shading.*:TextureUpload.*:DepthPyramidTest.*")
+set(gl_shard_b "Renderers/DynamicScene.*:ExpandCases.*:Scenes/ExpandScenes.*:CullAccuracy*:LightGridTest.*")
+add_test(NAME windows.gl.a COMMAND breach-gl-tests --gtest_brief=1 --gtest_filter=${gl_shard_a})
+add_test(NAME windows.gl.b COMMAND breach-gl-tests --gtest_brief=1 --gtest_filter=${gl_shard_b})
+add_test(NAME windows.gl.rest COMMAND breach-gl-tests --gtest_brief=1 --gtest_filter=*-${gl_shard_a}:${gl_shard_b})
+set_tests_properties(windows.gl.a windows.gl.b PROPERTIES LABELS windows TIMEOUT 600 ENVIRONMENT BREACH_TEST_BACKEND=wgl)
+set_tests_properties(windows.gl.rest PROPERTIES LABELS windows-long TIMEOUT 600 ENVIRONMENT BREACH_TEST_BACKEND=wgl)
 
 # The harness on the golden scenes (tests/windows/golden_scenes.txt), two renderers each.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/golden_scenes.txt golden_lines REGEX "^[^#]")
