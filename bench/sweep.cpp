@@ -224,6 +224,13 @@ public:
                     VariantSpec prof = variant("indirect", "gl-profile");
                     prof.glProfile = true;
                     vs.push_back(prof);
+                    // Nothing visible is where the rungs differ most on the GPU: mdi's commands are still read
+                    // (instanceCount 0, 4.5-10.3 ms at 10^6 on the H100), mdic's count draw reads none.
+                    if (!dynamic) {
+                        VariantSpec mdic = variant("indirect", "path=mdic");
+                        mdic.options.path = DrawPath::Mdic;
+                        vs.push_back(mdic);
+                    }
                 }
                 for (VariantSpec& v : vs)
                     if (v.skip.empty()) v.note = v.note.empty() ? "camera=idle" : "camera=idle; " + v.note;
