@@ -16,20 +16,26 @@
 # M_PI and friends: glibc defines them under g++'s default _GNU_SOURCE, MinGW's and MSVC's <cmath> only with this.
 add_compile_definitions(_USE_MATH_DEFINES)
 
+# breach_stage_headers(<folder> <item>...): symbolic links <folder>/<item> -> /usr/include/<item> for the items that
+# exist there, so a cross compiler sees those headers and nothing else of the Linux /usr/include.
+function(breach_stage_headers folder)
+  file(MAKE_DIRECTORY ${folder})
+  foreach(item IN LISTS ARGN)
+    if(EXISTS /usr/include/${item} AND NOT EXISTS ${folder}/${item})
+      file(CREATE_LINK /usr/include/${item} ${folder}/${item} SYMBOLIC)
+    endif()
+  endforeach()
+endfunction()
+
 if(CMAKE_CROSSCOMPILING)
   set(_stage ${CMAKE_BINARY_DIR}/windows-deps/include)
-  file(MAKE_DIRECTORY ${_stage})
   foreach(item IN ITEMS glm nlohmann tiny_gltf.h stb/stb_image.h)
     if(NOT EXISTS /usr/include/${item})
       message(FATAL_ERROR "Windows build: /usr/include/${item} is missing (scripts/setup installs the Debian packages "
                           "libglm-dev, nlohmann-json3-dev, libtinygltf-dev, libstb-dev)")
     endif()
   endforeach()
-  foreach(item IN ITEMS glm nlohmann tiny_gltf.h)
-    if(NOT EXISTS ${_stage}/${item})
-      file(CREATE_LINK /usr/include/${item} ${_stage}/${item} SYMBOLIC)
-    endif()
-  endforeach()
+  breach_stage_headers(${_stage} glm nlohmann tiny_gltf.h)
   set(_header_dirs ${_stage})
   set(_stb_dirs /usr/include/stb) # as Debian's pkg-config stb says
   add_library(breach_windows_headers INTERFACE)
