@@ -370,7 +370,7 @@ Sweep runSweep(uint64_t seed, const glm::dvec3& origin, int views, uint32_t scat
         std::vector<uint8_t> kept = gpuKept(r, world, gv, anchor, uint64_t(vi), v);
         auto t2 = std::chrono::steady_clock::now();
         for (uint32_t i = 0; i < world.objectCount(); ++i) {
-            const glm::dmat4& w = world.transform(i);
+            const glm::dmat4 w = world.transform(i);
             const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
             // A box that only touches the frustum (within the oracle's own tolerance: a point on a face, say)
             // counts as inside for false positives and is not a false negative when culled.

@@ -1,9 +1,12 @@
 // The transform upload's CPU half: packTransforms (SSE2) against the scalar reference and against the plain
 // definition (rows of the 3x4, translation - anchor in double, one rounding to float), non-finite and huge values,
-// unaligned output; TaskPool's split; uploadThreads' rule.
+// unaligned output; the World's 3x4 storage; TaskPool's split; uploadThreads' rule.
 #include "breach/platform/task_pool.h"
 #include "breach/resources/object_buffer.h"
 #include "breach/scene/object_transforms.h"
+#include "breach/scene/world.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <gtest/gtest.h>
 
@@ -19,22 +22,20 @@ using namespace breach;
 
 namespace {
 
-std::vector<glm::dmat4> randomTransforms(size_t n, uint32_t seed, double translationScale) {
+std::vector<glm::dmat4x3> randomTransforms(size_t n, uint32_t seed, double translationScale) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> lin(-3.0, 3.0), t(-translationScale, translationScale);
-    std::vector<glm::dmat4> m(n);
+    std::vector<glm::dmat4x3> m(n);
     for (auto& x : m) {
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) x[c][r] = lin(rng);
         for (int r = 0; r < 3; ++r) x[3][r] = t(rng);
-        x[0][3] = x[1][3] = x[2][3] = 0.0;
-        x[3][3] = 1.0;
     }
     return m;
 }
 
 // What a record is by definition, written without any of the kernels' code.
-std::vector<float> definition(const glm::dmat4& m, const glm::dvec3& anchor) {
+std::vector<float> definition(const glm::dmat4x3& m, const glm::dvec3& anchor) {
     return {float(m[0][0]), float(m[1][0]), float(m[2][0]), float(m[3][0] - anchor.x),
             float(m[0][1]), float(m[1][1]), float(m[2][1]), float(m[3][1] - anchor.y),
             float(m[0][2]), float(m[1][2]), float(m[2][2]), float(m[3][2] - anchor.z)};
@@ -75,7 +76,7 @@ TEST(ObjectTransforms, NonFiniteRecordsAreZeroedAndCounted) {
     m[1][0][0] = nan;               // linear part
     m[3][3][2] = inf;               // translation
     m[5][3][0] = 1e39;              // finite double beyond float range: Inf after conversion
-    m[7][2][3] = nan;               // the last row (not uploaded, but a matrix with a NaN there has no place)
+    m[7][1][2] = -inf;              // linear part, last of a column (the kernel loads z on its own)
     m[9][3][1] = -3.0e38;           // within float range, but minus an anchor of +1e38 it is not
     const glm::dvec3 anchor(0.0, 1e38, 0.0);
     std::vector<float> simd(12 * kTransformFloats, 1.0f), scalar(12 * kTransformFloats, 1.0f);
@@ -95,6 +96,37 @@ TEST(ObjectTransforms, NonFiniteRecordsAreZeroedAndCounted) {
     EXPECT_FALSE(makeObjectTransform(m[5], anchor, one));
     EXPECT_TRUE(makeObjectTransform(m[4], anchor, one));
     EXPECT_TRUE(sameBits(&one.row0.x, definition(m[4], anchor).data(), kTransformFloats));
+}
+
+TEST(World, KeepsTheAffinePartAndANonFiniteLastRowMakesTheObjectUndrawable) {
+    Scene s;
+    s.meshes.resize(1);
+    s.objects.resize(3);
+    s.objects[1].world = glm::translate(glm::dmat4(1.0), glm::dvec3(1e9, -2.5, 3.0)) *
+                         glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.0, 1.0, 0.0));
+    World w(s);
+    EXPECT_EQ(w.transform(1), s.objects[1].world); // the 3x4 and the implied (0, 0, 0, 1) give it back exactly
+    EXPECT_EQ(w.affine()[1], glm::dmat4x3(s.objects[1].world));
+    EXPECT_EQ(sizeof(*w.affine()), 96u);            // what the dynamic upload reads an object
+    EXPECT_TRUE(w.drawable(0));
+
+    glm::dmat4 bad = s.objects[1].world;
+    bad[2][3] = std::numeric_limits<double>::quiet_NaN(); // the row the World does not keep
+    w.setTransform(0, bad);
+    EXPECT_FALSE(w.drawable(0));
+    EXPECT_EQ(w.undrawableCount(), 1u);
+    uint8_t finite = 1;
+    float record[kTransformFloats];
+    EXPECT_EQ(packTransforms(w.affine(), 1, glm::dvec3(0.0), record, &finite), 1u); // the upload skips it too
+    EXPECT_EQ(finite, 0);
+
+    w.setTransform(0, glm::dmat4(1.0)); // drawable again
+    EXPECT_TRUE(w.drawable(0));
+    EXPECT_EQ(w.undrawableCount(), 0u);
+    glm::dmat4 far(1.0);
+    far[3][0] = 1e39; // finite, but beyond float range
+    w.setTransform(2, far);
+    EXPECT_FALSE(w.drawable(2));
 }
 
 TEST(TaskPool, PartsCoverTheRangeOnceInOrder) {

@@ -171,7 +171,7 @@ void CasterBounds::grow(const World& world, size_t i) {
     const Object& o = scene.objects[i];
     if (o.mesh >= scene.meshes.size() || scene.meshes[o.mesh].positions.empty()) return;
     const Aabb& b = scene.meshes[o.mesh].bounds;
-    const glm::dmat4& m = world.transform(i);
+    const glm::dmat4 m = world.transform(i);
     for (int c = 0; c < 8; ++c) {
         const glm::dvec3 local(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z);
         const glm::dvec3 p(m * glm::dvec4(local, 1.0));

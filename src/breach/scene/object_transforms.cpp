@@ -18,11 +18,11 @@ bool finiteBits(float v) {
 }
 } // namespace
 
-size_t packTransformsScalar(const glm::dmat4* world, size_t count, const glm::dvec3& anchor, float* out,
+size_t packTransformsScalar(const glm::dmat4x3* world, size_t count, const glm::dvec3& anchor, float* out,
                             uint8_t* finite) {
     size_t bad = 0;
     for (size_t i = 0; i < count; ++i) {
-        const glm::dmat4& m = world[i]; // m[column][row]
+        const glm::dmat4x3& m = world[i]; // m[column][row]
         float* r = out + i * kTransformFloats;
         bool ok = true;
         for (int row = 0; row < 3; ++row) {
@@ -30,7 +30,6 @@ size_t packTransformsScalar(const glm::dmat4* world, size_t count, const glm::dv
             r[row * 4 + 3] = float(m[3][row] - anchor[row]);
             for (int c = 0; c < 4; ++c) ok = ok && finiteBits(r[row * 4 + c]);
         }
-        for (int c = 0; c < 4; ++c) ok = ok && finiteBits(float(m[c][3]));
         if (!ok) std::memset(r, 0, kTransformBytes);
         finite[i] = ok ? 1 : 0;
         bad += ok ? 0 : 1;
@@ -39,25 +38,24 @@ size_t packTransformsScalar(const glm::dmat4* world, size_t count, const glm::dv
 }
 
 #if BREACH_TRANSFORMS_SSE2
-size_t packTransforms(const glm::dmat4* world, size_t count, const glm::dvec3& anchor, float* out, uint8_t* finite) {
+size_t packTransforms(const glm::dmat4x3* world, size_t count, const glm::dvec3& anchor, float* out, uint8_t* finite) {
     const bool aligned = (reinterpret_cast<uintptr_t>(out) & 15u) == 0;
     const __m128d axy = _mm_set_pd(anchor.y, anchor.x), az0 = _mm_set_pd(0.0, anchor.z);
     const __m128i exponent = _mm_set1_epi32(0x7f800000);
     size_t bad = 0;
     for (size_t i = 0; i < count; ++i) {
-        const double* m = &world[i][0][0]; // 16 doubles, column-major
-        // Columns as float4 (x, y, z, w); column 3's xyz made relative to the anchor in double first.
-        __m128 c0 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(m + 0)), _mm_cvtpd_ps(_mm_loadu_pd(m + 2)));
-        __m128 c1 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(m + 4)), _mm_cvtpd_ps(_mm_loadu_pd(m + 6)));
-        __m128 c2 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(m + 8)), _mm_cvtpd_ps(_mm_loadu_pd(m + 10)));
-        __m128 c3 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_sub_pd(_mm_loadu_pd(m + 12), axy)),
-                                  _mm_cvtpd_ps(_mm_sub_pd(_mm_loadu_pd(m + 14), az0)));
-        _MM_TRANSPOSE4_PS(c0, c1, c2, c3); // now the rows; c3 is the last row (w of column 3 kept as it was)
+        const double* m = &world[i][0][0]; // 12 doubles, column-major: three linear columns, the translation
+        // Columns as float4 (x, y, z, 0); column 3's xyz made relative to the anchor in double first.
+        __m128 c0 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(m + 0)), _mm_cvtpd_ps(_mm_load_sd(m + 2)));
+        __m128 c1 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(m + 3)), _mm_cvtpd_ps(_mm_load_sd(m + 5)));
+        __m128 c2 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(m + 6)), _mm_cvtpd_ps(_mm_load_sd(m + 8)));
+        __m128 c3 = _mm_movelh_ps(_mm_cvtpd_ps(_mm_sub_pd(_mm_loadu_pd(m + 9), axy)),
+                                  _mm_cvtpd_ps(_mm_sub_sd(_mm_load_sd(m + 11), az0)));
+        _MM_TRANSPOSE4_PS(c0, c1, c2, c3); // now the rows; c3, the last row, is zeros (not written)
         __m128i inf = _mm_or_si128(
             _mm_or_si128(_mm_cmpeq_epi32(_mm_and_si128(_mm_castps_si128(c0), exponent), exponent),
                          _mm_cmpeq_epi32(_mm_and_si128(_mm_castps_si128(c1), exponent), exponent)),
-            _mm_or_si128(_mm_cmpeq_epi32(_mm_and_si128(_mm_castps_si128(c2), exponent), exponent),
-                         _mm_cmpeq_epi32(_mm_and_si128(_mm_castps_si128(c3), exponent), exponent)));
+            _mm_cmpeq_epi32(_mm_and_si128(_mm_castps_si128(c2), exponent), exponent));
         const bool ok = _mm_movemask_epi8(inf) == 0;
         if (!ok) c0 = c1 = c2 = _mm_setzero_ps();
         float* r = out + i * kTransformFloats;
@@ -77,7 +75,7 @@ size_t packTransforms(const glm::dmat4* world, size_t count, const glm::dvec3& a
     return bad;
 }
 #else
-size_t packTransforms(const glm::dmat4* world, size_t count, const glm::dvec3& anchor, float* out, uint8_t* finite) {
+size_t packTransforms(const glm::dmat4x3* world, size_t count, const glm::dvec3& anchor, float* out, uint8_t* finite) {
     return packTransformsScalar(world, count, anchor, out, finite);
 }
 #endif

@@ -12,14 +12,18 @@ public:
     explicit World(const Scene& scene);
 
     const Scene& scene() const { return *scene_; }
-    const glm::dmat4& transform(size_t object) const { return transforms_[object]; }
+    // Object -> world. Stored as the affine 3x4 (96 bytes an object, the last row (0, 0, 0, 1) implied): the
+    // dynamic upload reads every one of them each frame, and that read is most of its memory traffic.
+    glm::dmat4 transform(size_t object) const { return glm::dmat4(transforms_[object]); }
+    const glm::dmat4x3* affine() const { return transforms_.data(); } // objectCount() of them, for bulk readers
     size_t objectCount() const { return transforms_.size(); }
 
     // --animate: every object turns about its own bounding-sphere centre, at its own rate and axis, so every
     // object moves every frame (the fully dynamic case of the benchmark). Deterministic in t.
     void animate(double t);
 
-    // Moves one object (an editor, a physics step); recorded as a change.
+    // Moves one object (an editor, a physics step); recorded as a change. world is affine: its last row is not kept,
+    // except that a non-finite value there makes the object undrawable, as one anywhere else does.
     void setTransform(size_t object, const glm::dmat4& world);
 
     // False when the object's transform has a NaN, an Inf or a value beyond float range: every renderer skips
@@ -34,7 +38,7 @@ public:
 
 private:
     const Scene* scene_;
-    std::vector<glm::dmat4> transforms_;
+    std::vector<glm::dmat4x3> transforms_;
     std::vector<uint8_t> finite_;
     size_t undrawable_ = 0;
     void updateFinite(size_t object);
