@@ -117,8 +117,7 @@ int main(int argc, char** argv) {
     std::vector<glm::dmat4x3> world(most);
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> u(-1e4, 1e4);
-    for (auto& m : world) {
-        m = glm::dmat4x3(1.0);
+    for (auto& m : world) { // every entry of the 3x4 set: no identity to start from
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 3; ++r) m[c][r] = u(rng);
     }
