@@ -1,7 +1,8 @@
 // breach-upload-bench: the fully dynamic frame's CPU work in isolation. For each object count, into a persistently
 // mapped coherent GL buffer (what the upload ring is), it times in one process:
 //   memcpy    48 bytes an object copied from host memory: the bandwidth limit of writing the records
-//   pack      packTransforms (scene/object_transforms.h): the World's 96-byte double 3x4s in, 48-byte records out
+//   pack      packTransforms (scene/object_transforms.h): the World's 64-byte AffineTransforms in (double
+//             translation, float linear part), 48-byte records out
 // each on 1 thread and, split the same way, on the library's TaskPool and on oneTBB (tbb::parallel_for over a
 // task_arena of that many threads, static partitioner), for every thread count asked. A row's fraction is the
 // memcpy time of the same bytes on the same threads over its time. Runs are --gap-ms apart (default 4: the rest of a
@@ -114,12 +115,14 @@ int main(int argc, char** argv) {
     const uint64_t most = *std::max_element(objects.begin(), objects.end());
 
     // Source: random affine transforms far from the origin (the values do not change the work).
-    std::vector<glm::dmat4x3> world(most);
+    std::vector<AffineTransform> world(most);
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> u(-1e4, 1e4);
-    for (auto& m : world) { // every entry of the 3x4 set: no identity to start from
+    for (auto& a : world) { // every entry of the 3x4 set: no identity to start from
+        glm::dmat4 m(1.0);
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 3; ++r) m[c][r] = u(rng);
+        a = makeAffine(m);
     }
     std::vector<float> host(most * kTransformFloats, 1.0f); // memcpy's source: records already made
     std::vector<uint8_t> finite(most);
@@ -196,7 +199,7 @@ int main(int argc, char** argv) {
     js["cores"] = cores;
     js["context"] = ctx->description();
     js["record_bytes"] = kTransformBytes;
-    js["source_bytes"] = sizeof(glm::dmat4x3);
+    js["source_bytes"] = sizeof(AffineTransform);
     js["gap_ms"] = gapMs;
     for (const Row& r : rows) {
         csv << r.objects << ',' << r.what << ',' << r.runner << ',' << r.threads << ',' << r.ms << ',' << r.gbps << ','

@@ -1,6 +1,7 @@
 // The transform upload's CPU half: packTransforms (SSE2) against the scalar reference and against the plain
-// definition (rows of the 3x4, translation - anchor in double, one rounding to float), non-finite and huge values,
-// unaligned output; the World's 3x4 storage; TaskPool's split; uploadThreads' rule.
+// definition (rows of the 3x4, translation - anchor in double, one rounding to float) taken from the original double
+// matrices, non-finite and huge values, unaligned output; the World's 64-byte storage (makeAffine's rounding);
+// TaskPool's split; uploadThreads' rule.
 #include "breach/platform/task_pool.h"
 #include "breach/resources/object_buffer.h"
 #include "breach/scene/object_transforms.h"
@@ -22,10 +23,11 @@ using namespace breach;
 
 namespace {
 
-std::vector<glm::dmat4x3> randomTransforms(size_t n, uint32_t seed, double translationScale) {
+// Affine double matrices, every entry of the 3x4 random (the last row (0, 0, 0, 1)).
+std::vector<glm::dmat4> randomMatrices(size_t n, uint32_t seed, double translationScale) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> lin(-3.0, 3.0), t(-translationScale, translationScale);
-    std::vector<glm::dmat4x3> m(n);
+    std::vector<glm::dmat4> m(n, glm::dmat4(1.0));
     for (auto& x : m) {
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) x[c][r] = lin(rng);
@@ -34,8 +36,14 @@ std::vector<glm::dmat4x3> randomTransforms(size_t n, uint32_t seed, double trans
     return m;
 }
 
-// What a record is by definition, written without any of the kernels' code.
-std::vector<float> definition(const glm::dmat4x3& m, const glm::dvec3& anchor) {
+std::vector<AffineTransform> affines(const std::vector<glm::dmat4>& m) {
+    std::vector<AffineTransform> a;
+    for (const glm::dmat4& x : m) a.push_back(makeAffine(x));
+    return a;
+}
+
+// What a record is by definition, from the double matrix, written without any of the kernels' or makeAffine's code.
+std::vector<float> definition(const glm::dmat4& m, const glm::dvec3& anchor) {
     return {float(m[0][0]), float(m[1][0]), float(m[2][0]), float(m[3][0] - anchor.x),
             float(m[0][1]), float(m[1][1]), float(m[2][1]), float(m[3][1] - anchor.y),
             float(m[0][2]), float(m[1][2]), float(m[2][2]), float(m[3][2] - anchor.z)};
@@ -47,10 +55,12 @@ bool sameBits(const float* a, const float* b, size_t n) { return std::memcmp(a, 
 
 TEST(ObjectTransforms, EqualTheDefinitionBitForBitAtHugeCoordinates) {
     // Translations up to 10^9 units from the origin, anchors near them: the double subtraction before the one
-    // rounding is what keeps an object's position exact to float relative to the camera.
+    // rounding is what keeps an object's position exact to float relative to the camera. The linear part, rounded
+    // when the World stores it, gives the same bits as rounding the double matrix's entries at upload time.
     for (double scale : {10.0, 1e5, 1e9}) {
         const size_t n = 1001;
-        auto m = randomTransforms(n, 7, scale);
+        const auto d = randomMatrices(n, 7, scale);
+        const auto m = affines(d);
         const glm::dvec3 anchor(scale * 0.37, -scale * 0.71, scale * 0.05);
         std::vector<float> simd(n * kTransformFloats + 4), scalar(n * kTransformFloats);
         std::vector<uint8_t> fs(n), fr(n);
@@ -59,7 +69,7 @@ TEST(ObjectTransforms, EqualTheDefinitionBitForBitAtHugeCoordinates) {
         EXPECT_EQ(packTransformsScalar(m.data(), n, anchor, scalar.data(), fr.data()), 0u);
         EXPECT_TRUE(sameBits(aligned, scalar.data(), n * kTransformFloats)) << "scale " << scale;
         for (size_t i = 0; i < n; ++i) {
-            ASSERT_TRUE(sameBits(aligned + i * kTransformFloats, definition(m[i], anchor).data(), kTransformFloats))
+            ASSERT_TRUE(sameBits(aligned + i * kTransformFloats, definition(d[i], anchor).data(), kTransformFloats))
                 << "object " << i << " scale " << scale;
             ASSERT_EQ(fs[i], 1);
         }
@@ -71,43 +81,80 @@ TEST(ObjectTransforms, EqualTheDefinitionBitForBitAtHugeCoordinates) {
 }
 
 TEST(ObjectTransforms, NonFiniteRecordsAreZeroedAndCounted) {
-    auto m = randomTransforms(12, 3, 100.0);
+    auto d = randomMatrices(12, 3, 100.0);
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-    m[1][0][0] = nan;               // linear part
-    m[3][3][2] = inf;               // translation
-    m[5][3][0] = 1e39;              // finite double beyond float range: Inf after conversion
-    m[7][1][2] = -inf;              // linear part, last of a column (the kernel loads z on its own)
-    m[9][3][1] = -3.0e38;           // within float range, but minus an anchor of +1e38 it is not
+    d[1][0][0] = nan;               // linear part
+    d[3][3][2] = inf;               // translation
+    d[5][3][0] = 1e39;              // finite double beyond float range: Inf after conversion
+    d[7][1][2] = -inf;              // linear part, last of a column (its load also takes the next column's x)
+    d[9][3][1] = -3.0e38;           // within float range, but minus an anchor of +1e38 it is not
+    d[10][2][2] = -1e39;            // linear part beyond float range: -Inf when the World stores it
+    d[11][3][0] = double(FLT_MAX) + 0x1p103; // halfway between FLT_MAX and 2^128: Inf (round to even)
+    d[0][3][0] = double(FLT_MAX) + 0x1p102;  // below halfway: FLT_MAX, finite (scalar and SSE2 round alike)
+    auto m = affines(d);
     const glm::dvec3 anchor(0.0, 1e38, 0.0);
     std::vector<float> simd(12 * kTransformFloats, 1.0f), scalar(12 * kTransformFloats, 1.0f);
     std::vector<uint8_t> fs(12), fr(12);
-    EXPECT_EQ(packTransforms(m.data(), 12, anchor, simd.data(), fs.data()), 5u);
-    EXPECT_EQ(packTransformsScalar(m.data(), 12, anchor, scalar.data(), fr.data()), 5u);
+    EXPECT_EQ(packTransforms(m.data(), 12, anchor, simd.data(), fs.data()), 7u);
+    EXPECT_EQ(packTransformsScalar(m.data(), 12, anchor, scalar.data(), fr.data()), 7u);
     EXPECT_EQ(fs, fr);
     EXPECT_TRUE(sameBits(simd.data(), scalar.data(), simd.size()));
     for (size_t i = 0; i < 12; ++i) {
-        const bool bad = i == 1 || i == 3 || i == 5 || i == 7 || i == 9;
+        const bool bad = i == 1 || i == 3 || i == 5 || i == 7 || i == 9 || i == 10 || i == 11;
         EXPECT_EQ(fs[i], bad ? 0 : 1) << "object " << i;
         if (bad) {
             for (size_t k = 0; k < kTransformFloats; ++k) EXPECT_EQ(simd[i * kTransformFloats + k], 0.0f);
         }
     }
+    EXPECT_EQ(simd[3], FLT_MAX);
+    // The pad the last linear load reads is discarded: a NaN there changes nothing.
+    m[4].unused = float(nan);
     gpu::ObjectTransform one;
     EXPECT_FALSE(makeObjectTransform(m[5], anchor, one));
     EXPECT_TRUE(makeObjectTransform(m[4], anchor, one));
-    EXPECT_TRUE(sameBits(&one.row0.x, definition(m[4], anchor).data(), kTransformFloats));
+    EXPECT_TRUE(sameBits(&one.row0.x, definition(d[4], anchor).data(), kTransformFloats));
+    uint8_t f = 0;
+    float record[kTransformFloats];
+    EXPECT_EQ(packTransforms(&m[4], 1, anchor, record, &f), 0u);
+    EXPECT_TRUE(sameBits(record, &one.row0.x, kTransformFloats));
+}
+
+TEST(ObjectTransforms, MakeAffineRoundsOnceAndMakesOutOfRangeInfinite) {
+    glm::dmat4 d(1.0);
+    d[0][0] = 0.1;                                     // not a float: rounded to the nearest one
+    d[1][0] = double(FLT_MAX) + 0x1p102;               // above FLT_MAX, below halfway to 2^128: FLT_MAX
+    d[2][0] = double(FLT_MAX) + 0x1p103;               // exactly halfway: to even, which is 2^128, Inf
+    d[0][1] = -1e300;
+    d[1][1] = 1e-50;                                   // below float's smallest subnormal: zero
+    d[3] = glm::dvec4(1e300, -1e-300, 123456789.123456789, 1.0);
+    const AffineTransform a = makeAffine(d);
+    EXPECT_EQ(a.linear[0][0], 0.1f);
+    EXPECT_EQ(a.linear[1][0], FLT_MAX);
+    EXPECT_EQ(a.linear[2][0], std::numeric_limits<float>::infinity());
+    EXPECT_EQ(a.linear[0][1], -std::numeric_limits<float>::infinity());
+    EXPECT_EQ(a.linear[1][1], 0.0f);
+    EXPECT_EQ(a.translation, glm::dvec3(d[3])); // kept in double, exactly
+    const glm::dmat4 back = toMat4(a);
+    EXPECT_EQ(back[0][0], double(0.1f));
+    EXPECT_EQ(back[3], d[3]);
+    EXPECT_EQ(back[0][3], 0.0);
+    EXPECT_EQ(back[3][3], 1.0);
 }
 
 TEST(World, KeepsTheAffinePartAndANonFiniteLastRowMakesTheObjectUndrawable) {
     Scene s;
     s.meshes.resize(1);
     s.objects.resize(3);
-    s.objects[1].world = glm::translate(glm::dmat4(1.0), glm::dvec3(1e9, -2.5, 3.0)) *
+    s.objects[1].world = glm::translate(glm::dmat4(1.0), glm::dvec3(1e9 + 0.125, -2.5, 3.0)) *
                          glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.0, 1.0, 0.0));
     World w(s);
-    EXPECT_EQ(w.transform(1), s.objects[1].world); // the 3x4 and the implied (0, 0, 0, 1) give it back exactly
-    EXPECT_EQ(w.affine()[1], glm::dmat4x3(s.objects[1].world));
-    EXPECT_EQ(sizeof(*w.affine()), 96u);            // what the dynamic upload reads an object
+    // Given back: the translation exactly (1e9 + 0.125 is not a float), each linear entry as its nearest float.
+    const glm::dmat4 got = w.transform(1);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 4; ++r)
+            EXPECT_EQ(got[c][r], r < 3 ? double(float(s.objects[1].world[c][r])) : 0.0) << c << ' ' << r;
+    EXPECT_EQ(got[3], s.objects[1].world[3]);
+    EXPECT_EQ(sizeof(*w.affine()), 64u); // what the dynamic upload reads an object
     EXPECT_TRUE(w.drawable(0));
 
     glm::dmat4 bad = s.objects[1].world;
@@ -127,6 +174,12 @@ TEST(World, KeepsTheAffinePartAndANonFiniteLastRowMakesTheObjectUndrawable) {
     far[3][0] = 1e39; // finite, but beyond float range
     w.setTransform(2, far);
     EXPECT_FALSE(w.drawable(2));
+    glm::dmat4 huge(1.0);
+    huge[1][1] = 1e39; // a linear entry beyond float range: Inf once stored
+    w.setTransform(0, huge);
+    EXPECT_FALSE(w.drawable(0));
+    EXPECT_EQ(w.undrawableCount(), 2u);
+    EXPECT_EQ(packTransforms(w.affine(), 1, glm::dvec3(0.0), record, &finite), 1u);
 }
 
 TEST(TaskPool, PartsCoverTheRangeOnceInOrder) {

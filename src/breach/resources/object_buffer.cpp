@@ -14,7 +14,7 @@ namespace breach {
 
 static_assert(sizeof(gpu::ObjectTransform) == kTransformBytes, "packTransforms writes gpu::ObjectTransform");
 
-bool makeObjectTransform(const glm::dmat4x3& world, const glm::dvec3& anchor, gpu::ObjectTransform& out) {
+bool makeObjectTransform(const AffineTransform& world, const glm::dvec3& anchor, gpu::ObjectTransform& out) {
     uint8_t finite = 0;
     packTransformsScalar(&world, 1, anchor, &out.row0.x, &finite);
     return finite != 0;
@@ -76,7 +76,7 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
         std::atomic<size_t> bad{0};
         std::atomic<uint32_t> lo{count_}, hi{0};
         float* out = reinterpret_cast<float*>(dst);
-        const glm::dmat4x3* src = world.affine();
+        const AffineTransform* src = world.affine();
         scratch_.resize(count_);
         pool_->parallelFor(n, kUploadMinPerThread, [&](size_t b, size_t e) {
             bad += packTransforms(src + b, e - b, anchor_, out + b * kTransformFloats, scratch_.data() + b);

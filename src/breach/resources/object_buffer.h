@@ -20,7 +20,7 @@ namespace breach {
 
 // The record the shaders read for one object: rows of the 3x4 affine, translation made relative to anchor in
 // double (what packTransforms writes in bulk). false when it is not finite (the record is then zeros).
-bool makeObjectTransform(const glm::dmat4x3& world, const glm::dvec3& anchor, gpu::ObjectTransform& out);
+bool makeObjectTransform(const AffineTransform& world, const glm::dvec3& anchor, gpu::ObjectTransform& out);
 
 // The one warning a renderer gives for a scene with objects it cannot draw.
 std::string undrawableWarning(size_t objects);

@@ -12,7 +12,7 @@ namespace breach {
 
 World::World(const Scene& scene) : scene_(&scene) {
     transforms_.reserve(scene.objects.size());
-    for (const Object& o : scene.objects) transforms_.emplace_back(o.world);
+    for (const Object& o : scene.objects) transforms_.push_back(makeAffine(o.world));
     finite_.assign(transforms_.size(), 1);
     for (size_t i = 0; i < transforms_.size(); ++i) updateFinite(i);
     changed_.resize(transforms_.size());
@@ -33,7 +33,7 @@ void World::animate(double t) {
         double angle = t * (0.5 + h);
         glm::dmat4 r = glm::translate(glm::dmat4(1.0), c) * glm::rotate(glm::dmat4(1.0), angle, axis) *
                        glm::translate(glm::dmat4(1.0), -c);
-        transforms_[i] = glm::dmat4x3(r * o.world);
+        transforms_[i] = makeAffine(r * o.world);
         updateFinite(i);
         changed_[i] = uint32_t(i);
     }
@@ -42,19 +42,21 @@ void World::animate(double t) {
 
 void World::updateFinite(size_t object) {
     bool ok = true;
-    const glm::dmat4x3& m = transforms_[object];
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 3; ++r) ok = ok && std::isfinite(m[c][r]) && std::abs(m[c][r]) <= double(FLT_MAX);
+    const AffineTransform& m = transforms_[object];
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) ok = ok && std::isfinite(m.linear[c][r]); // Inf where the double was beyond
+    for (int r = 0; r < 3; ++r)
+        ok = ok && std::isfinite(m.translation[r]) && std::abs(m.translation[r]) <= double(FLT_MAX);
     if (bool(finite_[object]) != ok) undrawable_ += ok ? size_t(-1) : 1;
     finite_[object] = ok ? 1 : 0;
 }
 
 void World::setTransform(size_t object, const glm::dmat4& world) {
-    transforms_[object] = glm::dmat4x3(world);
+    transforms_[object] = makeAffine(world);
     bool lastRowFinite = true;
     for (int c = 0; c < 4; ++c) lastRowFinite = lastRowFinite && std::isfinite(world[c][3]);
     // A NaN in the dropped row would otherwise go unseen: keep it where every reader of the 3x4 finds it.
-    if (!lastRowFinite) transforms_[object][3] = glm::dvec3(std::numeric_limits<double>::quiet_NaN());
+    if (!lastRowFinite) transforms_[object].translation = glm::dvec3(std::numeric_limits<double>::quiet_NaN());
     updateFinite(object);
     if (!allChanged_) changed_.push_back(uint32_t(object));
 }

@@ -1,6 +1,7 @@
 // Per-frame world state over a Scene: current object transforms and which ones changed since the last upload.
 #pragma once
 
+#include "breach/scene/object_transforms.h"
 #include "breach/scene/scene.h"
 
 #include <vector>
@@ -12,10 +13,12 @@ public:
     explicit World(const Scene& scene);
 
     const Scene& scene() const { return *scene_; }
-    // Object -> world. Stored as the affine 3x4 (96 bytes an object, the last row (0, 0, 0, 1) implied): the
-    // dynamic upload reads every one of them each frame, and that read is most of its memory traffic.
-    glm::dmat4 transform(size_t object) const { return glm::dmat4(transforms_[object]); }
-    const glm::dmat4x3* affine() const { return transforms_.data(); } // objectCount() of them, for bulk readers
+    // Object -> world. Stored as an AffineTransform (64 bytes an object: the translation in double, the linear part
+    // rounded to float, the precision every renderer draws with; the last row (0, 0, 0, 1) implied): the dynamic
+    // upload reads every one of them each frame, and that read is most of its memory traffic. transform() gives
+    // back the translation as set and each linear entry as the nearest float to the one set.
+    glm::dmat4 transform(size_t object) const { return toMat4(transforms_[object]); }
+    const AffineTransform* affine() const { return transforms_.data(); } // objectCount() of them, for bulk readers
     size_t objectCount() const { return transforms_.size(); }
 
     // --animate: every object turns about its own bounding-sphere centre, at its own rate and axis, so every
@@ -38,7 +41,7 @@ public:
 
 private:
     const Scene* scene_;
-    std::vector<glm::dmat4x3> transforms_;
+    std::vector<AffineTransform> transforms_;
     std::vector<uint8_t> finite_;
     size_t undrawable_ = 0;
     void updateFinite(size_t object);
