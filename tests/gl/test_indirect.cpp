@@ -320,3 +320,45 @@ TEST_F(Indirect, UnavailableRungIsAClearError) {
     EXPECT_FALSE(r.init(world, o, why));
     EXPECT_EQ(why, "GL_ARB_bindless_texture is not available on this driver");
 }
+
+TEST(IndirectAuto, RungAndFetchFollowTheDriver) {
+    // auto's choices from what the driver reports (bench/RESULTS.md has the measurements behind them).
+    auto driver = [](const char* renderer, int major, int minor, std::set<std::string> ext) {
+        gl::ContextInfo i;
+        i.renderer = renderer;
+        i.major = major;
+        i.minor = minor;
+        i.extensions = std::move(ext);
+        return i;
+    };
+    const gl::ContextInfo nvidia = driver("NVIDIA H100 80GB HBM3/PCIe/SSE2", 4, 6, {});
+    const gl::ContextInfo llvmpipe = driver("llvmpipe (LLVM 15.0.6, 256 bits)", 4, 5,
+                                            {"GL_ARB_shader_draw_parameters", "GL_ARB_indirect_parameters"});
+    EXPECT_EQ(IndirectRenderer::defaultPath(nvidia), DrawPath::Mdic); // GL 4.6 has the count draw
+    EXPECT_EQ(IndirectRenderer::defaultPath(llvmpipe), DrawPath::Mdi); // the count draw stalls a software rasteriser
+    EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_shader_draw_parameters",
+                                                                   "GL_ARB_indirect_parameters"})),
+              DrawPath::Mdic);
+    EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_shader_draw_parameters"})), DrawPath::Mdi);
+    EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_indirect_parameters"})),
+              DrawPath::BaseInstance); // no gl_DrawID / gl_BaseInstance in the shader
+    EXPECT_EQ(IndirectRenderer::defaultFetch(nvidia), VertexFetch::Pull);
+    EXPECT_EQ(IndirectRenderer::defaultFetch(llvmpipe), VertexFetch::Attributes);
+}
+
+TEST_F(Indirect, AutoRungOfTheCpuCommandVariantsIsNeverTheCountDraw) {
+    // mdi-cpu and instanced write their commands on the CPU: whatever auto is for the GPU cull, theirs is not mdic.
+    Scene s = synthetic(10);
+    World world(s);
+    for (const char* variant : {"indirect", "mdi-cpu", "instanced"}) {
+        std::string why;
+        auto r = makeRenderer(variant, why);
+        ASSERT_TRUE(r) << why;
+        ASSERT_TRUE(r->init(world, RenderOptions{}, why)) << variant << ": " << why;
+        const std::string expect =
+            std::string(variant) == "indirect"
+                ? (IndirectRenderer::defaultPath(gl::queryContextInfo()) == DrawPath::Mdic ? "mdic" : "mdi")
+                : "mdi";
+        EXPECT_EQ(r->pathName(), expect) << variant;
+    }
+}
