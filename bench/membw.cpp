@@ -22,7 +22,7 @@ double mappedMemcpyGBps(size_t bytes, unsigned threads) {
     auto* mapped = static_cast<unsigned char*>(glMapNamedBufferRange(buffer, 0, GLsizeiptr(bytes), flags));
     double gbps = 0.0;
     if (mapped) {
-        breach::platform::TaskPool pool(threads, false); // as the upload runs it: the caller waits
+        breach::platform::TaskPool pool(threads);
         std::vector<double> ms;
         for (int r = 0; r < 11; ++r) {
             std::this_thread::sleep_for(std::chrono::milliseconds(4));

@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
         std::vector<double> memcpyMs(threadCounts.size() + 1, 0.0);
         for (size_t ti = 0; ti < threadCounts.size(); ++ti) {
             const unsigned t = unsigned(threadCounts[ti]);
-            platform::TaskPool pool(t, false); // as the upload runs it: the caller waits
+            platform::TaskPool pool(t);
             tbb::task_arena arena{int(t)};
             auto work = [&](const std::string& what) -> Part {
                 if (what == "memcpy")

@@ -17,7 +17,6 @@
 #include <cstring>
 #include <limits>
 #include <random>
-#include <thread>
 #include <vector>
 
 using namespace breach;
@@ -184,45 +183,36 @@ TEST(World, KeepsTheAffinePartAndANonFiniteLastRowMakesTheObjectUndrawable) {
 }
 
 TEST(TaskPool, PartsCoverTheRangeOnceInOrder) {
-    for (bool callerTakesPart : {true, false}) {
-        for (unsigned threads : {1u, 2u, 3u, 8u}) {
-            platform::TaskPool pool(threads, callerTakesPart);
-            EXPECT_EQ(pool.threads(), threads);
-            for (size_t n : {size_t(1), size_t(7), size_t(1000), size_t(100003)}) {
-                for (size_t minPer : {size_t(1), size_t(64), size_t(1 << 20)}) {
-                    std::vector<std::atomic<int>> hits(n);
-                    std::atomic<unsigned> calls{0}, onCaller{0};
-                    const std::thread::id caller = std::this_thread::get_id();
-                    pool.parallelFor(n, minPer, [&](size_t b, size_t e) {
-                        ASSERT_LT(b, e);
-                        ++calls;
-                        if (std::this_thread::get_id() == caller) ++onCaller;
-                        for (size_t i = b; i < e; ++i) ++hits[i];
-                    });
-                    for (size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << i;
-                    const size_t expect = std::min<size_t>(threads, (n + minPer - 1) / minPer);
-                    EXPECT_EQ(calls.load(), expect) << "threads " << threads << " n " << n << " min " << minPer;
-                    // One part runs on the caller; with more, the caller runs the first or, if it takes no part, none.
-                    EXPECT_EQ(onCaller.load(), expect <= 1 || callerTakesPart ? 1u : 0u)
-                        << "threads " << threads << " n " << n << " min " << minPer << " caller " << callerTakesPart;
-                }
+    for (unsigned threads : {1u, 2u, 3u, 8u}) {
+        platform::TaskPool pool(threads);
+        EXPECT_EQ(pool.threads(), threads);
+        for (size_t n : {size_t(1), size_t(7), size_t(1000), size_t(100003)}) {
+            for (size_t minPer : {size_t(1), size_t(64), size_t(1 << 20)}) {
+                std::vector<std::atomic<int>> hits(n);
+                std::atomic<unsigned> calls{0};
+                pool.parallelFor(n, minPer, [&](size_t b, size_t e) {
+                    ASSERT_LT(b, e);
+                    ++calls;
+                    for (size_t i = b; i < e; ++i) ++hits[i];
+                });
+                for (size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << i;
+                const size_t expect = std::min<size_t>(threads, (n + minPer - 1) / minPer);
+                EXPECT_EQ(calls.load(), expect) << "threads " << threads << " n " << n << " min " << minPer;
             }
-            pool.parallelFor(0, 1, [](size_t, size_t) { FAIL() << "no call for an empty range"; });
         }
+        pool.parallelFor(0, 1, [](size_t, size_t) { FAIL() << "no call for an empty range"; });
     }
 }
 
 TEST(TaskPool, ManyLoopsInARowOnTheSamePool) {
     // Workers that wake late, or see a generation twice, would double-count or hang here.
-    for (bool callerTakesPart : {true, false}) {
-        platform::TaskPool pool(4, callerTakesPart);
-        std::atomic<uint64_t> sum{0};
-        for (int loop = 0; loop < 2000; ++loop)
-            pool.parallelFor(size_t(loop % 9 + 1), 1, [&](size_t b, size_t e) { sum += e - b; });
-        uint64_t expect = 0;
-        for (int loop = 0; loop < 2000; ++loop) expect += uint64_t(loop % 9 + 1);
-        EXPECT_EQ(sum.load(), expect) << "caller takes part " << callerTakesPart;
-    }
+    platform::TaskPool pool(4);
+    std::atomic<uint64_t> sum{0};
+    for (int loop = 0; loop < 2000; ++loop)
+        pool.parallelFor(size_t(loop % 9 + 1), 1, [&](size_t b, size_t e) { sum += e - b; });
+    uint64_t expect = 0;
+    for (int loop = 0; loop < 2000; ++loop) expect += uint64_t(loop % 9 + 1);
+    EXPECT_EQ(sum.load(), expect);
 }
 
 TEST(UploadThreads, OneOnTwoCoresElseOnePerSliceOfWork) {

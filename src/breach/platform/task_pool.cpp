@@ -5,10 +5,8 @@
 
 namespace breach::platform {
 
-TaskPool::TaskPool(unsigned threads, bool callerTakesPart)
-    : threads_(std::max(1u, threads)), callerTakesPart_(callerTakesPart) {
-    const unsigned workers = threads_ <= 1 ? 0 : callerTakesPart_ ? threads_ - 1 : threads_;
-    for (unsigned k = 1; k <= workers; ++k) workers_.emplace_back([this, k] { work(k); });
+TaskPool::TaskPool(unsigned threads) {
+    for (unsigned k = 1; k < std::max(1u, threads); ++k) workers_.emplace_back([this, k] { work(k); });
 }
 
 TaskPool::~TaskPool() {
@@ -35,11 +33,11 @@ void TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<vo
         job_ = &fn;
         n_ = n;
         parts_ = parts;
-        pending_ = callerTakesPart_ ? parts - 1 : parts;
+        pending_ = parts - 1;
         ++generation_;
     }
     wake_.notify_all();
-    if (callerTakesPart_) fn(0, n / parts);
+    fn(0, n / parts);
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return pending_ == 0; });
     job_ = nullptr;
@@ -60,9 +58,8 @@ void TaskPool::work(unsigned index) {
             n = n_;
             parts = parts_;
         }
-        const unsigned part = callerTakesPart_ ? index : index - 1; // the caller's part is 0 when it takes one
-        if (part >= parts) continue;                                  // this loop has fewer parts than threads
-        (*job)(n * part / parts, n * (part + 1) / parts);
+        if (index >= parts) continue; // this loop has fewer parts than threads
+        (*job)(n * index / parts, n * (index + 1) / parts);
         std::lock_guard<std::mutex> lock(mutex_);
         if (--pending_ == 0) done_.notify_one();
     }

@@ -1,6 +1,6 @@
 // A small fixed pool of worker threads for data-parallel loops on the frame's critical path (the object transform
-// upload): parallelFor splits [0, n) into one contiguous range per thread, runs them (the caller the first one, or,
-// for a pool made with callerTakesPart = false, none: it waits), and returns when all are done. Workers sleep on a condition variable between loops. Standard library only (std::thread), so
+// upload): parallelFor splits [0, n) into one contiguous range per thread, the caller runs the first, and returns
+// when all are done. Workers sleep on a condition variable between loops. Standard library only (std::thread), so
 // it builds wherever the library does. Chosen over oneTBB after measuring both (bench/upload, bench/RESULTS.md).
 #pragma once
 
@@ -16,17 +16,13 @@ namespace breach::platform {
 
 class TaskPool {
 public:
-    // threads: how many run a loop (1 = no workers: every loop runs on the caller). callerTakesPart: the caller is
-    // one of them (threads - 1 workers), or it only waits while `threads` workers run the parts, so what it had in
-    // its core's caches stays there (the upload's caller goes on to make GL calls, whose driver state the pack's
-    // streaming would otherwise evict). A loop of one part always runs on the caller.
-    explicit TaskPool(unsigned threads, bool callerTakesPart = true);
+    // threads: how many run a loop, the caller included (1 = no workers: every loop runs on the caller).
+    explicit TaskPool(unsigned threads);
     ~TaskPool();
     TaskPool(const TaskPool&) = delete;
     TaskPool& operator=(const TaskPool&) = delete;
 
-    unsigned threads() const { return threads_; }
-    bool callerTakesPart() const { return callerTakesPart_; }
+    unsigned threads() const { return unsigned(workers_.size()) + 1; }
 
     // fn(begin, end) over [0, n): min(threads(), ceil(n / minPerThread)) contiguous parts of equal size, in order
     // of the thread index (part k covers [k n / parts, (k+1) n / parts)). Not re-entrant: one loop at a time.
@@ -38,8 +34,6 @@ public:
 private:
     void work(unsigned index);
 
-    unsigned threads_ = 1;
-    bool callerTakesPart_ = true;
     std::vector<std::thread> workers_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;

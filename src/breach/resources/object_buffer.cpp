@@ -71,9 +71,7 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
         // Sequential streaming writes, one contiguous part per thread. Each part also finds the objects whose
         // finiteness changed (their flags are the only part of ObjectInfo that ever changes).
         const unsigned threads = uploadThreads(n, platform::TaskPool::hardwareThreads(), requestedThreads_);
-        // The caller only waits (TaskPool's callerTakesPart = false): it goes on to make the frame's GL calls, and on
-        // the H100 host every call after a pack it took part in ran ~5x slower (its core's caches full of records).
-        if (!pool_ || pool_->threads() != threads) pool_ = std::make_unique<platform::TaskPool>(threads, false);
+        if (!pool_ || pool_->threads() != threads) pool_ = std::make_unique<platform::TaskPool>(threads);
         lastThreads_ = threads;
         std::atomic<size_t> bad{0};
         std::atomic<uint32_t> lo{count_}, hi{0};
