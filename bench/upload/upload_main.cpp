@@ -7,7 +7,9 @@
 // task_arena of that many threads, static partitioner), for every thread count asked. A row's fraction is the
 // memcpy time of the same bytes on the same threads over its time. Runs are --gap-ms apart (default 4: the rest of a
 // frame), so worker threads are asleep at the start of each as they are in a frame loop: back to back, a pool
-// whose workers still spin would show no wake-up cost. Prints a table; writes upload.csv and upload.json into --out.
+// whose workers still spin would show no wake-up cost. Then the same 24 cheap GL state calls are timed right after
+// each part of a dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same
+// bytes) on the most threads asked. Prints the tables; writes upload.csv, gl_after.csv and upload.json into --out.
 // Exit codes: 0 success, 2 bad arguments or no GL context.
 #include "common/cli.h"
 
@@ -189,6 +191,88 @@ int main(int argc, char** argv) {
             }
         }
     }
+    // GL calls right after the upload's work (issue #13: on the H100 host every GL call of a frame in which all objects
+    // moved ran 5-7x slower than in a static frame). One fixed sequence of cheap state calls (no draw, no wait) is
+    // timed on this thread after each of: nothing but the gap, the pack on the most threads, the ring's GPU copy
+    // alone, the pack and the copy (what a dynamic frame does), memcpy of the same bytes between host buffers on as
+    // many threads. glFinish after each sequence, outside the timing, so every one starts with the GPU idle.
+    struct AfterRow {
+        uint64_t objects;
+        std::string scenario;
+        unsigned threads;
+        double workMs, callsUs;
+    };
+    std::vector<AfterRow> after;
+    {
+        GLuint device = 0, fbo = 0, colour = 0;
+        glCreateBuffers(1, &device);
+        glNamedBufferStorage(device, bytes, nullptr, 0);
+        glCreateRenderbuffers(1, &colour);
+        glNamedRenderbufferStorage(colour, GL_RGBA8, 256, 256);
+        glCreateFramebuffers(1, &fbo);
+        glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+        std::vector<float> hostDst(most * kTransformFloats);
+        const float clear[4] = {0.1f, 0.2f, 0.3f, 1.0f};
+        auto sequence = [&] {
+            GLint v = 0;
+            for (int k = 0; k < 10; ++k) glGetIntegerv(GL_CURRENT_PROGRAM, &v);
+            glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+            glClearNamedFramebufferfv(fbo, GL_COLOR, 0, clear);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            for (GLuint k = 0; k < 10; ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k, device);
+            GLsync sync = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+            glDeleteSync(sync);
+        };
+        const unsigned t = unsigned(threadCounts.back());
+        platform::TaskPool pool(t);
+        std::printf("\nGL calls after the upload's work (%u threads; 24 state calls, no draw):\n", t);
+        std::printf("%-9s %-12s %10s %12s\n", "objects", "after", "work ms", "GL calls us");
+        for (uint64_t n : objects) {
+            const GLsizeiptr recordBytes = GLsizeiptr(n * kTransformBytes);
+            auto pack = [&] {
+                pool.parallelFor(n, 1, [&](size_t b, size_t e) {
+                    packTransforms(world.data() + b, e - b, glm::dvec3(1.0, 2.0, 3.0), mapped + b * kTransformFloats,
+                                   finite.data() + b);
+                });
+            };
+            auto copy = [&] { glCopyNamedBufferSubData(buffer, device, 0, 0, recordBytes); };
+            const std::vector<std::pair<std::string, std::function<void()>>> scenarios = {
+                {"nothing", [] {}},
+                {"pack", pack},
+                {"copy", copy},
+                {"pack+copy", [&] { pack(); copy(); }},
+                {"memcpy", [&] {
+                     pool.parallelFor(n, 1, [&](size_t b, size_t e) {
+                         std::memcpy(hostDst.data() + b * kTransformFloats, host.data() + b * kTransformFloats,
+                                     (e - b) * kTransformBytes);
+                     });
+                 }},
+            };
+            for (const auto& [name, work] : scenarios) {
+                std::vector<double> workMs, callsUs;
+                for (uint32_t r = 0; r < reps + 2; ++r) {
+                    if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
+                    CpuTimer w;
+                    work();
+                    const double wm = w.ms();
+                    CpuTimer c;
+                    sequence();
+                    const double cu = c.ms() * 1000.0;
+                    glFinish();
+                    if (r >= 2) {
+                        workMs.push_back(wm);
+                        callsUs.push_back(cu);
+                    }
+                }
+                after.push_back({n, name, t, median(workMs), median(callsUs)});
+                std::printf("%-9llu %-12s %10.4f %12.2f\n", (unsigned long long)n, name.c_str(), after.back().workMs,
+                            after.back().callsUs);
+            }
+        }
+        glDeleteFramebuffers(1, &fbo);
+        glDeleteRenderbuffers(1, &colour);
+        glDeleteBuffers(1, &device);
+    }
     glUnmapNamedBuffer(buffer);
     glDeleteBuffers(1, &buffer);
 
@@ -206,6 +290,14 @@ int main(int argc, char** argv) {
             << r.fraction << ',' << kTransformBytes << ',' << cores << ",\"" << ctx->description() << "\"\n";
         js["rows"].push_back({{"objects", r.objects}, {"work", r.what}, {"runner", r.runner}, {"threads", r.threads},
                               {"ms_median", r.ms}, {"record_gbps", r.gbps}, {"memcpy_over_this", r.fraction}});
+    }
+    std::ofstream afterCsv(outDir + "/gl_after.csv");
+    afterCsv << "objects,after,threads,work_ms_median,gl_calls_us_median,cores,context\n";
+    for (const AfterRow& a : after) {
+        afterCsv << a.objects << ',' << a.scenario << ',' << a.threads << ',' << a.workMs << ',' << a.callsUs << ','
+                 << cores << ",\"" << ctx->description() << "\"\n";
+        js["gl_after"].push_back({{"objects", a.objects}, {"after", a.scenario}, {"threads", a.threads},
+                                  {"work_ms_median", a.workMs}, {"gl_calls_us_median", a.callsUs}});
     }
     std::ofstream(outDir + "/upload.json") << js.dump(2) << "\n";
     std::printf("cores %u, %s, runs %u ms apart; GB/s = 48-byte records written per second; memcpy/x = memcpy of the same bytes on the "
