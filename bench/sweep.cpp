@@ -2,6 +2,8 @@
 // draw-path and vertex-format sub-sweeps, the Forward+ and shadow-map sweeps, and every real scene the tests use.
 #include "sweep.h"
 
+#include "breach/platform/task_pool.h"
+
 #include "breach/platform/files.h"
 #include "breach/render/make_renderer.h"
 
@@ -216,9 +218,17 @@ public:
             for (bool dynamic : {false, true}) {
                 std::vector<VariantSpec> vs = standard(n);
                 if (dynamic && n >= 64000 && wanted("indirect")) {
-                    VariantSpec one = variant("indirect", "upload-threads=1");
-                    one.options.uploadThreads = 1;
-                    vs.push_back(one);
+                    // 1 thread, and a quarter, half and three quarters of the cores below the automatic cores - 1:
+                    // whether the frame's GL calls (cpu_total - upload) grow with the threads the upload keeps busy.
+                    const unsigned cores = breach::platform::TaskPool::hardwareThreads();
+                    std::vector<unsigned> counts{1};
+                    for (unsigned t : {cores / 4, cores / 2, cores * 3 / 4})
+                        if (t > counts.back() && t + 1 < cores) counts.push_back(t);
+                    for (unsigned t : counts) {
+                        VariantSpec one = variant("indirect", "upload-threads=" + std::to_string(t));
+                        one.options.uploadThreads = t;
+                        vs.push_back(one);
+                    }
                 }
                 if (wanted("indirect")) {
                     VariantSpec prof = variant("indirect", "gl-profile");
