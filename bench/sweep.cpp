@@ -2,9 +2,8 @@
 // draw-path and vertex-format sub-sweeps, the Forward+ and shadow-map sweeps, and every real scene the tests use.
 #include "sweep.h"
 
-#include "breach/platform/task_pool.h"
-
 #include "breach/platform/files.h"
+#include "breach/platform/task_pool.h"
 #include "breach/render/make_renderer.h"
 
 #include <algorithm>
