@@ -6,6 +6,7 @@
 #include "shared/constants.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace breach {
@@ -165,26 +166,46 @@ void recordShadowPass(const ShadowPlan& plan, const ViewGpu& view, uint64_t draw
     stats.times.shadows += cpuMs;
 }
 
-void CasterBounds::grow(const World& world, size_t i) {
-    if (!world.drawable(i)) return;
+void CasterBounds::prepare(const World& world) {
     const Scene& scene = world.scene();
-    const Object& o = scene.objects[i];
-    if (o.mesh >= scene.meshes.size() || scene.meshes[o.mesh].positions.empty()) return;
-    const Aabb& b = scene.meshes[o.mesh].bounds;
-    const glm::dmat4 m = world.transform(i);
-    for (int c = 0; c < 8; ++c) {
-        const glm::dvec3 local(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z);
-        const glm::dvec3 p(m * glm::dvec4(local, 1.0));
-        if (min_.x > max_.x) {
-            min_ = max_ = p;
-        } else {
-            min_ = glm::min(min_, p);
-            max_ = glm::max(max_, p);
-        }
+    if (scene_ == &scene && mesh_.size() == world.objectCount()) return;
+    scene_ = &scene;
+    centre_.resize(scene.meshes.size());
+    half_.resize(scene.meshes.size());
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Aabb& b = scene.meshes[m].bounds;
+        centre_[m] = (glm::dvec3(b.min) + glm::dvec3(b.max)) * 0.5;
+        half_[m] = (glm::dvec3(b.max) - glm::dvec3(b.min)) * 0.5;
+    }
+    mesh_.resize(world.objectCount());
+    for (size_t i = 0; i < mesh_.size(); ++i) {
+        const uint32_t m = scene.objects[i].mesh;
+        mesh_[i] = m < scene.meshes.size() && !scene.meshes[m].positions.empty() ? m : kNoBox;
+    }
+}
+
+void CasterBounds::grow(const World& world, size_t i) {
+    const uint32_t m = mesh_[i];
+    if (m == kNoBox || !world.drawable(i)) return;
+    const AffineTransform& a = world.affine()[i];
+    glm::dvec3 centre = a.translation, half(0.0);
+    for (int c = 0; c < 3; ++c) { // std::fabs, not glm::abs: glm's compiles to a branch, which random signs mispredict
+        const glm::dvec3 column(a.linear[c]);
+        centre += column * centre_[m][c];
+        half += glm::dvec3(std::fabs(column.x), std::fabs(column.y), std::fabs(column.z)) * half_[m][c];
+    }
+    const glm::dvec3 lo = centre - half, hi = centre + half;
+    if (min_.x > max_.x) {
+        min_ = lo;
+        max_ = hi;
+    } else {
+        min_ = glm::min(min_, lo);
+        max_ = glm::max(max_, hi);
     }
 }
 
 void CasterBounds::reset(const World& world) {
+    prepare(world);
     min_ = glm::dvec3(1.0), max_ = glm::dvec3(0.0);
     for (size_t i = 0; i < world.objectCount(); ++i) grow(world, i);
     if (!originSet_ && min_.x <= max_.x) {
@@ -198,6 +219,7 @@ void CasterBounds::update(const World& world) {
         reset(world);
         return;
     }
+    prepare(world);
     for (uint32_t i : world.changed()) grow(world, i);
     if (!originSet_ && min_.x <= max_.x) {
         origin_ = min_;

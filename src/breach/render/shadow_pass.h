@@ -91,10 +91,18 @@ public:
     const glm::dvec3& origin() const { return origin_; }
 
 private:
+    static constexpr uint32_t kNoBox = ~0u;
+    void prepare(const World& world); // the per-object and per-mesh tables below, once per scene
     void grow(const World& world, size_t object);
     glm::dvec3 min_{1.0}, max_{0.0}; // empty
     glm::dvec3 origin_{0.0};
     bool originSet_ = false;
+    // Per object its mesh (kNoBox: no positions, nothing to bound); per mesh its local box as centre and half
+    // extent. A box's world bounds are then the transformed centre +- |linear| * half: two matrix-vector products
+    // on the World's transform, without reading the scene's Object records every frame.
+    const Scene* scene_ = nullptr;
+    std::vector<uint32_t> mesh_;
+    std::vector<glm::dvec3> centre_, half_;
 };
 
 // What a view's shadow pass reports: the plan's counts, the pass name "shadows.<view> (N views)", its draws and CPU
