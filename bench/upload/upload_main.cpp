@@ -9,14 +9,17 @@
 // frame), so worker threads are asleep at the start of each as they are in a frame loop: back to back, a pool
 // whose workers still spin would show no wake-up cost. Then the same 24 cheap GL state calls are timed right after
 // each part of a dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same
-// bytes) on the most threads asked. Prints the tables; writes upload.csv, gl_after.csv and upload.json into --out.
+// bytes) on the most threads asked, and CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each
+// count. Prints the tables; writes upload.csv, gl_after.csv, caster_bounds.csv and upload.json into --out.
 // Exit codes: 0 success, 2 bad arguments or no GL context.
 #include "common/cli.h"
 
+#include "breach/assets/synthetic.h"
 #include "breach/context/context.h"
 #include "breach/gl/gl.h"
 #include "breach/platform/task_pool.h"
 #include "breach/profile/cpu_timer.h"
+#include "breach/render/shadow_pass.h"
 #include "breach/scene/object_transforms.h"
 
 #include <nlohmann/json.hpp>
@@ -273,6 +276,33 @@ int main(int argc, char** argv) {
         glDeleteRenderbuffers(1, &colour);
         glDeleteBuffers(1, &device);
     }
+    // The other per-object CPU pass of a dynamic frame in a scene whose lights cast shadows: CasterBounds::reset over
+    // the World (every object's box through its transform, one thread), on the synthetic scene of each count with
+    // every object moved.
+    struct BoundsRow {
+        uint64_t objects;
+        double ms;
+    };
+    std::vector<BoundsRow> bounds;
+    std::printf("\nCasterBounds::reset, every object moved (1 thread):\n%-9s %10s %12s\n", "objects", "ms median",
+                "ns / object");
+    for (uint64_t n : objects) {
+        SyntheticParams sp;
+        sp.objects = uint32_t(n);
+        const Scene scene = makeSyntheticScene(sp);
+        World w(scene);
+        w.animate(0.5);
+        CasterBounds cb;
+        std::vector<double> ms;
+        for (uint32_t r = 0; r < reps + 2; ++r) {
+            if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
+            CpuTimer timer;
+            cb.reset(w);
+            if (r >= 2) ms.push_back(timer.ms());
+        }
+        bounds.push_back({n, median(ms)});
+        std::printf("%-9llu %10.4f %12.2f\n", (unsigned long long)n, bounds.back().ms, bounds.back().ms * 1e6 / double(n));
+    }
     glUnmapNamedBuffer(buffer);
     glDeleteBuffers(1, &buffer);
 
@@ -298,6 +328,13 @@ int main(int argc, char** argv) {
                  << cores << ",\"" << ctx->description() << "\"\n";
         js["gl_after"].push_back({{"objects", a.objects}, {"after", a.scenario}, {"threads", a.threads},
                                   {"work_ms_median", a.workMs}, {"gl_calls_us_median", a.callsUs}});
+    }
+    std::ofstream boundsCsv(outDir + "/caster_bounds.csv");
+    boundsCsv << "objects,ms_median,ns_per_object,cores,context\n";
+    for (const BoundsRow& b : bounds) {
+        boundsCsv << b.objects << ',' << b.ms << ',' << b.ms * 1e6 / double(b.objects) << ',' << cores << ",\""
+                  << ctx->description() << "\"\n";
+        js["caster_bounds"].push_back({{"objects", b.objects}, {"ms_median", b.ms}});
     }
     std::ofstream(outDir + "/upload.json") << js.dump(2) << "\n";
     std::printf("cores %u, %s, runs %u ms apart; GB/s = 48-byte records written per second; memcpy/x = memcpy of the same bytes on the "
