@@ -20,6 +20,7 @@
 #include "breach/platform/task_pool.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/render/shadow_pass.h"
+#include "breach/resources/object_buffer.h"
 #include "breach/scene/object_transforms.h"
 
 #include <nlohmann/json.hpp>
@@ -277,14 +278,15 @@ int main(int argc, char** argv) {
         glDeleteBuffers(1, &device);
     }
     // The other per-object CPU pass of a dynamic frame in a scene whose lights cast shadows: CasterBounds::reset over
-    // the World (every object's box through its transform, one thread), on the synthetic scene of each count with
-    // every object moved.
+    // the World (every object's box through its transform), on the synthetic scene of each count with every object
+    // moved, on 1 thread and on the automatic count (uploadThreads, as the renderer runs it).
     struct BoundsRow {
         uint64_t objects;
+        unsigned threads;
         double ms;
     };
     std::vector<BoundsRow> bounds;
-    std::printf("\nCasterBounds::reset, every object moved (1 thread):\n%-9s %10s %12s\n", "objects", "ms median",
+    std::printf("\nCasterBounds::reset, every object moved:\n%-9s %7s %10s %12s\n", "objects", "threads", "ms median",
                 "ns / object");
     for (uint64_t n : objects) {
         SyntheticParams sp;
@@ -292,16 +294,21 @@ int main(int argc, char** argv) {
         const Scene scene = makeSyntheticScene(sp);
         World w(scene);
         w.animate(0.5);
-        CasterBounds cb;
-        std::vector<double> ms;
-        for (uint32_t r = 0; r < reps + 2; ++r) {
-            if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
-            CpuTimer timer;
-            cb.reset(w);
-            if (r >= 2) ms.push_back(timer.ms());
+        const unsigned automatic = uploadThreads(n, cores, 0);
+        for (unsigned t : {1u, automatic}) {
+            CasterBounds cb;
+            std::vector<double> ms;
+            for (uint32_t r = 0; r < reps + 2; ++r) {
+                if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
+                CpuTimer timer;
+                cb.reset(w, t);
+                if (r >= 2) ms.push_back(timer.ms());
+            }
+            bounds.push_back({n, t, median(ms)});
+            std::printf("%-9llu %7u %10.4f %12.2f\n", (unsigned long long)n, t, bounds.back().ms,
+                        bounds.back().ms * 1e6 / double(n));
+            if (automatic == 1) break; // the automatic count is 1 here: one row
         }
-        bounds.push_back({n, median(ms)});
-        std::printf("%-9llu %10.4f %12.2f\n", (unsigned long long)n, bounds.back().ms, bounds.back().ms * 1e6 / double(n));
     }
     glUnmapNamedBuffer(buffer);
     glDeleteBuffers(1, &buffer);
@@ -330,11 +337,11 @@ int main(int argc, char** argv) {
                                   {"work_ms_median", a.workMs}, {"gl_calls_us_median", a.callsUs}});
     }
     std::ofstream boundsCsv(outDir + "/caster_bounds.csv");
-    boundsCsv << "objects,ms_median,ns_per_object,cores,context\n";
+    boundsCsv << "objects,threads,ms_median,ns_per_object,cores,context\n";
     for (const BoundsRow& b : bounds) {
-        boundsCsv << b.objects << ',' << b.ms << ',' << b.ms * 1e6 / double(b.objects) << ',' << cores << ",\""
-                  << ctx->description() << "\"\n";
-        js["caster_bounds"].push_back({{"objects", b.objects}, {"ms_median", b.ms}});
+        boundsCsv << b.objects << ',' << b.threads << ',' << b.ms << ',' << b.ms * 1e6 / double(b.objects) << ','
+                  << cores << ",\"" << ctx->description() << "\"\n";
+        js["caster_bounds"].push_back({{"objects", b.objects}, {"threads", b.threads}, {"ms_median", b.ms}});
     }
     std::ofstream(outDir + "/upload.json") << js.dump(2) << "\n";
     std::printf("cores %u, %s, runs %u ms apart; GB/s = 48-byte records written per second; memcpy/x = memcpy of the same bytes on the "

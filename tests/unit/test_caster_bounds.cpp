@@ -1,7 +1,7 @@
 // CasterBounds (render/shadow_pass.h): the world bounds of the drawable objects, from each mesh box's centre and
 // half extent through the World's transform, against the plain definition (the 8 corners of every box through the
 // object's 4x4, min and max) on random scenes with rotations, mirrors, shears, huge translations, meshes without
-// positions and undrawable objects; update() grows by the changed objects only.
+// positions and undrawable objects; update() grows by the changed objects only; 1 and 4 threads give the same bits.
 #include "breach/render/shadow_pass.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -104,4 +104,21 @@ TEST(CasterBounds, UpdateGrowsByTheChangedObjectsOnly) {
     EXPECT_LE(b.min().x, lo0.x);
     EXPECT_GE(b.max().y, hi0.y);
     EXPECT_EQ(b.origin(), origin);
+}
+
+TEST(CasterBounds, AnyNumberOfThreadsGivesTheSameBits) {
+    // 20 000 objects: uploadThreads gives 4 parts at 4 threads asked (one per 4 096 objects), 1 at 1.
+    const Scene s = randomScene(3, 20000, 1e6);
+    World w(s);
+    w.setTransform(19999, glm::dmat4(std::numeric_limits<double>::infinity())); // the last part's end undrawable
+    CasterBounds one, four;
+    one.reset(w, 1);
+    four.reset(w, 4);
+    EXPECT_EQ(four.min(), one.min());
+    EXPECT_EQ(four.max(), one.max());
+    EXPECT_EQ(four.origin(), one.origin());
+    glm::dvec3 lo, hi;
+    cornerBounds(w, lo, hi);
+    expectClose(four.min(), lo, 1e6 + 100.0, "min");
+    expectClose(four.max(), hi, 1e6 + 100.0, "max");
 }

@@ -3,11 +3,13 @@
 
 #include "breach/gl/shader.h"
 #include "breach/render/view.h"
+#include "breach/resources/object_buffer.h"
 #include "shared/constants.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 
 namespace breach {
 
@@ -184,30 +186,52 @@ void CasterBounds::prepare(const World& world) {
     }
 }
 
-void CasterBounds::grow(const World& world, size_t i) {
-    const uint32_t m = mesh_[i];
-    if (m == kNoBox || !world.drawable(i)) return;
-    const AffineTransform& a = world.affine()[i];
-    glm::dvec3 centre = a.translation, half(0.0);
-    for (int c = 0; c < 3; ++c) { // std::fabs, not glm::abs: glm's compiles to a branch, which random signs mispredict
-        const glm::dvec3 column(a.linear[c]);
-        centre += column * centre_[m][c];
-        half += glm::dvec3(std::fabs(column.x), std::fabs(column.y), std::fabs(column.z)) * half_[m][c];
-    }
-    const glm::dvec3 lo = centre - half, hi = centre + half;
-    if (min_.x > max_.x) {
-        min_ = lo;
-        max_ = hi;
+namespace {
+void merge(glm::dvec3& lo, glm::dvec3& hi, const glm::dvec3& boxLo, const glm::dvec3& boxHi) {
+    if (lo.x > hi.x) {
+        lo = boxLo;
+        hi = boxHi;
     } else {
-        min_ = glm::min(min_, lo);
-        max_ = glm::max(max_, hi);
+        lo = glm::min(lo, boxLo);
+        hi = glm::max(hi, boxHi);
+    }
+}
+} // namespace
+
+void CasterBounds::grow(const World& world, size_t begin, size_t end, glm::dvec3& lo, glm::dvec3& hi) const {
+    const AffineTransform* affine = world.affine();
+    for (size_t i = begin; i < end; ++i) {
+        const uint32_t m = mesh_[i];
+        if (m == kNoBox || !world.drawable(i)) continue;
+        const AffineTransform& a = affine[i];
+        glm::dvec3 centre = a.translation, half(0.0);
+        for (int c = 0; c < 3; ++c) { // std::fabs, not glm::abs: glm's is a branch, which random signs mispredict
+            const glm::dvec3 column(a.linear[c]);
+            centre += column * centre_[m][c];
+            half += glm::dvec3(std::fabs(column.x), std::fabs(column.y), std::fabs(column.z)) * half_[m][c];
+        }
+        merge(lo, hi, centre - half, centre + half);
     }
 }
 
-void CasterBounds::reset(const World& world) {
+void CasterBounds::reset(const World& world, unsigned threads) {
     prepare(world);
     min_ = glm::dvec3(1.0), max_ = glm::dvec3(0.0);
-    for (size_t i = 0; i < world.objectCount(); ++i) grow(world, i);
+    const size_t n = world.objectCount();
+    const unsigned t = uploadThreads(n, platform::TaskPool::hardwareThreads(), threads);
+    if (t <= 1) {
+        grow(world, 0, n, min_, max_);
+    } else {
+        if (!pool_ || pool_->threads() != t) pool_ = std::make_unique<platform::TaskPool>(t);
+        std::mutex mutex;
+        pool_->parallelFor(n, kUploadMinPerThread, [&](size_t b, size_t e) {
+            glm::dvec3 lo(1.0), hi(0.0);
+            grow(world, b, e, lo, hi);
+            if (lo.x > hi.x) return;
+            std::lock_guard<std::mutex> lock(mutex);
+            merge(min_, max_, lo, hi);
+        });
+    }
     if (!originSet_ && min_.x <= max_.x) {
         origin_ = min_;
         originSet_ = true;
@@ -220,7 +244,7 @@ void CasterBounds::update(const World& world) {
         return;
     }
     prepare(world);
-    for (uint32_t i : world.changed()) grow(world, i);
+    for (uint32_t i : world.changed()) grow(world, i, size_t(i) + 1, min_, max_);
     if (!originSet_ && min_.x <= max_.x) {
         origin_ = min_;
         originSet_ = true;

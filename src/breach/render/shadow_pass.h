@@ -11,6 +11,7 @@
 
 #include "breach/gl/handles.h"
 #include "breach/gl/loader.h"
+#include "breach/platform/task_pool.h"
 #include "breach/profile/frame_stats.h"
 #include "breach/render/pass_target.h"
 #include "breach/render/shadow_plan.h"
@@ -84,7 +85,10 @@ private:
 // fixed for the renderer's life (ShadowSettings::snapOrigin).
 class CasterBounds {
 public:
-    void reset(const World& world); // every object (a renderer's init: the world's changes may be cleared already)
+    // Every object (a renderer's init, or a frame in which every object changed), split over uploadThreads' count
+    // of threads for that many objects (threads > 0 overrides the core count, as for the upload); the same bounds
+    // on any number of threads (min and max do not depend on the order).
+    void reset(const World& world, unsigned threads = 0);
     void update(const World& world);
     const glm::dvec3& min() const { return min_; }
     const glm::dvec3& max() const { return max_; }
@@ -93,7 +97,8 @@ public:
 private:
     static constexpr uint32_t kNoBox = ~0u;
     void prepare(const World& world); // the per-object and per-mesh tables below, once per scene
-    void grow(const World& world, size_t object);
+    // Grows [lo, hi] (empty while lo.x > hi.x) by the objects [begin, end).
+    void grow(const World& world, size_t begin, size_t end, glm::dvec3& lo, glm::dvec3& hi) const;
     glm::dvec3 min_{1.0}, max_{0.0}; // empty
     glm::dvec3 origin_{0.0};
     bool originSet_ = false;
@@ -103,6 +108,7 @@ private:
     const Scene* scene_ = nullptr;
     std::vector<uint32_t> mesh_;
     std::vector<glm::dvec3> centre_, half_;
+    std::unique_ptr<platform::TaskPool> pool_; // made when a reset first has the work for more than one thread
 };
 
 // What a view's shadow pass reports: the plan's counts, the pass name "shadows.<view> (N views)", its draws and CPU
