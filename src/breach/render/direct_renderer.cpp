@@ -77,6 +77,7 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
                                                       : defaultShadowAtlasSize(gl::queryContextInfo());
         if (!atlas_.create(size, why)) return false;
         shadowSettings_.atlasSize = atlas_.size();
+        casterBounds_ = CasterBounds{}; // this scene's tables and origin, also when init runs again
         casterBounds_.reset(world);
     }
     frameUniforms_.create();

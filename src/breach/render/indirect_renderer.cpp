@@ -207,6 +207,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         if (!atlas_.create(options.shadowAtlasSize ? options.shadowAtlasSize : defaultShadowAtlasSize(info), why))
             return false;
         shadowSettings_.atlasSize = atlas_.size();
+        casterBounds_ = CasterBounds{}; // this scene's tables and origin, also when init runs again
         casterBounds_.reset(world);
     }
     if (lightsTiled_) {
