@@ -214,6 +214,13 @@ void CasterBounds::grow(const World& world, size_t begin, size_t end, glm::dvec3
     }
 }
 
+void CasterBounds::settleOrigin() {
+    if (!originSet_ && min_.x <= max_.x) {
+        origin_ = min_;
+        originSet_ = true;
+    }
+}
+
 void CasterBounds::reset(const World& world, unsigned threads) {
     prepare(world);
     min_ = glm::dvec3(1.0), max_ = glm::dvec3(0.0);
@@ -232,10 +239,7 @@ void CasterBounds::reset(const World& world, unsigned threads) {
             merge(min_, max_, lo, hi);
         });
     }
-    if (!originSet_ && min_.x <= max_.x) {
-        origin_ = min_;
-        originSet_ = true;
-    }
+    settleOrigin();
 }
 
 void CasterBounds::update(const World& world) {
@@ -245,10 +249,7 @@ void CasterBounds::update(const World& world) {
     }
     prepare(world);
     for (uint32_t i : world.changed()) grow(world, i, size_t(i) + 1, min_, max_);
-    if (!originSet_ && min_.x <= max_.x) {
-        origin_ = min_;
-        originSet_ = true;
-    }
+    settleOrigin();
 }
 
 const ShadowPlan& ViewShadows::update(const Scene& scene, const View& mainView, const ShadowSettings& settings,

@@ -97,6 +97,7 @@ public:
 private:
     static constexpr uint32_t kNoBox = ~0u;
     void prepare(const World& world); // the per-object and per-mesh tables below, once per scene
+    void settleOrigin(); // origin_ := the first non-empty bounds' minimum
     // Grows [lo, hi] (empty while lo.x > hi.x) by the objects [begin, end).
     void grow(const World& world, size_t begin, size_t end, glm::dvec3& lo, glm::dvec3& hi) const;
     glm::dvec3 min_{1.0}, max_{0.0}; // empty
