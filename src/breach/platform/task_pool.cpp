@@ -2,20 +2,34 @@
 #include "breach/platform/task_pool.h"
 
 #include <algorithm>
+#include <chrono>
+
+#if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
+#include <immintrin.h>
+#define BREACH_CPU_RELAX() _mm_pause()
+#else
+#define BREACH_CPU_RELAX() std::this_thread::yield()
+#endif
 
 namespace breach::platform {
 
-TaskPool::TaskPool(unsigned threads) {
-    for (unsigned k = 1; k < std::max(1u, threads); ++k) workers_.emplace_back([this, k] { work(k); });
+TaskPool::TaskPool(unsigned threads) : cores_(hardwareThreads()) {
+    for (unsigned k = 1; k < std::max(1u, threads); ++k) {
+        workers_.push_back(std::make_unique<Worker>());
+        Worker& w = *workers_.back();
+        w.thread = std::thread([this, &w, k] { work(w, k); });
+    }
 }
 
 TaskPool::~TaskPool() {
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
+    for (auto& w : workers_) {
+        {
+            std::lock_guard<std::mutex> lock(w->mutex);
+            w->stop = true;
+        }
+        w->wake.notify_one();
     }
-    wake_.notify_all();
-    for (std::thread& t : workers_) t.join();
+    for (auto& w : workers_) w->thread.join();
 }
 
 unsigned TaskPool::hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -28,40 +42,51 @@ void TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<vo
         fn(0, n);
         return;
     }
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        job_ = &fn;
-        n_ = n;
-        parts_ = parts;
-        pending_ = parts - 1;
-        ++generation_;
+    job_ = &fn;
+    n_ = n;
+    parts_ = parts;
+    ++generation_;
+    pending_.store(parts - 1, std::memory_order_relaxed);
+    for (unsigned k = 1; k < parts; ++k) {
+        Worker& w = *workers_[k - 1];
+        {
+            std::lock_guard<std::mutex> lock(w.mutex);
+            w.generation = generation_;
+        }
+        w.wake.notify_one();
     }
-    wake_.notify_all();
     fn(0, n / parts);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
+    // Spinning only pays where every part has a core; on an oversubscribed machine it would take the core of a
+    // worker that has yet to run.
+    if (parts <= cores_) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kSpinNs);
+        for (unsigned spin = 1; pending_.load(std::memory_order_acquire) != 0; ++spin) {
+            BREACH_CPU_RELAX();
+            if (spin % 64 == 0 && std::chrono::steady_clock::now() >= until) break;
+        }
+    }
+    if (pending_.load(std::memory_order_acquire) != 0) {
+        std::unique_lock<std::mutex> lock(doneMutex_);
+        done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+    }
     job_ = nullptr;
 }
 
-void TaskPool::work(unsigned index) {
+void TaskPool::work(Worker& w, unsigned index) {
     uint64_t seen = 0;
     for (;;) {
-        const std::function<void(size_t, size_t)>* job;
-        size_t n;
-        unsigned parts;
         {
-            std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-            if (stop_) return;
-            seen = generation_;
-            job = job_;
-            n = n_;
-            parts = parts_;
+            std::unique_lock<std::mutex> lock(w.mutex);
+            w.wake.wait(lock, [&] { return w.stop || w.generation != seen; });
+            if (w.stop) return;
+            seen = w.generation;
         }
-        if (index >= parts) continue; // this loop has fewer parts than threads
-        (*job)(n * index / parts, n * (index + 1) / parts);
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (--pending_ == 0) done_.notify_one();
+        // Woken only for loops with a part for this index (index < parts_).
+        (*job_)(n_ * index / parts_, n_ * (index + 1) / parts_);
+        if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+            std::lock_guard<std::mutex> lock(doneMutex_); // orders the notify after a caller's predicate check
+            done_.notify_one();
+        }
     }
 }
 

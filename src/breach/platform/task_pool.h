@@ -1,13 +1,21 @@
 // A small fixed pool of worker threads for data-parallel loops on the frame's critical path (the object transform
-// upload): parallelFor splits [0, n) into one contiguous range per thread, the caller runs the first, and returns
-// when all are done. Workers sleep on a condition variable between loops. Standard library only (std::thread), so
-// it builds wherever the library does. Chosen over oneTBB after measuring both (bench/upload, bench/RESULTS.md).
+// upload, the shadow casters' bounds): parallelFor splits [0, n) into one contiguous range per thread, the caller
+// runs the first, and returns when all are done. Standard library only (std::thread), so it builds wherever the
+// library does. Chosen over oneTBB after measuring both (bench/upload, bench/RESULTS.md).
+//
+// Each worker sleeps on its own mutex and condition variable, and the caller wakes only the workers a loop uses, one
+// by one: with one shared mutex every woken worker had to take it in turn to leave its wait, a convoy that cost a
+// 15-thread loop ~0.13 ms on the H100 host whatever its size (memcpy of 3 MB on 15 threads 0.166 ms, on 1 thread
+// 0.385). Completion is an atomic count; the caller spins on it a short while (its own part takes as long as the
+// others', so they finish about when it does) before it sleeps.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -31,17 +39,30 @@ public:
     // The logical cores the system reports (at least 1).
     static unsigned hardwareThreads();
 
-private:
-    void work(unsigned index);
+    // How long the caller spins on the workers' completion before it sleeps.
+    static constexpr int64_t kSpinNs = 200000;
 
-    std::vector<std::thread> workers_;
-    std::mutex mutex_;
-    std::condition_variable wake_, done_;
+private:
+    struct Worker {
+        std::mutex mutex;
+        std::condition_variable wake;
+        uint64_t generation = 0; // the loop it was last woken for (under mutex)
+        bool stop = false;
+        std::thread thread;
+    };
+    void work(Worker& w, unsigned index);
+
+    std::vector<std::unique_ptr<Worker>> workers_;
+    // The loop being run: written by the caller before it wakes the workers (under each one's mutex, which orders
+    // the writes before the worker's reads), read only by the workers it woke.
     const std::function<void(size_t, size_t)>* job_ = nullptr;
     size_t n_ = 0;
-    unsigned parts_ = 0, pending_ = 0;
+    unsigned parts_ = 0;
     uint64_t generation_ = 0;
-    bool stop_ = false;
+    unsigned cores_ = 1;
+    std::atomic<unsigned> pending_{0}; // woken workers still running their part
+    std::mutex doneMutex_;
+    std::condition_variable done_;
 };
 
 } // namespace breach::platform
