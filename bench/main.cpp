@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
     // The upload's bandwidth limit per thread count, measured once in this run (48 MB: 10^6 records).
     std::map<unsigned, double> memcpyGBps;
     auto uploadLimit = [&](uint64_t objects, unsigned requested, Row& row) {
-        const unsigned t = uploadThreads(objects, platform::TaskPool::hardwareThreads(), requested);
+        const unsigned t = platform::uploadThreads(objects, platform::TaskPool::hardwareThreads(), requested);
         if (!memcpyGBps.count(t)) memcpyGBps[t] = mappedMemcpyGBps(size_t(1000000) * kTransformBytes, t);
         row["upload_threads"] = std::to_string(t);
         if (memcpyGBps[t] > 0.0)

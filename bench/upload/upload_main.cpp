@@ -294,14 +294,15 @@ int main(int argc, char** argv) {
         const Scene scene = makeSyntheticScene(sp);
         World w(scene);
         w.animate(0.5);
-        const unsigned automatic = uploadThreads(n, cores, 0);
+        const unsigned automatic = platform::uploadThreads(n, cores, 0);
         for (unsigned t : {1u, automatic}) {
-            CasterBounds cb;
+            platform::TaskPool pool(t);
+            CasterBounds cb(&pool);
             std::vector<double> ms;
             for (uint32_t r = 0; r < reps + 2; ++r) {
                 if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
                 CpuTimer timer;
-                cb.reset(w, t);
+                cb.reset(w);
                 if (r >= 2) ms.push_back(timer.ms());
             }
             bounds.push_back({n, t, median(ms)});

@@ -107,13 +107,14 @@ TEST(CasterBounds, UpdateGrowsByTheChangedObjectsOnly) {
 }
 
 TEST(CasterBounds, AnyNumberOfThreadsGivesTheSameBits) {
-    // 20 000 objects: uploadThreads gives 4 parts at 4 threads asked (one per 4 096 objects), 1 at 1.
+    // 20 000 objects: a pool of 4 threads gives 4 parts (5 slices of kUploadMinPerThread), no pool 1.
     const Scene s = randomScene(3, 20000, 1e6);
     World w(s);
     w.setTransform(19999, glm::dmat4(std::numeric_limits<double>::infinity())); // the last part's end undrawable
-    CasterBounds one, four;
-    one.reset(w, 1);
-    four.reset(w, 4);
+    platform::TaskPool pool(4);
+    CasterBounds one, four(&pool);
+    one.reset(w);
+    four.reset(w);
     EXPECT_EQ(four.min(), one.min());
     EXPECT_EQ(four.max(), one.max());
     EXPECT_EQ(four.origin(), one.origin());

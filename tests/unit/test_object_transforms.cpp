@@ -1,7 +1,7 @@
 // The transform upload's CPU half: packTransforms (SSE2) against the scalar reference and against the plain
 // definition (rows of the 3x4, translation - anchor in double, one rounding to float) taken from the original double
 // matrices, non-finite and huge values, unaligned output; the World's 64-byte storage (makeAffine's rounding);
-// TaskPool's split; uploadThreads' rule.
+// TaskPool's split; platform::uploadThreads' rule.
 #include "breach/platform/task_pool.h"
 #include "breach/resources/object_buffer.h"
 #include "breach/scene/object_transforms.h"
@@ -216,12 +216,12 @@ TEST(TaskPool, ManyLoopsInARowOnTheSamePool) {
 }
 
 TEST(UploadThreads, OneOnTwoCoresElseOnePerSliceOfWork) {
-    EXPECT_EQ(uploadThreads(1000000, 2, 0), 1u);
-    EXPECT_EQ(uploadThreads(1000000, 1, 0), 1u);
-    EXPECT_EQ(uploadThreads(1000000, 16, 0), 15u);
-    EXPECT_EQ(uploadThreads(64000, 16, 0), 15u);            // 64 000 / 4 096 = 15: all but one core
-    EXPECT_EQ(uploadThreads(16000, 16, 0), 3u);             // 16 000 / 4 096
-    EXPECT_EQ(uploadThreads(kUploadMinPerThread - 1, 16, 0), 1u);
-    EXPECT_EQ(uploadThreads(1000000, 2, 8), 8u);            // requested: the bench's thread sweep
-    EXPECT_EQ(uploadThreads(1000, 2, 8), 1u);               // never more than the work has slices
+    EXPECT_EQ(platform::uploadThreads(1000000, 2, 0), 1u);
+    EXPECT_EQ(platform::uploadThreads(1000000, 1, 0), 1u);
+    EXPECT_EQ(platform::uploadThreads(1000000, 16, 0), 15u);
+    EXPECT_EQ(platform::uploadThreads(64000, 16, 0), 15u);            // 64 000 / 4 096 = 15: all but one core
+    EXPECT_EQ(platform::uploadThreads(16000, 16, 0), 3u);             // 16 000 / 4 096
+    EXPECT_EQ(platform::uploadThreads(platform::kUploadMinPerThread - 1, 16, 0), 1u);
+    EXPECT_EQ(platform::uploadThreads(1000000, 2, 8), 8u);            // requested: the bench's thread sweep
+    EXPECT_EQ(platform::uploadThreads(1000, 2, 8), 1u);               // never more than the work has slices
 }

@@ -32,15 +32,21 @@ TaskPool::~TaskPool() {
     for (auto& w : workers_) w->thread.join();
 }
 
+unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
+    unsigned most = requested > 0 ? requested : (cores <= 2 ? 1u : cores - 1);
+    size_t byWork = std::max<size_t>(1, n / kUploadMinPerThread);
+    return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
+}
+
 unsigned TaskPool::hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-void TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn) {
-    if (n == 0) return;
+unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn) {
+    if (n == 0) return 0;
     const size_t byWork = (n + std::max<size_t>(1, minPerThread) - 1) / std::max<size_t>(1, minPerThread);
     const unsigned parts = unsigned(std::min<size_t>(threads(), byWork));
     if (parts <= 1) {
         fn(0, n);
-        return;
+        return 1;
     }
     job_ = &fn;
     n_ = n;
@@ -70,6 +76,7 @@ void TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<vo
         done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
     }
     job_ = nullptr;
+    return parts;
 }
 
 void TaskPool::work(Worker& w, unsigned index) {

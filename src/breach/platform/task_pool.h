@@ -22,6 +22,16 @@
 
 namespace breach::platform {
 
+// Threads for a frame's loops over every object (the full transform upload, the shadow casters' bounds) of n objects
+// on a machine with `cores` logical cores: 1 on 2 cores or fewer (the GL driver's own threads, llvmpipe's rasteriser
+// among them, need the other), else up to cores - 1, one per kUploadMinPerThread objects. requested > 0 overrides the
+// core count (RenderOptions::uploadThreads, the bench's thread sweep). 4 096: on the H100 host (16 cores) packing
+// 64 000 records took 0.402 ms on 4 pool threads, 0.266 on 8 and 0.208 on 15 (breach-upload-bench, runs 4 ms apart
+// so every loop wakes its workers; bench/RESULTS.md): more threads paid down to 4 267 records each. It was 16 384
+// (3 threads at 64 000) when the frame rows were measured.
+constexpr size_t kUploadMinPerThread = 4096;
+unsigned uploadThreads(size_t n, unsigned cores, unsigned requested);
+
 class TaskPool {
 public:
     // threads: how many run a loop, the caller included (1 = no workers: every loop runs on the caller).
@@ -34,7 +44,8 @@ public:
 
     // fn(begin, end) over [0, n): min(threads(), ceil(n / minPerThread)) contiguous parts of equal size, in order
     // of the thread index (part k covers [k n / parts, (k+1) n / parts)). Not re-entrant: one loop at a time.
-    void parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn);
+    // Returns the number of parts (0 for an empty range).
+    unsigned parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn);
 
     // The logical cores the system reports (at least 1).
     static unsigned hardwareThreads();

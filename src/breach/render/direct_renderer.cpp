@@ -77,7 +77,9 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
                                                       : defaultShadowAtlasSize(gl::queryContextInfo());
         if (!atlas_.create(size, why)) return false;
         shadowSettings_.atlasSize = atlas_.size();
-        casterBounds_ = CasterBounds{}; // this scene's tables and origin, also when init runs again
+        framePool_ = std::make_unique<platform::TaskPool>(platform::uploadThreads(
+            world.objectCount(), platform::TaskPool::hardwareThreads(), options.uploadThreads));
+        casterBounds_ = CasterBounds{framePool_.get()}; // this scene's tables and origin, also when init runs again
         casterBounds_.reset(world);
     }
     frameUniforms_.create();

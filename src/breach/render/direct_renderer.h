@@ -42,7 +42,8 @@ private:
     bool shadows_ = false;
     ShadowAtlas atlas_;
     ShadowSettings shadowSettings_;
-    CasterBounds casterBounds_; // kept by updateScene
+    std::unique_ptr<platform::TaskPool> framePool_; // the casters' bounds' (platform::uploadThreads at init)
+    CasterBounds casterBounds_;                     // kept by updateScene
     UniformBuffer<gpu::FrameData> frameUniforms_;
     LightTable lights_; // relative to the frame's anchor
     std::vector<GpuMesh> meshes_;

@@ -162,7 +162,9 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
                   : options.textures == TextureChoice::Bindless ? TexturePath::Bindless
                                                                 : TexturePath::Auto;
     so.bindlessAvailable = info.has("GL_ARB_bindless_texture");
-    so.uploadThreads = options.uploadThreads;
+    framePool_ = std::make_unique<platform::TaskPool>(
+        platform::uploadThreads(world.objectCount(), platform::TaskPool::hardwareThreads(), options.uploadThreads));
+    so.pool = framePool_.get();
     occlusion_ = options.cull == CullMode::Occlusion;
     if (occlusion_ && source_ != CommandSource::Gpu) {
         why = std::string("--cull occlusion needs the GPU cull: the ") + name() + " renderer builds its commands on the CPU";
@@ -207,7 +209,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         if (!atlas_.create(options.shadowAtlasSize ? options.shadowAtlasSize : defaultShadowAtlasSize(info), why))
             return false;
         shadowSettings_.atlasSize = atlas_.size();
-        casterBounds_ = CasterBounds{}; // this scene's tables and origin, also when init runs again
+        casterBounds_ = CasterBounds{framePool_.get()}; // this scene's tables and origin, also when init runs again
         casterBounds_.reset(world);
     }
     if (lightsTiled_) {

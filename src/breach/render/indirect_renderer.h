@@ -97,6 +97,9 @@ private:
     gl::VertexArray expandVao_; // the expand renderer's draws: the view's expanded indices as element buffer
     RenderOptions options_;
     DrawPath path_ = DrawPath::Mdi;
+    // The frame's loops over every object (the full upload, the casters' bounds), sized by platform::uploadThreads
+    // at init; declared before what borrows it.
+    std::unique_ptr<platform::TaskPool> framePool_;
     GpuScene scene_;
     GpuCuller culler_;
     gl::Program program_;

@@ -50,7 +50,8 @@ struct RenderOptions {
     // mdi-cpu and instanced renderers draw level 0.
     float lodErrorPx = 1.0f;
     // Threads that write the object transforms when (nearly) every object moved; 0: automatic (one on a machine
-    // of 2 cores or fewer, else up to cores - 1, one per 4 096 objects: resources/object_buffer.h).
+    // of 2 cores or fewer, else up to cores - 1, one per 4 096 objects: platform::uploadThreads). The renderer's
+    // frame pool has this many threads; the casters' bounds are split over it too.
     unsigned uploadThreads = 0;
     // Auto: attributes on a software rasteriser (llvmpipe draws them in 21-28% less time), pulling elsewhere (the
     // H100 draws pulled vertices 5-10% faster; bench/RESULTS.md). Attributes need the float32 pool and an object index

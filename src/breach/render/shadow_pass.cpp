@@ -3,7 +3,6 @@
 
 #include "breach/gl/shader.h"
 #include "breach/render/view.h"
-#include "breach/resources/object_buffer.h"
 #include "shared/constants.h"
 
 #include <algorithm>
@@ -221,17 +220,15 @@ void CasterBounds::settleOrigin() {
     }
 }
 
-void CasterBounds::reset(const World& world, unsigned threads) {
+void CasterBounds::reset(const World& world) {
     prepare(world);
     min_ = glm::dvec3(1.0), max_ = glm::dvec3(0.0);
     const size_t n = world.objectCount();
-    const unsigned t = uploadThreads(n, platform::TaskPool::hardwareThreads(), threads);
-    if (t <= 1) {
+    if (!pool_ || pool_->threads() <= 1) {
         grow(world, 0, n, min_, max_);
     } else {
-        if (!pool_ || pool_->threads() != t) pool_ = std::make_unique<platform::TaskPool>(t);
         std::mutex mutex;
-        pool_->parallelFor(n, kUploadMinPerThread, [&](size_t b, size_t e) {
+        pool_->parallelFor(n, platform::kUploadMinPerThread, [&](size_t b, size_t e) {
             glm::dvec3 lo(1.0), hi(0.0);
             grow(world, b, e, lo, hi);
             if (lo.x > hi.x) return;

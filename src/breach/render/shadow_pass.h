@@ -85,10 +85,11 @@ private:
 // fixed for the renderer's life (ShadowSettings::snapOrigin).
 class CasterBounds {
 public:
-    // Every object (a renderer's init, or a frame in which every object changed), split over uploadThreads' count
-    // of threads for that many objects (threads > 0 overrides the core count, as for the upload); the same bounds
-    // on any number of threads (min and max do not depend on the order).
-    void reset(const World& world, unsigned threads = 0);
+    // pool: the renderer's frame pool (it outlives these bounds), or null: one thread.
+    explicit CasterBounds(platform::TaskPool* pool = nullptr) : pool_(pool) {}
+    // Every object (a renderer's init, or a frame in which every object changed), split over the pool; the same
+    // bounds on any number of threads (min and max do not depend on the order).
+    void reset(const World& world);
     void update(const World& world);
     const glm::dvec3& min() const { return min_; }
     const glm::dvec3& max() const { return max_; }
@@ -109,7 +110,7 @@ private:
     const Scene* scene_ = nullptr;
     std::vector<uint32_t> mesh_;
     std::vector<glm::dvec3> centre_, half_;
-    std::unique_ptr<platform::TaskPool> pool_; // made when a reset first has the work for more than one thread
+    platform::TaskPool* pool_ = nullptr;
 };
 
 // What a view's shadow pass reports: the plan's counts, the pass name "shadows.<view> (N views)", its draws and CPU

@@ -45,7 +45,7 @@ bool GpuScene::create(const World& world, const GpuSceneOptions& options, std::s
         uvOf[i] = pool_.record(meshOf[i]).uv.x;
     }
     meshOf_ = meshOf;
-    if (!objects_.create(world, meshOf, materialOf, uvOf, options.uploadThreads, why)) return false;
+    if (!objects_.create(world, meshOf, materialOf, uvOf, options.pool, why)) return false;
 
     frameUniforms_.create();
     frameUniforms_.write(makeFrameData(scene)); // lights are part of the scene: written once

@@ -33,7 +33,7 @@ struct GpuSceneOptions {
     VertexFormat vertexFormat = VertexFormat::Float32; // RenderOptions' default (render/renderer_types.h)
     TexturePath textures = TexturePath::Auto;
     bool bindlessAvailable = false;
-    unsigned uploadThreads = 0; // RenderOptions::uploadThreads
+    platform::TaskPool* pool = nullptr; // the renderer's frame pool (ObjectBuffer::create)
 };
 
 // The lighting of a scene: its first directional light, else a default sun.

@@ -25,17 +25,11 @@ std::string undrawableWarning(size_t objects) {
                                      "not drawn";
 }
 
-unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
-    unsigned most = requested > 0 ? requested : (cores <= 2 ? 1u : cores - 1);
-    size_t byWork = std::max<size_t>(1, n / kUploadMinPerThread);
-    return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
-}
-
 bool ObjectBuffer::create(const World& world, const std::vector<uint32_t>& meshOfObject,
                           const std::vector<uint32_t>& materialOfObject, const std::vector<uint32_t>& uvFormatOfObject,
-                          unsigned threads, std::string& why) {
+                          platform::TaskPool* pool, std::string& why) {
     count_ = uint32_t(world.objectCount());
-    requestedThreads_ = threads;
+    pool_ = pool;
     scatter_ = gl::buildProgram({{GL_COMPUTE_SHADER, "object_scatter.comp"}}, {}, why);
     if (!scatter_) return false;
     info_.assign(count_, gpu::ObjectInfo{});
@@ -70,15 +64,12 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
     if (full) {
         // Sequential streaming writes, one contiguous part per thread. Each part also finds the objects whose
         // finiteness changed (their flags are the only part of ObjectInfo that ever changes).
-        const unsigned threads = uploadThreads(n, platform::TaskPool::hardwareThreads(), requestedThreads_);
-        if (!pool_ || pool_->threads() != threads) pool_ = std::make_unique<platform::TaskPool>(threads);
-        lastThreads_ = threads;
         std::atomic<size_t> bad{0};
         std::atomic<uint32_t> lo{count_}, hi{0};
         float* out = reinterpret_cast<float*>(dst);
         const AffineTransform* src = world.affine();
         scratch_.resize(count_);
-        pool_->parallelFor(n, kUploadMinPerThread, [&](size_t b, size_t e) {
+        const auto part = [&](size_t b, size_t e) {
             bad += packTransforms(src + b, e - b, anchor_, out + b * kTransformFloats, scratch_.data() + b);
             if (std::memcmp(scratch_.data() + b, finite_.data() + b, e - b) == 0) return;
             size_t first = b, last = e;
@@ -87,7 +78,13 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
             uint32_t l = lo.load(), h = hi.load();
             while (uint32_t(first) < l && !lo.compare_exchange_weak(l, uint32_t(first))) {}
             while (uint32_t(last) > h && !hi.compare_exchange_weak(h, uint32_t(last))) {}
-        });
+        };
+        if (pool_) {
+            lastThreads_ = pool_->parallelFor(n, platform::kUploadMinPerThread, part);
+        } else {
+            part(0, n);
+            lastThreads_ = 1;
+        }
         finite_.swap(scratch_);
         skipped_ = uint32_t(bad.load());
         if (lo.load() < hi.load()) writeFlags(lo.load(), hi.load());

@@ -3,8 +3,8 @@
 // its flags again when a transform's finiteness changes). Transforms come through a persistently mapped,
 // fence-guarded upload ring (StreamRing: one slice more than the frames in flight). Only changed objects are
 // written: a few changes go as (index, flags, transform) updates that object_scatter.comp moves into place; when
-// (nearly) everything changed the whole array is written into the slice, sequentially and on several threads where
-// the machine has the cores (uploadThreads), and copied on the GPU with one call.
+// (nearly) everything changed the whole array is written into the slice, sequentially and split over the renderer's
+// frame pool (platform::uploadThreads sizes it), and copied on the GPU with one call.
 #pragma once
 
 #include "breach/gl/handles.h"
@@ -13,7 +13,6 @@
 #include "breach/scene/world.h"
 #include "shared/gpu_records.h"
 
-#include <memory>
 #include <vector>
 
 namespace breach {
@@ -25,22 +24,14 @@ bool makeObjectTransform(const AffineTransform& world, const glm::dvec3& anchor,
 // The one warning a renderer gives for a scene with objects it cannot draw.
 std::string undrawableWarning(size_t objects);
 
-// Threads for the full upload of n records on a machine with `cores` logical cores: 1 on 2 cores or fewer (the GL
-// driver's own threads, llvmpipe's rasteriser among them, need the other), else up to cores - 1, one per
-// kUploadMinPerThread records. requested > 0 overrides the core count (the bench's thread sweep). 4 096: on the
-// H100 host (16 cores) packing 64 000 records took 0.402 ms on 4 pool threads, 0.266 on 8 and 0.208 on 15
-// (breach-upload-bench, runs 4 ms apart so every loop wakes its workers; bench/RESULTS.md): more threads paid down
-// to 4 267 records each. It was 16 384 (3 threads at 64 000) when the frame rows were measured.
-constexpr size_t kUploadMinPerThread = 4096;
-unsigned uploadThreads(size_t n, unsigned cores, unsigned requested);
-
 class ObjectBuffer {
 public:
     // meshOfObject/materialOfObject: GPU ids per scene object; uvFormatOfObject: its mesh's UV format (kUv*).
-    // threads: see uploadThreads (0 = automatic).
+    // pool: the renderer's frame pool the full upload is split over (kept; it outlives this buffer), or null: one
+    // thread.
     bool create(const World& world, const std::vector<uint32_t>& meshOfObject,
                 const std::vector<uint32_t>& materialOfObject, const std::vector<uint32_t>& uvFormatOfObject,
-                unsigned threads, std::string& why);
+                platform::TaskPool* pool, std::string& why);
     // Uploads what changed since the last call (everything on the first, or when the anchor moved). Returns the
     // number of records written. Objects with non-finite transforms are flagged kObjectSkip (never drawn); the
     // first upload that finds any raises one warning for the scene.
@@ -61,8 +52,8 @@ private:
     gl::Buffer transforms_, infos_;
     StreamRing ring_;
     gl::Program scatter_;
-    std::unique_ptr<platform::TaskPool> pool_;
-    unsigned requestedThreads_ = 0, lastThreads_ = 1;
+    platform::TaskPool* pool_ = nullptr; // the renderer's
+    unsigned lastThreads_ = 1;
     bool first_ = true, warned_ = false;
     glm::dvec3 anchor_{0.0};
     uint32_t count_ = 0, skipped_ = 0;
