@@ -342,6 +342,13 @@ TEST(IndirectAuto, RungAndFetchFollowTheDriver) {
     EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_shader_draw_parameters"})), DrawPath::Mdi);
     EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_indirect_parameters"})),
               DrawPath::BaseInstance); // no gl_DrawID / gl_BaseInstance in the shader
+    // The CPU-command variants know their count on the CPU: mdi wherever the GPU cull would take mdic.
+    for (CommandSource cpu : {CommandSource::CpuMdi, CommandSource::CpuInstanced}) {
+        EXPECT_EQ(IndirectRenderer::defaultPath(nvidia, cpu), DrawPath::Mdi);
+        EXPECT_EQ(IndirectRenderer::defaultPath(llvmpipe, cpu), DrawPath::Mdi);
+        EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_indirect_parameters"}), cpu),
+                  DrawPath::BaseInstance);
+    }
     EXPECT_EQ(IndirectRenderer::defaultFetch(nvidia), VertexFetch::Pull);
     EXPECT_EQ(IndirectRenderer::defaultFetch(llvmpipe), VertexFetch::Attributes);
 }

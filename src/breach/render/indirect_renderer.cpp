@@ -64,7 +64,7 @@ VertexFetch IndirectRenderer::defaultFetch(const gl::ContextInfo& info) {
     return info.software() ? VertexFetch::Attributes : VertexFetch::Pull;
 }
 
-DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
+DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info, CommandSource source) {
     const bool gl46 = info.major > 4 || (info.major == 4 && info.minor >= 6);
     if (!gl46 && !info.has("GL_ARB_shader_draw_parameters")) return DrawPath::BaseInstance;
     // llvmpipe: plain MDI over every slot; the count draw waits for the compute result on the calling thread (64 000
@@ -72,7 +72,9 @@ DrawPath IndirectRenderer::defaultPath(const gl::ContextInfo& info) {
     // (2026-12-22, bench/RESULTS.md) its draw of nothing in view takes 0.31-1.14 ms of GPU where MDI walks one empty
     // command per slot (10.3 ms at 10^6), and its CPU stays at 0.031-0.042 ms from 1 000 to 10^6 objects (MDI:
     // 0.027-0.068); with objects in view the GPU frames are equal, the CPU at most 0.006 ms more (0.019 less at 10^6).
-    if (info.software() || (!gl46 && !info.has("GL_ARB_indirect_parameters"))) return DrawPath::Mdi;
+    // The CPU-command variants write their commands on the CPU and know the count: mdi is their top rung.
+    if (source != CommandSource::Gpu || info.software() || (!gl46 && !info.has("GL_ARB_indirect_parameters")))
+        return DrawPath::Mdi;
     return DrawPath::Mdic;
 }
 
@@ -111,10 +113,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         why = "mdi-cpu knows its draw count on the CPU: --path mdic is not one of its rungs (mdi, baseinstance)";
         return false;
     }
-    path_ = options.path == DrawPath::Auto ? defaultPath(info) : options.path;
-    // The CPU-command variants write their commands on the CPU and know the count: auto's mdic is mdi for them.
-    if (options.path == DrawPath::Auto && source_ != CommandSource::Gpu && path_ == DrawPath::Mdic)
-        path_ = DrawPath::Mdi;
+    path_ = options.path == DrawPath::Auto ? defaultPath(info, source_) : options.path;
     if (expand_) {
         // The cull compacts (as on the mdic rung) so the expansion finds each bucket's commands and their count.
         if (options.path != DrawPath::Auto) {

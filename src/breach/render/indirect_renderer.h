@@ -59,8 +59,8 @@ public:
     CommandDump dumpCommands(ViewGpu& view);
     const GpuScene& scene() const { return scene_; }
 
-    // The rung Auto picks on this driver (from measurements in bench/RESULTS.md).
-    static DrawPath defaultPath(const gl::ContextInfo& info);
+    // The rung Auto picks on this driver for commands from `source` (from measurements in bench/RESULTS.md).
+    static DrawPath defaultPath(const gl::ContextInfo& info, CommandSource source = CommandSource::Gpu);
     // The vertex fetch Auto picks on this driver (idem).
     static VertexFetch defaultFetch(const gl::ContextInfo& info);
 
