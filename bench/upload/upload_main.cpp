@@ -10,7 +10,8 @@
 // whose workers still spin would show no wake-up cost. Then the same 24 cheap GL state calls are timed right after
 // each part of a dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same
 // bytes) on the most threads asked, and CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each
-// count. Prints the tables; writes upload.csv, gl_after.csv, caster_bounds.csv and upload.json into --out.
+// count, and the fork-join of an empty loop on the pool and oneTBB (the floor of any split loop). Prints the tables;
+// writes upload.csv, gl_after.csv, caster_bounds.csv, forkjoin.csv and upload.json into --out.
 // Exit codes: 0 success, 2 bad arguments or no GL context.
 #include "common/cli.h"
 
@@ -30,6 +31,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -195,6 +197,44 @@ int main(int argc, char** argv) {
             }
         }
     }
+    // The floor of any loop split over sleeping workers: one empty part per thread, runs --gap-ms apart, on the pool
+    // and on oneTBB. Whatever a frame's split loop does, it costs at least this (wake-ups and the join).
+    struct ForkRow {
+        unsigned threads;
+        double poolMs, tbbMs;
+    };
+    std::vector<ForkRow> forks;
+    std::printf("\nFork-join of an empty loop (one empty part per thread):\n%7s %10s %10s\n", "threads", "pool ms",
+                "oneTBB ms");
+    for (uint64_t tc : threadCounts) {
+        const unsigned t = unsigned(tc);
+        if (t < 2) continue;
+        platform::TaskPool pool(t);
+        tbb::task_arena arena{int(t)};
+        std::atomic<unsigned> parts{0};
+        const Part empty = [&](size_t, size_t) { parts.fetch_add(1, std::memory_order_relaxed); };
+        std::vector<double> poolMs, tbbMs;
+        for (uint32_t r = 0; r < reps + 2; ++r) {
+            for (int lib = 0; lib < 2; ++lib) {
+                if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
+                CpuTimer timer;
+                if (lib == 0) {
+                    pool.parallelFor(t, 1, empty);
+                } else {
+                    arena.execute([&] {
+                        tbb::parallel_for(tbb::blocked_range<size_t>(0, t, 1),
+                                          [&](const tbb::blocked_range<size_t>& range) { empty(range.begin(), range.end()); },
+                                          tbb::static_partitioner());
+                    });
+                }
+                if (r >= 2) (lib == 0 ? poolMs : tbbMs).push_back(timer.ms());
+            }
+        }
+        if (parts.load() != 2 * (reps + 2) * t) return cli::fail(2, "fork-join", "a loop lost a part");
+        forks.push_back({t, median(poolMs), median(tbbMs)});
+        std::printf("%7u %10.4f %10.4f\n", t, forks.back().poolMs, forks.back().tbbMs);
+    }
+
     // GL calls right after the upload's work (issue #13: on the H100 host every GL call of a frame in which all objects
     // moved ran 5-7x slower than in a static frame). One fixed sequence of cheap state calls (no draw, no wait) is
     // timed on this thread after each of: nothing but the gap, the pack on the most threads, the ring's GPU copy
@@ -343,6 +383,12 @@ int main(int argc, char** argv) {
         boundsCsv << b.objects << ',' << b.threads << ',' << b.ms << ',' << b.ms * 1e6 / double(b.objects) << ','
                   << cores << ",\"" << ctx->description() << "\"\n";
         js["caster_bounds"].push_back({{"objects", b.objects}, {"threads", b.threads}, {"ms_median", b.ms}});
+    }
+    std::ofstream forkCsv(outDir + "/forkjoin.csv");
+    forkCsv << "threads,pool_ms_median,tbb_ms_median,cores,context\n";
+    for (const ForkRow& f : forks) {
+        forkCsv << f.threads << ',' << f.poolMs << ',' << f.tbbMs << ',' << cores << ",\"" << ctx->description() << "\"\n";
+        js["fork_join"].push_back({{"threads", f.threads}, {"pool_ms_median", f.poolMs}, {"tbb_ms_median", f.tbbMs}});
     }
     std::ofstream(outDir + "/upload.json") << js.dump(2) << "\n";
     std::printf("cores %u, %s, runs %u ms apart; GB/s = 48-byte records written per second; memcpy/x = memcpy of the same bytes on the "
