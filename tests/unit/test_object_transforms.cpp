@@ -11,12 +11,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <random>
+#include <thread>
+#include <utility>
 #include <vector>
 
 using namespace breach;
@@ -182,25 +187,50 @@ TEST(World, KeepsTheAffinePartAndANonFiniteLastRowMakesTheObjectUndrawable) {
     EXPECT_EQ(packTransforms(w.affine(), 1, glm::dvec3(0.0), record, &finite), 1u);
 }
 
-TEST(TaskPool, PartsCoverTheRangeOnceInOrder) {
+TEST(TaskPool, PartsAreTheEqualSplitEachRunOnce) {
     for (unsigned threads : {1u, 2u, 3u, 8u}) {
         platform::TaskPool pool(threads);
         EXPECT_EQ(pool.threads(), threads);
         for (size_t n : {size_t(1), size_t(7), size_t(1000), size_t(100003)}) {
             for (size_t minPer : {size_t(1), size_t(64), size_t(1 << 20)}) {
                 std::vector<std::atomic<int>> hits(n);
-                std::atomic<unsigned> calls{0};
-                pool.parallelFor(n, minPer, [&](size_t b, size_t e) {
+                std::mutex mutex;
+                std::vector<std::pair<size_t, size_t>> ranges;
+                const unsigned parts = pool.parallelFor(n, minPer, [&](size_t b, size_t e) {
                     ASSERT_LT(b, e);
-                    ++calls;
                     for (size_t i = b; i < e; ++i) ++hits[i];
+                    std::lock_guard<std::mutex> lock(mutex);
+                    ranges.emplace_back(b, e);
                 });
                 for (size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << i;
                 const size_t expect = std::min<size_t>(threads, (n + minPer - 1) / minPer);
-                EXPECT_EQ(calls.load(), expect) << "threads " << threads << " n " << n << " min " << minPer;
+                EXPECT_EQ(parts, expect) << "threads " << threads << " n " << n << " min " << minPer;
+                // Whichever thread ran it, part k is [k n / parts, (k+1) n / parts).
+                std::sort(ranges.begin(), ranges.end());
+                ASSERT_EQ(ranges.size(), expect);
+                for (size_t k = 0; k < expect; ++k)
+                    EXPECT_EQ(ranges[k], std::make_pair(n * k / expect, n * (k + 1) / expect)) << "part " << k;
             }
         }
-        pool.parallelFor(0, 1, [](size_t, size_t) { FAIL() << "no call for an empty range"; });
+        EXPECT_EQ(pool.parallelFor(0, 1, [](size_t, size_t) { FAIL() << "no call for an empty range"; }), 0u);
+    }
+}
+
+TEST(TaskPool, SlowPartsAndLateWorkersStillRunEveryPartOnce) {
+    // Parts that take a while let every worker claim its own; loops of nothing right after them end before most
+    // workers wake, so the caller runs their parts and the workers wake into loops that are over or newer.
+    platform::TaskPool pool(6);
+    std::atomic<uint64_t> sum{0};
+    uint64_t expect = 0;
+    for (int loop = 0; loop < 300; ++loop) {
+        const bool slow = loop % 10 == 0;
+        const size_t n = size_t(loop % 6 + 1);
+        pool.parallelFor(n, 1, [&](size_t b, size_t e) {
+            if (slow) std::this_thread::sleep_for(std::chrono::microseconds(200));
+            sum += e - b;
+        });
+        expect += n;
+        ASSERT_EQ(sum.load(), expect) << "loop " << loop;
     }
 }
 

@@ -13,7 +13,15 @@
 
 namespace breach::platform {
 
+unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
+    unsigned most = requested > 0 ? requested : (cores <= 2 ? 1u : cores - 1);
+    size_t byWork = std::max<size_t>(1, n / kUploadMinPerThread);
+    return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
+}
+
 TaskPool::TaskPool(unsigned threads) : cores_(hardwareThreads()) {
+    slots_ = std::make_unique<std::atomic<uint64_t>[]>(std::max(1u, threads));
+    for (unsigned k = 0; k < std::max(1u, threads); ++k) slots_[k].store(claimed(0), std::memory_order_relaxed);
     for (unsigned k = 1; k < std::max(1u, threads); ++k) {
         workers_.push_back(std::make_unique<Worker>());
         Worker& w = *workers_.back();
@@ -32,13 +40,16 @@ TaskPool::~TaskPool() {
     for (auto& w : workers_) w->thread.join();
 }
 
-unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
-    unsigned most = requested > 0 ? requested : (cores <= 2 ? 1u : cores - 1);
-    size_t byWork = std::max<size_t>(1, n / kUploadMinPerThread);
-    return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
-}
-
 unsigned TaskPool::hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+void TaskPool::runPart(unsigned k) {
+    const unsigned parts = parts_; // read before the count: once it is full the caller may start the next loop
+    (*job_)(n_ * k / parts, n_ * (k + 1) / parts);
+    if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == parts) {
+        std::lock_guard<std::mutex> lock(doneMutex_); // orders the notify after a caller's predicate check
+        done_.notify_one();
+    }
+}
 
 unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn) {
     if (n == 0) return 0;
@@ -52,28 +63,35 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
     n_ = n;
     parts_ = parts;
     ++generation_;
-    pending_.store(parts - 1, std::memory_order_relaxed);
+    finished_.store(0, std::memory_order_relaxed);
+    for (unsigned k = 1; k < parts; ++k) slots_[k].store(open(generation_), std::memory_order_relaxed);
     for (unsigned k = 1; k < parts; ++k) {
         Worker& w = *workers_[k - 1];
         {
-            std::lock_guard<std::mutex> lock(w.mutex);
+            std::lock_guard<std::mutex> lock(w.mutex); // publishes the job and the slots to the worker
             w.generation = generation_;
         }
         w.wake.notify_one();
     }
-    fn(0, n / parts);
+    runPart(0);
+    // The parts whose worker has not woken yet run here, last first (the last woken first): the loop never waits
+    // for a sleeping thread to start, only for the parts that have started.
+    for (unsigned k = parts - 1; k >= 1; --k) {
+        uint64_t expect = open(generation_);
+        if (slots_[k].compare_exchange_strong(expect, claimed(generation_), std::memory_order_acq_rel)) runPart(k);
+    }
     // Spinning only pays where every part has a core; on an oversubscribed machine it would take the core of a
-    // worker that has yet to run.
+    // worker that is running a part.
     if (parts <= cores_) {
         const auto until = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kSpinNs);
-        for (unsigned spin = 1; pending_.load(std::memory_order_acquire) != 0; ++spin) {
+        for (unsigned spin = 1; finished_.load(std::memory_order_acquire) != parts; ++spin) {
             BREACH_CPU_RELAX();
             if (spin % 64 == 0 && std::chrono::steady_clock::now() >= until) break;
         }
     }
-    if (pending_.load(std::memory_order_acquire) != 0) {
+    if (finished_.load(std::memory_order_acquire) != parts) {
         std::unique_lock<std::mutex> lock(doneMutex_);
-        done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+        done_.wait(lock, [&] { return finished_.load(std::memory_order_acquire) == parts; });
     }
     job_ = nullptr;
     return parts;
@@ -88,12 +106,10 @@ void TaskPool::work(Worker& w, unsigned index) {
             if (w.stop) return;
             seen = w.generation;
         }
-        // Woken only for loops with a part for this index (index < parts_).
-        (*job_)(n_ * index / parts_, n_ * (index + 1) / parts_);
-        if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-            std::lock_guard<std::mutex> lock(doneMutex_); // orders the notify after a caller's predicate check
-            done_.notify_one();
-        }
+        // Its part, unless the caller took it first. A worker that wakes after the loop ended finds its slot
+        // claimed (or opened for a later loop, whose generation it will see next) and touches nothing else.
+        uint64_t expect = open(seen);
+        if (slots_[index].compare_exchange_strong(expect, claimed(seen), std::memory_order_acq_rel)) runPart(index);
     }
 }
 

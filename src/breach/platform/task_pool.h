@@ -1,13 +1,15 @@
 // A small fixed pool of worker threads for data-parallel loops on the frame's critical path (the object transform
-// upload, the shadow casters' bounds): parallelFor splits [0, n) into one contiguous range per thread, the caller
-// runs the first, and returns when all are done. Standard library only (std::thread), so it builds wherever the
-// library does. Chosen over oneTBB after measuring both (bench/upload, bench/RESULTS.md).
+// upload, the shadow casters' bounds): parallelFor splits [0, n) into contiguous parts, one per thread, and returns
+// when all are done. Standard library only (std::thread), so it builds wherever the library does. Chosen over
+// oneTBB after measuring both (bench/upload, bench/RESULTS.md).
 //
-// Each worker sleeps on its own mutex and condition variable, and the caller wakes only the workers a loop uses, one
-// by one: with one shared mutex every woken worker had to take it in turn to leave its wait, a convoy that cost a
-// 15-thread loop ~0.13 ms on the H100 host whatever its size (memcpy of 3 MB on 15 threads 0.166 ms, on 1 thread
-// 0.385). Completion is an atomic count; the caller spins on it a short while (its own part takes as long as the
-// others', so they finish about when it does) before it sleeps.
+// A loop never waits for a sleeping worker to start. The caller wakes the workers a loop uses (each sleeps on its own
+// mutex and condition variable), runs part 0, then runs itself every part whose worker has not claimed it yet (each
+// part's slot is claimed by one compare-exchange, by its worker or by the caller), and waits only for the parts that
+// workers are running. On the H100/H200 hosts waking a sleeping thread took 0.1-0.6 ms (a loop of 15 empty parts
+// 0.53-0.67 ms when the caller waited for every worker, against 0.019 ms with oneTBB, whose caller also runs what
+// nobody took), which made 64 000 moving objects slower on 15 threads than on one. Completion is an atomic count
+// the caller spins on a short while before it sleeps.
 #pragma once
 
 #include <atomic>
@@ -42,9 +44,9 @@ public:
 
     unsigned threads() const { return unsigned(workers_.size()) + 1; }
 
-    // fn(begin, end) over [0, n): min(threads(), ceil(n / minPerThread)) contiguous parts of equal size, in order
-    // of the thread index (part k covers [k n / parts, (k+1) n / parts)). Not re-entrant: one loop at a time.
-    // Returns the number of parts (0 for an empty range).
+    // fn(begin, end) over [0, n): min(threads(), ceil(n / minPerThread)) contiguous parts of equal size (part k
+    // covers [k n / parts, (k+1) n / parts)), each run once, on its own worker or on the caller, in no set order.
+    // Not re-entrant: one loop at a time. Returns the number of parts (0 for an empty range).
     unsigned parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn);
 
     // The logical cores the system reports (at least 1).
@@ -62,16 +64,21 @@ private:
         std::thread thread;
     };
     void work(Worker& w, unsigned index);
+    void runPart(unsigned k);
+    // A part's slot: the generation of the loop it was last opened for, and whether it was claimed in it.
+    static constexpr uint64_t open(uint64_t generation) { return generation << 1; }
+    static constexpr uint64_t claimed(uint64_t generation) { return (generation << 1) | 1; }
 
     std::vector<std::unique_ptr<Worker>> workers_;
     // The loop being run: written by the caller before it wakes the workers (under each one's mutex, which orders
-    // the writes before the worker's reads), read only by the workers it woke.
+    // the writes before the worker's reads), read only by a worker that claimed a part of it.
     const std::function<void(size_t, size_t)>* job_ = nullptr;
     size_t n_ = 0;
     unsigned parts_ = 0;
     uint64_t generation_ = 0;
     unsigned cores_ = 1;
-    std::atomic<unsigned> pending_{0}; // woken workers still running their part
+    std::unique_ptr<std::atomic<uint64_t>[]> slots_; // per part index (0: the caller's, never claimed)
+    std::atomic<unsigned> finished_{0};             // parts of this loop run to the end
     std::mutex doneMutex_;
     std::condition_variable done_;
 };
