@@ -57,6 +57,15 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// part over [0, n) on oneTBB in t pieces of n / t (static partitioner), inside arena: the pool's split, on oneTBB.
+void tbbFor(tbb::task_arena& arena, size_t n, unsigned t, const std::function<void(size_t, size_t)>& part) {
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, std::max<size_t>(1, n / t)),
+                          [&](const tbb::blocked_range<size_t>& range) { part(range.begin(), range.end()); },
+                          tbb::static_partitioner());
+    });
+}
+
 bool parseList(const std::string& s, uint64_t lo, uint64_t hi, std::vector<uint64_t>& out) {
     std::stringstream ss(s);
     std::string item;
@@ -176,13 +185,7 @@ int main(int argc, char** argv) {
                         if (lib == "pool") {
                             pool.parallelFor(n, 1, part);
                         } else {
-                            arena.execute([&] {
-                                tbb::parallel_for(tbb::blocked_range<size_t>(0, n, std::max<size_t>(1, n / t)),
-                                                  [&](const tbb::blocked_range<size_t>& range) {
-                                                      part(range.begin(), range.end());
-                                                  },
-                                                  tbb::static_partitioner());
-                            });
+                            tbbFor(arena, n, t, part);
                         }
                         if (r >= 2) ms.push_back(timer.ms()); // two warm-up runs (page faults, thread start)
                     }
@@ -221,11 +224,7 @@ int main(int argc, char** argv) {
                 if (lib == 0) {
                     pool.parallelFor(t, 1, empty);
                 } else {
-                    arena.execute([&] {
-                        tbb::parallel_for(tbb::blocked_range<size_t>(0, t, 1),
-                                          [&](const tbb::blocked_range<size_t>& range) { empty(range.begin(), range.end()); },
-                                          tbb::static_partitioner());
-                    });
+                    tbbFor(arena, t, t, empty);
                 }
                 if (r >= 2) (lib == 0 ? poolMs : tbbMs).push_back(timer.ms());
             }
