@@ -42,6 +42,10 @@ TaskPool::~TaskPool() {
 
 unsigned TaskPool::hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
+std::unique_ptr<TaskPool> TaskPool::forObjects(size_t n, unsigned requested) {
+    return std::make_unique<TaskPool>(uploadThreads(n, hardwareThreads(), requested));
+}
+
 void TaskPool::runPart(unsigned k) {
     const unsigned parts = parts_; // read before the count: once it is full the caller may start the next loop
     (*job_)(n_ * k / parts, n_ * (k + 1) / parts);

@@ -51,6 +51,8 @@ public:
 
     // The logical cores the system reports (at least 1).
     static unsigned hardwareThreads();
+    // A renderer's frame pool for loops over n objects: uploadThreads(n, hardwareThreads(), requested) threads.
+    static std::unique_ptr<TaskPool> forObjects(size_t n, unsigned requested);
 
     // How long the caller spins on the workers' completion before it sleeps.
     static constexpr int64_t kSpinNs = 200000;
