@@ -9,9 +9,10 @@
 // frame), so worker threads are asleep at the start of each as they are in a frame loop: back to back, a pool
 // whose workers still spin would show no wake-up cost. Then the same 24 cheap GL state calls are timed right after
 // each part of a dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same
-// bytes) on the most threads asked, and CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each
+// bytes) on the most threads asked, the ring's pack and GPU copy for each memory placement the
+// storage flags can ask for, and CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each
 // count, and the fork-join of an empty loop on the pool and oneTBB (the floor of any split loop). Prints the tables;
-// writes upload.csv, gl_after.csv, caster_bounds.csv, forkjoin.csv and upload.json into --out.
+// writes upload.csv, gl_after.csv, placement.csv, caster_bounds.csv, forkjoin.csv and upload.json into --out.
 // Exit codes: 0 success, 2 bad arguments or no GL context.
 #include "common/cli.h"
 
@@ -22,6 +23,7 @@
 #include "breach/profile/cpu_timer.h"
 #include "breach/render/shadow_pass.h"
 #include "breach/resources/object_buffer.h"
+#include "breach/resources/stream_ring.h"
 #include "breach/scene/object_transforms.h"
 
 #include <nlohmann/json.hpp>
@@ -316,6 +318,91 @@ int main(int argc, char** argv) {
         glDeleteRenderbuffers(1, &colour);
         glDeleteBuffers(1, &device);
     }
+    // Where the ring's memory is (issue #13: at 64 000 objects even a plain memcpy of the records into the mapped
+    // ring ran at 13-18 GB/s on the H200 host, against 64-80 GB/s for 10^6). The driver places a buffer from its
+    // storage and mapping flags: write-only coherent (what StreamRing asks for) may be uncached, write-combined
+    // memory; adding GL_MAP_READ_BIT or GL_CLIENT_STORAGE_BIT may give cached memory that the writes reach at cache
+    // speed. For each placement, a ring of StreamRing::kSlices slices written in turn, as a frame loop does: the pack
+    // of each count on 1 and on the most threads (CPU ms), then the GPU's copy of that slice into device memory (the
+    // copy call's CPU time and its GPU time from a GL_TIME_ELAPSED query), glFinish outside the timing.
+    struct PlacementRow {
+        uint64_t objects;
+        std::string placement;
+        unsigned threads;
+        double packMs, copyCallUs, copyGpuMs;
+    };
+    std::vector<PlacementRow> placements;
+    {
+        struct Placement {
+            const char* name;
+            GLbitfield storage, map;
+            bool flush; // non-coherent: glFlushMappedNamedBufferRange after the writes
+        };
+        const GLbitfield wp = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT;
+        const Placement kinds[] = {
+            {"write-coherent", wp | GL_MAP_COHERENT_BIT, wp | GL_MAP_COHERENT_BIT, false},
+            {"read-write-coherent", wp | GL_MAP_COHERENT_BIT | GL_MAP_READ_BIT, wp | GL_MAP_COHERENT_BIT | GL_MAP_READ_BIT,
+             false},
+            {"client-coherent", wp | GL_MAP_COHERENT_BIT | GL_CLIENT_STORAGE_BIT, wp | GL_MAP_COHERENT_BIT, false},
+            {"write-flush", wp, wp | GL_MAP_FLUSH_EXPLICIT_BIT, true},
+        };
+        constexpr int kRingSlices = StreamRing::kSlices;
+        GLuint device = 0, query = 0;
+        glCreateBuffers(1, &device);
+        glNamedBufferStorage(device, bytes, nullptr, 0);
+        glCreateQueries(GL_TIME_ELAPSED, 1, &query);
+        std::printf("\nRing placement (a ring of %d slices; pack CPU ms, copy call us, copy GPU ms):\n", kRingSlices);
+        std::printf("%-9s %-20s %7s %10s %12s %12s\n", "objects", "placement", "threads", "pack ms", "copy call us",
+                    "copy GPU ms");
+        for (const Placement& k : kinds) {
+            for (uint64_t n : objects) {
+                const GLsizeiptr slice = (GLsizeiptr(n * kTransformBytes) + 255) & ~GLsizeiptr(255);
+                GLuint ring = 0;
+                glCreateBuffers(1, &ring);
+                glNamedBufferStorage(ring, slice * kRingSlices, nullptr, k.storage);
+                auto* base = static_cast<uint8_t*>(glMapNamedBufferRange(ring, 0, slice * kRingSlices, k.map));
+                if (!base) return cli::fail(2, "context", std::string("glMapNamedBufferRange failed for ") + k.name);
+                for (uint64_t tc : {uint64_t(1), threadCounts.back()}) {
+                    const unsigned t = unsigned(tc);
+                    platform::TaskPool pool(t);
+                    std::vector<double> packMs, callUs, gpuMs;
+                    for (uint32_t r = 0; r < reps + kRingSlices; ++r) {
+                        const int s = int(r % kRingSlices);
+                        float* dst = reinterpret_cast<float*>(base + slice * s);
+                        if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
+                        CpuTimer timer;
+                        pool.parallelFor(n, 1, [&](size_t b, size_t e) {
+                            packTransforms(world.data() + b, e - b, glm::dvec3(1.0, 2.0, 3.0), dst + b * kTransformFloats,
+                                           finite.data() + b);
+                        });
+                        if (k.flush) glFlushMappedNamedBufferRange(ring, slice * s, GLsizeiptr(n * kTransformBytes));
+                        const double pm = timer.ms();
+                        CpuTimer call;
+                        glBeginQuery(GL_TIME_ELAPSED, query);
+                        glCopyNamedBufferSubData(ring, device, slice * s, 0, GLsizeiptr(n * kTransformBytes));
+                        glEndQuery(GL_TIME_ELAPSED);
+                        const double cu = call.ms() * 1000.0;
+                        glFinish();
+                        GLuint64 ns = 0;
+                        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+                        if (r >= uint32_t(kRingSlices)) { // the first pass over the ring: page faults, warm-up
+                            packMs.push_back(pm);
+                            callUs.push_back(cu);
+                            gpuMs.push_back(double(ns) * 1e-6);
+                        }
+                    }
+                    placements.push_back({n, k.name, t, median(packMs), median(callUs), median(gpuMs)});
+                    const PlacementRow& p = placements.back();
+                    std::printf("%-9llu %-20s %7u %10.4f %12.2f %12.4f\n", (unsigned long long)n, k.name, t, p.packMs,
+                                p.copyCallUs, p.copyGpuMs);
+                }
+                glUnmapNamedBuffer(ring);
+                glDeleteBuffers(1, &ring);
+            }
+        }
+        glDeleteQueries(1, &query);
+        glDeleteBuffers(1, &device);
+    }
     // The other per-object CPU pass of a dynamic frame in a scene whose lights cast shadows: CasterBounds::reset over
     // the World (every object's box through its transform), on the synthetic scene of each count with every object
     // moved, on 1 thread and on the automatic count (uploadThreads, as the renderer runs it).
@@ -388,6 +475,15 @@ int main(int argc, char** argv) {
     for (const ForkRow& f : forks) {
         forkCsv << f.threads << ',' << f.poolMs << ',' << f.tbbMs << ',' << cores << ",\"" << ctx->description() << "\"\n";
         js["fork_join"].push_back({{"threads", f.threads}, {"pool_ms_median", f.poolMs}, {"tbb_ms_median", f.tbbMs}});
+    }
+    std::ofstream placeCsv(outDir + "/placement.csv");
+    placeCsv << "objects,placement,threads,pack_ms_median,copy_call_us_median,copy_gpu_ms_median,cores,context\n";
+    for (const PlacementRow& p : placements) {
+        placeCsv << p.objects << ',' << p.placement << ',' << p.threads << ',' << p.packMs << ',' << p.copyCallUs << ','
+                 << p.copyGpuMs << ',' << cores << ",\"" << ctx->description() << "\"\n";
+        js["placement"].push_back({{"objects", p.objects}, {"placement", p.placement}, {"threads", p.threads},
+                                   {"pack_ms_median", p.packMs}, {"copy_call_us_median", p.copyCallUs},
+                                   {"copy_gpu_ms_median", p.copyGpuMs}});
     }
     std::ofstream(outDir + "/upload.json") << js.dump(2) << "\n";
     std::printf("cores %u, %s, runs %u ms apart; GB/s = 48-byte records written per second; memcpy/x = memcpy of the same bytes on the "
