@@ -7,12 +7,13 @@
 // task_arena of that many threads, static partitioner), for every thread count asked. A row's fraction is the
 // memcpy time of the same bytes on the same threads over its time. Runs are --gap-ms apart (default 4: the rest of a
 // frame), so worker threads are asleep at the start of each as they are in a frame loop: back to back, a pool
-// whose workers still spin would show no wake-up cost. Then the same 24 cheap GL state calls are timed right after
-// each part of a dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same
-// bytes) on the most threads asked, the ring's pack and GPU copy for each memory placement the
-// storage flags can ask for, and CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each
-// count, and the fork-join of an empty loop on the pool and oneTBB (the floor of any split loop). Prints the tables;
-// writes upload.csv, gl_after.csv, placement.csv, caster_bounds.csv, forkjoin.csv and upload.json into --out.
+// whose workers still spin would show no wake-up cost. Then, on the most threads asked: memcpy of records of 24-48
+// bytes (what a smaller record would save); the same 24 cheap GL state calls timed right after each part of a
+// dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same bytes); the ring's
+// pack and GPU copy for each memory placement the storage flags can ask for; CasterBounds::reset (shadow casters'
+// bounds) over a synthetic scene of each count; the fork-join of an empty loop on the pool and oneTBB (the floor of
+// any split loop). Prints the tables; writes upload.csv, record_size.csv, gl_after.csv, placement.csv,
+// caster_bounds.csv, forkjoin.csv and upload.json into --out.
 // Exit codes: 0 success, 2 bad arguments or no GL context.
 #include "common/cli.h"
 
@@ -200,6 +201,39 @@ int main(int argc, char** argv) {
                                 row.runner == "1 thread" ? "-" : lib.c_str(), t, m, row.gbps, row.fraction);
                 }
             }
+        }
+    }
+    // What a smaller record would save (issue #13 names position + quaternion + scale as the alternative to the
+    // 48-byte 3x4): memcpy of each count's records at 24 (position, snorm16 quaternion, uniform scale), 32, 40 and 48
+    // bytes into the mapped buffer, on 1 and on the most threads, runs --gap-ms apart. Bytes over time is the
+    // write rate at that size; if the 64 000-object rows do not fall with the bytes, the record size is not the limit.
+    struct SizeRow {
+        uint64_t objects;
+        unsigned recordBytes, threads;
+        double ms;
+    };
+    std::vector<SizeRow> sizes;
+    std::printf("\nmemcpy by record size (into the mapped buffer):\n%-9s %7s %7s %10s %9s\n", "objects", "bytes",
+                "threads", "ms median", "GB/s");
+    for (uint64_t n : objects) {
+        for (uint64_t tc : {uint64_t(1), threadCounts.back()}) {
+            const unsigned t = unsigned(tc);
+            platform::TaskPool pool(t);
+            for (unsigned rb : {24u, 32u, 40u, 48u}) {
+                auto* dst = reinterpret_cast<uint8_t*>(mapped);
+                const auto* src = reinterpret_cast<const uint8_t*>(host.data());
+                std::vector<double> ms;
+                for (uint32_t r = 0; r < reps + 2; ++r) {
+                    if (gapMs) std::this_thread::sleep_for(std::chrono::milliseconds(gapMs));
+                    CpuTimer timer;
+                    pool.parallelFor(n, 1, [&](size_t b, size_t e) { std::memcpy(dst + b * rb, src + b * rb, (e - b) * rb); });
+                    if (r >= 2) ms.push_back(timer.ms());
+                }
+                sizes.push_back({n, rb, t, median(ms)});
+                std::printf("%-9llu %7u %7u %10.4f %9.2f\n", (unsigned long long)n, rb, t, sizes.back().ms,
+                            double(n) * rb / (sizes.back().ms * 1e6));
+            }
+            if (t == 1 && threadCounts.back() == 1) break;
         }
     }
     // The floor of any loop split over sleeping workers: one empty part per thread, runs --gap-ms apart, on the pool
@@ -475,6 +509,14 @@ int main(int argc, char** argv) {
     for (const ForkRow& f : forks) {
         forkCsv << f.threads << ',' << f.poolMs << ',' << f.tbbMs << ',' << cores << ",\"" << ctx->description() << "\"\n";
         js["fork_join"].push_back({{"threads", f.threads}, {"pool_ms_median", f.poolMs}, {"tbb_ms_median", f.tbbMs}});
+    }
+    std::ofstream sizeCsv(outDir + "/record_size.csv");
+    sizeCsv << "objects,record_bytes,threads,memcpy_ms_median,gbps,cores,context\n";
+    for (const SizeRow& z : sizes) {
+        sizeCsv << z.objects << ',' << z.recordBytes << ',' << z.threads << ',' << z.ms << ','
+                << double(z.objects) * z.recordBytes / (z.ms * 1e6) << ',' << cores << ",\"" << ctx->description() << "\"\n";
+        js["record_size"].push_back({{"objects", z.objects}, {"record_bytes", z.recordBytes}, {"threads", z.threads},
+                                     {"memcpy_ms_median", z.ms}});
     }
     std::ofstream placeCsv(outDir + "/placement.csv");
     placeCsv << "objects,placement,threads,pack_ms_median,copy_call_us_median,copy_gpu_ms_median,cores,context\n";
