@@ -9,11 +9,11 @@
 // frame), so worker threads are asleep at the start of each as they are in a frame loop: back to back, a pool
 // whose workers still spin would show no wake-up cost. Then, on the most threads asked: memcpy of records of 24-48
 // bytes (what a smaller record would save); the same 24 cheap GL state calls timed right after each part of a
-// dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same bytes); the ring's
-// pack and GPU copy for each memory placement the storage flags can ask for; CasterBounds::reset (shadow casters'
-// bounds) over a synthetic scene of each count; the fork-join of an empty loop on the pool and oneTBB (the floor of
-// any split loop). Prints the tables; writes upload.csv, record_size.csv, gl_after.csv, placement.csv,
-// caster_bounds.csv, forkjoin.csv and upload.json into --out.
+// dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same bytes) and after
+// queuing GPU work that is still running when they come; the ring's pack and GPU copy for each memory placement the
+// storage flags can ask for; CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each count; the
+// fork-join of an empty loop on the pool and oneTBB (the floor of any split loop). Prints the tables; writes
+// upload.csv, record_size.csv, gl_after.csv, placement.csv, caster_bounds.csv, forkjoin.csv and upload.json into --out.
 // Exit codes: 0 success, 2 bad arguments or no GL context.
 #include "common/cli.h"
 
@@ -291,6 +291,11 @@ int main(int argc, char** argv) {
         glCreateFramebuffers(1, &fbo);
         glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
         std::vector<float> hostDst(most * kTransformFloats);
+        GLuint bigFbo = 0, big = 0;
+        glCreateRenderbuffers(1, &big);
+        glNamedRenderbufferStorage(big, GL_RGBA32F, 2048, 2048);
+        glCreateFramebuffers(1, &bigFbo);
+        glNamedFramebufferRenderbuffer(bigFbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, big);
         const float clear[4] = {0.1f, 0.2f, 0.3f, 1.0f};
         auto sequence = [&] {
             GLint v = 0;
@@ -326,6 +331,12 @@ int main(int argc, char** argv) {
                                      (e - b) * kTransformBytes);
                      });
                  }},
+                // The GPU still working when the calls come (in a dynamic frame it runs the last frame's copy, cull
+                // and clears while the CPU packs; in a static one the CPU slept in the pacing until it was idle):
+                // clears of a 2048x2048 RGBA32F target queued, no CPU work, no wait.
+                {"gpu-busy", [&] {
+                     for (int k = 0; k < 8; ++k) glClearNamedFramebufferfv(bigFbo, GL_COLOR, 0, clear);
+                 }},
             };
             for (const auto& [name, work] : scenarios) {
                 std::vector<double> workMs, callsUs;
@@ -350,6 +361,8 @@ int main(int argc, char** argv) {
         }
         glDeleteFramebuffers(1, &fbo);
         glDeleteRenderbuffers(1, &colour);
+        glDeleteFramebuffers(1, &bigFbo);
+        glDeleteRenderbuffers(1, &big);
         glDeleteBuffers(1, &device);
     }
     // Where the ring's memory is (issue #13: at 64 000 objects even a plain memcpy of the records into the mapped
