@@ -46,7 +46,10 @@ uint8_t* StreamRing::begin(size_t bytes) {
         size_t size = std::max(bytes, sliceBytes_ * 3 / 2);
         buffer_ = gl::createBuffer();
         const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
-        glNamedBufferStorage(buffer_.get(), GLsizeiptr(size * kSlices), nullptr, flags);
+        // GL_CLIENT_STORAGE_BIT: the ring is in host memory anyway (the GPU copies it out); asking for client
+        // storage got the NVIDIA driver's cached placement, whose GPU copy was 17-28% shorter for the same CPU time
+        // (breach-upload-bench's placement table, bench/RESULTS.md).
+        glNamedBufferStorage(buffer_.get(), GLsizeiptr(size * kSlices), nullptr, flags | GL_CLIENT_STORAGE_BIT);
         mapped_ = static_cast<uint8_t*>(glMapNamedBufferRange(buffer_.get(), 0, GLsizeiptr(size * kSlices), flags));
         sliceBytes_ = size;
     }
