@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
+#include <thread>
 
 namespace bench {
 
@@ -82,7 +83,14 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
             // Same t at the same frame index for every variant, so their last frames show the same world.
-            if (c.dynamic) world.animate(double(f) / 60.0);
+            if (c.dynamic && v.simulateOnOwnThread) {
+                // The simulation on a thread of its own (as an engine's job system runs it): the render thread's
+                // caches keep the driver's code and state between frames instead of the simulation's data.
+                std::thread sim([&world, f] { world.animate(double(f) / 60.0); });
+                sim.join();
+            } else if (c.dynamic) {
+                world.animate(double(f) / 60.0);
+            }
             if (v.glProfile && f == counts.warmup) {
                 gl::resetCallProfile();
                 gl::setCallProfiling(true);

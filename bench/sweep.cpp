@@ -229,6 +229,18 @@ public:
                         vs.push_back(one);
                     }
                 }
+                if (dynamic && wanted("indirect")) {
+                    // World::animate (the benchmark's simulation, one thread, every object each frame)
+                    // runs on the render thread between frames; here on its own thread, so what the frame's GL
+                    // calls cost after it is seen apart from what the renderer costs.
+                    VariantSpec sim = variant("indirect", "simulation-thread");
+                    sim.simulateOnOwnThread = true;
+                    vs.push_back(sim);
+                    VariantSpec simProf = variant("indirect", "simulation-thread; gl-profile");
+                    simProf.simulateOnOwnThread = true;
+                    simProf.glProfile = true;
+                    vs.push_back(simProf);
+                }
                 if (wanted("indirect")) {
                     VariantSpec prof = variant("indirect", "gl-profile");
                     prof.glProfile = true;

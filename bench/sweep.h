@@ -17,6 +17,7 @@ struct VariantSpec {
     std::string note;                 // goes to the row's note column
     std::string skip;                 // non-empty: not run, a row with this note instead
     bool glProfile = false;           // time every GL call of the measured frames (glcalls.csv; adds ~2 clock reads a call)
+    bool simulateOnOwnThread = false; // dynamic: World::animate on another thread (joined before each frame)
 };
 
 struct CaseSpec {
