@@ -331,9 +331,9 @@ int main(int argc, char** argv) {
                                      (e - b) * kTransformBytes);
                      });
                  }},
-                // The GPU still working when the calls come (in a dynamic frame it runs the last frame's copy, cull
-                // and clears while the CPU packs; in a static one the CPU slept in the pacing until it was idle):
-                // clears of a 2048x2048 RGBA32F target queued, no CPU work, no wait.
+                // The GPU still working when the calls come (is that what slows them in a dynamic frame, where the
+                // CPU never sleeps in the pacing until the GPU is idle, as it does in a static one?): clears of a
+                // 2048x2048 RGBA32F target queued, no CPU work, no wait.
                 {"gpu-busy", [&] {
                      for (int k = 0; k < 8; ++k) glClearNamedFramebufferfv(bigFbo, GL_COLOR, 0, clear);
                  }},
@@ -367,11 +367,12 @@ int main(int argc, char** argv) {
     }
     // Where the ring's memory is (issue #13: at 64 000 objects even a plain memcpy of the records into the mapped
     // ring ran at 13-18 GB/s on the H200 host, against 64-80 GB/s for 10^6). The driver places a buffer from its
-    // storage and mapping flags: write-only coherent (what StreamRing asks for) may be uncached, write-combined
-    // memory; adding GL_MAP_READ_BIT or GL_CLIENT_STORAGE_BIT may give cached memory that the writes reach at cache
-    // speed. For each placement, a ring of StreamRing::kSlices slices written in turn, as a frame loop does: the pack
-    // of each count on 1 and on the most threads (CPU ms), then the GPU's copy of that slice into device memory (the
-    // copy call's CPU time and its GPU time from a GL_TIME_ELAPSED query), glFinish outside the timing.
+    // storage and mapping flags: write-only coherent (StreamRing's flags before it asked for client storage) may be
+    // uncached, write-combined memory; adding GL_MAP_READ_BIT or GL_CLIENT_STORAGE_BIT may give cached memory that
+    // the writes reach at cache speed. For each placement, a ring of StreamRing::kSlices slices written in turn, as a
+    // frame loop does: the pack of each count on 1 and on the most threads (CPU ms), then the GPU's copy of that
+    // slice into device memory (the copy call's CPU time and its GPU time from a GL_TIME_ELAPSED query), glFinish
+    // outside the timing.
     struct PlacementRow {
         uint64_t objects;
         std::string placement;
