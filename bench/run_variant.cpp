@@ -3,6 +3,7 @@
 #include "run_variant.h"
 
 #include "breach/gl/debug.h"
+#include "breach/platform/task_pool.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/frame_report.h"
 #include "breach/profile/gpu_timer.h"
@@ -13,7 +14,6 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
-#include <thread>
 
 namespace bench {
 
@@ -84,10 +84,11 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         for (uint32_t f = 0; f < total; ++f) {
             // Same t at the same frame index for every variant, so their last frames show the same world.
             if (c.dynamic && v.simulateOnOwnThread) {
-                // The simulation on a thread of its own (as an engine's job system runs it): the render thread's
-                // caches keep the driver's code and state between frames instead of the simulation's data.
-                std::thread sim([&world, f] { world.animate(double(f) / 60.0); });
-                sim.join();
+                // The simulation on a thread of its own, kept off the render thread's core (as an engine's job
+                // system runs it): the render thread's caches keep the driver's code and state between frames
+                // instead of the simulation's data. Unplaced, the new thread may run on the waiting render
+                // thread's core (one of four unplaced runs on the H100 hosts was slower than the render thread's).
+                breach::platform::runOnAnotherCore([&world, f] { world.animate(double(f) / 60.0); });
             } else if (c.dynamic) {
                 world.animate(double(f) / 60.0);
             }

@@ -1,7 +1,7 @@
 // The transform upload's CPU half: packTransforms (SSE2) against the scalar reference and against the plain
 // definition (rows of the 3x4, translation - anchor in double, one rounding to float) taken from the original double
 // matrices, non-finite and huge values, unaligned output; the World's 64-byte storage (makeAffine's rounding);
-// TaskPool's split; platform::uploadThreads' rule.
+// TaskPool's split; platform::uploadThreads' rule; platform::runOnAnotherCore.
 #include "breach/platform/task_pool.h"
 #include "breach/resources/object_buffer.h"
 #include "breach/scene/object_transforms.h"
@@ -23,6 +23,10 @@
 #include <thread>
 #include <utility>
 #include <vector>
+
+#if defined(__linux__)
+#include <sched.h>
+#endif
 
 using namespace breach;
 
@@ -254,4 +258,24 @@ TEST(UploadThreads, OneOnTwoCoresElseOnePerSliceOfWork) {
     EXPECT_EQ(platform::uploadThreads(platform::kUploadMinPerThread - 1, 16, 0), 1u);
     EXPECT_EQ(platform::uploadThreads(1000000, 2, 8), 8u);            // requested: the bench's thread sweep
     EXPECT_EQ(platform::uploadThreads(1000, 2, 8), 1u);               // never more than the work has slices
+}
+
+TEST(RunOnAnotherCore, RunsTheWorkOnceOffTheCallersCpu) {
+    int runs = 0, ranOn = -2;
+    const int avoided = platform::runOnAnotherCore([&] {
+        ++runs;
+#if defined(__linux__)
+        ranOn = sched_getcpu();
+#endif
+    });
+    EXPECT_EQ(runs, 1);
+#if defined(__linux__)
+    if (platform::TaskPool::hardwareThreads() > 1 && avoided < 0)
+        GTEST_SKIP() << "the process may run on one CPU only: the thread was not placed";
+    if (avoided >= 0) {
+        EXPECT_NE(ranOn, avoided) << "ran on the CPU it was to stay off";
+    }
+#else
+    EXPECT_EQ(avoided, -1);
+#endif
 }

@@ -4,6 +4,11 @@
 #include <algorithm>
 #include <chrono>
 
+#if defined(__linux__)
+#include <pthread.h>
+#include <sched.h>
+#endif
+
 #if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
 #include <immintrin.h>
 #define BREACH_CPU_RELAX() _mm_pause()
@@ -17,6 +22,29 @@ unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
     unsigned most = requested > 0 ? requested : (cores <= 2 ? 1u : cores - 1);
     size_t byWork = std::max<size_t>(1, n / kUploadMinPerThread);
     return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
+}
+
+int runOnAnotherCore(const std::function<void()>& fn) {
+    int avoided = -1;
+#if defined(__linux__)
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    const int here = sched_getcpu();
+    if (here >= 0 && here < CPU_SETSIZE && sched_getaffinity(0, sizeof allowed, &allowed) == 0 &&
+        CPU_ISSET(here, &allowed) && CPU_COUNT(&allowed) > 1) {
+        CPU_CLR(here, &allowed);
+        avoided = here;
+    }
+#endif
+    std::thread t([&] {
+#if defined(__linux__)
+        // Set by the thread itself before fn: the kernel moves it off a CPU it may no longer use at once.
+        if (avoided >= 0 && pthread_setaffinity_np(pthread_self(), sizeof allowed, &allowed) != 0) avoided = -1;
+#endif
+        fn();
+    });
+    t.join();
+    return avoided;
 }
 
 TaskPool::TaskPool(unsigned threads) : cores_(hardwareThreads()) {
