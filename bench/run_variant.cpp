@@ -11,9 +11,11 @@
 #include "breach/render/make_renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <exception>
+#include <thread>
 
 namespace bench {
 
@@ -83,6 +85,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
             // Same t at the same frame index for every variant, so their last frames show the same world.
+            if (v.idleGapMs) std::this_thread::sleep_for(std::chrono::milliseconds(v.idleGapMs));
             if (c.dynamic && v.simulateOnOwnThread) {
                 // The simulation on a thread of its own, kept off the render thread's core (as an engine's job
                 // system runs it): the render thread's caches keep the driver's code and state between frames

@@ -241,6 +241,16 @@ public:
                     simProf.glProfile = true;
                     vs.push_back(simProf);
                 }
+                if (n >= 64000 && wanted("indirect")) {
+                    // A dynamic frame at 64 000 objects follows ~ms of simulation on the render thread, a static one
+                    // follows the last frame at once: the same rows with the render thread asleep 10 ms before each
+                    // frame, static and dynamic, so an idle gap alone (GPU and CPU power states, the caches of
+                    // whatever else runs) is seen apart from the dynamic frame's own work.
+                    VariantSpec gap = variant("indirect", "gap=10ms; gl-profile");
+                    gap.idleGapMs = 10;
+                    gap.glProfile = true;
+                    vs.push_back(gap);
+                }
                 if (wanted("indirect")) {
                     VariantSpec prof = variant("indirect", "gl-profile");
                     prof.glProfile = true;
