@@ -85,7 +85,12 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
             // Same t at the same frame index for every variant, so their last frames show the same world.
-            if (v.idleGapMs) std::this_thread::sleep_for(std::chrono::milliseconds(v.idleGapMs));
+            if (v.idleGapMs && v.gapSpins) {
+                const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(v.idleGapMs);
+                while (std::chrono::steady_clock::now() < until) {}
+            } else if (v.idleGapMs) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(v.idleGapMs));
+            }
             if (c.dynamic && v.simulateOnOwnThread) {
                 // The simulation on a thread of its own, kept off the render thread's core (as an engine's job
                 // system runs it): the render thread's caches keep the driver's code and state between frames

@@ -245,11 +245,18 @@ public:
                     // A dynamic frame at 64 000 objects follows ~ms of simulation on the render thread, a static one
                     // follows the last frame at once: the same rows with the render thread asleep 10 ms before each
                     // frame, static and dynamic, so an idle gap alone (GPU and CPU power states, the caches of
-                    // whatever else runs) is seen apart from the dynamic frame's own work.
+                    // whatever else runs) is seen apart from the dynamic frame's own work; then the gap spinning.
                     VariantSpec gap = variant("indirect", "gap=10ms; gl-profile");
                     gap.idleGapMs = 10;
                     gap.glProfile = true;
                     vs.push_back(gap);
+                    // The same gap spent spinning on the clock: the core stays busy (no sleep state) and touches
+                    // no memory, so a slow frame after it is not the core's power state nor its caches.
+                    VariantSpec spin = variant("indirect", "gap=10ms spin; gl-profile");
+                    spin.idleGapMs = 10;
+                    spin.gapSpins = true;
+                    spin.glProfile = true;
+                    vs.push_back(spin);
                 }
                 if (wanted("indirect")) {
                     VariantSpec prof = variant("indirect", "gl-profile");

@@ -18,7 +18,8 @@ struct VariantSpec {
     std::string skip;                 // non-empty: not run, a row with this note instead
     bool glProfile = false;           // time every GL call of the measured frames (glcalls.csv; adds ~2 clock reads a call)
     bool simulateOnOwnThread = false; // dynamic: World::animate on another thread (joined before each frame)
-    uint32_t idleGapMs = 0;           // the render thread sleeps this long before each frame (outside the timing)
+    uint32_t idleGapMs = 0;           // the render thread waits this long before each frame (outside the timing)
+    bool gapSpins = false;            // ... spinning on the clock instead of sleeping (its core stays busy)
 };
 
 struct CaseSpec {
