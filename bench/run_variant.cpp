@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <thread>
 
 namespace bench {
@@ -81,6 +83,15 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     mainView.setView(view);
     const std::vector<ViewGpu*> views{&mainView};
     const uint32_t total = counts.warmup + counts.frames;
+    // gapTraffic: the memory traffic of a full dynamic upload, without the upload (a static frame after it).
+    std::unique_ptr<breach::platform::TaskPool> trafficPool;
+    std::vector<uint8_t> trafficSrc, trafficDst;
+    if (v.gapTraffic) {
+        const size_t n = world.objectCount();
+        trafficPool = breach::platform::TaskPool::forObjects(n, v.options.uploadThreads);
+        trafficSrc.assign(n * 64, 1);
+        trafficDst.assign(n * 48, 0);
+    }
     {
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
@@ -91,6 +102,10 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
             } else if (v.idleGapMs) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(v.idleGapMs));
             }
+            if (trafficPool)
+                trafficPool->parallelFor(world.objectCount(), breach::platform::kUploadMinPerThread, [&](size_t b, size_t e) {
+                    for (size_t i = b; i < e; ++i) std::memcpy(trafficDst.data() + i * 48, trafficSrc.data() + i * 64, 48);
+                });
             if (c.dynamic && v.simulateOnOwnThread) {
                 // The simulation on a thread of its own, kept off the render thread's core (as an engine's job
                 // system runs it): the render thread's caches keep the driver's code and state between frames

@@ -257,6 +257,14 @@ public:
                     spin.gapSpins = true;
                     spin.glProfile = true;
                     vs.push_back(spin);
+                    // The same spinning gap followed by a dynamic upload's memory traffic on its threads (no
+                    // upload): does the pack's traffic, not the GL work of an upload, make the calls after it slow?
+                    VariantSpec traffic = variant("indirect", "gap=10ms spin + upload traffic; gl-profile");
+                    traffic.idleGapMs = 10;
+                    traffic.gapSpins = true;
+                    traffic.gapTraffic = true;
+                    traffic.glProfile = true;
+                    vs.push_back(traffic);
                 }
                 if (wanted("indirect")) {
                     VariantSpec prof = variant("indirect", "gl-profile");

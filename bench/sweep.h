@@ -20,6 +20,8 @@ struct VariantSpec {
     bool simulateOnOwnThread = false; // dynamic: World::animate on another thread (joined before each frame)
     uint32_t idleGapMs = 0;           // the render thread waits this long before each frame (outside the timing)
     bool gapSpins = false;            // ... spinning on the clock instead of sleeping (its core stays busy)
+    bool gapTraffic = false;          // ... then, still outside the timing, memcpy of the dynamic upload's bytes (64 B
+                                      // read + 48 written an object) on the upload's threads
 };
 
 struct CaseSpec {
