@@ -86,11 +86,23 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     // gapTraffic: the memory traffic of a full dynamic upload, without the upload (a static frame after it).
     std::unique_ptr<breach::platform::TaskPool> trafficPool;
     std::vector<uint8_t> trafficSrc, trafficDst;
-    if (v.gapTraffic) {
+    // gapRingWrite / gapRingCopy: the upload's writes into mapped memory and its copy, without the upload.
+    GLuint gapRing = 0, gapDevice = 0;
+    uint8_t* gapMapped = nullptr;
+    if (v.gapTraffic || v.gapRingWrite) {
         const size_t n = world.objectCount();
         trafficPool = breach::platform::TaskPool::forObjects(n, v.options.uploadThreads);
         trafficSrc.assign(n * 64, 1);
         trafficDst.assign(n * 48, 0);
+    }
+    if (v.gapRingWrite || v.gapRingCopy) {
+        const GLsizeiptr bytes = GLsizeiptr(std::max<size_t>(1, world.objectCount()) * 48);
+        const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+        glCreateBuffers(1, &gapRing);
+        glNamedBufferStorage(gapRing, bytes, nullptr, flags | GL_CLIENT_STORAGE_BIT); // StreamRing's flags
+        gapMapped = static_cast<uint8_t*>(glMapNamedBufferRange(gapRing, 0, bytes, flags));
+        glCreateBuffers(1, &gapDevice);
+        glNamedBufferStorage(gapDevice, bytes, nullptr, 0);
     }
     {
         FrameLoop loop(*renderer, timer, kFramesInFlight);
@@ -102,10 +114,18 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
             } else if (v.idleGapMs) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(v.idleGapMs));
             }
-            if (trafficPool)
+            if (trafficPool) {
+                uint8_t* dst = v.gapRingWrite && gapMapped ? gapMapped : trafficDst.data();
                 trafficPool->parallelFor(world.objectCount(), breach::platform::kUploadMinPerThread, [&](size_t b, size_t e) {
-                    for (size_t i = b; i < e; ++i) std::memcpy(trafficDst.data() + i * 48, trafficSrc.data() + i * 64, 48);
+                    for (size_t i = b; i < e; ++i) std::memcpy(dst + i * 48, trafficSrc.data() + i * 64, 48);
                 });
+            }
+            if (v.gapRingCopy && gapRing) {
+                const bool profiling = v.glProfile && f >= counts.warmup;
+                if (profiling) gl::setCallProfiling(false); // not one of the frame's calls
+                glCopyNamedBufferSubData(gapRing, gapDevice, 0, 0, GLsizeiptr(world.objectCount() * 48));
+                if (profiling) gl::setCallProfiling(true);
+            }
             if (c.dynamic && v.simulateOnOwnThread) {
                 // The simulation on a thread of its own, kept off the render thread's core (as an engine's job
                 // system runs it): the render thread's caches keep the driver's code and state between frames
@@ -130,6 +150,11 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         }
         res.image = target.readColor();
         overflow += loop.collect(report, views, true);
+    }
+    if (gapRing) {
+        glUnmapNamedBuffer(gapRing);
+        glDeleteBuffers(1, &gapRing);
+        glDeleteBuffers(1, &gapDevice);
     }
 
     auto ms = [&](const std::string& field, const std::string& prefix, bool p99) {

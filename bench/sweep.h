@@ -22,6 +22,8 @@ struct VariantSpec {
     bool gapSpins = false;            // ... spinning on the clock instead of sleeping (its core stays busy)
     bool gapTraffic = false;          // ... then, still outside the timing, memcpy of the dynamic upload's bytes (64 B
                                       // read + 48 written an object) on the upload's threads
+    bool gapRingWrite = false;        // ... the 48-byte records written into a mapped buffer made as StreamRing makes it
+    bool gapRingCopy = false;         // ... that buffer's glCopyNamedBufferSubData into a device buffer
 };
 
 struct CaseSpec {
