@@ -89,6 +89,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     // gapRingWrite / gapRingCopy: the upload's writes into mapped memory and its copy, without the upload.
     GLuint gapRing = 0, gapDevice = 0;
     uint8_t* gapMapped = nullptr;
+    GLsync gapFence = nullptr;
     if (v.gapTraffic || v.gapRingWrite) {
         const size_t n = world.objectCount();
         trafficPool = breach::platform::TaskPool::forObjects(n, v.options.uploadThreads);
@@ -124,6 +125,11 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
                 const bool profiling = v.glProfile && f >= counts.warmup;
                 if (profiling) gl::setCallProfiling(false); // not one of the frame's calls
                 glCopyNamedBufferSubData(gapRing, gapDevice, 0, 0, GLsizeiptr(world.objectCount() * 48));
+                if (v.gapRingFence) { // what ObjectBuffer::upload and StreamRing::end issue after the copy
+                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+                    if (gapFence) glDeleteSync(gapFence);
+                    gapFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+                }
                 if (profiling) gl::setCallProfiling(true);
             }
             if (c.dynamic && v.simulateOnOwnThread) {
@@ -151,6 +157,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         res.image = target.readColor();
         overflow += loop.collect(report, views, true);
     }
+    if (gapFence) glDeleteSync(gapFence);
     if (gapRing) {
         glUnmapNamedBuffer(gapRing);
         glDeleteBuffers(1, &gapRing);

@@ -266,16 +266,19 @@ public:
                     traffic.glProfile = true;
                     vs.push_back(traffic);
                     // ... the same records written into a mapped buffer made as the upload ring is, then that buffer
-                    // also copied on the GPU, then the copy alone: which part of an upload slows the calls after it.
-                    for (int part = 0; part < 3; ++part) {
+                    // also copied on the GPU, then the copy alone, then writes, copy, barrier and fence: which part of an upload
+                    // slows the calls after it.
+                    for (int part = 0; part < 4; ++part) {
                         static const char* kNotes[] = {"gap=10ms spin + ring writes; gl-profile",
                                                        "gap=10ms spin + ring writes + copy; gl-profile",
-                                                       "gap=10ms spin + ring copy; gl-profile"};
+                                                       "gap=10ms spin + ring copy; gl-profile",
+                                                       "gap=10ms spin + ring writes + copy + fence; gl-profile"};
                         VariantSpec ring = variant("indirect", kNotes[part]);
                         ring.idleGapMs = 10;
                         ring.gapSpins = true;
-                        ring.gapRingWrite = part < 2;
+                        ring.gapRingWrite = part != 2;
                         ring.gapRingCopy = part > 0;
+                        ring.gapRingFence = part == 3;
                         ring.glProfile = true;
                         vs.push_back(ring);
                     }

@@ -24,6 +24,7 @@ struct VariantSpec {
                                       // read + 48 written an object) on the upload's threads
     bool gapRingWrite = false;        // ... the 48-byte records written into a mapped buffer made as StreamRing makes it
     bool gapRingCopy = false;         // ... that buffer's glCopyNamedBufferSubData into a device buffer
+    bool gapRingFence = false;        // ... then the upload's barrier and fence (glMemoryBarrier, glFenceSync)
 };
 
 struct CaseSpec {
