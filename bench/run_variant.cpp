@@ -137,7 +137,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
                 // system runs it): the render thread's caches keep the driver's code and state between frames
                 // instead of the simulation's data. Unplaced, the new thread may run on the waiting render
                 // thread's core (one of four unplaced runs on the H100 hosts was slower than the render thread's).
-                breach::platform::runOnAnotherCore([&world, f] { world.animate(double(f) / 60.0); });
+                breach::platform::runOnAnotherCore([&world, f] { world.animate(double(f) / 60.0); }, v.gapSpins);
             } else if (c.dynamic) {
                 world.animate(double(f) / 60.0);
             }

@@ -240,6 +240,13 @@ public:
                     simProf.simulateOnOwnThread = true;
                     simProf.glProfile = true;
                     vs.push_back(simProf);
+                    // ... with the render thread spinning until the simulation is done (its core never idles: a
+                    // frame after a sleep pays for it on the VM hosts, the gap rows below).
+                    VariantSpec simSpin = variant("indirect", "simulation-thread spin; gl-profile");
+                    simSpin.simulateOnOwnThread = true;
+                    simSpin.gapSpins = true;
+                    simSpin.glProfile = true;
+                    vs.push_back(simSpin);
                 }
                 if (n >= 64000 && wanted("indirect")) {
                     // A dynamic frame at 64 000 objects follows ~ms of simulation on the render thread, a static one

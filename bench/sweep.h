@@ -17,7 +17,8 @@ struct VariantSpec {
     std::string note;                 // goes to the row's note column
     std::string skip;                 // non-empty: not run, a row with this note instead
     bool glProfile = false;           // time every GL call of the measured frames (glcalls.csv; adds ~2 clock reads a call)
-    bool simulateOnOwnThread = false; // dynamic: World::animate on another thread (joined before each frame)
+    bool simulateOnOwnThread = false; // dynamic: World::animate on another thread (joined before each frame;
+                                      // with gapSpins the render thread spins until it is done)
     uint32_t idleGapMs = 0;           // the render thread waits this long before each frame (outside the timing)
     bool gapSpins = false;            // ... spinning on the clock instead of sleeping (its core stays busy)
     bool gapTraffic = false;          // ... then, still outside the timing, memcpy of the dynamic upload's bytes (64 B

@@ -261,21 +261,26 @@ TEST(UploadThreads, OneOnTwoCoresElseOnePerSliceOfWork) {
 }
 
 TEST(RunOnAnotherCore, RunsTheWorkOnceOffTheCallersCpu) {
-    int runs = 0, ranOn = -2;
-    const int avoided = platform::runOnAnotherCore([&] {
-        ++runs;
+    for (bool spin : {false, true}) {
+        int runs = 0, ranOn = -2;
+        const int avoided = platform::runOnAnotherCore(
+            [&] {
+                std::this_thread::sleep_for(std::chrono::milliseconds(2)); // the caller waits, asleep or spinning
+                ++runs;
 #if defined(__linux__)
-        ranOn = sched_getcpu();
+                ranOn = sched_getcpu();
 #endif
-    });
-    EXPECT_EQ(runs, 1);
+            },
+            spin);
+        EXPECT_EQ(runs, 1) << "spin " << spin;
 #if defined(__linux__)
-    if (platform::TaskPool::hardwareThreads() > 1 && avoided < 0)
-        GTEST_SKIP() << "the process may run on one CPU only: the thread was not placed";
-    if (avoided >= 0) {
-        EXPECT_NE(ranOn, avoided) << "ran on the CPU it was to stay off";
-    }
+        if (platform::TaskPool::hardwareThreads() > 1 && avoided < 0)
+            GTEST_SKIP() << "the process may run on one CPU only: the thread was not placed";
+        if (avoided >= 0) {
+            EXPECT_NE(ranOn, avoided) << "ran on the CPU it was to stay off (spin " << spin << ")";
+        }
 #else
-    EXPECT_EQ(avoided, -1);
+        EXPECT_EQ(avoided, -1);
 #endif
+    }
 }

@@ -24,7 +24,7 @@ unsigned uploadThreads(size_t n, unsigned cores, unsigned requested) {
     return unsigned(std::max<size_t>(1, std::min<size_t>(most, byWork)));
 }
 
-int runOnAnotherCore(const std::function<void()>& fn) {
+int runOnAnotherCore(const std::function<void()>& fn, bool spinWait) {
     int avoided = -1;
 #if defined(__linux__)
     cpu_set_t allowed;
@@ -36,13 +36,17 @@ int runOnAnotherCore(const std::function<void()>& fn) {
         avoided = here;
     }
 #endif
+    std::atomic<bool> done{false};
     std::thread t([&] {
 #if defined(__linux__)
         // Set by the thread itself before fn: the kernel moves it off a CPU it may no longer use at once.
         if (avoided >= 0 && pthread_setaffinity_np(pthread_self(), sizeof allowed, &allowed) != 0) avoided = -1;
 #endif
         fn();
+        done.store(true, std::memory_order_release);
     });
+    if (spinWait)
+        while (!done.load(std::memory_order_acquire)) BREACH_CPU_RELAX();
     t.join();
     return avoided;
 }

@@ -36,9 +36,10 @@ unsigned uploadThreads(size_t n, unsigned cores, unsigned requested);
 
 // Runs fn on a new thread kept off the core the caller is on now (Linux: that thread's CPU affinity is every
 // allowed CPU but the caller's; elsewhere, or where the caller may run on one CPU only, an unplaced thread), and
-// waits for it. Returns the CPU it kept fn off, or -1 where it did not place the thread. For work a caller hands
-// off so that it does not go through the caller's caches (breach-bench's simulation-thread rows).
-int runOnAnotherCore(const std::function<void()>& fn);
+// waits for it: asleep in a join, or with spinWait spinning until fn returns (the caller's core never idles).
+// Returns the CPU it kept fn off, or -1 where it did not place the thread. For work a caller hands off so that it
+// does not go through the caller's caches (breach-bench's simulation-thread rows).
+int runOnAnotherCore(const std::function<void()>& fn, bool spinWait = false);
 
 class TaskPool {
 public:
