@@ -229,7 +229,7 @@ public:
                         vs.push_back(one);
                     }
                 }
-                if (dynamic && wanted("indirect")) {
+                if (dynamic && n >= 64000 && wanted("indirect")) {
                     // World::animate (the benchmark's simulation, one thread, every object each frame)
                     // runs on the render thread between frames; here on its own thread, so what the frame's GL
                     // calls cost after it is seen apart from what the renderer costs.
@@ -248,7 +248,7 @@ public:
                     simSpin.glProfile = true;
                     vs.push_back(simSpin);
                 }
-                if (n >= 64000 && wanted("indirect")) {
+                if (n == 64000 && wanted("indirect")) { // one count: 8 rows of 40 frames with 10 ms gaps
                     // A dynamic frame at 64 000 objects follows ~ms of simulation on the render thread, a static one
                     // follows the last frame at once: the same rows with the render thread asleep 10 ms before each
                     // frame, static and dynamic, so an idle gap alone (GPU and CPU power states, the caches of
