@@ -133,6 +133,13 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
     return parts;
 }
 
+unsigned parallelFor(TaskPool* pool, size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn) {
+    if (pool) return pool->parallelFor(n, minPerThread, fn);
+    if (n == 0) return 0;
+    fn(0, n);
+    return 1;
+}
+
 void TaskPool::work(Worker& w, unsigned index) {
     uint64_t seen = 0;
     for (;;) {

@@ -92,4 +92,8 @@ private:
     std::condition_variable done_;
 };
 
+// pool->parallelFor(n, minPerThread, fn), or fn(0, n) on the caller where there is no pool (returns the parts: 0
+// for an empty range, else at least 1). For components that borrow a renderer's pool and also run without one.
+unsigned parallelFor(TaskPool* pool, size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn);
+
 } // namespace breach::platform

@@ -224,18 +224,14 @@ void CasterBounds::reset(const World& world) {
     prepare(world);
     min_ = glm::dvec3(1.0), max_ = glm::dvec3(0.0);
     const size_t n = world.objectCount();
-    if (!pool_ || pool_->threads() <= 1) {
-        grow(world, 0, n, min_, max_);
-    } else {
-        std::mutex mutex;
-        pool_->parallelFor(n, platform::kUploadMinPerThread, [&](size_t b, size_t e) {
-            glm::dvec3 lo(1.0), hi(0.0);
-            grow(world, b, e, lo, hi);
-            if (lo.x > hi.x) return;
-            std::lock_guard<std::mutex> lock(mutex);
-            merge(min_, max_, lo, hi);
-        });
-    }
+    std::mutex mutex;
+    platform::parallelFor(pool_, n, platform::kUploadMinPerThread, [&](size_t b, size_t e) {
+        glm::dvec3 lo(1.0), hi(0.0);
+        grow(world, b, e, lo, hi);
+        if (lo.x > hi.x) return;
+        std::lock_guard<std::mutex> lock(mutex);
+        merge(min_, max_, lo, hi);
+    });
     settleOrigin();
 }
 

@@ -79,12 +79,7 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
             while (uint32_t(first) < l && !lo.compare_exchange_weak(l, uint32_t(first))) {}
             while (uint32_t(last) > h && !hi.compare_exchange_weak(h, uint32_t(last))) {}
         };
-        if (pool_) {
-            lastThreads_ = pool_->parallelFor(n, platform::kUploadMinPerThread, part);
-        } else {
-            part(0, n);
-            lastThreads_ = 1;
-        }
+        lastThreads_ = platform::parallelFor(pool_, n, platform::kUploadMinPerThread, part);
         finite_.swap(scratch_);
         skipped_ = uint32_t(bad.load());
         if (lo.load() < hi.load()) writeFlags(lo.load(), hi.load());
