@@ -22,7 +22,7 @@ MIN_PSNR_LOD_1PX = 30.0
 MIN_PSNR_OCCLUSION = 60.0
 
 COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant,path,vertex_fetch,scene,objects,meshes,lights,dynamic,"
-           "cull,lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,upload_threads,"
+           "cull,lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,upload_threads,pool_lingers,pool_parts_spinning,"
            "upload_limit_ms,cull_ms_median,"
            "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_shadows_ms_median,cpu_total_ms_median,cpu_total_ms_p95,"
            "cpu_total_ms_p99,frame_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_hiz_ms_median,gpu_depth_ms_median,"
@@ -75,6 +75,13 @@ def main():
         if row["dynamic"] == "1" and row["variant"] != "direct" and not row["error"] and row["upload_ms_median"]:
             if not (int(row["upload_threads"] or 0) >= 1 and float(row["upload_limit_ms"] or 0) > 0):
                 failures.append(f"dynamic row without upload threads or limit: {row['variant']} {row['objects']}")
+        if row["variant"] == "indirect" and not row["error"]:
+            lingers, spinning = row["pool_lingers"], row["pool_parts_spinning"]
+            # Each linger takes at most one part; one begun in the warm-up may take a part of a measured frame.
+            workers = int(row["upload_threads"] or 1) - 1 if row["dynamic"] == "1" else 256
+            if lingers == "" or spinning == "" or int(spinning) > int(lingers) + workers:
+                failures.append(f"indirect row without its pool's counters, or more parts taken spinning than "
+                                f"lingers: {row['objects']} {row['note']} ({spinning} / {lingers})")
     # GL calls flat in the object count: static synthetic scenes, one mesh count, the default rung.
     calls = {}
     for row in rows:

@@ -92,7 +92,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     GLsync gapFence = nullptr;
     if (v.gapTraffic || v.gapRingWrite) {
         const size_t n = world.objectCount();
-        trafficPool = breach::platform::TaskPool::forObjects(n, v.options.uploadThreads);
+        trafficPool = breach::platform::TaskPool::forObjects(n, v.options.uploadThreads, breach::lingerNs(v.options));
         trafficSrc.assign(n * 64, 1);
         trafficDst.assign(n * 48, 0);
     }
@@ -105,6 +105,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         glCreateBuffers(1, &gapDevice);
         glNamedBufferStorage(gapDevice, bytes, nullptr, 0);
     }
+    uint64_t lingers0 = 0, spinning0 = 0; // the frame pool's counters at the first measured frame
     {
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
@@ -141,6 +142,10 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
             } else if (c.dynamic) {
                 world.animate(double(f) / 60.0);
             }
+            if (f == counts.warmup && renderer->framePool()) {
+                lingers0 = renderer->framePool()->lingers();
+                spinning0 = renderer->framePool()->partsTakenSpinning();
+            }
             if (v.glProfile && f == counts.warmup) {
                 gl::resetCallProfile();
                 gl::setCallProfiling(true);
@@ -155,6 +160,11 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
             res.calls = gl::callProfile();
         }
         res.image = target.readColor();
+        if (const breach::platform::TaskPool* pool = renderer->framePool()) {
+            // How often the workers' linger caught a loop in the measured frames (parts taken spinning, no wake).
+            row["pool_lingers"] = std::to_string(pool->lingers() - lingers0);
+            row["pool_parts_spinning"] = std::to_string(pool->partsTakenSpinning() - spinning0);
+        }
         overflow += loop.collect(report, views, true);
     }
     if (gapFence) glDeleteSync(gapFence);

@@ -247,6 +247,22 @@ public:
                     simSpin.gapSpins = true;
                     simSpin.glProfile = true;
                     vs.push_back(simSpin);
+                    // The frame pool's workers linger 2 ms after a loop while loops come that often (TaskPool):
+                    // the same rows with them asleep at once (every upload wakes them), and with a 10 ms linger
+                    // (it outlasts the simulation between two frames' uploads at 64 000 objects).
+                    for (int64_t us : {int64_t(0), int64_t(10000)}) {
+                        const std::string l = "linger=" + std::string(us ? "10ms" : "0");
+                        VariantSpec lp = variant("indirect", l + "; gl-profile");
+                        lp.options.workerLingerUs = us;
+                        lp.glProfile = true;
+                        vs.push_back(lp);
+                        VariantSpec ls = variant("indirect", "simulation-thread spin; " + l + "; gl-profile");
+                        ls.simulateOnOwnThread = true;
+                        ls.gapSpins = true;
+                        ls.options.workerLingerUs = us;
+                        ls.glProfile = true;
+                        vs.push_back(ls);
+                    }
                 }
                 if (n == 64000 && wanted("indirect")) { // one count: 8 rows of 40 frames with 10 ms gaps
                     // A dynamic frame at 64 000 objects follows ~ms of simulation on the render thread, a static one

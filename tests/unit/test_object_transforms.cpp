@@ -1,7 +1,7 @@
 // The transform upload's CPU half: packTransforms (SSE2) against the scalar reference and against the plain
 // definition (rows of the 3x4, translation - anchor in double, one rounding to float) taken from the original double
 // matrices, non-finite and huge values, unaligned output; the World's 64-byte storage (makeAffine's rounding);
-// TaskPool's split; platform::uploadThreads' rule; platform::runOnAnotherCore.
+// TaskPool's split and its workers' linger; platform::uploadThreads' rule; platform::runOnAnotherCore.
 #include "breach/platform/task_pool.h"
 #include "breach/resources/object_buffer.h"
 #include "breach/scene/object_transforms.h"
@@ -247,6 +247,72 @@ TEST(TaskPool, ManyLoopsInARowOnTheSamePool) {
     uint64_t expect = 0;
     for (int loop = 0; loop < 2000; ++loop) expect += uint64_t(loop % 9 + 1);
     EXPECT_EQ(sum.load(), expect);
+}
+
+TEST(TaskPool, WorkersLingerOnlyWhileLoopsComeOftenAndWakeAsksForOne) {
+    if (platform::TaskPool::hardwareThreads() < 2) GTEST_SKIP() << "one CPU: a pool of 2 threads never lingers";
+    // Loops of 2 parts on a pool of 2 threads. The caller runs part 0 first and, here, stays in it until part 1 is
+    // done, so part 1 always runs on the worker, and the pool's counters say how the worker got it: woken, or
+    // spinning since its last part (or since wake()). Deterministic on a loaded machine too.
+    const auto loops = [](platform::TaskPool& pool, int count, std::chrono::milliseconds gap) {
+        for (int loop = 0; loop < count; ++loop) {
+            if (gap.count()) std::this_thread::sleep_for(gap);
+            std::atomic<bool> secondDone{false};
+            bool waited = true;
+            pool.parallelFor(2, 1, [&](size_t b, size_t) {
+                if (b == 1) {
+                    secondDone = true;
+                    return;
+                }
+                const auto t0 = std::chrono::steady_clock::now();
+                while (!secondDone && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
+                    std::this_thread::yield();
+                waited = secondDone;
+            });
+            ASSERT_TRUE(waited) << "loop " << loop << ": the worker did not run part 1 within 5 s";
+        }
+    };
+    { // never: every part 1 the worker ran, it was woken for
+        platform::TaskPool pool(2, 0);
+        loops(pool, 50, std::chrono::milliseconds(0));
+        pool.wake();
+        loops(pool, 1, std::chrono::milliseconds(0));
+        EXPECT_EQ(pool.lingers(), 0u);
+        EXPECT_EQ(pool.partsTakenSpinning(), 0u);
+    }
+    { // back to back with a 1 s linger: from the 5th loop on (4 intervals known) the worker spins after its part,
+      // so it is spinning when each of loops 6..50 comes
+        platform::TaskPool pool(2, 1000000000);
+        loops(pool, 50, std::chrono::milliseconds(0));
+        EXPECT_EQ(pool.partsTakenSpinning(), 45u);
+        EXPECT_GE(pool.lingers(), 45u);
+    }
+    { // loops 20 ms apart, a 1 ms linger: the intervals say they are too far apart, so it never spins
+        platform::TaskPool pool(2, 1000000);
+        loops(pool, 12, std::chrono::milliseconds(20));
+        EXPECT_EQ(pool.lingers(), 0u);
+        EXPECT_EQ(pool.partsTakenSpinning(), 0u);
+    }
+    { // wake() starts one linger whatever the intervals say, and the next loop's part is taken from it
+        platform::TaskPool pool(2, 1000000000);
+        loops(pool, 1, std::chrono::milliseconds(0));
+        std::this_thread::sleep_for(std::chrono::milliseconds(30));
+        pool.wake();
+        const auto t0 = std::chrono::steady_clock::now();
+        while (pool.lingers() == 0 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
+            std::this_thread::yield();
+        ASSERT_EQ(pool.lingers(), 1u) << "wake() did not start the worker spinning within 5 s";
+        loops(pool, 1, std::chrono::milliseconds(0));
+        EXPECT_EQ(pool.partsTakenSpinning(), 1u);
+    }
+    { // destroyed while its worker lingers for 10 s: returns at once
+        const auto t0 = std::chrono::steady_clock::now();
+        {
+            platform::TaskPool pool(2, 10000000000);
+            loops(pool, 10, std::chrono::milliseconds(0));
+        }
+        EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+    }
 }
 
 TEST(UploadThreads, OneOnTwoCoresElseOnePerSliceOfWork) {

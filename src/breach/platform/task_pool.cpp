@@ -51,7 +51,14 @@ int runOnAnotherCore(const std::function<void()>& fn, bool spinWait) {
     return avoided;
 }
 
-TaskPool::TaskPool(unsigned threads) : cores_(hardwareThreads()) {
+namespace {
+int64_t nowNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+} // namespace
+
+TaskPool::TaskPool(unsigned threads, int64_t lingerNs) : cores_(hardwareThreads()), linger_(std::max<int64_t>(0, lingerNs)) {
     slots_ = std::make_unique<std::atomic<uint64_t>[]>(std::max(1u, threads));
     for (unsigned k = 0; k < std::max(1u, threads); ++k) slots_[k].store(claimed(0), std::memory_order_relaxed);
     for (unsigned k = 1; k < std::max(1u, threads); ++k) {
@@ -62,11 +69,9 @@ TaskPool::TaskPool(unsigned threads) : cores_(hardwareThreads()) {
 }
 
 TaskPool::~TaskPool() {
+    stop_.store(true, std::memory_order_relaxed);
     for (auto& w : workers_) {
-        {
-            std::lock_guard<std::mutex> lock(w->mutex);
-            w->stop = true;
-        }
+        { std::lock_guard<std::mutex> lock(w->mutex); } // a worker between its predicate check and its sleep
         w->wake.notify_one();
     }
     for (auto& w : workers_) w->thread.join();
@@ -74,8 +79,8 @@ TaskPool::~TaskPool() {
 
 unsigned TaskPool::hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-std::unique_ptr<TaskPool> TaskPool::forObjects(size_t n, unsigned requested) {
-    return std::make_unique<TaskPool>(uploadThreads(n, hardwareThreads(), requested));
+std::unique_ptr<TaskPool> TaskPool::forObjects(size_t n, unsigned requested, int64_t lingerNs) {
+    return std::make_unique<TaskPool>(uploadThreads(n, hardwareThreads(), requested), lingerNs);
 }
 
 void TaskPool::runPart(unsigned k) {
@@ -95,6 +100,16 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
         fn(0, n);
         return 1;
     }
+    // Linger after this loop only while loops come within the linger time of each other.
+    const int64_t start = nowNs();
+    if (lastStartNs_ >= 0) {
+        intervals_[intervalCount_ % kLingerHistory] = start - lastStartNs_;
+        ++intervalCount_;
+    }
+    lastStartNs_ = start;
+    bool frequent = linger_ > 0 && parts <= cores_ && intervalCount_ >= kLingerHistory;
+    for (unsigned k = 0; frequent && k < kLingerHistory; ++k) frequent = intervals_[k] <= linger_;
+    lingerAfter_.store(frequent ? linger_ : 0, std::memory_order_relaxed);
     job_ = &fn;
     n_ = n;
     parts_ = parts;
@@ -104,8 +119,9 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
     for (unsigned k = 1; k < parts; ++k) {
         Worker& w = *workers_[k - 1];
         {
-            std::lock_guard<std::mutex> lock(w.mutex); // publishes the job and the slots to the worker
-            w.generation = generation_;
+            // Publishes the job and the slots to the worker, asleep (the mutex) or spinning (the release store).
+            std::lock_guard<std::mutex> lock(w.mutex);
+            w.generation.store(generation_, std::memory_order_release);
         }
         w.wake.notify_one();
     }
@@ -140,19 +156,55 @@ unsigned parallelFor(TaskPool* pool, size_t n, size_t minPerThread, const std::f
     return 1;
 }
 
-void TaskPool::work(Worker& w, unsigned index) {
-    uint64_t seen = 0;
-    for (;;) {
+void TaskPool::wake() {
+    if (linger_ == 0 || threads() > cores_) return;
+    for (auto& w : workers_) {
         {
-            std::unique_lock<std::mutex> lock(w.mutex);
-            w.wake.wait(lock, [&] { return w.stop || w.generation != seen; });
-            if (w.stop) return;
-            seen = w.generation;
+            std::lock_guard<std::mutex> lock(w->mutex);
+            ++w->wakes;
         }
+        w->wake.notify_one();
+    }
+}
+
+void TaskPool::work(Worker& w, unsigned index) {
+    uint64_t seen = 0, wakesSeen = 0;
+    int64_t spinNs = 0;
+    for (;;) {
+        bool spinning = false;
+        if (spinNs > 0) { // the next loop may come soon: watch for it without sleeping
+            lingers_.fetch_add(1, std::memory_order_relaxed);
+            const int64_t until = nowNs() + spinNs;
+            for (unsigned spin = 1; !spinning; ++spin) {
+                if (w.generation.load(std::memory_order_acquire) != seen) spinning = true;
+                else if (stop_.load(std::memory_order_relaxed)) return;
+                else if (spin % 64 == 0 && nowNs() >= until) break;
+                else BREACH_CPU_RELAX();
+            }
+        }
+        if (!spinning) {
+            std::unique_lock<std::mutex> lock(w.mutex);
+            w.wake.wait(lock, [&] {
+                return stop_.load(std::memory_order_relaxed) || w.generation.load(std::memory_order_relaxed) != seen ||
+                       w.wakes != wakesSeen;
+            });
+            if (stop_.load(std::memory_order_relaxed)) return;
+            const bool woken = w.wakes != wakesSeen; // wake(): spin for the loop that is coming
+            wakesSeen = w.wakes;
+            if (woken && w.generation.load(std::memory_order_relaxed) == seen) {
+                spinNs = linger_;
+                continue;
+            }
+        }
+        seen = w.generation.load(std::memory_order_acquire);
         // Its part, unless the caller took it first. A worker that wakes after the loop ended finds its slot
         // claimed (or opened for a later loop, whose generation it will see next) and touches nothing else.
         uint64_t expect = open(seen);
-        if (slots_[index].compare_exchange_strong(expect, claimed(seen), std::memory_order_acq_rel)) runPart(index);
+        if (slots_[index].compare_exchange_strong(expect, claimed(seen), std::memory_order_acq_rel)) {
+            if (spinning) takenSpinning_.fetch_add(1, std::memory_order_relaxed);
+            runPart(index);
+        }
+        spinNs = lingerAfter_.load(std::memory_order_relaxed);
     }
 }
 

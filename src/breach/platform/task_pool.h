@@ -10,6 +10,13 @@
 // 0.53-0.67 ms when the caller waited for every worker, against 0.019 ms with oneTBB, whose caller also runs what
 // nobody took), which made 64 000 moving objects slower on 15 threads than on one. Completion is an atomic count
 // the caller spins on a short while before it sleeps.
+//
+// Workers linger: after a loop a worker spins up to the pool's linger time for the next one before it sleeps, but
+// only while loops come that often (every start-to-start interval of the last kLingerHistory loops within the linger
+// time, and every part with a core of its own): a frame loop at hundreds of frames a second keeps its workers awake,
+// one at 60 frames a second (or with long pauses) never spins and wakes them as before. wake() asks for one linger
+// now, whatever the history: a caller that knows a loop is coming (a frame about to upload) lets the workers wake
+// while it does something else.
 #pragma once
 
 #include <atomic>
@@ -44,7 +51,8 @@ int runOnAnotherCore(const std::function<void()>& fn, bool spinWait = false);
 class TaskPool {
 public:
     // threads: how many run a loop, the caller included (1 = no workers: every loop runs on the caller).
-    explicit TaskPool(unsigned threads);
+    // lingerNs: how long a worker spins for the next loop after one (0: never; see the top of this file).
+    explicit TaskPool(unsigned threads, int64_t lingerNs = kLingerNs);
     ~TaskPool();
     TaskPool(const TaskPool&) = delete;
     TaskPool& operator=(const TaskPool&) = delete;
@@ -56,20 +64,34 @@ public:
     // Not re-entrant: one loop at a time. Returns the number of parts (0 for an empty range).
     unsigned parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn);
 
+    // Wakes every worker to spin up to the linger time for the next loop (nothing with no workers, a linger of 0,
+    // or more threads than cores). For a caller that will start a loop soon and has other work to do first.
+    void wake();
+
+    int64_t lingerNs() const { return linger_; }
+    // Times a worker began to spin for a next loop, and parts that workers took while spinning (no wake-up): how
+    // often the linger caught the next loop.
+    uint64_t lingers() const { return lingers_.load(std::memory_order_relaxed); }
+    uint64_t partsTakenSpinning() const { return takenSpinning_.load(std::memory_order_relaxed); }
+
     // The logical cores the system reports (at least 1).
     static unsigned hardwareThreads();
     // A renderer's frame pool for loops over n objects: uploadThreads(n, hardwareThreads(), requested) threads.
-    static std::unique_ptr<TaskPool> forObjects(size_t n, unsigned requested);
+    static std::unique_ptr<TaskPool> forObjects(size_t n, unsigned requested, int64_t lingerNs = kLingerNs);
 
     // How long the caller spins on the workers' completion before it sleeps.
     static constexpr int64_t kSpinNs = 200000;
+    // A worker's default linger, and how many loops' intervals decide whether it lingers.
+    static constexpr int64_t kLingerNs = 2000000;
+    static constexpr unsigned kLingerHistory = 4;
 
 private:
     struct Worker {
         std::mutex mutex;
         std::condition_variable wake;
-        uint64_t generation = 0; // the loop it was last woken for (under mutex)
-        bool stop = false;
+        // The loop it was last woken for: written under mutex (release), read by the spinning worker without it.
+        std::atomic<uint64_t> generation{0};
+        uint64_t wakes = 0; // wake() calls (under mutex)
         std::thread thread;
     };
     void work(Worker& w, unsigned index);
@@ -86,6 +108,13 @@ private:
     unsigned parts_ = 0;
     uint64_t generation_ = 0;
     unsigned cores_ = 1;
+    int64_t linger_ = 0;
+    std::atomic<int64_t> lingerAfter_{0}; // what workers spin after the latest loop (the caller's rule)
+    std::atomic<bool> stop_{false};
+    std::atomic<uint64_t> lingers_{0}, takenSpinning_{0};
+    int64_t lastStartNs_ = -1;                 // the previous loop's start (steady clock)
+    int64_t intervals_[kLingerHistory] = {};   // the latest start-to-start intervals, ring
+    unsigned intervalCount_ = 0;
     std::unique_ptr<std::atomic<uint64_t>[]> slots_; // per part index (0: the caller's, never claimed)
     std::atomic<unsigned> finished_{0};             // parts of this loop run to the end
     std::mutex doneMutex_;

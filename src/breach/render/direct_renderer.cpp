@@ -77,7 +77,7 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
                                                       : defaultShadowAtlasSize(gl::queryContextInfo());
         if (!atlas_.create(size, why)) return false;
         shadowSettings_.atlasSize = atlas_.size();
-        framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads);
+        framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads, lingerNs(options));
         casterBounds_ = CasterBounds{framePool_.get()}; // this scene's tables and origin, also when init runs again
         casterBounds_.reset(world);
     }

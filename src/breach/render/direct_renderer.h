@@ -25,6 +25,7 @@ public:
     void cull(const World& world, ViewGpu& view, FrameStats& stats) override;
     void draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask buckets,
               FrameStats& stats) override;
+    const platform::TaskPool* framePool() const override { return framePool_.get(); }
 
 private:
     struct PerView; // visible lists of a view

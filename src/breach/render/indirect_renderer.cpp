@@ -161,7 +161,7 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
                   : options.textures == TextureChoice::Bindless ? TexturePath::Bindless
                                                                 : TexturePath::Auto;
     so.bindlessAvailable = info.has("GL_ARB_bindless_texture");
-    framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads);
+    framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads, lingerNs(options));
     so.pool = framePool_.get();
     occlusion_ = options.cull == CullMode::Occlusion;
     if (occlusion_ && source_ != CommandSource::Gpu) {

@@ -50,6 +50,7 @@ public:
     std::string pathName() const override;
     std::string vertexFetchName() const override;
     PoolUploads poolUploads() const override;
+    const platform::TaskPool* framePool() const override { return framePool_.get(); }
 
     // For tests: the command buffer and per-bucket counts of the view's last cull (waits for the GPU).
     struct CommandDump {

@@ -7,6 +7,7 @@
 // state behind (gl/state_scope.h).
 #pragma once
 
+#include "breach/platform/task_pool.h"
 #include "breach/profile/frame_report.h"
 #include "breach/profile/frame_stats.h"
 #include "breach/render/pass_target.h"
@@ -75,6 +76,9 @@ public:
         uint64_t stored = 0, converted = 0;
     };
     virtual PoolUploads poolUploads() const { return {}; }
+    // The pool that splits the frame's loops over every object (the upload, the casters' bounds); nullptr where
+    // the renderer has none. For reports (its threads, how often its workers' linger caught a loop).
+    virtual const platform::TaskPool* framePool() const { return nullptr; }
     const FrameContext& frame() const { return frame_; }
 
 protected:

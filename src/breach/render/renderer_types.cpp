@@ -1,6 +1,8 @@
 // Names of debug views.
 #include "breach/render/renderer_types.h"
 
+#include "breach/platform/task_pool.h"
+
 namespace breach {
 
 bool parseDebugView(const std::string& name, DebugView& out) {
@@ -14,6 +16,10 @@ bool parseDebugView(const std::string& name, DebugView& out) {
             return true;
         }
     return false;
+}
+
+int64_t lingerNs(const RenderOptions& options) {
+    return options.workerLingerUs < 0 ? platform::TaskPool::kLingerNs : options.workerLingerUs * 1000;
 }
 
 } // namespace breach

@@ -53,10 +53,16 @@ struct RenderOptions {
     // of 2 cores or fewer, else up to cores - 1, one per 4 096 objects: platform::uploadThreads). The renderer's
     // frame pool has this many threads; the casters' bounds are split over it too.
     unsigned uploadThreads = 0;
+    // How long the frame pool's workers spin for the next loop after one, while loops come at least that often
+    // (platform::TaskPool's linger); 0: they sleep at once, each loop wakes them. Negative: the default, 2 ms.
+    int64_t workerLingerUs = -1;
     // Auto: attributes on a software rasteriser (llvmpipe draws them in 21-28% less time), pulling elsewhere (the
     // H100 draws pulled vertices 5-10% faster; bench/RESULTS.md). Attributes need the float32 pool and an object index
     // per command (not the instanced comparison variant, whose instances come from a list).
     VertexFetch vertexFetch = VertexFetch::Auto;
 };
+
+// The frame pool's linger in nanoseconds (RenderOptions::workerLingerUs; its default where negative).
+int64_t lingerNs(const RenderOptions& options);
 
 } // namespace breach
