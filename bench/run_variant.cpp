@@ -77,7 +77,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     GpuTimer* timer = v.gpuTimer && gpu.enabled() ? &gpu : nullptr;
 
     FrameReport report;
-    std::vector<double> wall;
+    std::vector<double> wall, simulationMs; // the frame's wall time; World::animate's before it (dynamic)
     uint64_t overflow = 0;
     ViewGpu mainView("main");
     mainView.setView(view);
@@ -138,9 +138,13 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
                 // system runs it): the render thread's caches keep the driver's code and state between frames
                 // instead of the simulation's data. Unplaced, the new thread may run on the waiting render
                 // thread's core (one of four unplaced runs on the H100 hosts was slower than the render thread's).
+                CpuTimer simulation;
                 breach::platform::runOnAnotherCore([&world, f] { world.animate(double(f) / 60.0); }, v.gapSpins);
+                if (f >= counts.warmup) simulationMs.push_back(simulation.ms());
             } else if (c.dynamic) {
+                CpuTimer simulation;
                 world.animate(double(f) / 60.0);
+                if (f >= counts.warmup) simulationMs.push_back(simulation.ms());
             }
             if (f == counts.warmup && renderer->framePool()) {
                 lingers0 = renderer->framePool()->lingers();
@@ -187,6 +191,9 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     ms("cpu_total", "cpu_total", true);
     // The shadow passes (planning, each shadow view's cull and depth submit; not in cull or submit): 0 without them.
     row["cpu_shadows_ms_median"] = formatMs(summarize(measured(report, "shadows", counts.warmup)).median);
+    // The benchmark's simulation before each dynamic frame, outside the frame's times: with the frame, the time
+    // between two frames' loops (what decides whether the frame pool's workers linger).
+    if (!simulationMs.empty()) row["simulation_ms_median"] = formatMs(summarize(simulationMs).median);
     row["frame_ms_median"] = formatMs(summarize(std::vector<double>(wall.begin() + counts.warmup, wall.end())).median);
     // Timer scopes of the one view, "main"; the columns keep the pass names.
     const std::pair<const char*, const char*> passes[] = {

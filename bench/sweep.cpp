@@ -248,10 +248,10 @@ public:
                     simSpin.glProfile = true;
                     vs.push_back(simSpin);
                     // The frame pool's workers linger 2 ms after a loop while loops come that often (TaskPool):
-                    // the same rows with them asleep at once (every upload wakes them), and with a 10 ms linger
-                    // (it outlasts the simulation between two frames' uploads at 64 000 objects).
-                    for (int64_t us : {int64_t(0), int64_t(10000)}) {
-                        const std::string l = "linger=" + std::string(us ? "10ms" : "0");
+                    // the same rows with them asleep at once (every upload wakes them), and with lingers of 10 and
+                    // 30 ms (the simulation_ms column says which outlasts the time between two frames' uploads).
+                    for (int64_t us : {int64_t(0), int64_t(10000), int64_t(30000)}) {
+                        const std::string l = "linger=" + (us ? std::to_string(us / 1000) + "ms" : std::string("0"));
                         VariantSpec lp = variant("indirect", l + "; gl-profile");
                         lp.options.workerLingerUs = us;
                         lp.glProfile = true;
