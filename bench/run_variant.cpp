@@ -105,7 +105,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         glCreateBuffers(1, &gapDevice);
         glNamedBufferStorage(gapDevice, bytes, nullptr, 0);
     }
-    uint64_t lingers0 = 0, spinning0 = 0; // the frame pool's counters at the first measured frame
+    uint64_t lingers0 = 0, spinning0 = 0, ahead0 = 0; // the frame pool's counters at the first measured frame
     {
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
@@ -149,6 +149,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
             if (f == counts.warmup && renderer->framePool()) {
                 lingers0 = renderer->framePool()->lingers();
                 spinning0 = renderer->framePool()->partsTakenSpinning();
+                ahead0 = renderer->framePool()->wakesAhead();
             }
             if (v.glProfile && f == counts.warmup) {
                 gl::resetCallProfile();
@@ -168,6 +169,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
             // How often the workers' linger caught a loop in the measured frames (parts taken spinning, no wake).
             row["pool_lingers"] = std::to_string(pool->lingers() - lingers0);
             row["pool_parts_spinning"] = std::to_string(pool->partsTakenSpinning() - spinning0);
+            row["pool_wakes_ahead"] = std::to_string(pool->wakesAhead() - ahead0);
         }
         overflow += loop.collect(report, views, true);
     }

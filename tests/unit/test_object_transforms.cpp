@@ -287,11 +287,25 @@ TEST(TaskPool, WorkersLingerOnlyWhileLoopsComeOftenAndWakeAsksForOne) {
         EXPECT_EQ(pool.partsTakenSpinning(), 45u);
         EXPECT_GE(pool.lingers(), 45u);
     }
-    { // loops 20 ms apart, a 1 ms linger: the intervals say they are too far apart, so it never spins
+    { // loops 2 and 30 ms apart in turn, a 1 ms linger: neither frequent nor regular, so it never spins
         platform::TaskPool pool(2, 1000000);
-        loops(pool, 12, std::chrono::milliseconds(20));
+        for (int k = 0; k < 6; ++k) {
+            loops(pool, 1, std::chrono::milliseconds(2));
+            loops(pool, 1, std::chrono::milliseconds(30));
+        }
         EXPECT_EQ(pool.lingers(), 0u);
+        EXPECT_EQ(pool.wakesAhead(), 0u);
         EXPECT_EQ(pool.partsTakenSpinning(), 0u);
+    }
+    { // loops regularly 30 ms apart, a 10 ms linger: from the 5th loop on the worker sleeps until 5 ms before the
+      // next is due, then spins for it (10 ms and the intervals' spread), so it is spinning when each of loops 6..12 comes unless its
+      // own wake-up was over 5 ms late
+        platform::TaskPool pool(2, 10000000);
+        loops(pool, 12, std::chrono::milliseconds(30));
+        EXPECT_GE(pool.wakesAhead(), 1u);
+        EXPECT_LE(pool.wakesAhead(), 7u);
+        EXPECT_GE(pool.partsTakenSpinning(), 1u);
+        EXPECT_LE(pool.partsTakenSpinning(), pool.wakesAhead());
     }
     { // wake() starts one linger whatever the intervals say, and the next loop's part is taken from it
         platform::TaskPool pool(2, 1000000000);

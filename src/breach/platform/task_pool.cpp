@@ -107,9 +107,21 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
         ++intervalCount_;
     }
     lastStartNs_ = start;
-    bool frequent = linger_ > 0 && parts <= cores_ && intervalCount_ >= kLingerHistory;
-    for (unsigned k = 0; frequent && k < kLingerHistory; ++k) frequent = intervals_[k] <= linger_;
+    // After this loop the workers spin for the next one where loops come within the linger time of each other;
+    // where they come regularly (the last intervals within 1.5x of each other) but farther apart, they sleep until
+    // half the linger time before the shortest of those intervals has passed again, then spin until half the linger
+    // after the longest would have.
+    const bool known = linger_ > 0 && parts <= cores_ && intervalCount_ >= kLingerHistory;
+    int64_t shortest = known ? intervals_[0] : 0, longest = shortest;
+    for (unsigned k = 1; known && k < kLingerHistory; ++k) {
+        shortest = std::min(shortest, intervals_[k]);
+        longest = std::max(longest, intervals_[k]);
+    }
+    const bool frequent = known && longest <= linger_;
+    const bool regular = known && !frequent && 2 * longest <= 3 * shortest;
     lingerAfter_.store(frequent ? linger_ : 0, std::memory_order_relaxed);
+    aheadSpin_.store(regular ? linger_ + (longest - shortest) : 0, std::memory_order_relaxed);
+    wakeAt_.store(regular ? start + shortest - linger_ / 2 : 0, std::memory_order_relaxed);
     job_ = &fn;
     n_ = n;
     parts_ = parts;
@@ -169,9 +181,22 @@ void TaskPool::wake() {
 
 void TaskPool::work(Worker& w, unsigned index) {
     uint64_t seen = 0, wakesSeen = 0;
-    int64_t spinNs = 0;
+    int64_t spinNs = 0, wakeAtNs = 0, aheadSpinNs = 0;
+    const auto event = [&] {
+        return stop_.load(std::memory_order_relaxed) || w.generation.load(std::memory_order_relaxed) != seen ||
+               w.wakes != wakesSeen;
+    };
     for (;;) {
         bool spinning = false;
+        if (spinNs == 0 && wakeAtNs > 0) { // regular loops: asleep until shortly before the next one is due
+            std::unique_lock<std::mutex> lock(w.mutex);
+            const auto at = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(wakeAtNs));
+            if (!w.wake.wait_until(lock, at, event)) {
+                wakesAhead_.fetch_add(1, std::memory_order_relaxed);
+                spinNs = aheadSpinNs;
+            }
+            wakeAtNs = 0; // an event before then is handled below, as after any wait
+        }
         if (spinNs > 0) { // the next loop may come soon: watch for it without sleeping
             lingers_.fetch_add(1, std::memory_order_relaxed);
             const int64_t until = nowNs() + spinNs;
@@ -181,13 +206,11 @@ void TaskPool::work(Worker& w, unsigned index) {
                 else if (spin % 64 == 0 && nowNs() >= until) break;
                 else BREACH_CPU_RELAX();
             }
+            spinNs = 0;
         }
         if (!spinning) {
             std::unique_lock<std::mutex> lock(w.mutex);
-            w.wake.wait(lock, [&] {
-                return stop_.load(std::memory_order_relaxed) || w.generation.load(std::memory_order_relaxed) != seen ||
-                       w.wakes != wakesSeen;
-            });
+            w.wake.wait(lock, event);
             if (stop_.load(std::memory_order_relaxed)) return;
             const bool woken = w.wakes != wakesSeen; // wake(): spin for the loop that is coming
             wakesSeen = w.wakes;
@@ -205,6 +228,8 @@ void TaskPool::work(Worker& w, unsigned index) {
             runPart(index);
         }
         spinNs = lingerAfter_.load(std::memory_order_relaxed);
+        wakeAtNs = spinNs ? 0 : wakeAt_.load(std::memory_order_relaxed);
+        aheadSpinNs = aheadSpin_.load(std::memory_order_relaxed);
     }
 }
 

@@ -13,10 +13,14 @@
 //
 // Workers linger: after a loop a worker spins up to the pool's linger time for the next one before it sleeps, but
 // only while loops come that often (every start-to-start interval of the last kLingerHistory loops within the linger
-// time, and every part with a core of its own): a frame loop at hundreds of frames a second keeps its workers awake,
-// one at 60 frames a second (or with long pauses) never spins and wakes them as before. wake() asks for one linger
-// now, whatever the history: a caller that knows a loop is coming (a frame about to upload) lets the workers wake
-// while it does something else.
+// time, and every part with a core of its own): a frame loop at hundreds of frames a second keeps its workers awake.
+// Where loops come regularly but farther apart (a frame loop at 60-120 frames a second: the last intervals within
+// 1.5x of each other), a worker sleeps until half the linger time before the next loop is due (the shortest of
+// those intervals after the last loop's start), then spins for it until half the linger after the longest would
+// have passed: it wakes on its own, off the loop's critical path, for half a linger of spinning a loop plus however
+// much later than the shortest interval the loop comes. Irregular loops get neither and wake their
+// workers as before. wake() asks for one linger now, whatever the history: a caller that knows a loop is coming
+// lets the workers wake while it does something else.
 #pragma once
 
 #include <atomic>
@@ -73,6 +77,8 @@ public:
     // often the linger caught the next loop.
     uint64_t lingers() const { return lingers_.load(std::memory_order_relaxed); }
     uint64_t partsTakenSpinning() const { return takenSpinning_.load(std::memory_order_relaxed); }
+    // Times a worker woke by itself ahead of a regular loop's due time (and then spun for it).
+    uint64_t wakesAhead() const { return wakesAhead_.load(std::memory_order_relaxed); }
 
     // The logical cores the system reports (at least 1).
     static unsigned hardwareThreads();
@@ -110,8 +116,10 @@ private:
     unsigned cores_ = 1;
     int64_t linger_ = 0;
     std::atomic<int64_t> lingerAfter_{0}; // what workers spin after the latest loop (the caller's rule)
+    std::atomic<int64_t> wakeAt_{0};      // ... or when they wake to spin for the next (steady clock ns; 0: never)
+    std::atomic<int64_t> aheadSpin_{0};   // ... and for how long
     std::atomic<bool> stop_{false};
-    std::atomic<uint64_t> lingers_{0}, takenSpinning_{0};
+    std::atomic<uint64_t> lingers_{0}, takenSpinning_{0}, wakesAhead_{0};
     int64_t lastStartNs_ = -1;                 // the previous loop's start (steady clock)
     int64_t intervals_[kLingerHistory] = {};   // the latest start-to-start intervals, ring
     unsigned intervalCount_ = 0;
