@@ -25,7 +25,7 @@ COLUMNS = ("machine,date,commit,gl_vendor,gl_renderer,gl_version,backend,variant
            "cull,lod_px,width,height,frames,package_ms_median,package_ms_p95,upload_ms_median,upload_ms_p95,upload_threads,pool_lingers,pool_parts_spinning,pool_wakes_ahead,"
            "upload_limit_ms,cull_ms_median,"
            "cull_ms_p95,submit_ms_median,submit_ms_p95,cpu_shadows_ms_median,cpu_total_ms_median,cpu_total_ms_p95,"
-           "cpu_total_ms_p99,frame_ms_median,simulation_ms_median,gpu_upload_ms_median,gpu_cull_ms_median,gpu_hiz_ms_median,gpu_depth_ms_median,"
+           "cpu_total_ms_p99,frame_ms_median,simulation_ms_median,process_cpu_ms_per_frame,gpu_upload_ms_median,gpu_cull_ms_median,gpu_hiz_ms_median,gpu_depth_ms_median,"
            "gpu_lights_ms_median,gpu_shadows_ms_median,gpu_draw_ms_median,gpu_frame_ms_median,"
            "gpu_frame_ms_p95,gl_calls,draw_calls,visible,triangles,expand_index_bytes,occluded,shadow_views,shadow_casters,psnr,max_diff,note,"
            "error").split(",")

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <exception>
 #include <memory>
@@ -105,11 +106,13 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         glCreateBuffers(1, &gapDevice);
         glNamedBufferStorage(gapDevice, bytes, nullptr, 0);
     }
-    uint64_t lingers0 = 0, spinning0 = 0, ahead0 = 0; // the frame pool's counters at the first measured frame
+    uint64_t lingers0 = 0, spinning0 = 0, ahead0 = 0;
+    std::clock_t cpu0 = 0; // the process's CPU time at the first measured frame // the frame pool's counters at the first measured frame
     {
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {
             // Same t at the same frame index for every variant, so their last frames show the same world.
+            if (f == counts.warmup) cpu0 = std::clock();
             if (v.idleGapMs && v.gapSpins) {
                 const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(v.idleGapMs);
                 while (std::chrono::steady_clock::now() < until) {}
@@ -160,6 +163,11 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
             overflow += loop.collect(report, views, false);
             wall.push_back(frameWall.ms());
         }
+        // Every thread's CPU time over the measured frames (glibc's clock(): the process's), simulation, gaps,
+        // driver threads and the frame pool's spinning included: what a row costs the machine, not the frame.
+        if (counts.frames)
+            row["process_cpu_ms_per_frame"] =
+                formatMs(1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / double(counts.frames));
         if (v.glProfile) {
             gl::setCallProfiling(false);
             res.calls = gl::callProfile();
