@@ -247,11 +247,12 @@ public:
                     simSpin.gapSpins = true;
                     simSpin.glProfile = true;
                     vs.push_back(simSpin);
-                    // The frame pool's workers linger 2 ms after a loop while loops come that often (TaskPool):
-                    // the same rows with them asleep at once (every upload wakes them), and with lingers of 10 and
-                    // 30 ms (the simulation_ms column says which outlasts the time between two frames' uploads).
-                    for (int64_t us : {int64_t(0), int64_t(10000), int64_t(30000)}) {
-                        const std::string l = "linger=" + (us ? std::to_string(us / 1000) + "ms" : std::string("0"));
+                    // The frame pool's workers spinning for the next upload instead of sleeping until it wakes them
+                    // (RenderOptions::workerLingerUs, off by default): 2 and 10 ms wake them ahead of each frame's
+                    // upload (the frames are regular), 30 ms outlasts the simulation between two uploads
+                    // (simulation_ms) so they never sleep; process_cpu_ms_per_frame says what the spinning costs.
+                    for (int64_t us : {int64_t(2000), int64_t(10000), int64_t(30000)}) {
+                        const std::string l = "linger=" + std::to_string(us / 1000) + "ms";
                         VariantSpec lp = variant("indirect", l + "; gl-profile");
                         lp.options.workerLingerUs = us;
                         lp.glProfile = true;

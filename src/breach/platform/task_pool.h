@@ -55,8 +55,9 @@ int runOnAnotherCore(const std::function<void()>& fn, bool spinWait = false);
 class TaskPool {
 public:
     // threads: how many run a loop, the caller included (1 = no workers: every loop runs on the caller).
-    // lingerNs: how long a worker spins for the next loop after one (0: never; see the top of this file).
-    explicit TaskPool(unsigned threads, int64_t lingerNs = kLingerNs);
+    // lingerNs: how long a worker spins for the next loop after one (0: never, the default; see the top of this
+    // file).
+    explicit TaskPool(unsigned threads, int64_t lingerNs = 0);
     ~TaskPool();
     TaskPool(const TaskPool&) = delete;
     TaskPool& operator=(const TaskPool&) = delete;
@@ -83,12 +84,11 @@ public:
     // The logical cores the system reports (at least 1).
     static unsigned hardwareThreads();
     // A renderer's frame pool for loops over n objects: uploadThreads(n, hardwareThreads(), requested) threads.
-    static std::unique_ptr<TaskPool> forObjects(size_t n, unsigned requested, int64_t lingerNs = kLingerNs);
+    static std::unique_ptr<TaskPool> forObjects(size_t n, unsigned requested, int64_t lingerNs = 0);
 
     // How long the caller spins on the workers' completion before it sleeps.
     static constexpr int64_t kSpinNs = 200000;
-    // A worker's default linger, and how many loops' intervals decide whether it lingers.
-    static constexpr int64_t kLingerNs = 2000000;
+    // How many loops' intervals decide whether a worker lingers.
     static constexpr unsigned kLingerHistory = 4;
 
 private:

@@ -19,7 +19,7 @@ bool parseDebugView(const std::string& name, DebugView& out) {
 }
 
 int64_t lingerNs(const RenderOptions& options) {
-    return options.workerLingerUs < 0 ? platform::TaskPool::kLingerNs : options.workerLingerUs * 1000;
+    return options.workerLingerUs > 0 ? options.workerLingerUs * 1000 : 0;
 }
 
 } // namespace breach

@@ -53,16 +53,19 @@ struct RenderOptions {
     // of 2 cores or fewer, else up to cores - 1, one per 4 096 objects: platform::uploadThreads). The renderer's
     // frame pool has this many threads; the casters' bounds are split over it too.
     unsigned uploadThreads = 0;
-    // How long the frame pool's workers spin for the next loop after one, while loops come at least that often
-    // (platform::TaskPool's linger); 0: they sleep at once, each loop wakes them. Negative: the default, 2 ms.
-    int64_t workerLingerUs = -1;
+    // How long the frame pool's workers may spin for the next frame's loops instead of sleeping until the frame
+    // wakes them (platform::TaskPool's linger: after each loop while loops come that often, or from half of it
+    // before a regular frame's loop is due). 0 (default): they sleep, and each loop wakes them. On the H100 hosts
+    // 2 ms made the 64 000-object dynamic frame 11-21% faster in four of five runs (14% slower in the fifth) for
+    // about 1 ms of spinning per worker and frame (bench/RESULTS.md): the application's cores, so its choice.
+    int64_t workerLingerUs = 0;
     // Auto: attributes on a software rasteriser (llvmpipe draws them in 21-28% less time), pulling elsewhere (the
     // H100 draws pulled vertices 5-10% faster; bench/RESULTS.md). Attributes need the float32 pool and an object index
     // per command (not the instanced comparison variant, whose instances come from a list).
     VertexFetch vertexFetch = VertexFetch::Auto;
 };
 
-// The frame pool's linger in nanoseconds (RenderOptions::workerLingerUs; its default where negative).
+// The frame pool's linger in nanoseconds (RenderOptions::workerLingerUs; none where it is not positive).
 int64_t lingerNs(const RenderOptions& options);
 
 } // namespace breach
