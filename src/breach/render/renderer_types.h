@@ -56,8 +56,9 @@ struct RenderOptions {
     // How long the frame pool's workers may spin for the next frame's loops instead of sleeping until the frame
     // wakes them (platform::TaskPool's linger: after each loop while loops come that often, or from half of it
     // before a regular frame's loop is due). 0 (default): they sleep, and each loop wakes them. On the H100 hosts
-    // 2 ms made the 64 000-object dynamic frame 11-21% faster in four of five runs (14% slower in the fifth) for
-    // about 1 ms of spinning per worker and frame (bench/RESULTS.md): the application's cores, so its choice.
+    // 2 ms made the 64 000-object dynamic frame 11-21% faster in six of seven runs (14% slower in one) for about
+    // 1 ms of spinning per worker and frame, 10 ms 16-68% faster in all seven for 5-8x the process's CPU time
+    // (bench/RESULTS.md): the application's cores, so its choice.
     int64_t workerLingerUs = 0;
     // Auto: attributes on a software rasteriser (llvmpipe draws them in 21-28% less time), pulling elsewhere (the
     // H100 draws pulled vertices 5-10% faster; bench/RESULTS.md). Attributes need the float32 pool and an object index
