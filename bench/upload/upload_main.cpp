@@ -2,7 +2,8 @@
 // mapped coherent GL buffer (what the upload ring is), it times in one process:
 //   memcpy    48 bytes an object copied from host memory: the bandwidth limit of writing the records
 //   pack      packTransforms (scene/object_transforms.h): the World's 64-byte AffineTransforms in (double
-//             translation, float linear part), 48-byte records out
+//             translation, float linear part), 48-byte records out with streaming stores
+//   pack-c    the same with plain stores (TransformStores::Cached)
 // each on 1 thread and, split the same way, on the library's TaskPool and on oneTBB (tbb::parallel_for over a
 // task_arena of that many threads, static partitioner), for every thread count asked. A row's fraction is the
 // memcpy time of the same bytes on the same threads over its time. Runs are --gap-ms apart (default 4: the rest of a
@@ -11,7 +12,7 @@
 // bytes (what a smaller record would save); the same 24 cheap GL state calls timed right after each part of a
 // dynamic frame's upload (nothing, the pack, the ring's GPU copy, both, a host memcpy of the same bytes) and after
 // queuing GPU work that is still running when they come; the ring's pack and GPU copy for each memory placement the
-// storage flags can ask for; CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each count; the
+// storage flags can ask for (and two of them written with plain stores); CasterBounds::reset (shadow casters' bounds) over a synthetic scene of each count; the
 // fork-join of an empty loop on the pool and oneTBB (the floor of any split loop). Prints the tables; writes
 // upload.csv, record_size.csv, gl_after.csv, placement.csv, caster_bounds.csv, forkjoin.csv and upload.json into --out.
 // Exit codes: 0 success, 2 bad arguments or no GL context.
@@ -172,12 +173,15 @@ int main(int argc, char** argv) {
                         std::memcpy(mapped + b * kTransformFloats, host.data() + b * kTransformFloats,
                                     (e - b) * kTransformBytes);
                     };
-                return [&](size_t b, size_t e) {
+                const TransformStores stores = what == "pack" ? TransformStores::Streaming : TransformStores::Cached;
+                return [&, stores](size_t b, size_t e) {
                     packTransforms(world.data() + b, e - b, glm::dvec3(1.0, 2.0, 3.0), mapped + b * kTransformFloats,
-                                   finite.data() + b);
+                                   finite.data() + b, stores);
                 };
             };
-            for (const std::string what : {"memcpy", "pack"}) {
+            // pack: the library's (streaming stores); pack-c: the same with plain stores, which keep the records in
+            // the caches (memcpy of this size uses plain stores too).
+            for (const std::string what : {"memcpy", "pack", "pack-c"}) {
                 const Part part = work(what);
                 for (const std::string lib : {"pool", "tbb"}) {
                     if (t == 1 && lib == "tbb") continue; // one thread is one thread: the pool runs it inline
@@ -385,6 +389,7 @@ int main(int argc, char** argv) {
             const char* name;
             GLbitfield storage, map;
             bool flush; // non-coherent: glFlushMappedNamedBufferRange after the writes
+            TransformStores stores = TransformStores::Streaming;
         };
         const GLbitfield wp = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT;
         const Placement kinds[] = {
@@ -393,6 +398,10 @@ int main(int argc, char** argv) {
              false},
             {"client-coherent", wp | GL_MAP_COHERENT_BIT | GL_CLIENT_STORAGE_BIT, wp | GL_MAP_COHERENT_BIT, false},
             {"write-flush", wp, wp | GL_MAP_FLUSH_EXPLICIT_BIT, true},
+            // The ring's placement (client storage) and the default one, written with plain stores instead.
+            {"client-coherent plain", wp | GL_MAP_COHERENT_BIT | GL_CLIENT_STORAGE_BIT, wp | GL_MAP_COHERENT_BIT, false,
+             TransformStores::Cached},
+            {"write-coherent plain", wp | GL_MAP_COHERENT_BIT, wp | GL_MAP_COHERENT_BIT, false, TransformStores::Cached},
         };
         constexpr int kRingSlices = StreamRing::kSlices;
         GLuint device = 0, query = 0;
@@ -400,7 +409,7 @@ int main(int argc, char** argv) {
         glNamedBufferStorage(device, bytes, nullptr, 0);
         glCreateQueries(GL_TIME_ELAPSED, 1, &query);
         std::printf("\nRing placement (a ring of %d slices; pack CPU ms, copy call us, copy GPU ms):\n", kRingSlices);
-        std::printf("%-9s %-20s %7s %10s %12s %12s\n", "objects", "placement", "threads", "pack ms", "copy call us",
+        std::printf("%-9s %-22s %7s %10s %12s %12s\n", "objects", "placement", "threads", "pack ms", "copy call us",
                     "copy GPU ms");
         for (const Placement& k : kinds) {
             for (uint64_t n : objects) {
@@ -421,7 +430,7 @@ int main(int argc, char** argv) {
                         CpuTimer timer;
                         pool.parallelFor(n, 1, [&](size_t b, size_t e) {
                             packTransforms(world.data() + b, e - b, glm::dvec3(1.0, 2.0, 3.0), dst + b * kTransformFloats,
-                                           finite.data() + b);
+                                           finite.data() + b, k.stores);
                         });
                         if (k.flush) glFlushMappedNamedBufferRange(ring, slice * s, GLsizeiptr(n * kTransformBytes));
                         const double pm = timer.ms();
@@ -441,7 +450,7 @@ int main(int argc, char** argv) {
                     }
                     placements.push_back({n, k.name, t, median(packMs), median(callUs), median(gpuMs)});
                     const PlacementRow& p = placements.back();
-                    std::printf("%-9llu %-20s %7u %10.4f %12.2f %12.4f\n", (unsigned long long)n, k.name, t, p.packMs,
+                    std::printf("%-9llu %-22s %7u %10.4f %12.2f %12.4f\n", (unsigned long long)n, k.name, t, p.packMs,
                                 p.copyCallUs, p.copyGpuMs);
                 }
                 glUnmapNamedBuffer(ring);

@@ -82,10 +82,13 @@ TEST(ObjectTransforms, EqualTheDefinitionBitForBitAtHugeCoordinates) {
                 << "object " << i << " scale " << scale;
             ASSERT_EQ(fs[i], 1);
         }
-        // Unaligned output takes the other store path: same bits.
+        // Unaligned output, and aligned output with plain stores, take the other store paths: same bits.
         std::vector<float> shifted(n * kTransformFloats + 1);
         EXPECT_EQ(packTransforms(m.data(), n, anchor, shifted.data() + 1, fs.data()), 0u);
         EXPECT_TRUE(sameBits(shifted.data() + 1, scalar.data(), n * kTransformFloats));
+        std::vector<float> plain(n * kTransformFloats);
+        EXPECT_EQ(packTransforms(m.data(), n, anchor, plain.data(), fs.data(), TransformStores::Cached), 0u);
+        EXPECT_TRUE(sameBits(plain.data(), scalar.data(), n * kTransformFloats));
     }
 }
 

@@ -70,8 +70,9 @@ size_t packTransformsScalar(const AffineTransform* world, size_t count, const gl
 
 #if BREACH_TRANSFORMS_SSE2
 size_t packTransforms(const AffineTransform* world, size_t count, const glm::dvec3& anchor, float* out,
-                      uint8_t* finite) {
+                      uint8_t* finite, TransformStores stores) {
     const bool aligned = (reinterpret_cast<uintptr_t>(out) & 15u) == 0;
+    const bool streaming = aligned && stores == TransformStores::Streaming;
     const __m128d axy = _mm_set_pd(anchor.y, anchor.x), az0 = _mm_set_pd(0.0, anchor.z);
     const __m128i exponent = _mm_set1_epi32(0x7f800000);
     size_t bad = 0;
@@ -97,10 +98,14 @@ size_t packTransforms(const AffineTransform* world, size_t count, const glm::dve
         const bool ok = _mm_movemask_epi8(inf) == 0;
         if (!ok) c0 = c1 = c2 = _mm_setzero_ps();
         float* r = out + i * kTransformFloats;
-        if (aligned) {
+        if (streaming) {
             _mm_stream_ps(r, c0);
             _mm_stream_ps(r + 4, c1);
             _mm_stream_ps(r + 8, c2);
+        } else if (aligned) {
+            _mm_store_ps(r, c0);
+            _mm_store_ps(r + 4, c1);
+            _mm_store_ps(r + 8, c2);
         } else {
             _mm_storeu_ps(r, c0);
             _mm_storeu_ps(r + 4, c1);
@@ -109,12 +114,12 @@ size_t packTransforms(const AffineTransform* world, size_t count, const glm::dve
         finite[i] = ok ? 1 : 0;
         bad += ok ? 0 : 1;
     }
-    if (aligned) _mm_sfence(); // streaming stores are weakly ordered: visible before the caller issues the copy
+    if (streaming) _mm_sfence(); // streaming stores are weakly ordered: visible before the caller issues the copy
     return bad;
 }
 #else
 size_t packTransforms(const AffineTransform* world, size_t count, const glm::dvec3& anchor, float* out,
-                      uint8_t* finite) {
+                      uint8_t* finite, TransformStores) {
     return packTransformsScalar(world, count, anchor, out, finite);
 }
 #endif

@@ -34,14 +34,18 @@ AffineTransform makeAffine(const glm::dmat4& m);
 // Back to a 4x4: the float linear entries widened exactly, the translation as kept, the last row (0, 0, 0, 1).
 glm::dmat4 toMat4(const AffineTransform& a);
 
-// Writes records [0, count) of world into out (count * 12 floats; 16-byte aligned out gets non-temporal stores).
+// How packTransforms writes 16-byte aligned output: non-temporal (streaming) stores that bypass the caches, or
+// plain stores. Unaligned output always gets plain stores.
+enum class TransformStores { Streaming, Cached };
+
+// Writes records [0, count) of world into out (count * 12 floats; 16-byte aligned out gets `stores`).
 // A record is finite when its 12 floats are (a translation beyond float range becomes Inf on conversion); a non-finite
 // record is written as zeros, so no NaN ever reaches the GPU, and finite[i] says which (1 finite, 0 not). Returns
 // the number of non-finite records. The SSE2 path and packTransformsScalar give the same bits: the linear floats as
 // stored, the translation rounded once to nearest float after the double subtraction. For an AffineTransform made
 // by makeAffine(m), the record is bit for bit the one made from m's doubles directly (one rounding either way).
 size_t packTransforms(const AffineTransform* world, size_t count, const glm::dvec3& anchor, float* out,
-                      uint8_t* finite);
+                      uint8_t* finite, TransformStores stores = TransformStores::Streaming);
 size_t packTransformsScalar(const AffineTransform* world, size_t count, const glm::dvec3& anchor, float* out,
                             uint8_t* finite);
 
