@@ -107,7 +107,7 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         glNamedBufferStorage(gapDevice, bytes, nullptr, 0);
     }
     uint64_t lingers0 = 0, spinning0 = 0, ahead0 = 0;
-    std::clock_t cpu0 = 0; // the process's CPU time at the first measured frame // the frame pool's counters at the first measured frame
+    std::clock_t cpu0 = 0; // the frame pool's counters and the process's CPU time at the first measured frame
     {
         FrameLoop loop(*renderer, timer, kFramesInFlight);
         for (uint32_t f = 0; f < total; ++f) {

@@ -250,7 +250,7 @@ public:
                     // The frame pool's workers spinning for the next upload instead of sleeping until it wakes them
                     // (RenderOptions::workerLingerUs, off by default): 2 and 10 ms wake them ahead of each frame's
                     // upload (the frames are regular), 30 ms outlasts the simulation between two uploads
-                    // (simulation_ms) so they never sleep; process_cpu_ms_per_frame says what the spinning costs.
+                    // (simulation_ms_median) so they never sleep; process_cpu_ms_per_frame says what the spinning costs.
                     for (int64_t us : {int64_t(2000), int64_t(10000), int64_t(30000)}) {
                         const std::string l = "linger=" + std::to_string(us / 1000) + "ms";
                         VariantSpec lp = variant("indirect", l + "; gl-profile");

@@ -252,11 +252,11 @@ TEST(TaskPool, ManyLoopsInARowOnTheSamePool) {
     EXPECT_EQ(sum.load(), expect);
 }
 
-TEST(TaskPool, WorkersLingerOnlyWhileLoopsComeOftenAndWakeAsksForOne) {
+TEST(TaskPool, WorkersLingerOnlyWhileLoopsComeOftenOrRegularly) {
     if (platform::TaskPool::hardwareThreads() < 2) GTEST_SKIP() << "one CPU: a pool of 2 threads never lingers";
     // Loops of 2 parts on a pool of 2 threads. The caller runs part 0 first and, here, stays in it until part 1 is
     // done, so part 1 always runs on the worker, and the pool's counters say how the worker got it: woken, or
-    // spinning since its last part (or since wake()). Deterministic on a loaded machine too.
+    // spinning since its last part or since it woke ahead of a regular loop. Deterministic on a loaded machine too.
     const auto loops = [](platform::TaskPool& pool, int count, std::chrono::milliseconds gap) {
         for (int loop = 0; loop < count; ++loop) {
             if (gap.count()) std::this_thread::sleep_for(gap);
@@ -278,8 +278,6 @@ TEST(TaskPool, WorkersLingerOnlyWhileLoopsComeOftenAndWakeAsksForOne) {
     { // never: every part 1 the worker ran, it was woken for
         platform::TaskPool pool(2, 0);
         loops(pool, 50, std::chrono::milliseconds(0));
-        pool.wake();
-        loops(pool, 1, std::chrono::milliseconds(0));
         EXPECT_EQ(pool.lingers(), 0u);
         EXPECT_EQ(pool.partsTakenSpinning(), 0u);
     }
@@ -301,26 +299,14 @@ TEST(TaskPool, WorkersLingerOnlyWhileLoopsComeOftenAndWakeAsksForOne) {
         EXPECT_EQ(pool.partsTakenSpinning(), 0u);
     }
     { // loops regularly 30 ms apart, a 10 ms linger: from the 5th loop on the worker sleeps until 5 ms before the
-      // next is due, then spins for it (10 ms and the intervals' spread), so it is spinning when each of loops 6..12 comes unless its
-      // own wake-up was over 5 ms late
+      // next is due, then spins for it (10 ms and the intervals' spread), so it is spinning when each of loops
+      // 6..12 comes unless its own wake-up was over 5 ms late
         platform::TaskPool pool(2, 10000000);
         loops(pool, 12, std::chrono::milliseconds(30));
         EXPECT_GE(pool.wakesAhead(), 1u);
         EXPECT_LE(pool.wakesAhead(), 7u);
         EXPECT_GE(pool.partsTakenSpinning(), 1u);
         EXPECT_LE(pool.partsTakenSpinning(), pool.wakesAhead());
-    }
-    { // wake() starts one linger whatever the intervals say, and the next loop's part is taken from it
-        platform::TaskPool pool(2, 1000000000);
-        loops(pool, 1, std::chrono::milliseconds(0));
-        std::this_thread::sleep_for(std::chrono::milliseconds(30));
-        pool.wake();
-        const auto t0 = std::chrono::steady_clock::now();
-        while (pool.lingers() == 0 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
-            std::this_thread::yield();
-        ASSERT_EQ(pool.lingers(), 1u) << "wake() did not start the worker spinning within 5 s";
-        loops(pool, 1, std::chrono::milliseconds(0));
-        EXPECT_EQ(pool.partsTakenSpinning(), 1u);
     }
     { // destroyed while its worker lingers for 10 s: returns at once
         const auto t0 = std::chrono::steady_clock::now();

@@ -100,8 +100,7 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
         fn(0, n);
         return 1;
     }
-    // Linger after this loop only while loops come within the linger time of each other.
-    const int64_t start = nowNs();
+    const int64_t start = nowNs(); // the intervals between loop starts decide what the workers do after this one
     if (lastStartNs_ >= 0) {
         intervals_[intervalCount_ % kLingerHistory] = start - lastStartNs_;
         ++intervalCount_;
@@ -168,23 +167,11 @@ unsigned parallelFor(TaskPool* pool, size_t n, size_t minPerThread, const std::f
     return 1;
 }
 
-void TaskPool::wake() {
-    if (linger_ == 0 || threads() > cores_) return;
-    for (auto& w : workers_) {
-        {
-            std::lock_guard<std::mutex> lock(w->mutex);
-            ++w->wakes;
-        }
-        w->wake.notify_one();
-    }
-}
-
 void TaskPool::work(Worker& w, unsigned index) {
-    uint64_t seen = 0, wakesSeen = 0;
+    uint64_t seen = 0;
     int64_t spinNs = 0, wakeAtNs = 0, aheadSpinNs = 0;
     const auto event = [&] {
-        return stop_.load(std::memory_order_relaxed) || w.generation.load(std::memory_order_relaxed) != seen ||
-               w.wakes != wakesSeen;
+        return stop_.load(std::memory_order_relaxed) || w.generation.load(std::memory_order_relaxed) != seen;
     };
     for (;;) {
         bool spinning = false;
@@ -212,12 +199,6 @@ void TaskPool::work(Worker& w, unsigned index) {
             std::unique_lock<std::mutex> lock(w.mutex);
             w.wake.wait(lock, event);
             if (stop_.load(std::memory_order_relaxed)) return;
-            const bool woken = w.wakes != wakesSeen; // wake(): spin for the loop that is coming
-            wakesSeen = w.wakes;
-            if (woken && w.generation.load(std::memory_order_relaxed) == seen) {
-                spinNs = linger_;
-                continue;
-            }
         }
         seen = w.generation.load(std::memory_order_acquire);
         // Its part, unless the caller took it first. A worker that wakes after the loop ended finds its slot

@@ -11,7 +11,8 @@
 // nobody took), which made 64 000 moving objects slower on 15 threads than on one. Completion is an atomic count
 // the caller spins on a short while before it sleeps.
 //
-// Workers linger: after a loop a worker spins up to the pool's linger time for the next one before it sleeps, but
+// Workers may linger (a pool made with a linger time; RenderOptions::workerLingerUs, none by default): after a loop
+// a worker spins up to the linger time for the next one before it sleeps, but
 // only while loops come that often (every start-to-start interval of the last kLingerHistory loops within the linger
 // time, and every part with a core of its own): a frame loop at hundreds of frames a second keeps its workers awake.
 // Where loops come regularly but farther apart (a frame loop at 60-120 frames a second: the last intervals within
@@ -19,8 +20,7 @@
 // those intervals after the last loop's start), then spins for it until half the linger after the longest would
 // have passed: it wakes on its own, off the loop's critical path, for half a linger of spinning a loop plus however
 // much later than the shortest interval the loop comes. Irregular loops get neither and wake their
-// workers as before. wake() asks for one linger now, whatever the history: a caller that knows a loop is coming
-// lets the workers wake while it does something else.
+// workers as before.
 #pragma once
 
 #include <atomic>
@@ -69,11 +69,6 @@ public:
     // Not re-entrant: one loop at a time. Returns the number of parts (0 for an empty range).
     unsigned parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn);
 
-    // Wakes every worker to spin up to the linger time for the next loop (nothing with no workers, a linger of 0,
-    // or more threads than cores). For a caller that will start a loop soon and has other work to do first.
-    void wake();
-
-    int64_t lingerNs() const { return linger_; }
     // Times a worker began to spin for a next loop, and parts that workers took while spinning (no wake-up): how
     // often the linger caught the next loop.
     uint64_t lingers() const { return lingers_.load(std::memory_order_relaxed); }
@@ -97,7 +92,6 @@ private:
         std::condition_variable wake;
         // The loop it was last woken for: written under mutex (release), read by the spinning worker without it.
         std::atomic<uint64_t> generation{0};
-        uint64_t wakes = 0; // wake() calls (under mutex)
         std::thread thread;
     };
     void work(Worker& w, unsigned index);
