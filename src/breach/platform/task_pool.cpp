@@ -56,6 +56,18 @@ int64_t nowNs() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
 }
+
+// Spins (pausing the core) until done() or ns have passed; returns done()'s last answer. The clock is read every
+// 64 tries. The caller's wait for its workers and a worker's linger for the next loop.
+template <class Done>
+bool spinFor(int64_t ns, Done done) {
+    const int64_t until = nowNs() + ns;
+    for (unsigned spin = 1;; ++spin) {
+        if (done()) return true;
+        if (spin % 64 == 0 && nowNs() >= until) return false;
+        BREACH_CPU_RELAX();
+    }
+}
 } // namespace
 
 TaskPool::TaskPool(unsigned threads, int64_t lingerNs) : cores_(hardwareThreads()), linger_(std::max<int64_t>(0, lingerNs)) {
@@ -92,14 +104,7 @@ void TaskPool::runPart(unsigned k) {
     }
 }
 
-unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn) {
-    if (n == 0) return 0;
-    const size_t byWork = (n + std::max<size_t>(1, minPerThread) - 1) / std::max<size_t>(1, minPerThread);
-    const unsigned parts = unsigned(std::min<size_t>(threads(), byWork));
-    if (parts <= 1) {
-        fn(0, n);
-        return 1;
-    }
+void TaskPool::planLinger(unsigned parts) {
     const int64_t start = nowNs(); // the intervals between loop starts decide what the workers do after this one
     if (lastStartNs_ >= 0) {
         intervals_[intervalCount_ % kLingerHistory] = start - lastStartNs_;
@@ -110,7 +115,7 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
     // where they come regularly (the last intervals within 1.5x of each other) but farther apart, they sleep until
     // half the linger time before the shortest of those intervals has passed again, then spin until half the linger
     // after the longest would have.
-    const bool known = linger_ > 0 && parts <= cores_ && intervalCount_ >= kLingerHistory;
+    const bool known = parts <= cores_ && intervalCount_ >= kLingerHistory;
     int64_t shortest = known ? intervals_[0] : 0, longest = shortest;
     for (unsigned k = 1; known && k < kLingerHistory; ++k) {
         shortest = std::min(shortest, intervals_[k]);
@@ -121,6 +126,17 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
     lingerAfter_.store(frequent ? linger_ : 0, std::memory_order_relaxed);
     aheadSpin_.store(regular ? linger_ + (longest - shortest) : 0, std::memory_order_relaxed);
     wakeAt_.store(regular ? start + shortest - linger_ / 2 : 0, std::memory_order_relaxed);
+}
+
+unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::function<void(size_t, size_t)>& fn) {
+    if (n == 0) return 0;
+    const size_t byWork = (n + std::max<size_t>(1, minPerThread) - 1) / std::max<size_t>(1, minPerThread);
+    const unsigned parts = unsigned(std::min<size_t>(threads(), byWork));
+    if (parts <= 1) {
+        fn(0, n);
+        return 1;
+    }
+    if (linger_ > 0) planLinger(parts);
     job_ = &fn;
     n_ = n;
     parts_ = parts;
@@ -145,13 +161,7 @@ unsigned TaskPool::parallelFor(size_t n, size_t minPerThread, const std::functio
     }
     // Spinning only pays where every part has a core; on an oversubscribed machine it would take the core of a
     // worker that is running a part.
-    if (parts <= cores_) {
-        const auto until = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kSpinNs);
-        for (unsigned spin = 1; finished_.load(std::memory_order_acquire) != parts; ++spin) {
-            BREACH_CPU_RELAX();
-            if (spin % 64 == 0 && std::chrono::steady_clock::now() >= until) break;
-        }
-    }
+    if (parts <= cores_) spinFor(kSpinNs, [&] { return finished_.load(std::memory_order_acquire) == parts; });
     if (finished_.load(std::memory_order_acquire) != parts) {
         std::unique_lock<std::mutex> lock(doneMutex_);
         done_.wait(lock, [&] { return finished_.load(std::memory_order_acquire) == parts; });
@@ -186,13 +196,11 @@ void TaskPool::work(Worker& w, unsigned index) {
         }
         if (spinNs > 0) { // the next loop may come soon: watch for it without sleeping
             lingers_.fetch_add(1, std::memory_order_relaxed);
-            const int64_t until = nowNs() + spinNs;
-            for (unsigned spin = 1; !spinning; ++spin) {
-                if (w.generation.load(std::memory_order_acquire) != seen) spinning = true;
-                else if (stop_.load(std::memory_order_relaxed)) return;
-                else if (spin % 64 == 0 && nowNs() >= until) break;
-                else BREACH_CPU_RELAX();
-            }
+            spinFor(spinNs, [&] {
+                return stop_.load(std::memory_order_relaxed) || w.generation.load(std::memory_order_acquire) != seen;
+            });
+            if (stop_.load(std::memory_order_relaxed)) return;
+            spinning = w.generation.load(std::memory_order_acquire) != seen;
             spinNs = 0;
         }
         if (!spinning) {

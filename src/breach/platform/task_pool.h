@@ -96,6 +96,8 @@ private:
     };
     void work(Worker& w, unsigned index);
     void runPart(unsigned k);
+    // With a linger: records this loop's start and sets what the workers do after it (lingerAfter_, wakeAt_, ...).
+    void planLinger(unsigned parts);
     // A part's slot: the generation of the loop it was last opened for, and whether it was claimed in it.
     static constexpr uint64_t open(uint64_t generation) { return generation << 1; }
     static constexpr uint64_t claimed(uint64_t generation) { return (generation << 1) | 1; }
