@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(breach VERSION 0.1.0 LANGUAGES C CXX)
+include(cmake/newer_cmake_check.cmake) # no command of a CMake newer than 3.25 in the project's CMake files
 
 # breach: a GPU-driven OpenGL 4.5 renderer. Every dependency is a Debian 12 package; nothing is downloaded.
 set(CMAKE_CXX_STANDARD 17)

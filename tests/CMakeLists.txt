@@ -48,6 +48,15 @@ add_test(NAME modules.graph_rejects_violation
           -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_rejects_violation.cmake)
 set_tests_properties(modules.graph modules.graph_rejects_violation PROPERTIES LABELS modules)
 
+# The shared scenes are looked up in one place (tests/common/shared_scenes.h; scripts/lone-pass relies on it), and
+# the Windows golden script's skip works on the CMake the project builds with (issue #29).
+add_test(NAME scenes.one_lookup
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_scene_lookups.cmake)
+add_test(NAME windows.golden_skip_path
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/windows/golden.cmake
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden-skip -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_golden_skip.cmake)
+set_tests_properties(scenes.one_lookup windows.golden_skip_path PROPERTIES LABELS modules)
+
 # The offline conditioning tool's link line, without GL: assets + vertex formats (and scene through them) only.
 add_executable(breach-no-gl-probe modules/no_gl_probe.cpp)
 target_compile_options(breach-no-gl-probe PRIVATE ${BREACH_WARNINGS})

@@ -146,11 +146,6 @@ RenderResult render(const Scene& scene, const RenderRequest& req) {
     return out;
 }
 
-std::string sharedScene(const std::string& relative) {
-    std::string p = std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/" + relative;
-    return exists(p) ? p : std::string();
-}
-
 std::string assimpModel(const std::string& relative) {
     std::string p = "/usr/share/assimp/models/glTF2/" + relative;
     return exists(p) ? p : std::string();

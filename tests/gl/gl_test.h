@@ -2,6 +2,7 @@
 // a KHR_debug callback that fails the running test on any GL error, and rendering/golden helpers.
 #pragma once
 
+#include "../common/shared_scenes.h"
 #include "breach/gl/diagnostics.h"
 #include "breach/image/image.h"
 #include "breach/context/context.h"
@@ -83,8 +84,7 @@ std::string rendererParamName(const ::testing::TestParamInfo<const char*>& info)
 // Loads a scene from a spec (file or synthetic:); fails the test on error.
 Scene loadOrFail(const std::string& spec, const std::string& lights = "");
 
-// Path of a file in ../shared/scenes/ beside the checkout, or "" when absent (the test then skips, saying so).
-std::string sharedScene(const std::string& relative);
+// sharedScene(relative): tests/common/shared_scenes.h ("" when absent: the test then skips, saying so).
 std::string assimpModel(const std::string& relative);
 
 // The real and synthetic scenes the GL tests render, with the camera each is seen from. locate returns "" when

@@ -1,5 +1,6 @@
 // breach-headless --lights (docs/lights.md) as a user runs it: a bad lights file exits 2 with one line naming the file
 // and the object at fault and writes nothing; a good one is applied to the scene that is drawn.
+#include "../common/shared_scenes.h"
 #include "gl_test.h"
 #include "cli_run.h"
 
@@ -87,7 +88,7 @@ TEST_F(LightsCli, ExampleFilesRunOnTheirScenes) {
     int ran = 0;
     for (const Case& c : cases) {
         const std::string scene = c.scene[0] == '@' ? std::string(BREACH_SOURCE_DIR) + "/" + (c.scene + 1)
-                                                    : std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/" + c.scene;
+                                                    : breach::test::sharedScenePath(c.scene);
         if (!fileExists(scene)) {
             std::printf("skipping %s: %s is absent\n", c.lights, scene.c_str());
             continue;
@@ -100,5 +101,5 @@ TEST_F(LightsCli, ExampleFilesRunOnTheirScenes) {
         EXPECT_TRUE(fileExists(png));
         ++ran;
     }
-    if (ran == 0) GTEST_SKIP() << "../shared/scenes is absent";
+    if (ran == 0) GTEST_SKIP() << "the shared scenes are absent (" << breach::test::sharedScenesDir() << ")";
 }

@@ -1,5 +1,6 @@
 // tests/windows/golden_scenes.txt (the Windows harness test's scene table, read by CMake) must stay the golden scenes
 // of testScenes(): same names, files, cameras and lights, in the same order. No GL.
+#include "../common/shared_scenes.h"
 #include "gl_test.h"
 
 #include <fstream>
@@ -33,7 +34,7 @@ TEST(WindowsGoldenTable, IsTheGoldenScenesOfTheGlTests) {
         std::string resolved;
         if (f[1] == "synthetic") resolved = f[2];
         else if (f[1] == "assimp") resolved = "/usr/share/assimp/models/glTF2/" + f[2];
-        else if (f[1] == "shared") resolved = std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/" + f[2];
+        else if (f[1] == "shared") resolved = breach::test::sharedScenePath(f[2]);
         else if (f[1] == "assets") resolved = std::string(BREACH_SOURCE_DIR) + "/assets/scenes/" + f[2];
         else ADD_FAILURE() << "unknown place " << f[1];
         if (!located.empty()) { // where the file is here, both name the same one

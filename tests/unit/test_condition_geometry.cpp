@@ -4,6 +4,7 @@
 // test scenes present on this machine, where it also prints the before/after figures. LOD chains (buildLods): fewer
 // triangles per level, about ratio^k where the mesh allows, errors non-decreasing, over the mesh's own vertices, level
 // 0 untouched, no useless levels, deterministic.
+#include "../common/shared_scenes.h"
 #include "breach/assets/scene_source.h"
 #include "breach/package/condition_geometry.h"
 #include "breach/package/lod_deviation.h"
@@ -421,14 +422,15 @@ struct NamedScene {
 };
 
 std::vector<NamedScene> realScenes() {
-    const std::string src = BREACH_SOURCE_DIR, shared = src + "/../shared/scenes/", assimp = "/usr/share/assimp/models/glTF2/";
+    using breach::test::sharedScenePath;
+    const std::string assimp = "/usr/share/assimp/models/glTF2/";
     return {
-        {"dungeon", shared + "dungeon/level-dungeon.gltf"},
-        {"sponza", shared + "dabrovic-sponza/sponza.gltf"},
-        {"reciprocating-saw", shared + "reciprocating-saw/ReciprocatingSaw.gltf"},
+        {"dungeon", sharedScenePath("dungeon/level-dungeon.gltf")},
+        {"sponza", sharedScenePath("dabrovic-sponza/sponza.gltf")},
+        {"reciprocating-saw", sharedScenePath("reciprocating-saw/ReciprocatingSaw.gltf")},
         {"2cylinder-engine", assimp + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb"},
-        {"cesium-milk-truck", shared + "cesium-milk-truck/CesiumMilkTruck.gltf"},
-        {"fog-culling", shared + "fog-culling/fog_culling.gltf"},
+        {"cesium-milk-truck", sharedScenePath("cesium-milk-truck/CesiumMilkTruck.gltf")},
+        {"fog-culling", sharedScenePath("fog-culling/fog_culling.gltf")},
         {"box-textured", assimp + "BoxTextured-glTF/BoxTextured.gltf"},
         {"clearcoat (blended)", assimp + "ClearCoat-glTF/ClearCoatTest.gltf"}, // BLEND materials on real data
     };
@@ -680,10 +682,10 @@ TEST(ConditionGeometry, LodChainsAreDeterministic) {
 }
 
 TEST(ConditionGeometry, LodChainsOfRealScenes) {
-    const std::string shared = std::string(BREACH_SOURCE_DIR) + "/../shared/scenes/";
+    using breach::test::sharedScenePath;
     size_t done = 0;
-    for (const NamedScene& n : {NamedScene{"reciprocating-saw", shared + "reciprocating-saw/ReciprocatingSaw.gltf"},
-                                NamedScene{"sponza", shared + "dabrovic-sponza/sponza.gltf"}}) {
+    for (const NamedScene& n : {NamedScene{"reciprocating-saw", sharedScenePath("reciprocating-saw/ReciprocatingSaw.gltf")},
+                                NamedScene{"sponza", sharedScenePath("dabrovic-sponza/sponza.gltf")}}) {
         if (!fs::exists(n.path)) {
             std::printf("skipped %s: %s is not on this machine\n", n.name.c_str(), n.path.c_str());
             continue;

@@ -1,5 +1,6 @@
 // glTF import against real files: Debian's assimp-testmodels (valid and deliberately broken) and ../shared/scenes.
 // Each test skips, saying why, when its files are not installed.
+#include "../common/shared_scenes.h"
 #include "breach/assets/gltf_import.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +13,6 @@
 namespace {
 
 const std::string kModels = "/usr/share/assimp/models/glTF2/";
-const std::string kScenes = BREACH_SOURCE_DIR "/../shared/scenes/";
 
 bool exists(const std::string& path) {
     struct stat st {};
@@ -211,7 +211,7 @@ const SharedScene kShared[] = {
 class SharedScenes : public testing::TestWithParam<SharedScene> {};
 
 TEST_P(SharedScenes, ImportWithTheCountsOfTheFile) {
-    const std::string path = kScenes + GetParam().file;
+    const std::string path = breach::test::sharedScenePath(GetParam().file);
     REQUIRE_FILE(path);
     const breach::Scene s = load(path);
     const JsonCounts want = countFromJson(path);
@@ -234,7 +234,7 @@ INSTANTIATE_TEST_SUITE_P(Shared, SharedScenes, testing::ValuesIn(kShared), [](co
 });
 
 TEST(GltfImport, CesiumMilkTruckIsTextured) {
-    const std::string path = kScenes + "cesium-milk-truck/CesiumMilkTruck.gltf";
+    const std::string path = breach::test::sharedScenePath("cesium-milk-truck/CesiumMilkTruck.gltf");
     REQUIRE_FILE(path);
     const breach::Scene s = load(path); // how long it takes is measured in bench/, not asserted here
     EXPECT_EQ(s.textures.size(), 1u); // two glTF textures share one (image, sampler)

@@ -3,6 +3,7 @@
 // rejected with its one-line message, leaving the Scene empty. The damaged packages are built here from a small
 // valid one; tests/corpus/package/ holds the same bytes as files (the fuzz seeds), checked against this list and
 // rewritten with BREACH_WRITE_PACKAGE_CORPUS=1.
+#include "../common/shared_scenes.h"
 #include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
 #include "breach/package/condition_geometry.h"
@@ -194,19 +195,20 @@ struct NamedScene {
 std::string ifExists(const std::string& p) { return fs::exists(p) ? p : std::string(); }
 
 std::vector<NamedScene> testScenes() {
-    const std::string src = BREACH_SOURCE_DIR, shared = src + "/../shared/scenes/", assimp = "/usr/share/assimp/models/glTF2/";
+    using breach::test::sharedScenePath;
+    const std::string src = BREACH_SOURCE_DIR, assimp = "/usr/share/assimp/models/glTF2/";
     return {
         {"synthetic-2000x10", "synthetic:objects=2000,meshes=10,seed=1", ""},
         {"synthetic-20-lights", "synthetic:objects=2000,meshes=10,seed=1,lights=20", ""},
         {"box-textured", ifExists(assimp + "BoxTextured-glTF/BoxTextured.gltf"), ""},
         {"2cylinder-engine", ifExists(assimp + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb"), ""},
-        {"cesium-milk-truck", ifExists(shared + "cesium-milk-truck/CesiumMilkTruck.gltf"), ""},
-        {"sponza-atrium", ifExists(shared + "dabrovic-sponza/sponza.gltf"), ""},
-        {"sponza-20-lights", ifExists(shared + "dabrovic-sponza/sponza.gltf"), src + "/assets/lights/dabrovic-sponza.json"},
+        {"cesium-milk-truck", ifExists(sharedScenePath("cesium-milk-truck/CesiumMilkTruck.gltf")), ""},
+        {"sponza-atrium", ifExists(sharedScenePath("dabrovic-sponza/sponza.gltf")), ""},
+        {"sponza-20-lights", ifExists(sharedScenePath("dabrovic-sponza/sponza.gltf")), src + "/assets/lights/dabrovic-sponza.json"},
         {"shadow-box", ifExists(src + "/assets/scenes/shadow-box.gltf"), src + "/assets/lights/shadow-box.json"},
-        {"fog-culling", ifExists(shared + "fog-culling/fog_culling.gltf"), ""},
-        {"reciprocating-saw", ifExists(shared + "reciprocating-saw/ReciprocatingSaw.gltf"), ""},
-        {"dungeon", ifExists(shared + "dungeon/level-dungeon.gltf"), ""},
+        {"fog-culling", ifExists(sharedScenePath("fog-culling/fog_culling.gltf")), ""},
+        {"reciprocating-saw", ifExists(sharedScenePath("reciprocating-saw/ReciprocatingSaw.gltf")), ""},
+        {"dungeon", ifExists(sharedScenePath("dungeon/level-dungeon.gltf")), ""},
         {"tiled-uvs", ifExists(src + "/tests/scenes/tiled_uvs.gltf"), ""},
         {"mixed-uvs", ifExists(src + "/tests/scenes/mixed_uvs.gltf"), ""},
     };

@@ -21,6 +21,14 @@ viewer, headless, compare, source, out, condition = sys.argv[1:7]
 SKIP = 77
 
 
+def shared_scene(relative):
+    """A file of the shared scenes (../shared/scenes, or BREACH_SCENES_DIR: scripts/test's lone pass), present or
+    not; the "[shared-scene]" line is how that pass finds the tests that read them (tests/common/shared_scenes.h)."""
+    print(f"[shared-scene] {relative}", flush=True)
+    root = os.environ.get("BREACH_SCENES_DIR") or os.path.join(source, "..", "shared", "scenes")
+    return os.path.join(root, relative)
+
+
 def read_png(path):
     """RGBA8 or RGB8 PNG -> (width, height, rows of bytes as RGBA)."""
     data = open(path, "rb").read()
@@ -155,12 +163,12 @@ try:
               # 28 shadow views: the viewer draws them as breach-headless does.
               ("shadow-box", os.path.join(source, "assets", "scenes", "shadow-box.gltf"), "gltf",
                ["--lights", os.path.join(lights, "shadow-box.json")]),
-              ("sponza-20-lights", os.path.join(source, "..", "shared", "scenes", "dabrovic-sponza", "sponza.gltf"),
+              ("sponza-20-lights", shared_scene("dabrovic-sponza/sponza.gltf"),
                "eye=-12,3,0,target=10,5,0,yfov=60", ["--lights", os.path.join(lights, "dabrovic-sponza.json")]),
               # Occlusion culling (the panel's "culling" switch, --cull here): the wall hides the field behind it.
               ("occlusion-wall", os.path.join(source, "assets", "scenes", "occlusion-wall.gltf"), "gltf",
                ["--cull", "occlusion"])]
-    truck = os.path.join(source, "..", "shared", "scenes", "cesium-milk-truck", "CesiumMilkTruck.gltf")
+    truck = shared_scene("cesium-milk-truck/CesiumMilkTruck.gltf")
     if os.path.exists(truck):
         scenes[2] = ("truck", truck, "eye=4,2.2,6,target=0,1,0", [])
     # A .breach package (docs/package.md) opens like the glTF it was conditioned from: the viewer's frame of the

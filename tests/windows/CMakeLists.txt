@@ -90,7 +90,7 @@ foreach(line IN LISTS golden_lines)
   elseif(where STREQUAL "assimp")
     set(scene "/usr/share/assimp/models/glTF2/${path}")
   elseif(where STREQUAL "shared")
-    set(scene "${CMAKE_SOURCE_DIR}/../shared/scenes/${path}")
+    set(scene "shared:${path}") # golden.cmake resolves it (BREACH_SCENES_DIR, or ../shared/scenes)
   elseif(where STREQUAL "assets")
     set(scene "${CMAKE_SOURCE_DIR}/assets/scenes/${path}")
   else()
@@ -105,9 +105,12 @@ foreach(line IN LISTS golden_lines)
     add_test(NAME windows.golden.${name}.${renderer}
       COMMAND ${CMAKE_COMMAND} -DWINE=${CMAKE_CROSSCOMPILING_EMULATOR} -DHEADLESS=$<TARGET_FILE:breach-headless>
               -DCOMPARE=$<TARGET_FILE:breach-compare> -DSCENE=${scene} -DCAMERA=${camera} -DLIGHTS=${lights}
-              -DRENDERER=${renderer} -DGOLDEN=${CMAKE_SOURCE_DIR}/tests/golden/${name}.png
+              -DRENDERER=${renderer} -DSHARED_DIR=${CMAKE_SOURCE_DIR}/../shared/scenes -DGOLDEN=${CMAKE_SOURCE_DIR}/tests/golden/${name}.png
               -DOUT=${CMAKE_BINARY_DIR}/golden-out/${name}.${renderer}.png -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
-    set_tests_properties(windows.golden.${name}.${renderer} PROPERTIES SKIP_RETURN_CODE 77 LABELS windows TIMEOUT 300)
+    set_tests_properties(windows.golden.${name}.${renderer} PROPERTIES LABELS windows TIMEOUT 300
+      # A script run by `cmake -P` cannot choose its exit code before CMake 3.29 (cmake_language(EXIT)): golden.cmake
+      # says "skipped: ..." and returns, and this turns that line into CTest's skip.
+      SKIP_REGULAR_EXPRESSION "skipped: [^\n]* is not on this machine")
   endforeach()
 endforeach()
 
