@@ -26,8 +26,9 @@ target_link_libraries(breach-load-bench PRIVATE breach_assets breach_package bre
   nlohmann_json::nlohmann_json)
 
 # breach-upload-bench: the fully dynamic frame's CPU work alone (memcpy bandwidth, packTransforms) on the TaskPool and
-# on oneTBB, into a persistently mapped buffer (bench/upload/upload_main.cpp).
-add_executable(breach-upload-bench upload/upload_main.cpp)
+# on oneTBB, into a persistently mapped buffer (bench/upload/upload_main.cpp; one file per table).
+file(GLOB UPLOAD_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/upload/*.cpp)
+add_executable(breach-upload-bench ${UPLOAD_BENCH_SOURCES})
 target_compile_options(breach-upload-bench PRIVATE ${BREACH_WARNINGS})
 target_include_directories(breach-upload-bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(breach-upload-bench PRIVATE breach TBB::tbb)

@@ -3,6 +3,8 @@
 
 #include "sweep.h"
 
+#include "common/cli.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -27,16 +29,97 @@ const char* kUsage =
 namespace {
 
 int fail(const std::string& what, const std::string& why) {
-    std::fprintf(stderr, "error: %s: %s\n", what.c_str(), why.c_str());
-    return 2;
+    return breach::cli::fail(2, what, why);
 }
 
+// A whole number lo..hi in at most 12 digits (leading zeros count).
 bool parseInt(const std::string& s, int64_t lo, int64_t hi, int64_t& out) {
-    if (s.empty() || s.size() > 12 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-    long long v = std::strtoll(s.c_str(), nullptr, 10);
-    if (v < lo || v > hi) return false;
-    out = v;
+    uint64_t v = 0;
+    if (!breach::cli::parseUint64(s, uint64_t(lo), uint64_t(hi), v, 12)) return false;
+    out = int64_t(v);
     return true;
+}
+
+// --variants: a comma-separated list of allVariants() names.
+int parseVariants(const std::string& a, const std::string& v, std::vector<std::string>& out) {
+    out.clear();
+    size_t start = 0;
+    while (start <= v.size()) {
+        size_t comma = v.find(',', start);
+        std::string name = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const auto& all = allVariants();
+        if (std::find(all.begin(), all.end(), name) == all.end())
+            return fail(a, "unknown variant '" + name + "' (direct, instanced, mdi-cpu, indirect, expand)");
+        out.push_back(name);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return 0;
+}
+
+// The options without a value; false when a is not one of them.
+bool parseFlag(const std::string& a, BenchOptions& o) {
+    if (a == "--help" || a == "-h") {
+        std::fputs(kUsage, stdout);
+        std::exit(0);
+    }
+    bool* flag = a == "--profile-overhead" ? &o.profileOverhead
+                 : a == "--gl-debug"       ? &o.glDebug
+                 : a == "--images"         ? &o.images
+                                           : nullptr;
+    if (flag) *flag = true;
+    else if (a == "--quick" || a == "--full") o.quick = a == "--quick";
+    else return false;
+    return true;
+}
+
+// The options with a number or a name to check: 0, the exit code (2) after the error line, or -1 when a is not one
+// of them.
+int parseChecked(const std::string& a, const std::string& v, BenchOptions& o) {
+    int64_t n = 0;
+    if (a == "--backend") {
+        if (!breach::context::parseBackend(v, o.backend))
+            return fail(a, "expected auto, osmesa, egl or wgl, got '" + v + "'");
+    } else if (a == "--size") {
+        uint64_t w = 0, h = 0;
+        if (!breach::cli::parseSize64(v, 1, 16384, 12, w, h))
+            return fail(a, "expected WxH with each side 1..16384, got '" + v + "'");
+        o.width = uint32_t(w);
+        o.height = uint32_t(h);
+    } else if (a == "--frames" || a == "--big-frames") {
+        if (!parseInt(v, 1, 100000, n)) return fail(a, "expected a whole number 1..100000, got '" + v + "'");
+        (a == "--frames" ? o.frames : o.bigFrames) = n;
+    } else if (a == "--warmup") {
+        if (!parseInt(v, 0, 100000, n)) return fail(a, "expected a whole number 0..100000, got '" + v + "'");
+        o.warmup = n;
+    } else if (a == "--max-objects") {
+        if (!parseInt(v, 1, 1000000000, n)) return fail(a, "expected a whole number >= 1, got '" + v + "'");
+        o.maxObjects = uint64_t(n);
+    } else if (a == "--time-budget-s") {
+        char* end = nullptr;
+        double s = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != '\0' || !(s > 0) || s > 1e7)
+            return fail(a, "expected seconds > 0, got '" + v + "'");
+        o.timeBudgetS = s;
+    } else if (a == "--variants") {
+        return parseVariants(a, v, o.variants);
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
+// The options that take any text; false when a is not one of them.
+bool parseText(const std::string& a, const std::string& v, BenchOptions& o) {
+    std::string* text = a == "--out"          ? &o.out
+                        : a == "--filter"     ? &o.filter
+                        : a == "--machine"    ? &o.machine
+                        : a == "--scenes-dir" ? &o.scenesDir
+                        : a == "--assimp-dir" ? &o.assimpDir
+                        : a == "--assets-dir" ? &o.assetsDir
+                                              : nullptr;
+    if (text) *text = v;
+    return text != nullptr;
 }
 
 } // namespace
@@ -44,84 +127,15 @@ bool parseInt(const std::string& s, int64_t lo, int64_t hi, int64_t& out) {
 int parseArgs(int argc, char** argv, BenchOptions& o) {
     for (int i = 0; i < argc; ++i) o.commandLine += (i ? " " : "") + std::string(argv[i]);
     for (int i = 1; i < argc; ++i) {
-        std::string a = argv[i], v;
-        int64_t n = 0;
-        auto value = [&](std::string& out) {
-            if (i + 1 >= argc) return false;
-            out = argv[++i];
-            return true;
-        };
-        if (a == "--help" || a == "-h") {
-            std::fputs(kUsage, stdout);
-            std::exit(0);
-        } else if (a == "--quick") {
-            o.quick = true;
-        } else if (a == "--full") {
-            o.quick = false;
-        } else if (a == "--profile-overhead") {
-            o.profileOverhead = true;
-        } else if (a == "--gl-debug") {
-            o.glDebug = true;
-        } else if (a == "--images") {
-            o.images = true;
-        } else if (a.rfind("--", 0) != 0) {
-            return fail("arguments", "unexpected argument '" + a + "'");
-        } else if (!value(v)) {
-            return fail(a, "needs a value");
-        } else if (a == "--backend") {
-            if (!breach::context::parseBackend(v, o.backend))
-                return fail(a, "expected auto, osmesa, egl or wgl, got '" + v + "'");
-        } else if (a == "--size") {
-            size_t x = v.find('x');
-            int64_t w = 0, h = 0;
-            if (x == std::string::npos || !parseInt(v.substr(0, x), 1, 16384, w) ||
-                !parseInt(v.substr(x + 1), 1, 16384, h))
-                return fail(a, "expected WxH with each side 1..16384, got '" + v + "'");
-            o.width = uint32_t(w);
-            o.height = uint32_t(h);
-        } else if (a == "--frames" || a == "--big-frames") {
-            if (!parseInt(v, 1, 100000, n)) return fail(a, "expected a whole number 1..100000, got '" + v + "'");
-            (a == "--frames" ? o.frames : o.bigFrames) = n;
-        } else if (a == "--warmup") {
-            if (!parseInt(v, 0, 100000, n)) return fail(a, "expected a whole number 0..100000, got '" + v + "'");
-            o.warmup = n;
-        } else if (a == "--max-objects") {
-            if (!parseInt(v, 1, 1000000000, n)) return fail(a, "expected a whole number >= 1, got '" + v + "'");
-            o.maxObjects = uint64_t(n);
-        } else if (a == "--time-budget-s") {
-            char* end = nullptr;
-            double s = std::strtod(v.c_str(), &end);
-            if (end == v.c_str() || *end != '\0' || !(s > 0) || s > 1e7)
-                return fail(a, "expected seconds > 0, got '" + v + "'");
-            o.timeBudgetS = s;
-        } else if (a == "--out") {
-            o.out = v;
-        } else if (a == "--filter") {
-            o.filter = v;
-        } else if (a == "--machine") {
-            o.machine = v;
-        } else if (a == "--scenes-dir") {
-            o.scenesDir = v;
-        } else if (a == "--assimp-dir") {
-            o.assimpDir = v;
-        } else if (a == "--assets-dir") {
-            o.assetsDir = v;
-        } else if (a == "--variants") {
-            o.variants.clear();
-            size_t start = 0;
-            while (start <= v.size()) {
-                size_t comma = v.find(',', start);
-                std::string name = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-                const auto& all = allVariants();
-                if (std::find(all.begin(), all.end(), name) == all.end())
-                    return fail(a, "unknown variant '" + name + "' (direct, instanced, mdi-cpu, indirect, expand)");
-                o.variants.push_back(name);
-                if (comma == std::string::npos) break;
-                start = comma + 1;
-            }
-        } else {
-            return fail("arguments", "unknown argument '" + a + "'");
-        }
+        const std::string a = argv[i];
+        if (parseFlag(a, o)) continue;
+        if (a.rfind("--", 0) != 0) return fail("arguments", "unexpected argument '" + a + "'");
+        if (i + 1 >= argc) return fail(a, "needs a value");
+        const std::string v = argv[++i];
+        if (parseText(a, v, o)) continue;
+        const int rc = parseChecked(a, v, o);
+        if (rc > 0) return rc;
+        if (rc < 0) return fail("arguments", "unknown argument '" + a + "'");
     }
     if (o.out.empty()) return fail("--out", "must not be empty");
     return 0;

@@ -2,6 +2,8 @@
 // pacing and statistics.
 #include "run_variant.h"
 
+#include "before_frame.h"
+
 #include "breach/gl/debug.h"
 #include "breach/platform/task_pool.h"
 #include "breach/profile/cpu_timer.h"
@@ -11,14 +13,9 @@
 #include "breach/render/make_renderer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
-#include <deque>
 #include <exception>
-#include <memory>
-#include <thread>
 
 namespace bench {
 
@@ -54,140 +51,88 @@ std::string glErrorsSince(uint64_t before) {
     return out;
 }
 
-void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantSpec& v, FrameCounts counts,
-         RenderTarget& target, VariantResult& res) {
-    Row& row = res.row;
-    std::string why;
-    auto renderer = makeRenderer(v.renderer, why);
-    if (!renderer) {
-        row["error"] = "not available in this build: " + why;
-        return;
-    }
-    World world(scene); // fresh per variant: every renderer starts from "all changed", same state at frame f
-    uint64_t errors0 = gl::debugErrorCount();
-    if (!renderer->init(world, v.options, why)) {
-        row["error"] = "init failed: " + why;
-        std::string gl = glErrorsSince(errors0);
-        if (!gl.empty()) row["error"] += " (" + gl + ")";
-        return;
-    }
-    row["path"] = renderer->pathName();
-    row["vertex_fetch"] = renderer->vertexFetchName();
-    GpuTimer gpu;
-    if (v.gpuTimer) gpu.create();
-    GpuTimer* timer = v.gpuTimer && gpu.enabled() ? &gpu : nullptr;
+// The frame pool's counters at the first measured frame (zeros without a pool).
+struct PoolCounters {
+    uint64_t lingers = 0, spinning = 0, ahead = 0;
+};
 
+// What the measured frames leave for the row's statistics.
+struct Frames {
     FrameReport report;
     std::vector<double> wall, simulationMs; // the frame's wall time; World::animate's before it (dynamic)
     uint64_t overflow = 0;
+};
+
+// World::animate before frame f of a dynamic case, on the thread VariantSpec::simulation says; its time to
+// frames.simulationMs from the first measured frame on.
+void simulate(World& world, uint32_t f, const CaseSpec& c, const VariantSpec& v, FrameCounts counts, Frames& frames) {
+    if (!c.dynamic) return;
+    CpuTimer simulation;
+    if (v.simulation == Simulation::RenderThread) {
+        world.animate(double(f) / 60.0);
+    } else {
+        // The simulation on a thread of its own, kept off the render thread's core (as an engine's job system runs
+        // it): the render thread's caches keep the driver's code and state between frames instead of the
+        // simulation's data. Unplaced, the new thread may run on the waiting render thread's core (one of four
+        // unplaced runs on the H100 hosts was slower than the render thread's).
+        breach::platform::runOnAnotherCore([&world, f] { world.animate(double(f) / 60.0); },
+                                           v.simulation == Simulation::OwnThreadSpinning);
+    }
+    if (f >= counts.warmup) frames.simulationMs.push_back(simulation.ms());
+}
+
+// Warmup + measured frames through the frame loop, with what precedes each; the measured frames' process CPU time,
+// GL call profile and frame pool counters go to res, the last frame to res.image.
+void renderFrames(Renderer& renderer, World& world, const View& view, const CaseSpec& c, const VariantSpec& v,
+                  FrameCounts counts, RenderTarget& target, GpuTimer* timer, VariantResult& res, Frames& frames) {
+    Row& row = res.row;
     ViewGpu mainView("main");
     mainView.setView(view);
     const std::vector<ViewGpu*> views{&mainView};
     const uint32_t total = counts.warmup + counts.frames;
-    // gapTraffic: the memory traffic of a full dynamic upload, without the upload (a static frame after it).
-    std::unique_ptr<breach::platform::TaskPool> trafficPool;
-    std::vector<uint8_t> trafficSrc, trafficDst;
-    // gapRingWrite / gapRingCopy: the upload's writes into mapped memory and its copy, without the upload.
-    GLuint gapRing = 0, gapDevice = 0;
-    uint8_t* gapMapped = nullptr;
-    GLsync gapFence = nullptr;
-    if (v.gapTraffic || v.gapRingWrite) {
-        const size_t n = world.objectCount();
-        trafficPool = breach::platform::TaskPool::forObjects(n, v.options.uploadThreads, breach::lingerNs(v.options));
-        trafficSrc.assign(n * 64, 1);
-        trafficDst.assign(n * 48, 0);
-    }
-    if (v.gapRingWrite || v.gapRingCopy) {
-        const GLsizeiptr bytes = GLsizeiptr(std::max<size_t>(1, world.objectCount()) * 48);
-        const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
-        glCreateBuffers(1, &gapRing);
-        glNamedBufferStorage(gapRing, bytes, nullptr, flags | GL_CLIENT_STORAGE_BIT); // StreamRing's flags
-        gapMapped = static_cast<uint8_t*>(glMapNamedBufferRange(gapRing, 0, bytes, flags));
-        glCreateBuffers(1, &gapDevice);
-        glNamedBufferStorage(gapDevice, bytes, nullptr, 0);
-    }
-    uint64_t lingers0 = 0, spinning0 = 0, ahead0 = 0;
-    std::clock_t cpu0 = 0; // the frame pool's counters and the process's CPU time at the first measured frame
-    {
-        FrameLoop loop(*renderer, timer, kFramesInFlight);
-        for (uint32_t f = 0; f < total; ++f) {
-            // Same t at the same frame index for every variant, so their last frames show the same world.
-            if (f == counts.warmup) cpu0 = std::clock();
-            if (v.idleGapMs && v.gapSpins) {
-                const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(v.idleGapMs);
-                while (std::chrono::steady_clock::now() < until) {}
-            } else if (v.idleGapMs) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(v.idleGapMs));
-            }
-            if (trafficPool) {
-                uint8_t* dst = v.gapRingWrite && gapMapped ? gapMapped : trafficDst.data();
-                trafficPool->parallelFor(world.objectCount(), breach::platform::kUploadMinPerThread, [&](size_t b, size_t e) {
-                    for (size_t i = b; i < e; ++i) std::memcpy(dst + i * 48, trafficSrc.data() + i * 64, 48);
-                });
-            }
-            if (v.gapRingCopy && gapRing) {
-                const bool profiling = v.glProfile && f >= counts.warmup;
-                if (profiling) gl::setCallProfiling(false); // not one of the frame's calls
-                glCopyNamedBufferSubData(gapRing, gapDevice, 0, 0, GLsizeiptr(world.objectCount() * 48));
-                if (v.gapRingFence) { // what ObjectBuffer::upload and StreamRing::end issue after the copy
-                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-                    if (gapFence) glDeleteSync(gapFence);
-                    gapFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-                }
-                if (profiling) gl::setCallProfiling(true);
-            }
-            if (c.dynamic && v.simulateOnOwnThread) {
-                // The simulation on a thread of its own, kept off the render thread's core (as an engine's job
-                // system runs it): the render thread's caches keep the driver's code and state between frames
-                // instead of the simulation's data. Unplaced, the new thread may run on the waiting render
-                // thread's core (one of four unplaced runs on the H100 hosts was slower than the render thread's).
-                CpuTimer simulation;
-                breach::platform::runOnAnotherCore([&world, f] { world.animate(double(f) / 60.0); }, v.gapSpins);
-                if (f >= counts.warmup) simulationMs.push_back(simulation.ms());
-            } else if (c.dynamic) {
-                CpuTimer simulation;
-                world.animate(double(f) / 60.0);
-                if (f >= counts.warmup) simulationMs.push_back(simulation.ms());
-            }
-            if (f == counts.warmup && renderer->framePool()) {
-                lingers0 = renderer->framePool()->lingers();
-                spinning0 = renderer->framePool()->partsTakenSpinning();
-                ahead0 = renderer->framePool()->wakesAhead();
-            }
-            if (v.glProfile && f == counts.warmup) {
-                gl::resetCallProfile();
-                gl::setCallProfiling(true);
-            }
-            CpuTimer frameWall; // World::animate (the benchmark's simulation) is not part of the frame
-            report.add(loop.render(world, f, {{&mainView, target.passTarget()}}));
-            overflow += loop.collect(report, views, false);
-            wall.push_back(frameWall.ms());
+    BeforeFrameWork before(v, world.objectCount());
+    PoolCounters pool0;
+    std::clock_t cpu0 = 0; // the process's CPU time at the first measured frame
+    FrameLoop loop(renderer, timer, kFramesInFlight);
+    for (uint32_t f = 0; f < total; ++f) {
+        // Same t at the same frame index for every variant, so their last frames show the same world.
+        if (f == counts.warmup) cpu0 = std::clock();
+        before.run(v.glProfile && f >= counts.warmup);
+        simulate(world, f, c, v, counts, frames);
+        if (f == counts.warmup && renderer.framePool())
+            pool0 = {renderer.framePool()->lingers(), renderer.framePool()->partsTakenSpinning(),
+                     renderer.framePool()->wakesAhead()};
+        if (v.glProfile && f == counts.warmup) {
+            gl::resetCallProfile();
+            gl::setCallProfiling(true);
         }
-        // Every thread's CPU time over the measured frames (glibc's clock(): the process's), simulation, gaps,
-        // driver threads and the frame pool's spinning included: what a row costs the machine, not the frame.
-        if (counts.frames)
-            row["process_cpu_ms_per_frame"] =
-                formatMs(1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / double(counts.frames));
-        if (v.glProfile) {
-            gl::setCallProfiling(false);
-            res.calls = gl::callProfile();
-        }
-        res.image = target.readColor();
-        if (const breach::platform::TaskPool* pool = renderer->framePool()) {
-            // How often the workers' linger caught a loop in the measured frames (parts taken spinning, no wake).
-            row["pool_lingers"] = std::to_string(pool->lingers() - lingers0);
-            row["pool_parts_spinning"] = std::to_string(pool->partsTakenSpinning() - spinning0);
-            row["pool_wakes_ahead"] = std::to_string(pool->wakesAhead() - ahead0);
-        }
-        overflow += loop.collect(report, views, true);
+        CpuTimer frameWall; // World::animate (the benchmark's simulation) is not part of the frame
+        frames.report.add(loop.render(world, f, {{&mainView, target.passTarget()}}));
+        frames.overflow += loop.collect(frames.report, views, false);
+        frames.wall.push_back(frameWall.ms());
     }
-    if (gapFence) glDeleteSync(gapFence);
-    if (gapRing) {
-        glUnmapNamedBuffer(gapRing);
-        glDeleteBuffers(1, &gapRing);
-        glDeleteBuffers(1, &gapDevice);
+    // Every thread's CPU time over the measured frames (glibc's clock(): the process's), simulation, gaps,
+    // driver threads and the frame pool's spinning included: what a row costs the machine, not the frame.
+    if (counts.frames)
+        row["process_cpu_ms_per_frame"] =
+            formatMs(1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / double(counts.frames));
+    if (v.glProfile) {
+        gl::setCallProfiling(false);
+        res.calls = gl::callProfile();
     }
+    res.image = target.readColor();
+    if (const breach::platform::TaskPool* pool = renderer.framePool()) {
+        // How often the workers' linger caught a loop in the measured frames (parts taken spinning, no wake).
+        row["pool_lingers"] = std::to_string(pool->lingers() - pool0.lingers);
+        row["pool_parts_spinning"] = std::to_string(pool->partsTakenSpinning() - pool0.spinning);
+        row["pool_wakes_ahead"] = std::to_string(pool->wakesAhead() - pool0.ahead);
+    }
+    frames.overflow += loop.collect(frames.report, views, true);
+}
 
+// The statistics columns of the measured frames: CPU stage times, GPU pass times, counts, the last frame's shadows.
+void statisticsColumns(const Frames& frames, FrameCounts counts, Row& row) {
+    const FrameReport& report = frames.report;
     auto ms = [&](const std::string& field, const std::string& prefix, bool p99) {
         Stat s = summarize(measured(report, field, counts.warmup));
         row[prefix + "_ms_median"] = formatMs(s.median);
@@ -203,8 +148,9 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
     row["cpu_shadows_ms_median"] = formatMs(summarize(measured(report, "shadows", counts.warmup)).median);
     // The benchmark's simulation before each dynamic frame, outside the frame's times: with the frame, the time
     // between two frames' loops (what decides whether the frame pool's workers linger).
-    if (!simulationMs.empty()) row["simulation_ms_median"] = formatMs(summarize(simulationMs).median);
-    row["frame_ms_median"] = formatMs(summarize(std::vector<double>(wall.begin() + counts.warmup, wall.end())).median);
+    if (!frames.simulationMs.empty()) row["simulation_ms_median"] = formatMs(summarize(frames.simulationMs).median);
+    row["frame_ms_median"] =
+        formatMs(summarize(std::vector<double>(frames.wall.begin() + counts.warmup, frames.wall.end())).median);
     // Timer scopes of the one view, "main"; the columns keep the pass names.
     const std::pair<const char*, const char*> passes[] = {
         {"upload", "upload"}, {"cull", "cull.main"}, {"hiz", "hiz.main"}, {"depth", "depth.main"}, {"lights", "lights.main"},
@@ -228,11 +174,39 @@ void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantS
         row["shadow_views"] = std::to_string(sh.ran ? sh.views : 0);
         if (sh.hasCasters) row["shadow_casters"] = std::to_string(sh.casters);
     }
+}
+
+void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantSpec& v, FrameCounts counts,
+         RenderTarget& target, VariantResult& res) {
+    Row& row = res.row;
+    std::string why;
+    auto renderer = makeRenderer(v.renderer, why);
+    if (!renderer) {
+        row["error"] = "not available in this build: " + why;
+        return;
+    }
+    World world(scene); // fresh per variant: every renderer starts from "all changed", same state at frame f
+    uint64_t errors0 = gl::debugErrorCount();
+    if (!renderer->init(world, v.options, why)) {
+        row["error"] = "init failed: " + why;
+        std::string gl = glErrorsSince(errors0);
+        if (!gl.empty()) row["error"] += " (" + gl + ")";
+        return;
+    }
+    row["path"] = renderer->pathName();
+    row["vertex_fetch"] = renderer->vertexFetchName();
+    GpuTimer gpu;
+    if (v.gpuTimer) gpu.create();
+    GpuTimer* timer = v.gpuTimer && gpu.enabled() ? &gpu : nullptr;
+
+    Frames frames;
+    renderFrames(*renderer, world, view, c, v, counts, target, timer, res, frames);
+    statisticsColumns(frames, counts, row);
 
     std::string gl = glErrorsSince(errors0);
     if (!gl.empty()) row["error"] = gl;
-    if (overflow) {
-        std::string n = std::to_string(overflow) + " draw commands overflowed their bucket";
+    if (frames.overflow) {
+        std::string n = std::to_string(frames.overflow) + " draw commands overflowed their bucket";
         row["error"] += (row["error"].empty() ? "" : "; ") + n;
     }
     res.ok = row["error"].empty();

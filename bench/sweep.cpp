@@ -23,11 +23,11 @@ std::string CaseSpec::label() const {
     std::string s = sceneName;
     if (objects) s += " objects=" + std::to_string(objects) + " meshes=" + std::to_string(meshes);
     if (lights) s += " lights=" + std::to_string(lights);
-    if (shadows) s += " shadows=on";
+    if (kind == CaseKind::Shadows) s += " shadows=on";
     if (lodLevels) s += " lods=" + std::to_string(lodLevels);
-    if (cullSweep) s += " cull-sweep";
-    if (idleCamera) s += " camera=idle";
-    if (fetchSweep) s += " fetch-sweep";
+    if (kind == CaseKind::CullSweep) s += " cull-sweep";
+    if (kind == CaseKind::IdleCamera) s += " camera=idle";
+    if (kind == CaseKind::FetchSweep) s += " fetch-sweep";
     return s + (dynamic ? " dynamic" : " static");
 }
 
@@ -123,7 +123,7 @@ public:
             }
             if (vs.empty()) continue;
             CaseSpec c = synthetic(n, 10, false, vs);
-            c.shadows = true;
+            c.kind = CaseKind::Shadows;
             out.push_back(c);
         }
     }
@@ -148,7 +148,7 @@ public:
         for (uint64_t n : counts) {
             CaseSpec c = synthetic(n, 10, false, variants);
             c.lodLevels = 4;
-            c.cullSweep = cullSweep;
+            c.kind = cullSweep ? CaseKind::CullSweep : CaseKind::Plain;
             out.push_back(c);
         }
     }
@@ -165,7 +165,7 @@ public:
         c.sceneName = rel.substr(rel.find_last_of('/') + 1);
         c.camera = camera;
         c.lodLevels = 4;
-        c.cullSweep = cullSweep;
+        c.kind = cullSweep ? CaseKind::CullSweep : CaseKind::Plain;
         c.variants = variants;
         out.push_back(c);
     }
@@ -209,108 +209,99 @@ public:
         if (dynamicToo) out.push_back(synthetic(objects, meshes, true, standard(objects)));
     }
 
+    // indirect with the GL call profile on.
+    VariantSpec profiled(const std::string& note) const {
+        VariantSpec v = variant("indirect", note);
+        v.glProfile = true;
+        return v;
+    }
+
+    // 1 upload thread, and a quarter, half and three quarters of the cores below the automatic cores - 1: whether
+    // the frame's GL calls (cpu_total - upload) grow with the threads the upload keeps busy.
+    void uploadThreadVariants(std::vector<VariantSpec>& vs) const {
+        const unsigned cores = breach::platform::TaskPool::hardwareThreads();
+        std::vector<unsigned> counts{1};
+        for (unsigned t : {cores / 4, cores / 2, cores * 3 / 4})
+            if (t > counts.back() && t + 1 < cores) counts.push_back(t);
+        for (unsigned t : counts) {
+            VariantSpec one = variant("indirect", "upload-threads=" + std::to_string(t));
+            one.options.uploadThreads = t;
+            vs.push_back(one);
+        }
+    }
+
+    // World::animate (the benchmark's simulation, one thread, every object each frame) runs on the render thread
+    // between frames; here on its own thread, so what the frame's GL calls cost after it is seen apart from what the
+    // renderer costs.
+    void simulationVariants(std::vector<VariantSpec>& vs) const {
+        VariantSpec sim = variant("indirect", "simulation-thread");
+        sim.simulation = Simulation::OwnThread;
+        vs.push_back(sim);
+        VariantSpec simProf = profiled("simulation-thread; gl-profile");
+        simProf.simulation = Simulation::OwnThread;
+        vs.push_back(simProf);
+        // ... with the render thread spinning until the simulation is done (its core never idles: a frame after a
+        // sleep pays for it on the VM hosts, the gap rows).
+        VariantSpec simSpin = profiled("simulation-thread spin; gl-profile");
+        simSpin.simulation = Simulation::OwnThreadSpinning;
+        vs.push_back(simSpin);
+        // The frame pool's workers spinning for the next upload instead of sleeping until it wakes them
+        // (RenderOptions::workerLingerUs, off by default): 2 and 10 ms wake them ahead of each frame's upload (the
+        // frames are regular), 30 ms outlasts the simulation between two uploads (simulation_ms_median) so they never
+        // sleep; process_cpu_ms_per_frame says what the spinning costs.
+        for (int64_t us : {int64_t(2000), int64_t(10000), int64_t(30000)}) {
+            const std::string l = "linger=" + std::to_string(us / 1000) + "ms";
+            VariantSpec lp = profiled(l + "; gl-profile");
+            lp.options.workerLingerUs = us;
+            vs.push_back(lp);
+            VariantSpec ls = profiled("simulation-thread spin; " + l + "; gl-profile");
+            ls.simulation = Simulation::OwnThreadSpinning;
+            ls.options.workerLingerUs = us;
+            vs.push_back(ls);
+        }
+    }
+
+    // A dynamic frame at 64 000 objects follows ~ms of simulation on the render thread, a static one follows the
+    // last frame at once: the same rows with the render thread asleep 10 ms before each frame, static and dynamic,
+    // so an idle gap alone (GPU and CPU power states, the caches of whatever else runs) is seen apart from the
+    // dynamic frame's own work; then the gap spinning (the core stays busy, no sleep state, and touches no memory,
+    // so a slow frame after it is not the core's power state nor its caches); then the spinning gap followed by a
+    // dynamic upload's memory traffic on its threads (no upload: does the pack's traffic, not the GL work of an
+    // upload, make the calls after it slow?); then the same records written into a mapped buffer made as the
+    // upload ring is, then that buffer also copied on the GPU, then the copy alone, then writes, copy, barrier and
+    // fence: which part of an upload slows the calls after it.
+    void gapVariants(std::vector<VariantSpec>& vs) const {
+        const std::pair<BeforeFrame, const char*> gaps[] = {
+            {BeforeFrame::Sleep, "gap=10ms; gl-profile"},
+            {BeforeFrame::Spin, "gap=10ms spin; gl-profile"},
+            {BeforeFrame::SpinTraffic, "gap=10ms spin + upload traffic; gl-profile"},
+            {BeforeFrame::SpinRingWrites, "gap=10ms spin + ring writes; gl-profile"},
+            {BeforeFrame::SpinRingWritesCopy, "gap=10ms spin + ring writes + copy; gl-profile"},
+            {BeforeFrame::SpinRingCopy, "gap=10ms spin + ring copy; gl-profile"},
+            {BeforeFrame::SpinRingWritesCopyFence, "gap=10ms spin + ring writes + copy + fence; gl-profile"},
+        };
+        for (const auto& [before, note] : gaps) {
+            VariantSpec gap = profiled(note);
+            gap.beforeFrame = before;
+            gap.gapMs = 10;
+            vs.push_back(gap);
+        }
+    }
+
     // The CPU cost without the GPU's (issue #13): static and dynamic with a camera that sees nothing, so frames are
-    // not throttled by a busy GPU; dynamic rows from 64 000 objects also on one upload thread (the thread sweep's
+    // not throttled by a busy GPU; dynamic rows from 64 000 objects also on fewer upload threads (the thread sweep's
     // other end; the automatic count is in the row's upload_threads).
     void idleSweep(std::vector<CaseSpec>& out, std::initializer_list<uint64_t> counts) const {
         for (uint64_t n : counts)
             for (bool dynamic : {false, true}) {
                 std::vector<VariantSpec> vs = standard(n);
                 if (dynamic && n >= 64000 && wanted("indirect")) {
-                    // 1 thread, and a quarter, half and three quarters of the cores below the automatic cores - 1:
-                    // whether the frame's GL calls (cpu_total - upload) grow with the threads the upload keeps busy.
-                    const unsigned cores = breach::platform::TaskPool::hardwareThreads();
-                    std::vector<unsigned> counts{1};
-                    for (unsigned t : {cores / 4, cores / 2, cores * 3 / 4})
-                        if (t > counts.back() && t + 1 < cores) counts.push_back(t);
-                    for (unsigned t : counts) {
-                        VariantSpec one = variant("indirect", "upload-threads=" + std::to_string(t));
-                        one.options.uploadThreads = t;
-                        vs.push_back(one);
-                    }
+                    uploadThreadVariants(vs);
+                    simulationVariants(vs);
                 }
-                if (dynamic && n >= 64000 && wanted("indirect")) {
-                    // World::animate (the benchmark's simulation, one thread, every object each frame)
-                    // runs on the render thread between frames; here on its own thread, so what the frame's GL
-                    // calls cost after it is seen apart from what the renderer costs.
-                    VariantSpec sim = variant("indirect", "simulation-thread");
-                    sim.simulateOnOwnThread = true;
-                    vs.push_back(sim);
-                    VariantSpec simProf = variant("indirect", "simulation-thread; gl-profile");
-                    simProf.simulateOnOwnThread = true;
-                    simProf.glProfile = true;
-                    vs.push_back(simProf);
-                    // ... with the render thread spinning until the simulation is done (its core never idles: a
-                    // frame after a sleep pays for it on the VM hosts, the gap rows below).
-                    VariantSpec simSpin = variant("indirect", "simulation-thread spin; gl-profile");
-                    simSpin.simulateOnOwnThread = true;
-                    simSpin.gapSpins = true;
-                    simSpin.glProfile = true;
-                    vs.push_back(simSpin);
-                    // The frame pool's workers spinning for the next upload instead of sleeping until it wakes them
-                    // (RenderOptions::workerLingerUs, off by default): 2 and 10 ms wake them ahead of each frame's
-                    // upload (the frames are regular), 30 ms outlasts the simulation between two uploads
-                    // (simulation_ms_median) so they never sleep; process_cpu_ms_per_frame says what the spinning costs.
-                    for (int64_t us : {int64_t(2000), int64_t(10000), int64_t(30000)}) {
-                        const std::string l = "linger=" + std::to_string(us / 1000) + "ms";
-                        VariantSpec lp = variant("indirect", l + "; gl-profile");
-                        lp.options.workerLingerUs = us;
-                        lp.glProfile = true;
-                        vs.push_back(lp);
-                        VariantSpec ls = variant("indirect", "simulation-thread spin; " + l + "; gl-profile");
-                        ls.simulateOnOwnThread = true;
-                        ls.gapSpins = true;
-                        ls.options.workerLingerUs = us;
-                        ls.glProfile = true;
-                        vs.push_back(ls);
-                    }
-                }
-                if (n == 64000 && wanted("indirect")) { // one count: 8 rows of 40 frames with 10 ms gaps
-                    // A dynamic frame at 64 000 objects follows ~ms of simulation on the render thread, a static one
-                    // follows the last frame at once: the same rows with the render thread asleep 10 ms before each
-                    // frame, static and dynamic, so an idle gap alone (GPU and CPU power states, the caches of
-                    // whatever else runs) is seen apart from the dynamic frame's own work; then the gap spinning.
-                    VariantSpec gap = variant("indirect", "gap=10ms; gl-profile");
-                    gap.idleGapMs = 10;
-                    gap.glProfile = true;
-                    vs.push_back(gap);
-                    // The same gap spent spinning on the clock: the core stays busy (no sleep state) and touches
-                    // no memory, so a slow frame after it is not the core's power state nor its caches.
-                    VariantSpec spin = variant("indirect", "gap=10ms spin; gl-profile");
-                    spin.idleGapMs = 10;
-                    spin.gapSpins = true;
-                    spin.glProfile = true;
-                    vs.push_back(spin);
-                    // The same spinning gap followed by a dynamic upload's memory traffic on its threads (no
-                    // upload): does the pack's traffic, not the GL work of an upload, make the calls after it slow?
-                    VariantSpec traffic = variant("indirect", "gap=10ms spin + upload traffic; gl-profile");
-                    traffic.idleGapMs = 10;
-                    traffic.gapSpins = true;
-                    traffic.gapTraffic = true;
-                    traffic.glProfile = true;
-                    vs.push_back(traffic);
-                    // ... the same records written into a mapped buffer made as the upload ring is, then that buffer
-                    // also copied on the GPU, then the copy alone, then writes, copy, barrier and fence: which part of an upload
-                    // slows the calls after it.
-                    for (int part = 0; part < 4; ++part) {
-                        static const char* kNotes[] = {"gap=10ms spin + ring writes; gl-profile",
-                                                       "gap=10ms spin + ring writes + copy; gl-profile",
-                                                       "gap=10ms spin + ring copy; gl-profile",
-                                                       "gap=10ms spin + ring writes + copy + fence; gl-profile"};
-                        VariantSpec ring = variant("indirect", kNotes[part]);
-                        ring.idleGapMs = 10;
-                        ring.gapSpins = true;
-                        ring.gapRingWrite = part != 2;
-                        ring.gapRingCopy = part > 0;
-                        ring.gapRingFence = part == 3;
-                        ring.glProfile = true;
-                        vs.push_back(ring);
-                    }
-                }
+                if (n == 64000 && wanted("indirect")) gapVariants(vs);
                 if (wanted("indirect")) {
-                    VariantSpec prof = variant("indirect", "gl-profile");
-                    prof.glProfile = true;
-                    vs.push_back(prof);
+                    vs.push_back(profiled("gl-profile"));
                     // Nothing visible is where the rungs differ most on the GPU: mdi's commands are still read
                     // (instanceCount 0, 4.5-10.3 ms at 10^6 on the H100), mdic's count draw reads none.
                     if (!dynamic) {
@@ -323,7 +314,7 @@ public:
                     if (v.skip.empty()) v.note = v.note.empty() ? "camera=idle" : "camera=idle; " + v.note;
                 CaseSpec c = synthetic(n, 10, dynamic, vs);
                 c.camera = "eye=0,100000,0,target=0,200000,0"; // far above the slab, looking up
-                c.idleCamera = true;
+                c.kind = CaseKind::IdleCamera;
                 out.push_back(c);
             }
     }
@@ -341,7 +332,7 @@ public:
                 vs.push_back(v);
             }
             CaseSpec c = synthetic(n, 10, false, vs);
-            c.fetchSweep = true;
+            c.kind = CaseKind::FetchSweep;
             out.push_back(c);
         }
     }

@@ -10,6 +10,26 @@
 
 namespace bench {
 
+// Where World::animate (the benchmark's simulation of a dynamic case) runs before each frame.
+enum class Simulation {
+    RenderThread,        // on the render thread
+    OwnThread,           // on another thread, joined before the frame (the render thread sleeps until it is done)
+    OwnThreadSpinning,   // ... the render thread spinning until it is done
+};
+
+// What the render thread does before each frame, outside the timing, for VariantSpec::gapMs.
+enum class BeforeFrame {
+    Nothing,
+    Sleep,               // it sleeps
+    Spin,                // it spins on the clock instead (its core stays busy)
+    SpinTraffic,         // Spin, then memcpy of the dynamic upload's bytes (64 B read + 48 written an object) on the
+                         // upload's threads
+    SpinRingWrites,      // Spin, then those 48-byte records written into a mapped buffer made as StreamRing makes it
+    SpinRingWritesCopy,  // ... and that buffer's glCopyNamedBufferSubData into a device buffer
+    SpinRingCopy,        // Spin, then the copy alone
+    SpinRingWritesCopyFence, // writes and copy, then the upload's barrier and fence (glMemoryBarrier, glFenceSync)
+};
+
 struct VariantSpec {
     std::string renderer;             // makeRenderer name: direct, instanced, mdi-cpu, indirect, expand
     breach::RenderOptions options;
@@ -17,15 +37,18 @@ struct VariantSpec {
     std::string note;                 // goes to the row's note column
     std::string skip;                 // non-empty: not run, a row with this note instead
     bool glProfile = false;           // time every GL call of the measured frames (glcalls.csv; adds ~2 clock reads a call)
-    bool simulateOnOwnThread = false; // dynamic: World::animate on another thread (joined before each frame;
-                                      // with gapSpins the render thread spins until it is done)
-    uint32_t idleGapMs = 0;           // the render thread waits this long before each frame (outside the timing)
-    bool gapSpins = false;            // ... spinning on the clock instead of sleeping (its core stays busy)
-    bool gapTraffic = false;          // ... then, still outside the timing, memcpy of the dynamic upload's bytes (64 B
-                                      // read + 48 written an object) on the upload's threads
-    bool gapRingWrite = false;        // ... the 48-byte records written into a mapped buffer made as StreamRing makes it
-    bool gapRingCopy = false;         // ... that buffer's glCopyNamedBufferSubData into a device buffer
-    bool gapRingFence = false;        // ... then the upload's barrier and fence (glMemoryBarrier, glFenceSync)
+    Simulation simulation = Simulation::RenderThread; // dynamic cases only
+    BeforeFrame beforeFrame = BeforeFrame::Nothing;
+    uint32_t gapMs = 0;               // how long beforeFrame sleeps or spins (0: not at all)
+};
+
+// Which sub-sweep a case belongs to, when it is one that its label names.
+enum class CaseKind {
+    Plain,
+    Shadows,    // the shadow sweep: its variants render the sun's shadow maps (label shadows=on)
+    CullSweep,  // the occlusion sweep: frustum/occlusion x LOD off/1 px (label cull-sweep)
+    IdleCamera, // camera=idle: looking away from everything (GPU idle; the CPU cost alone)
+    FetchSweep, // pulling against attribute fetch (label fetch-sweep)
 };
 
 struct CaseSpec {
@@ -35,12 +58,9 @@ struct CaseSpec {
     uint64_t objects = 0;             // synthetic: the object count (0 for files: known after loading)
     uint32_t meshes = 0;
     uint32_t lights = 0;              // synthetic: point lights (Forward+ sweep)
-    bool shadows = false;             // the shadow sweep: its variants render the sun's shadow maps (label shadows=on)
+    CaseKind kind = CaseKind::Plain;
     bool dynamic = false;             // World::animate every frame
     uint32_t lodLevels = 0;           // the LOD sweep: chains built at load (buildLods, this many levels; label lods=N)
-    bool cullSweep = false;           // the occlusion sweep: frustum/occlusion x LOD off/1 px (label cull-sweep)
-    bool fetchSweep = false;          // pulling against attribute fetch (label fetch-sweep)
-    bool idleCamera = false;          // camera=idle: looking away from everything (GPU idle; the CPU cost alone)
     std::vector<VariantSpec> variants;
     std::string label() const;        // "synthetic objects=16000 meshes=10 static", "... shadows=on static"
 };

@@ -40,4 +40,21 @@ inline bool parseSize(const std::string& s, uint32_t lo, uint32_t hi, uint32_t& 
     return x != std::string::npos && parseUint(s.substr(0, x), lo, hi, w) && parseUint(s.substr(x + 1), lo, hi, h);
 }
 
+// parseUint for 64-bit values: digits only, at most maxDigits of them (leading zeros count), lo <= value <= hi.
+inline bool parseUint64(const std::string& s, uint64_t lo, uint64_t hi, uint64_t& out, size_t maxDigits = 19) {
+    if (s.empty() || s.size() > maxDigits || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
+        return false;
+    unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+    if (v < lo || v > hi) return false;
+    out = uint64_t(v);
+    return true;
+}
+
+// parseSize with parseUint64's sides: "WxH", each side lo..hi in at most maxDigits digits.
+inline bool parseSize64(const std::string& s, uint64_t lo, uint64_t hi, size_t maxDigits, uint64_t& w, uint64_t& h) {
+    size_t x = s.find('x');
+    return x != std::string::npos && parseUint64(s.substr(0, x), lo, hi, w, maxDigits) &&
+           parseUint64(s.substr(x + 1), lo, hi, h, maxDigits);
+}
+
 } // namespace breach::cli
