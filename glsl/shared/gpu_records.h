@@ -98,7 +98,7 @@ struct LightRecord {
 
 // One shadow view's lookup (render/shadow_pass.h), kShadowBinding. The shader maps a surface point p (relative to the
 // frame's anchor) to the atlas as the depth pass drew it: atlasMatrix * (p - eyeFromAnchor.xyz, 1), divided by w,
-// gives atlas texture coordinates and the reversed-Z depth (shadowAtlasMatrix in render/shadow_plan.h).
+// gives atlas texture coordinates and the reversed-Z depth (shadowAtlasMatrix in render/shadow_cameras.h).
 struct ShadowRecord {
     mat4 atlasMatrix;
     vec4 eyeFromAnchor; // xyz: the shadow view's eye - anchor; w: world size of one texel, at distance 1 along the
