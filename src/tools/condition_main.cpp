@@ -101,8 +101,6 @@ int dump(const std::string& path) {
     return 0;
 }
 
-enum class TextureMode { Mips, Base, None };
-
 // --textures none: the scene without textures; materials keep their factors.
 void dropTextures(Scene& scene) {
     scene.textures.clear();
@@ -116,14 +114,19 @@ std::string fixed(double v, int digits) {
     return b;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+// The command line.
+struct Args {
     std::string input, output, lights, dumpPath, textures = "mips";
     VertexFormat vertexFormat = VertexFormat::Float32; // the renderers' default
     bool quiet = false;
     GeometryOptions geometry;
     LodOptions lodOptions;
+};
+
+constexpr int kGoOn = -1; // parseArgs: the arguments are read, the run goes on
+
+// kGoOn, or the exit code (0 after --help; 2 after the error line).
+int parseArgs(int argc, char** argv, Args& o) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&](std::string& v) {
@@ -131,201 +134,259 @@ int main(int argc, char** argv) {
             v = argv[++i];
             return true;
         };
+        std::string v;
         if (a == "-h" || a == "--help") {
             std::fputs(kUsage, stdout);
             return 0;
         } else if (a == "-o" || a == "--out") {
-            if (!value(output)) return fail(2, a, "expected a file name");
+            if (!value(o.output)) return fail(2, a, "expected a file name");
         } else if (a == "--dump") {
-            if (!value(dumpPath)) return fail(2, a, "expected a .breach file");
+            if (!value(o.dumpPath)) return fail(2, a, "expected a .breach file");
         } else if (a == "--lights") {
-            if (!value(lights)) return fail(2, a, "expected a lights file");
+            if (!value(o.lights)) return fail(2, a, "expected a lights file");
         } else if (a == "--textures") {
-            if (!value(textures) || (textures != "mips" && textures != "base" && textures != "none"))
+            if (!value(o.textures) || (o.textures != "mips" && o.textures != "base" && o.textures != "none"))
                 return fail(2, a, "expected mips, base or none");
         } else if (a == "--simplify-lods") {
-            std::string n;
-            if (!value(n) || !cli::parseUint(n, 0, geometry::kMaxLodLevels, lodOptions.levels))
+            if (!value(v) || !cli::parseUint(v, 0, geometry::kMaxLodLevels, o.lodOptions.levels))
                 return fail(2, a, "expected a level count 0.." + std::to_string(geometry::kMaxLodLevels));
         } else if (a == "--vertex-format") {
-            std::string f;
-            if (!value(f) || !parseVertexFormat(f, vertexFormat)) return fail(2, a, "expected packed or float32");
+            if (!value(v) || !parseVertexFormat(v, o.vertexFormat)) return fail(2, a, "expected packed or float32");
         } else if (a == "--no-optimize") {
-            geometry.optimize = false;
+            o.geometry.optimize = false;
         } else if (a == "--no-dedup") {
-            geometry.dedup = false;
+            o.geometry.dedup = false;
         } else if (a == "--quiet") {
-            quiet = true;
+            o.quiet = true;
         } else if (!a.empty() && a[0] == '-') {
             return fail(2, "arguments", "unknown argument '" + a + "'");
-        } else if (input.empty()) {
-            input = a;
+        } else if (o.input.empty()) {
+            o.input = a;
         } else {
-            return fail(2, "arguments", "more than one input ('" + input + "' and '" + a + "')");
+            return fail(2, "arguments", "more than one input ('" + o.input + "' and '" + a + "')");
         }
     }
-    if (!dumpPath.empty()) {
-        if (!input.empty() || !output.empty() || !lights.empty())
-            return fail(2, "arguments", "--dump takes a package and nothing else");
-        return dump(dumpPath);
-    }
-    if (input.empty()) return fail(2, "arguments", "an input scene is required\n" + std::string(kUsage));
-    if (output.empty()) return fail(2, "arguments", "-o out.breach is required");
-    const TextureMode textureMode = textures == "none" ? TextureMode::None : textures == "base" ? TextureMode::Base : TextureMode::Mips;
+    return kGoOn;
+}
 
-    Progress importStep("import", "", quiet);
-    Scene scene;
-    ImportResult r = loadScene(input, scene);
+// Each step's milliseconds, for the summary's last line.
+struct StepTimes {
+    double import = 0, geometry = 0, lods = 0, vertices = 0, encode = 0, verify = 0, write = 0;
+};
+
+// The scene with the lights file added and the --textures choice applied; 0, or 2 after the error line.
+int importScene(const Args& a, Scene& scene, StepTimes& ms) {
+    Progress importStep("import", "", a.quiet);
+    ImportResult r = loadScene(a.input, scene);
     if (!r.ok) {
         std::fprintf(stderr, "error: %s\n", r.error.c_str());
         return 2;
     }
-    if (!lights.empty()) {
-        ImportResult l = addLightsFile(lights, scene);
+    if (!a.lights.empty()) {
+        ImportResult l = addLightsFile(a.lights, scene);
         if (!l.ok) {
             std::fprintf(stderr, "error: %s\n", l.error.c_str());
             return 2;
         }
     }
     for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    if (textureMode == TextureMode::None) dropTextures(scene);
-    if (textureMode == TextureMode::Base)
+    if (a.textures == "none") dropTextures(scene);
+    if (a.textures == "base")
         for (Texture& t : scene.textures) t.mips.clear();
     // A package as input: its pool words are made again below, for this run's format and geometry.
     for (Mesh& m : scene.meshes) m.poolVertices.reset();
-    const double importMs = importStep.finish(std::to_string(scene.meshes.size()) + " meshes, " +
-                                              std::to_string(scene.textures.size()) + " textures, " +
-                                              std::to_string(scene.objects.size()) + " objects");
+    ms.import = importStep.finish(std::to_string(scene.meshes.size()) + " meshes, " + std::to_string(scene.textures.size()) +
+                                  " textures, " + std::to_string(scene.objects.size()) + " objects");
+    return 0;
+}
 
-    Progress geometryStep("geometry", "meshes", quiet);
-    const GeometryStats g = conditionGeometry(scene, geometry, [&](size_t done, size_t total) { geometryStep.update(done, total); });
-    const double geometryMs = geometryStep.finish(
+GeometryStats conditionMeshes(const Args& a, Scene& scene, StepTimes& ms) {
+    Progress geometryStep("geometry", "meshes", a.quiet);
+    const GeometryStats g = conditionGeometry(scene, a.geometry, [&](size_t done, size_t total) { geometryStep.update(done, total); });
+    ms.geometry = geometryStep.finish(
         std::to_string(g.meshesIn) + " -> " + std::to_string(g.meshesOut) + " meshes" +
-        (geometry.optimize ? ", ACMR " + fixed(g.before.acmr(), 3) + " -> " + fixed(g.after.acmr(), 3) : std::string(", not optimized")));
+        (a.geometry.optimize ? ", ACMR " + fixed(g.before.acmr(), 3) + " -> " + fixed(g.after.acmr(), 3) : std::string(", not optimized")));
+    return g;
+}
 
+// With --simplify-lods N: the LOD chains (else no step, empty stats).
+LodStats simplifyMeshes(const Args& a, Scene& scene, StepTimes& ms) {
     LodStats lods;
-    double lodsMs = 0;
-    if (lodOptions.levels > 0) {
-        Progress lodStep("lods", "meshes", quiet);
-        lods = buildLods(scene, lodOptions, [&](size_t done, size_t total) { lodStep.update(done, total); });
-        uint64_t lodTriangles = 0;
-        for (size_t k = 1; k < lods.levels.size(); ++k) lodTriangles += lods.levels[k].triangles;
-        lodsMs = lodStep.finish(std::to_string(lods.meshesWithLods) + " of " + std::to_string(scene.meshes.size()) +
-                                " meshes with levels, " + std::to_string(lods.levels.size() - 1) + " levels, " +
-                                std::to_string(lodTriangles) + " LOD triangles");
-    }
+    if (a.lodOptions.levels == 0) return lods;
+    Progress lodStep("lods", "meshes", a.quiet);
+    lods = buildLods(scene, a.lodOptions, [&](size_t done, size_t total) { lodStep.update(done, total); });
+    uint64_t lodTriangles = 0;
+    for (size_t k = 1; k < lods.levels.size(); ++k) lodTriangles += lods.levels[k].triangles;
+    ms.lods = lodStep.finish(std::to_string(lods.meshesWithLods) + " of " + std::to_string(scene.meshes.size()) +
+                             " meshes with levels, " + std::to_string(lods.levels.size() - 1) + " levels, " +
+                             std::to_string(lodTriangles) + " LOD triangles");
+    return lods;
+}
 
-    // The mesh pool's words, after every step that changes vertices or textures (the UV stream depends on them).
-    Progress verticesStep("vertices", "", quiet);
-    encodePoolVertices(scene, vertexFormat);
+// The mesh pool's words, after every step that changes vertices or textures (the UV stream depends on them).
+void encodeVertices(const Args& a, Scene& scene, StepTimes& ms) {
+    Progress verticesStep("vertices", "", a.quiet);
+    encodePoolVertices(scene, a.vertexFormat);
     uint64_t poolWordBytes = 0;
     for (const Mesh& m : scene.meshes) poolWordBytes += m.poolVertices->vertexWords.size() + m.poolVertices->uvWords.size();
-    const double verticesMs = verticesStep.finish(std::string(vertexFormatName(vertexFormat)) + ", " +
-                                                  std::to_string(poolWordBytes) + " bytes of pool words");
+    ms.vertices = verticesStep.finish(std::string(vertexFormatName(a.vertexFormat)) + ", " +
+                                      std::to_string(poolWordBytes) + " bytes of pool words");
+}
 
-    Progress encodeStep("encode", "", quiet);
-    std::vector<uint8_t> bytes;
-    std::string why;
-    if (!encodePackage(scene, bytes, why)) return fail(2, output, why);
-    const double encodeMs = encodeStep.finish(std::to_string(bytes.size()) + " bytes");
-
-    // Read back what is about to be written, through the loader every user runs: a package this tool writes loads,
-    // and loads as the Scene it was made from.
-    Progress verifyStep("verify", "", quiet);
+// Reads back what is about to be written, through the loader every user runs: a package this tool writes loads,
+// and loads as the Scene it was made from, with the pool words the renderer would make from the read-back floats.
+// 0, or 2 after the error line (a bug of this tool or the loader).
+int verifyPackage(const Args& a, const Scene& scene, const std::vector<uint8_t>& bytes, StepTimes& ms) {
+    Progress verifyStep("verify", "", a.quiet);
     Scene back;
-    if (!loadPackageFromMemory(bytes.data(), bytes.size(), output, back, why)) {
+    std::string why;
+    if (!loadPackageFromMemory(bytes.data(), bytes.size(), a.output, back, why)) {
         std::fprintf(stderr, "error: %s (the written package does not read back; this is a bug)\n", why.c_str());
         return 2;
     }
     std::vector<uint8_t> again;
     back.source = scene.source;
     if (!encodePackage(back, again, why) || again != bytes) {
-        std::fprintf(stderr, "error: %s: the package read back encodes differently (this is a bug)\n", output.c_str());
+        std::fprintf(stderr, "error: %s: the package read back encodes differently (this is a bug)\n", a.output.c_str());
         return 2;
     }
-    // The stored pool words are the ones the renderer would make from the read-back floats.
-    const VertexLayout layout = VertexLayout::forScene(back, vertexFormat);
+    const VertexLayout layout = VertexLayout::forScene(back, a.vertexFormat);
     const std::vector<float> texelsPerUv = meshTexelsPerUv(back);
     for (size_t i = 0; i < back.meshes.size(); ++i) {
-        const PoolVertices& a = *back.meshes[i].poolVertices;
-        const PoolVertices b = encodePoolVertices(back.meshes[i], layout, texelsPerUv[i]);
-        if (a.vertexWords != b.vertexWords || a.uvWords != b.uvWords || a.uv.format != b.uv.format ||
-            a.uv.offset != b.uv.offset || a.uv.step != b.uv.step) {
+        const PoolVertices& p = *back.meshes[i].poolVertices;
+        const PoolVertices q = encodePoolVertices(back.meshes[i], layout, texelsPerUv[i]);
+        if (p.vertexWords != q.vertexWords || p.uvWords != q.uvWords || p.uv.format != q.uv.format ||
+            p.uv.offset != q.uv.offset || p.uv.step != q.uv.step) {
             std::fprintf(stderr, "error: %s: meshes[%zu].pool: the stored words differ from a fresh encode (this is a bug)\n",
-                         output.c_str(), i);
+                         a.output.c_str(), i);
             return 2;
         }
     }
-    const double verifyMs = verifyStep.finish("reads back as the same scene, pool words as a fresh encode");
-
-    Progress writeStep("write", "", quiet);
-    if (!platform::writeFileAtomically(output, bytes.data(), bytes.size(), why)) return fail(2, output, why);
-    const double writeMs = writeStep.finish(output);
-
-    if (!quiet) {
-        uint64_t vertices = 0, triangles = 0, texels = 0, mipTexels = 0;
-        for (const Mesh& m : scene.meshes) {
-            vertices += m.positions.size();
-            triangles += m.triangleCount();
-        }
-        for (const Texture& t : scene.textures) {
-            texels += t.rgba8.size();
-            mipTexels += t.mips.size();
-        }
-        std::vector<package::Section> sections;
-        if (!readSectionTable(bytes.data(), bytes.size(), output, sections, why)) return fail(2, output, why);
-        std::printf("breach-condition: %s -> %s (%llu bytes)\n", input.c_str(), output.c_str(), (unsigned long long)bytes.size());
-        std::printf("  %-12s %12zu (%zu imported, %zu identical merged)\n", "meshes", scene.meshes.size(), g.meshesIn,
-                    g.duplicateMeshes);
-        std::printf("  %-12s %12llu\n  %-12s %12llu\n  %-12s %12llu\n", "vertices", (unsigned long long)vertices,
-                    "triangles", (unsigned long long)triangles, "drawn tris", (unsigned long long)scene.triangleCount());
-        std::printf("  %-12s %12zu (%llu texel bytes, %llu of them mip levels)\n", "textures", scene.textures.size(),
-                    (unsigned long long)(texels + mipTexels), (unsigned long long)mipTexels);
-        std::printf("  %-12s %12zu\n  %-12s %12zu\n  %-12s %12zu\n  %-12s %12zu\n", "materials", scene.materials.size(),
-                    "objects", scene.objects.size(), "lights", scene.lights.size(), "cameras", scene.cameras.size());
-        if (geometry.optimize) {
-            std::printf("  %-12s %12s %12s   (vertex cache of %u; fetch at %zu bytes per vertex)\n", "geometry", "before",
-                        "after", geometry::kVertexCacheSize, geometry::kPoolVertexBytes);
-            std::printf("  %-12s %12.3f %12.3f\n  %-12s %12.3f %12.3f\n  %-12s %12.3f %12.3f\n", "ACMR", g.before.acmr(),
-                        g.after.acmr(), "ATVR", g.before.atvr(), g.after.atvr(), "overfetch", g.before.overfetch(),
-                        g.after.overfetch());
-            if (g.before.pixelsCovered)
-                std::printf("  %-12s %12.3f %12.3f   (%zu meshes not measured)\n", "overdraw", g.before.overdraw(),
-                            g.after.overdraw(), g.overdrawUnmeasuredMeshes);
-            std::printf("  %-12s %12zu kept their triangle order (alpha-blended)\n", "", g.blendedMeshes);
-        }
-        std::printf("  %-12s %12zu of %zu meshes (2-byte indices)\n", "u16 indices", g.u16Meshes, scene.meshes.size());
-        // What the renderer's mesh pool will hold for this scene in each vertex format (vertex/vertex_format.h).
-        for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
-            const PoolBytes b = poolBytes(scene, f);
-            std::printf("  %-12s %12.2f bytes per vertex on the GPU, %s (vertex stream %llu, UV streams %llu, indices %llu)%s\n",
-                        "mesh pool", b.perVertex(), vertexFormatName(f), (unsigned long long)b.vertexBytes,
-                        (unsigned long long)b.uvBytes, (unsigned long long)b.indexBytes,
-                        f == vertexFormat ? ", stored" : "");
-        }
-        if (lodOptions.levels > 0) {
-            // "drawn": every mesh at this level or its last one (what drawing level k everywhere costs).
-            std::printf("  %-12s %8s %12s %12s %8s %12s %10s %12s %8s   (ratio %.2f, error bound %g of the extent)\n",
-                        "lods", "meshes", "triangles", "drawn", "of lvl 0", "max error", "relative", "distance",
-                        "normal°", double(lodOptions.ratio), double(lodOptions.maxError));
-            const double base = double(lods.levels[0].drawnTriangles);
-            for (size_t k = 0; k < lods.levels.size(); ++k) {
-                const LodLevelStats& l = lods.levels[k];
-                std::printf("  %-12s %8zu %12llu %12llu %8.3f %12.6g %10.6f %12.6g %8.2f\n",
-                            ("level " + std::to_string(k)).c_str(), l.meshes, (unsigned long long)l.triangles,
-                            (unsigned long long)l.drawnTriangles, base > 0 ? double(l.drawnTriangles) / base : 0.0,
-                            double(l.maxError), double(l.maxRelativeError), double(l.maxDistance),
-                            double(l.maxNormalRadians) * 57.29577951308232);
-            }
-            std::printf("  %-12s %12zu chains shorter than %u levels; %zu meshes without indices\n", "", lods.shortChains,
-                        lodOptions.levels, lods.skippedMeshes);
-        }
-        std::printf("  %-8s %12s %12s\n", "section", "offset", "bytes");
-        for (const package::Section& s : sections)
-            std::printf("  %-8s %12llu %12llu\n", package::fourccName(s.kind).c_str(), (unsigned long long)s.offset,
-                        (unsigned long long)s.size);
-        std::printf("  ms: import %.1f, geometry %.1f, lods %.1f (measuring %.1f), vertices %.1f, encode %.1f, verify %.1f, "
-                    "write %.1f\n", importMs, geometryMs, lodsMs, lods.measureMs, verticesMs, encodeMs, verifyMs, writeMs);
-    }
+    ms.verify = verifyStep.finish("reads back as the same scene, pool words as a fresh encode");
     return 0;
+}
+
+// The summary's counts: meshes, vertices, triangles, textures, materials, objects, lights, cameras.
+void printContents(const Scene& scene, const GeometryStats& g) {
+    uint64_t vertices = 0, triangles = 0, texels = 0, mipTexels = 0;
+    for (const Mesh& m : scene.meshes) {
+        vertices += m.positions.size();
+        triangles += m.triangleCount();
+    }
+    for (const Texture& t : scene.textures) {
+        texels += t.rgba8.size();
+        mipTexels += t.mips.size();
+    }
+    std::printf("  %-12s %12zu (%zu imported, %zu identical merged)\n", "meshes", scene.meshes.size(), g.meshesIn,
+                g.duplicateMeshes);
+    std::printf("  %-12s %12llu\n  %-12s %12llu\n  %-12s %12llu\n", "vertices", (unsigned long long)vertices,
+                "triangles", (unsigned long long)triangles, "drawn tris", (unsigned long long)scene.triangleCount());
+    std::printf("  %-12s %12zu (%llu texel bytes, %llu of them mip levels)\n", "textures", scene.textures.size(),
+                (unsigned long long)(texels + mipTexels), (unsigned long long)mipTexels);
+    std::printf("  %-12s %12zu\n  %-12s %12zu\n  %-12s %12zu\n  %-12s %12zu\n", "materials", scene.materials.size(),
+                "objects", scene.objects.size(), "lights", scene.lights.size(), "cameras", scene.cameras.size());
+}
+
+// The geometry step's measures (optimized runs) and the meshes with 2-byte indices.
+void printGeometry(const Args& a, const Scene& scene, const GeometryStats& g) {
+    if (a.geometry.optimize) {
+        std::printf("  %-12s %12s %12s   (vertex cache of %u; fetch at %zu bytes per vertex)\n", "geometry", "before",
+                    "after", geometry::kVertexCacheSize, geometry::kPoolVertexBytes);
+        std::printf("  %-12s %12.3f %12.3f\n  %-12s %12.3f %12.3f\n  %-12s %12.3f %12.3f\n", "ACMR", g.before.acmr(),
+                    g.after.acmr(), "ATVR", g.before.atvr(), g.after.atvr(), "overfetch", g.before.overfetch(),
+                    g.after.overfetch());
+        if (g.before.pixelsCovered)
+            std::printf("  %-12s %12.3f %12.3f   (%zu meshes not measured)\n", "overdraw", g.before.overdraw(),
+                        g.after.overdraw(), g.overdrawUnmeasuredMeshes);
+        std::printf("  %-12s %12zu kept their triangle order (alpha-blended)\n", "", g.blendedMeshes);
+    }
+    std::printf("  %-12s %12zu of %zu meshes (2-byte indices)\n", "u16 indices", g.u16Meshes, scene.meshes.size());
+}
+
+// What the renderer's mesh pool will hold for this scene in each vertex format (vertex/vertex_format.h).
+void printPoolBytes(const Args& a, const Scene& scene) {
+    for (VertexFormat f : {VertexFormat::Packed, VertexFormat::Float32}) {
+        const PoolBytes b = poolBytes(scene, f);
+        std::printf("  %-12s %12.2f bytes per vertex on the GPU, %s (vertex stream %llu, UV streams %llu, indices %llu)%s\n",
+                    "mesh pool", b.perVertex(), vertexFormatName(f), (unsigned long long)b.vertexBytes,
+                    (unsigned long long)b.uvBytes, (unsigned long long)b.indexBytes,
+                    f == a.vertexFormat ? ", stored" : "");
+    }
+}
+
+// The LOD levels ("drawn": every mesh at this level or its last one, what drawing level k everywhere costs).
+void printLods(const LodOptions& lodOptions, const LodStats& lods) {
+    std::printf("  %-12s %8s %12s %12s %8s %12s %10s %12s %8s   (ratio %.2f, error bound %g of the extent)\n",
+                "lods", "meshes", "triangles", "drawn", "of lvl 0", "max error", "relative", "distance",
+                "normal°", double(lodOptions.ratio), double(lodOptions.maxError));
+    const double base = double(lods.levels[0].drawnTriangles);
+    for (size_t k = 0; k < lods.levels.size(); ++k) {
+        const LodLevelStats& l = lods.levels[k];
+        std::printf("  %-12s %8zu %12llu %12llu %8.3f %12.6g %10.6f %12.6g %8.2f\n",
+                    ("level " + std::to_string(k)).c_str(), l.meshes, (unsigned long long)l.triangles,
+                    (unsigned long long)l.drawnTriangles, base > 0 ? double(l.drawnTriangles) / base : 0.0,
+                    double(l.maxError), double(l.maxRelativeError), double(l.maxDistance),
+                    double(l.maxNormalRadians) * 57.29577951308232);
+    }
+    std::printf("  %-12s %12zu chains shorter than %u levels; %zu meshes without indices\n", "", lods.shortChains,
+                lodOptions.levels, lods.skippedMeshes);
+}
+
+// The summary on stdout (not with --quiet): 0, or 2 when the package's section table does not read.
+int printSummary(const Args& a, const Scene& scene, const GeometryStats& g, const LodStats& lods,
+                 const std::vector<uint8_t>& bytes, const StepTimes& ms) {
+    std::vector<package::Section> sections;
+    std::string why;
+    if (!readSectionTable(bytes.data(), bytes.size(), a.output, sections, why)) return fail(2, a.output, why);
+    std::printf("breach-condition: %s -> %s (%llu bytes)\n", a.input.c_str(), a.output.c_str(), (unsigned long long)bytes.size());
+    printContents(scene, g);
+    printGeometry(a, scene, g);
+    printPoolBytes(a, scene);
+    if (a.lodOptions.levels > 0) printLods(a.lodOptions, lods);
+    std::printf("  %-8s %12s %12s\n", "section", "offset", "bytes");
+    for (const package::Section& s : sections)
+        std::printf("  %-8s %12llu %12llu\n", package::fourccName(s.kind).c_str(), (unsigned long long)s.offset,
+                    (unsigned long long)s.size);
+    std::printf("  ms: import %.1f, geometry %.1f, lods %.1f (measuring %.1f), vertices %.1f, encode %.1f, verify %.1f, "
+                "write %.1f\n", ms.import, ms.geometry, ms.lods, lods.measureMs, ms.vertices, ms.encode, ms.verify, ms.write);
+    return 0;
+}
+
+// The steps, input scene to written package, and the summary: the exit code.
+int condition(const Args& a) {
+    StepTimes ms;
+    Scene scene;
+    if (int rc = importScene(a, scene, ms)) return rc;
+    const GeometryStats g = conditionMeshes(a, scene, ms);
+    const LodStats lods = simplifyMeshes(a, scene, ms);
+    encodeVertices(a, scene, ms);
+
+    Progress encodeStep("encode", "", a.quiet);
+    std::vector<uint8_t> bytes;
+    std::string why;
+    if (!encodePackage(scene, bytes, why)) return fail(2, a.output, why);
+    ms.encode = encodeStep.finish(std::to_string(bytes.size()) + " bytes");
+
+    if (int rc = verifyPackage(a, scene, bytes, ms)) return rc;
+
+    Progress writeStep("write", "", a.quiet);
+    if (!platform::writeFileAtomically(a.output, bytes.data(), bytes.size(), why)) return fail(2, a.output, why);
+    ms.write = writeStep.finish(a.output);
+
+    return a.quiet ? 0 : printSummary(a, scene, g, lods, bytes, ms);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Args a;
+    if (int rc = parseArgs(argc, argv, a); rc != kGoOn) return rc;
+    if (!a.dumpPath.empty()) {
+        if (!a.input.empty() || !a.output.empty() || !a.lights.empty())
+            return fail(2, "arguments", "--dump takes a package and nothing else");
+        return dump(a.dumpPath);
+    }
+    if (a.input.empty()) return fail(2, "arguments", "an input scene is required\n" + std::string(kUsage));
+    if (a.output.empty()) return fail(2, "arguments", "-o out.breach is required");
+    return condition(a);
 }

@@ -69,150 +69,195 @@ void addLog(UiState& ui, const std::string& line) {
     if (ui.log.size() > 200) ui.log.erase(ui.log.begin());
 }
 
+namespace {
+
+// The scene's name and size, the GPU, the status line.
+void panelHeader(const UiState& ui) {
+    ImGui::TextWrapped("%s", ui.sceneName.c_str());
+    ImGui::Text("%zu objects, %zu meshes | %s", ui.objects, ui.meshes, ui.gpuName.c_str());
+    if (!ui.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s", ui.status.c_str());
+}
+
+// The renderer; options the new one does not take go back to their defaults (they would be refused).
+void rendererCombo(UiState& ui) {
+    std::string r = ui.renderer;
+    if (!combo<std::string>("renderer", r, {{"direct", "direct"}, {"indirect", "indirect"}, {"mdi-cpu", "mdi-cpu"},
+                                            {"instanced", "instanced"}}))
+        return;
+    ui.renderer = r;
+    if (r == "direct" || r == "instanced") ui.options.path = DrawPath::Auto;
+    if (r == "direct") {
+        ui.options.vertexFormat = RenderOptions{}.vertexFormat;
+        ui.options.textures = TextureChoice::Auto;
+    }
+    if (r == "mdi-cpu" && ui.options.path == DrawPath::Mdic) ui.options.path = DrawPath::Auto;
+    ui.rebuildRenderer = true;
+}
+
+// Draw path, vertex format and texture path: the GPU-driven renderers' (the draw path not the instanced one's).
+void gpuDrivenCombos(UiState& ui) {
+    const bool gpuDriven = ui.renderer != "direct";
+    ImGui::BeginDisabled(!gpuDriven || ui.renderer == "instanced");
+    std::vector<std::pair<const char*, DrawPath>> paths = {{"auto", DrawPath::Auto}, {"mdi", DrawPath::Mdi},
+                                                           {"baseinstance", DrawPath::BaseInstance}};
+    if (ui.renderer == "indirect") paths.insert(paths.begin() + 1, {"mdic", DrawPath::Mdic});
+    ui.rebuildRenderer |= combo<DrawPath>("draw path", ui.options.path, paths);
+    ImGui::EndDisabled();
+    ImGui::BeginDisabled(!gpuDriven);
+    ui.rebuildRenderer |= combo<VertexFormatChoice>(
+        "vertex format", ui.options.vertexFormat,
+        {{"packed", VertexFormatChoice::Packed}, {"float32", VertexFormatChoice::Float32}});
+    ui.rebuildRenderer |= combo<TextureChoice>("textures", ui.options.textures,
+                                               {{"auto", TextureChoice::Auto}, {"arrays", TextureChoice::Arrays},
+                                                {"bindless", TextureChoice::Bindless}});
+    ImGui::EndDisabled();
+}
+
+// Culling and LOD error: occlusion is a pass of the GPU cull, offered with the indirect renderer (and frustum again
+// without it), as is the LOD selection.
+void cullingCombos(UiState& ui) {
+    if (ui.renderer == "indirect")
+        ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
+                                              {{"none", CullMode::None}, {"frustum", CullMode::Frustum},
+                                               {"occlusion", CullMode::Occlusion}});
+    else
+        ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
+                                              {{"none", CullMode::None}, {"frustum", CullMode::Frustum}});
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("occlusion: two-phase Hi-Z culling (what was visible last frame is drawn first; the rest "
+                          "is tested against the depth it made)");
+    if (ui.renderer != "indirect" && ui.options.cull == CullMode::Occlusion) {
+        ui.options.cull = CullMode::Frustum;
+        ui.rebuildRenderer = true;
+    }
+    ImGui::BeginDisabled(ui.renderer != "indirect");
+    ui.rebuildRenderer |= combo<float>("LOD error", ui.options.lodErrorPx,
+                                       {{"off (level 0)", 0.0f}, {"0.5 px", 0.5f}, {"1 px", 1.0f}, {"2 px", 2.0f},
+                                        {"4 px", 4.0f}});
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the GPU cull draws each object's coarsest LOD level whose projected error stays within "
+                          "this (meshes with chains: breach-condition --simplify-lods)");
+    ImGui::EndDisabled();
+}
+
+// Freeze culling, debug view, shadows, the path in use, animate, vsync, framing and the scene's cameras.
+void viewSwitches(UiState& ui) {
+    ImGui::Checkbox("freeze culling", &ui.freezeCulling);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("keep the last cull while the camera moves: what was culled shows");
+    combo<DebugView>("debug view", ui.debug,
+                     {{"none", DebugView::None}, {"normals", DebugView::Normals}, {"basecolor", DebugView::BaseColor},
+                      {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv},
+                      {"light tiles", DebugView::LightTiles}, {"shadow atlas", DebugView::ShadowAtlas}});
+    if (ImGui::Checkbox("shadows", &ui.options.shadows)) ui.rebuildRenderer = true;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("shadow maps for the lights that cast them (off: no shadow pass)");
+    ImGui::Text("path in use: %s", ui.pathName.c_str());
+    ImGui::Checkbox("animate", &ui.animate);
+    ImGui::SameLine();
+    ImGui::Checkbox("vsync", &ui.vsync);
+    if (ImGui::Button("frame scene (F)")) ui.frameScene = true;
+    for (size_t i = 0; i < ui.cameraNames.size(); ++i) {
+        ImGui::SameLine();
+        if (ImGui::Button((ui.cameraNames[i] + "##cam" + std::to_string(i)).c_str())) ui.selectCamera = int(i);
+    }
+}
+
+void rendererSection(UiState& ui) {
+    if (!ImGui::CollapsingHeader("Renderer", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    rendererCombo(ui);
+    gpuDrivenCombos(ui);
+    cullingCombos(ui);
+    viewSwitches(ui);
+}
+
+void syntheticSection(UiState& ui) {
+    if (!ui.isSynthetic || !ImGui::CollapsingHeader("Synthetic scene")) return;
+    int objects = int(ui.synthetic.objects), meshes = int(ui.synthetic.meshes), seed = int(ui.synthetic.seed);
+    bool changed = ImGui::InputInt("objects", &objects, 1000, 10000);
+    changed |= ImGui::InputInt("meshes", &meshes, 1, 10);
+    changed |= ImGui::InputInt("seed", &seed);
+    if (changed) {
+        ui.synthetic.objects = uint32_t(std::clamp(objects, 1, 10000000));
+        ui.synthetic.meshes = uint32_t(std::clamp(meshes, 1, 100000));
+        ui.synthetic.seed = uint32_t(std::max(seed, 0));
+    }
+    if (ImGui::Button("rebuild scene")) ui.rebuildScene = true;
+}
+
+// The last frame's counters; visible/triangles of the GPU-driven renderer arrive a few frames late: the newest known.
+void counterLines(const UiState& ui, const FrameReport& report) {
+    if (report.frames().empty()) return;
+    const FrameCounters& c = report.frames().back().counters;
+    ImGui::Text("gl calls %llu  draw calls %llu", (unsigned long long)c.glCalls, (unsigned long long)c.drawCalls);
+    uint64_t visible = 0, triangles = 0, occluded = 0;
+    for (auto it = report.frames().rbegin(); it != report.frames().rend(); ++it)
+        if (it->counters.cullCounted) { // a frame that counted 0 visible is known too
+            visible = it->counters.visible;
+            triangles = it->counters.triangles;
+            occluded = it->counters.occluded;
+            break;
+        }
+    ImGui::Text("visible %llu / %llu objects, %llu triangles", (unsigned long long)visible,
+                (unsigned long long)c.objects, (unsigned long long)triangles);
+    if (ui.options.cull == CullMode::Occlusion)
+        ImGui::Text("occluded %llu (in the frustum, hidden, not drawn)", (unsigned long long)occluded);
+}
+
+// The shadow pass's line and graphs, in frames where it ran.
+void shadowGraphs(const FrameReport& report) {
+    if (report.frames().empty() || !(report.frames().back().cpu.shadows > 0.0)) return;
+    auto v = report.frames().back().views.find("main");
+    if (v != report.frames().back().views.end() && v->second.shadows.ran)
+        ImGui::Text("shadow maps: %llu light(s), %llu view(s), %llu dropped", (unsigned long long)v->second.shadows.lights,
+                    (unsigned long long)v->second.shadows.views, (unsigned long long)v->second.shadows.dropped);
+    graph("cpu shadows", lastValues(report, "shadows"));
+    graph("gpu shadows.main", lastValues(report, "gpu.shadows.main"));
+}
+
+void gpuGraph(const FrameReport& report, const char* pass) {
+    graph((std::string("gpu ") + pass).c_str(), lastValues(report, std::string("gpu.") + pass));
+}
+
+void statsSection(UiState& ui, const FrameReport& report, double fps) {
+    if (!ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::Text("%.1f fps", fps);
+    counterLines(ui, report);
+    graph("cpu total", lastValues(report, "cpu_total"));
+    graph("cpu upload", lastValues(report, "upload"));
+    graph("cpu cull", lastValues(report, "cull"));
+    graph("cpu submit", lastValues(report, "submit"));
+    shadowGraphs(report);
+    for (const char* pass : {"frame", "upload", "cull.main", "draw.main"}) gpuGraph(report, pass);
+    if (ui.options.cull == CullMode::Occlusion) gpuGraph(report, "hiz.main");
+    if (ImGui::Button("write frame report")) ui.writeReport = true;
+}
+
+void logSection(const UiState& ui) {
+    if (!ImGui::CollapsingHeader("Log")) return;
+    ImGui::BeginChild("log", ImVec2(0, 120), true);
+    for (const std::string& l : ui.log) ImGui::TextWrapped("%s", l.c_str());
+    ImGui::EndChild();
+}
+
+void keysSection() {
+    if (!ImGui::CollapsingHeader("Keys and mouse", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::TextWrapped("orbit: left drag | pan: middle or shift + left drag | zoom: wheel | fly: right drag to "
+                       "look, W/S A/D E/Q to move, wheel with right held for speed | F frame the scene | "
+                       "P screenshot | H hide this panel | drop a glTF/GLB on the window to open it");
+}
+
+} // namespace
+
 void drawPanel(UiState& ui, const FrameReport& report, double fps) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, ImGui::GetIO().DisplaySize.y - 16.0f)), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.85f);
     ImGui::Begin("breach");
-    ImGui::TextWrapped("%s", ui.sceneName.c_str());
-    ImGui::Text("%zu objects, %zu meshes | %s", ui.objects, ui.meshes, ui.gpuName.c_str());
-    if (!ui.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s", ui.status.c_str());
-
-    if (ImGui::CollapsingHeader("Renderer", ImGuiTreeNodeFlags_DefaultOpen)) {
-        std::string r = ui.renderer;
-        if (combo<std::string>("renderer", r, {{"direct", "direct"}, {"indirect", "indirect"}, {"mdi-cpu", "mdi-cpu"},
-                                               {"instanced", "instanced"}})) {
-            ui.renderer = r;
-            // Options the new renderer does not take go back to their defaults (they would be refused).
-            if (r == "direct" || r == "instanced") ui.options.path = DrawPath::Auto;
-            if (r == "direct") {
-                ui.options.vertexFormat = RenderOptions{}.vertexFormat;
-                ui.options.textures = TextureChoice::Auto;
-            }
-            if (r == "mdi-cpu" && ui.options.path == DrawPath::Mdic) ui.options.path = DrawPath::Auto;
-            ui.rebuildRenderer = true;
-        }
-        const bool gpuDriven = ui.renderer != "direct";
-        ImGui::BeginDisabled(!gpuDriven || ui.renderer == "instanced");
-        std::vector<std::pair<const char*, DrawPath>> paths = {{"auto", DrawPath::Auto}, {"mdi", DrawPath::Mdi},
-                                                               {"baseinstance", DrawPath::BaseInstance}};
-        if (ui.renderer == "indirect") paths.insert(paths.begin() + 1, {"mdic", DrawPath::Mdic});
-        ui.rebuildRenderer |= combo<DrawPath>("draw path", ui.options.path, paths);
-        ImGui::EndDisabled();
-        ImGui::BeginDisabled(!gpuDriven);
-        ui.rebuildRenderer |= combo<VertexFormatChoice>(
-            "vertex format", ui.options.vertexFormat,
-            {{"packed", VertexFormatChoice::Packed}, {"float32", VertexFormatChoice::Float32}});
-        ui.rebuildRenderer |= combo<TextureChoice>("textures", ui.options.textures,
-                                                   {{"auto", TextureChoice::Auto}, {"arrays", TextureChoice::Arrays},
-                                                    {"bindless", TextureChoice::Bindless}});
-        ImGui::EndDisabled();
-        // Occlusion is a pass of the GPU cull: offered with the indirect renderer, and frustum again without it.
-        if (ui.renderer == "indirect")
-            ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
-                                                  {{"none", CullMode::None}, {"frustum", CullMode::Frustum},
-                                                   {"occlusion", CullMode::Occlusion}});
-        else
-            ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
-                                                  {{"none", CullMode::None}, {"frustum", CullMode::Frustum}});
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("occlusion: two-phase Hi-Z culling (what was visible last frame is drawn first; the rest "
-                              "is tested against the depth it made)");
-        if (ui.renderer != "indirect" && ui.options.cull == CullMode::Occlusion) {
-            ui.options.cull = CullMode::Frustum;
-            ui.rebuildRenderer = true;
-        }
-        ImGui::BeginDisabled(ui.renderer != "indirect");
-        ui.rebuildRenderer |= combo<float>("LOD error", ui.options.lodErrorPx,
-                                           {{"off (level 0)", 0.0f}, {"0.5 px", 0.5f}, {"1 px", 1.0f}, {"2 px", 2.0f},
-                                            {"4 px", 4.0f}});
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("the GPU cull draws each object's coarsest LOD level whose projected error stays within "
-                              "this (meshes with chains: breach-condition --simplify-lods)");
-        ImGui::EndDisabled();
-        ImGui::Checkbox("freeze culling", &ui.freezeCulling);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("keep the last cull while the camera moves: what was culled shows");
-        combo<DebugView>("debug view", ui.debug,
-                         {{"none", DebugView::None}, {"normals", DebugView::Normals}, {"basecolor", DebugView::BaseColor},
-                          {"depth", DebugView::Depth}, {"objectid", DebugView::ObjectId}, {"uv", DebugView::Uv},
-                          {"light tiles", DebugView::LightTiles}, {"shadow atlas", DebugView::ShadowAtlas}});
-        if (ImGui::Checkbox("shadows", &ui.options.shadows)) ui.rebuildRenderer = true;
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("shadow maps for the lights that cast them (off: no shadow pass)");
-        ImGui::Text("path in use: %s", ui.pathName.c_str());
-        ImGui::Checkbox("animate", &ui.animate);
-        ImGui::SameLine();
-        ImGui::Checkbox("vsync", &ui.vsync);
-        if (ImGui::Button("frame scene (F)")) ui.frameScene = true;
-        for (size_t i = 0; i < ui.cameraNames.size(); ++i) {
-            ImGui::SameLine();
-            if (ImGui::Button((ui.cameraNames[i] + "##cam" + std::to_string(i)).c_str())) ui.selectCamera = int(i);
-        }
-    }
-
-    if (ui.isSynthetic && ImGui::CollapsingHeader("Synthetic scene")) {
-        int objects = int(ui.synthetic.objects), meshes = int(ui.synthetic.meshes), seed = int(ui.synthetic.seed);
-        bool changed = ImGui::InputInt("objects", &objects, 1000, 10000);
-        changed |= ImGui::InputInt("meshes", &meshes, 1, 10);
-        changed |= ImGui::InputInt("seed", &seed);
-        if (changed) {
-            ui.synthetic.objects = uint32_t(std::clamp(objects, 1, 10000000));
-            ui.synthetic.meshes = uint32_t(std::clamp(meshes, 1, 100000));
-            ui.synthetic.seed = uint32_t(std::max(seed, 0));
-        }
-        if (ImGui::Button("rebuild scene")) ui.rebuildScene = true;
-    }
-
-    if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::Text("%.1f fps", fps);
-        if (!report.frames().empty()) {
-            const FrameRecord& last = report.frames().back();
-            const FrameCounters& c = last.counters;
-            ImGui::Text("gl calls %llu  draw calls %llu", (unsigned long long)c.glCalls,
-                        (unsigned long long)c.drawCalls);
-            // visible/triangles of the GPU-driven renderer arrive a few frames late: show the newest known.
-            uint64_t visible = 0, triangles = 0, occluded = 0;
-            for (auto it = report.frames().rbegin(); it != report.frames().rend(); ++it)
-                if (it->counters.visible || it->counters.triangles) {
-                    visible = it->counters.visible;
-                    triangles = it->counters.triangles;
-                    occluded = it->counters.occluded;
-                    break;
-                }
-            ImGui::Text("visible %llu / %llu objects, %llu triangles", (unsigned long long)visible,
-                        (unsigned long long)c.objects, (unsigned long long)triangles);
-            if (ui.options.cull == CullMode::Occlusion)
-                ImGui::Text("occluded %llu (in the frustum, hidden, not drawn)", (unsigned long long)occluded);
-        }
-        graph("cpu total", lastValues(report, "cpu_total"));
-        graph("cpu upload", lastValues(report, "upload"));
-        graph("cpu cull", lastValues(report, "cull"));
-        graph("cpu submit", lastValues(report, "submit"));
-        if (!report.frames().empty() && report.frames().back().cpu.shadows > 0.0) {
-            auto v = report.frames().back().views.find("main");
-            if (v != report.frames().back().views.end() && v->second.shadows.ran)
-                ImGui::Text("shadow maps: %llu light(s), %llu view(s), %llu dropped", (unsigned long long)v->second.shadows.lights,
-                            (unsigned long long)v->second.shadows.views, (unsigned long long)v->second.shadows.dropped);
-            graph("cpu shadows", lastValues(report, "shadows"));
-            graph("gpu shadows.main", lastValues(report, "gpu.shadows.main"));
-        }
-        for (const char* pass : {"frame", "upload", "cull.main", "draw.main"})
-            graph((std::string("gpu ") + pass).c_str(), lastValues(report, std::string("gpu.") + pass));
-        if (ui.options.cull == CullMode::Occlusion)
-            for (const char* pass : {"hiz.main"})
-            graph((std::string("gpu ") + pass).c_str(), lastValues(report, std::string("gpu.") + pass));
-        if (ImGui::Button("write frame report")) ui.writeReport = true;
-    }
-
-    if (ImGui::CollapsingHeader("Log")) {
-        ImGui::BeginChild("log", ImVec2(0, 120), true);
-        for (const std::string& l : ui.log) ImGui::TextWrapped("%s", l.c_str());
-        ImGui::EndChild();
-    }
-    if (ImGui::CollapsingHeader("Keys and mouse", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::TextWrapped("orbit: left drag | pan: middle or shift + left drag | zoom: wheel | fly: right drag to "
-                           "look, W/S A/D E/Q to move, wheel with right held for speed | F frame the scene | "
-                           "P screenshot | H hide this panel | drop a glTF/GLB on the window to open it");
-    }
+    panelHeader(ui);
+    rendererSection(ui);
+    syntheticSection(ui);
+    statsSection(ui, report, fps);
+    logSection(ui);
+    keysSection();
     ImGui::End();
 }
 

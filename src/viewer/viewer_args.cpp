@@ -1,0 +1,137 @@
+// breach-viewer's command line.
+#include "viewer_args.h"
+
+#include "common/cli.h"
+#include "common/lod_options.h"
+
+#include "breach/render/make_renderer.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace breach::viewer {
+
+#if defined(BREACH_VIEWER_DEBUG_BUILD)
+#define BREACH_VIEWER_BUILD_KIND "debug build"
+const bool kGlDebugDefault = true;
+#elif defined(BREACH_VIEWER_SANITIZE_BUILD)
+#define BREACH_VIEWER_BUILD_KIND "sanitizer build"
+const bool kGlDebugDefault = true;
+#else
+#define BREACH_VIEWER_BUILD_KIND "release build"
+const bool kGlDebugDefault = false;
+#endif
+const char* const kBuildKind = BREACH_VIEWER_BUILD_KIND;
+
+namespace {
+
+const char* kUsage =
+    "usage: breach-viewer [SCENE] [--scene SCENE] [--renderer direct|indirect|mdi-cpu|instanced]\n"
+    "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--size WxH] [--vsync on|off]\n"
+    "         [--gl-debug on|off] [--screenshot out.png --frames N] [--hide-ui] [--drop FILE] [--freeze]\n"
+    "         [--then-camera CAMERA] [--lights lights.json] [--shadows on|off] [--lod-error-px X]\n"
+    "         [--simplify-lods N] [--cull none|frustum|occlusion] [--quiet]\n"
+    "  SCENE: file.gltf, file.glb, file.breach or synthetic:objects=N,meshes=M[,seed=S] (default: the demo scene)\n"
+    "  --screenshot: after N frames write the scene (out.png) and the window with the panel (out.ui.png), exit;\n"
+    "    if the window closes or SIGINT/SIGTERM arrives before frame N, both are written from the last shown frame\n"
+    "  --gl-debug: a GL debug context, its KHR_debug messages in the log, exit code 3 if one was a GL error\n"
+    "    (default: on in debug and sanitizer builds, off in release builds; this one is a " BREACH_VIEWER_BUILD_KIND ")\n"
+    "  --quiet: the log's lines are not printed to stderr (by default each is, as 'breach-viewer: <line>')\n"
+    "  SIGINT, SIGTERM: close the window as its close button does (exit code 0)\n"
+    "  --drop FILE: open FILE after the first frame as a dropped file would be (scripted tests of drops)\n"
+    "  --lights FILE: point/spot lights (and a sun) added to every scene opened (docs/lights.md)\n"
+    "  --cull: occlusion (two-phase Hi-Z) needs --renderer indirect; the panel switches it live\n"
+    "  --freeze: freeze culling after the first frame; --then-camera: look through CAMERA from the second frame\n"
+    "    (scripted runs of freeze culling: the frozen frustum and what it kept, seen from elsewhere)\n";
+
+using cli::fail;
+
+// "on" or "off" into `on`; else the error line (exit code 2).
+int parseOnOff(const std::string& k, const std::string& v, bool& on) {
+    if (v != "on" && v != "off") return fail(2, k, "expected on or off, got '" + v + "'");
+    on = v == "on";
+    return 0;
+}
+
+// An option that takes a value (k, its value v): 0, or the exit code after the error line.
+int parseValue(const std::string& k, const std::string& v, Args& a, bool& sceneGiven) {
+    bool on = false;
+    if (k == "--scene") {
+        a.scene = v;
+        sceneGiven = true;
+    } else if (k == "--renderer") {
+        if (v != "direct" && v != "indirect" && v != "mdi-cpu" && v != "instanced")
+            return fail(2, k, "expected direct, indirect, mdi-cpu or instanced, got '" + v + "'");
+        a.renderer = v;
+    } else if (k == "--camera") {
+        a.camera = v;
+        a.cameraGiven = true;
+    } else if (k == "--size") {
+        if (!cli::parseSize(v, 16, 16384, a.width, a.height))
+            return fail(2, k, "expected WxH with each side 16..16384, got '" + v + "'");
+    } else if (k == "--vsync") {
+        if (int rc = parseOnOff(k, v, a.vsync)) return rc;
+    } else if (k == "--gl-debug") {
+        if (int rc = parseOnOff(k, v, on)) return rc;
+        a.glDebug = on ? 1 : 0;
+    } else if (k == "--screenshot") {
+        a.screenshot = v;
+    } else if (k == "--frames") {
+        if (!cli::parseUint(v, 1, 1000000, a.frames))
+            return fail(2, k, "expected a whole number 1..1000000, got '" + v + "'");
+    } else if (k == "--drop") {
+        a.drop = v;
+    } else if (k == "--lights") {
+        a.lights = v;
+    } else if (k == "--shadows") {
+        if (int rc = parseOnOff(k, v, a.shadows)) return rc;
+    } else if (k == "--lod-error-px") {
+        double px = 0;
+        if (!cli::parseDecimal(v, 0.0, 1000.0, px)) return fail(2, k, "expected a number of pixels 0..1000, got '" + v + "'");
+        a.lodErrorPx = float(px);
+    } else if (k == "--simplify-lods") {
+        return cli::parseSimplifyLods(k, v, a.simplifyLods);
+    } else if (k == "--cull") {
+        if (!parseCullMode(v, a.cull)) return fail(2, k, "expected none, frustum or occlusion, got '" + v + "'");
+    } else if (k == "--then-camera") {
+        a.thenCamera = v;
+    } else {
+        return fail(2, "arguments", "unknown argument '" + k + "'");
+    }
+    return 0;
+}
+
+} // namespace
+
+int parseArgs(int argc, char** argv, Args& a) {
+    bool sceneGiven = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string k = argv[i];
+        if (k == "--help" || k == "-h") {
+            std::fputs(kUsage, stdout);
+            std::exit(0);
+        } else if (k == "--hide-ui") {
+            a.hideUi = true;
+        } else if (k == "--freeze") {
+            a.freeze = true;
+        } else if (k == "--quiet") {
+            a.quiet = true;
+        } else if (k.rfind("--", 0) != 0) {
+            if (sceneGiven) return fail(2, "arguments", "more than one scene: '" + k + "'");
+            a.scene = k;
+            sceneGiven = true;
+        } else if (i + 1 >= argc) {
+            return fail(2, k, "needs a value");
+        } else if (int rc = parseValue(k, argv[++i], a, sceneGiven)) {
+            return rc;
+        }
+    }
+    if (!a.screenshot.empty() && a.frames == 0) a.frames = 1;
+    if (a.frames && a.screenshot.empty()) return fail(2, "--frames", "is for scripted runs: give --screenshot too");
+    if (a.cull == CullMode::Occlusion && a.renderer != "indirect")
+        return fail(2, "--cull", "occlusion culling is a pass of the indirect renderer's GPU cull; " + a.renderer +
+                                     " culls the frustum only");
+    return 0;
+}
+
+} // namespace breach::viewer

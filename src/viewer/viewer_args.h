@@ -1,0 +1,34 @@
+// breach-viewer's command line: the options with their defaults, the usage text, and the build's GL debug default
+// (on in debug and sanitizer builds: src/viewer/CMakeLists.txt). Parsed strictly, as breach-headless: a bad
+// argument is the one-line error "error: <what>: <why>" and exit code 2.
+#pragma once
+
+#include "breach/render/renderer_types.h"
+
+#include <cstdint>
+#include <string>
+
+namespace breach::viewer {
+
+// GL debug output by default in Debug and sanitizer builds, off in others; kBuildKind names the build in the log.
+extern const bool kGlDebugDefault;
+extern const char* const kBuildKind;
+
+struct Args {
+    std::string scene = "synthetic:objects=32000,meshes=10,seed=1"; // the demo scene
+    std::string renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera, lights;
+    uint32_t width = 1280, height = 720, frames = 0;
+    bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false, shadows = true;
+    float lodErrorPx = 1.0f;
+    CullMode cull = CullMode::Frustum;
+    uint32_t simplifyLods = 0;
+    int glDebug = -1; // -1: the build's default, 0 off, 1 on
+};
+
+// Whether the run asks for GL debug output: --gl-debug, else the build's default.
+inline bool glDebugAsked(const Args& a) { return a.glDebug < 0 ? kGlDebugDefault : a.glDebug == 1; }
+
+// 0, or the exit code after the error line. --help prints the usage on stdout and exits 0.
+int parseArgs(int argc, char** argv, Args& a);
+
+} // namespace breach::viewer
