@@ -37,6 +37,10 @@ namespace {
 const char* kCpuFields[] = {"package", "upload", "cull", "submit", "shadows", "cpu_total"};
 const char* kCounterFields[] = {"gl_calls", "draw_calls", "objects", "visible", "triangles", "occluded"};
 
+// The cull's counters: known only where counted (FrameCounters::cullCounted), else null in the report.
+bool isCullCounter(const std::string& f) { return f == "visible" || f == "triangles" || f == "occluded"; }
+bool has(const FrameRecord& r, const std::string& f) { return !isCullCounter(f) || r.counters.cullCounted; }
+
 double field(const FrameRecord& r, const std::string& f) {
     if (f == "package") return r.cpu.package;
     if (f == "upload") return r.cpu.upload;
@@ -92,10 +96,12 @@ void FrameReport::setLate(uint64_t frame, const std::string& view, uint64_t visi
     v.visible = visible;
     v.triangles = triangles;
     v.occluded = occluded;
+    v.counted = true;
     if (view == r.mainView) {
         r.counters.visible = visible;
         r.counters.triangles = triangles;
         r.counters.occluded = occluded;
+        r.counters.cullCounted = true;
     }
 }
 
@@ -119,7 +125,8 @@ void FrameReport::setLateShadowCasters(uint64_t frame, const std::string& view, 
 std::vector<double> FrameReport::series(const std::string& f) const {
     std::vector<double> v;
     v.reserve(frames_.size());
-    for (auto& r : frames_) v.push_back(field(r, f));
+    for (auto& r : frames_)
+        if (has(r, f)) v.push_back(field(r, f));
     return v;
 }
 
@@ -138,7 +145,8 @@ std::string FrameReport::toJson(const RunInfo& info) const {
         for (auto& [k, v] : r.gpuMs) gpu[k] = v;
         nlohmann::json views = nlohmann::json::object();
         for (auto& [name, c] : r.views) {
-            views[name] = {{"visible", c.visible}, {"triangles", c.triangles}, {"occluded", c.occluded}};
+            views[name] = {{"visible", nullptr}, {"triangles", nullptr}, {"occluded", nullptr}};
+            if (c.counted) views[name] = {{"visible", c.visible}, {"triangles", c.triangles}, {"occluded", c.occluded}};
             if (c.hasLightGrid)
                 views[name]["light_grid"] = {{"listed", c.lights.listed}, {"dropped", c.lights.dropped},
                                              {"tiles_over_limit", c.lights.tilesOverLimit},
@@ -154,7 +162,7 @@ std::string FrameReport::toJson(const RunInfo& info) const {
             }
         }
         nlohmann::json fr = {{"frame", r.frame}, {"passes", r.passes}, {"cpu_ms", cpu}, {"gpu_ms", gpu}, {"views", views}};
-        for (const char* f : kCounterFields) fr[f] = uint64_t(field(r, f));
+        for (const char* f : kCounterFields) fr[f] = has(r, f) ? nlohmann::json(uint64_t(field(r, f))) : nlohmann::json();
         frames.push_back(fr);
     }
     j["frames"] = frames;
@@ -195,10 +203,10 @@ std::string FrameReport::toText(const RunInfo& info) const {
     for (auto& p : gpuPasses(frames_)) row("gpu " + p, "gpu." + p);
     if (!frames_.empty()) {
         const FrameCounters& c = frames_.back().counters;
-        std::snprintf(line, sizeof line,
-                      "  last frame: gl_calls=%llu draw_calls=%llu objects=%llu visible=%llu triangles=%llu occluded=%llu\n",
+        auto culled = [&](uint64_t n) { return c.cullCounted ? std::to_string(n) : std::string("null"); };
+        std::snprintf(line, sizeof line, "  last frame: gl_calls=%llu draw_calls=%llu objects=%llu visible=%s triangles=%s occluded=%s\n",
                       (unsigned long long)c.glCalls, (unsigned long long)c.drawCalls, (unsigned long long)c.objects,
-                      (unsigned long long)c.visible, (unsigned long long)c.triangles, (unsigned long long)c.occluded);
+                      culled(c.visible).c_str(), culled(c.triangles).c_str(), culled(c.occluded).c_str());
         out += line;
     }
     if (hasStartup_) {

@@ -19,6 +19,7 @@ struct LightGridCounts {
 
 struct ViewCounts {
     uint64_t visible = 0, triangles = 0, occluded = 0;
+    bool counted = false; // the three above are known for this frame (FrameCounters::cullCounted)
     bool hasLightGrid = false;
     LightGridCounts lights;
     ShadowCounts shadows;
@@ -86,6 +87,7 @@ public:
     void setLateShadowCasters(uint64_t frame, const std::string& view, uint64_t casters, uint64_t triangles);
     const std::vector<FrameRecord>& frames() const { return frames_; }
     // Field by report name: "package", "upload", "cull", "submit", "cpu_total", "gpu.<pass>", "gl_calls", ...
+    // over the frames that have it: "visible", "triangles" and "occluded" only where they were counted.
     std::vector<double> series(const std::string& field) const;
     std::string toJson(const RunInfo& info) const;
     // Human-readable table of the summary.

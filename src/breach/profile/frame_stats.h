@@ -16,6 +16,10 @@ struct FrameCounters {
     uint64_t visible = 0;     // objects that passed culling (main view)
     uint64_t triangles = 0;   // triangles submitted for the visible objects (main view)
     uint64_t occluded = 0;    // --cull occlusion: objects in the main view's frustum found hidden, not drawn
+    // visible, triangles and occluded hold this frame's values: set by a CPU cull in the frame, or when the GPU
+    // cull's counters of the frame arrived (FrameReport::setLate). False: never counted (a frozen view, counters
+    // not yet read back); the report writes null, not 0, and its summary leaves the frame out.
+    bool cullCounted = false;
 };
 
 // CPU milliseconds per stage (frame report names): package = per-view draw packages (CPU ordering of blended

@@ -172,6 +172,7 @@ void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) 
     }
     stats.counters.visible = visible;
     stats.counters.triangles = triangles;
+    stats.counters.cullCounted = true;
     stats.times.cull += t.ms();
     stats.passes.push_back(view.cullScope() + " (cpu)");
 }

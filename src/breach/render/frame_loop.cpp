@@ -68,11 +68,13 @@ FrameRecord FrameLoop::render(World& world, uint64_t frame, const std::vector<Vi
         ViewCounts& vc = rec.views[views[k].view->name()];
         vc.visible = viewStats.counters.visible;
         vc.triangles = viewStats.counters.triangles;
+        vc.counted = viewStats.counters.cullCounted;
         vc.shadows = viewStats.shadows;
         if (k == 0) {
             rec.mainView = views[k].view->name();
             frameStats.counters.visible = viewStats.counters.visible;
             frameStats.counters.triangles = viewStats.counters.triangles;
+            frameStats.counters.cullCounted = viewStats.counters.cullCounted;
         }
     }
     frameStats.counters.glCalls = gl::callCount() - calls0;

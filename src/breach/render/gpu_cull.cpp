@@ -21,9 +21,9 @@ CullOutputs::~CullOutputs() {
 
 void CullOutputs::ensure(const GpuScene& scene, bool ownList) {
     if (scene_ == &scene && slotCount_ == scene.slotCount() && bool(ownList_) == ownList) return;
+    drainPending(); // the frames culled with the old layout keep their counters
     if (mapped_) glUnmapNamedBuffer(readback_.get());
     mapped_ = nullptr;
-    pending_.clear();
     nextReadback_ = 0;
     scene_ = &scene;
     slotCount_ = scene.slotCount();
@@ -44,6 +44,13 @@ void CullOutputs::ensure(const GpuScene& scene, bool ownList) {
     storage(readback_, sizeof(gpu::CullStats) * kReadbackSlots, nullptr, rb);
     mapped_ = static_cast<const gpu::CullStats*>(
         glMapNamedBufferRange(readback_.get(), 0, GLsizeiptr(sizeof(gpu::CullStats) * kReadbackSlots), rb));
+}
+
+void CullOutputs::drainPending() {
+    for (CullCounters& c : GpuCuller::collect(*this, true)) ready_.push_back(c);
+    // A caller that never collects (it only draws) must not grow this without bound: the newest frames stay.
+    constexpr size_t kMaxReady = 256;
+    if (ready_.size() > kMaxReady) ready_.erase(ready_.begin(), ready_.end() - long(kMaxReady));
 }
 
 void CullOutputs::reorderBucket(const CullBucket& b, const std::vector<uint32_t>& objects) {
@@ -116,8 +123,9 @@ void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, flo
     glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     if (occlusion && !occlusion->late) return; // the late phase reads the counters back, early's included
 
-    // Counters to the readback ring; a fence says when they are there. Never overwrite an unread slot.
-    if (out.pending_.size() >= size_t(CullOutputs::kReadbackSlots)) collect(out, true);
+    // Counters to the readback ring; a fence says when they are there. Never overwrite an unread slot: the oldest
+    // frames are read now and kept for the caller's next collect.
+    if (out.pending_.size() >= size_t(CullOutputs::kReadbackSlots)) out.drainPending();
     int slot = out.nextReadback_;
     out.nextReadback_ = (out.nextReadback_ + 1) % CullOutputs::kReadbackSlots;
     glCopyNamedBufferSubData(out.stats_.get(), out.readback_.get(), 0, GLintptr(slot * sizeof(gpu::CullStats)),
@@ -129,6 +137,7 @@ void GpuCuller::dispatch(const GpuScene& scene, CullOutputs& out, bool cull, flo
 
 std::vector<CullCounters> GpuCuller::collect(CullOutputs& out, bool wait) {
     std::vector<CullCounters> result;
+    result.swap(out.ready_);
     while (!out.pending_.empty()) {
         CullOutputs::Pending& p = out.pending_.front();
         if (wait) {

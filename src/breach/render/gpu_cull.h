@@ -1,7 +1,8 @@
 // GPU culling and draw-command generation for one view: three compute passes over the scene's cull slots
 // (test + rank, per-bucket scan, write), DrawElementsIndirectCommand records and one draw count per bucket, all
 // in the view's own buffers. Counters come back through a fenced readback ring, a few frames late, never
-// stalling.
+// stalling, and none is lost: a frame whose slot is needed before its caller collected (the ring full, the layout
+// regrown) is read then and kept for the next collect.
 #pragma once
 
 #include "breach/gl/handles.h"
@@ -57,7 +58,10 @@ private:
     };
     static constexpr int kReadbackSlots = 4;
     std::deque<Pending> pending_;
+    std::vector<CullCounters> ready_; // read back before the caller collected them (returned by the next collect)
     int nextReadback_ = 0;
+    // Waits for every pending readback and keeps its counters in ready_ (before a slot or the ring is reused).
+    void drainPending();
     const gpu::CullStats* mapped_ = nullptr;
 };
 
@@ -73,7 +77,7 @@ public:
     // late phase's are the frame's (early's added in).
     void dispatch(const GpuScene& scene, CullOutputs& out, bool cull, float lodErrorPx, uint64_t frame,
                   const OcclusionPhase* occlusion = nullptr) const;
-    // Counters of finished frames (wait = block for all in flight).
+    // Counters of finished frames, oldest first, each frame once (wait = block for all in flight).
     static std::vector<CullCounters> collect(CullOutputs& out, bool wait);
 
 private:

@@ -361,6 +361,7 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
     } else {
         pv.cpu.build(world, view.view(), scene_, pv.order, source_ == CommandSource::CpuInstanced, cullOn,
                      stats.counters.visible, stats.counters.triangles);
+        stats.counters.cullCounted = true;
     }
     stats.times.cull += t.ms();
 }

@@ -56,8 +56,7 @@ void LightGrid::resize(uint32_t width, uint32_t height) {
     const uint32_t zero = 0;
     glClearNamedBufferData(tiles_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
     allocateIndices(tileCount() * averagePerTile_);
-    pending_.clear();
-    finished_.clear();
+    poll(true); // frames built at the old size keep their counters (the readback ring itself stays)
     nextReadback_ = 0;
     last_ = {};
     requestedSeen_ = 0;
