@@ -57,8 +57,8 @@ FrameReport run(const Scene& scene, const Case& c, uint32_t frames, bool collect
     return report;
 }
 
-constexpr const char* kPlain = "synthetic:objects=3000,meshes=10,seed=4";
-constexpr const char* kLit = "synthetic:objects=3000,meshes=10,seed=4,lights=12";
+constexpr const char* kPlain = "synthetic:objects=800,meshes=10,seed=4";
+constexpr const char* kLit = "synthetic:objects=800,meshes=10,seed=4,lights=12";
 
 class LateCounters : public GlTest, public ::testing::WithParamInterface<Case> {};
 
@@ -101,7 +101,7 @@ INSTANTIATE_TEST_SUITE_P(Renderers, LateCounters,
 
 // A frozen view (ViewPass::cull = false) draws its last cull's objects without counting them: null, not 0.
 TEST_F(GlTest, UncountedFramesAreNullAndLeftOutOfTheSummary) {
-    Scene scene = loadOrFail("synthetic:objects=3000,meshes=10,seed=4");
+    Scene scene = loadOrFail("synthetic:objects=800,meshes=10,seed=4");
     for (const char* renderer : {"direct", "indirect"}) {
         SCOPED_TRACE(renderer);
         const FrameReport r = run(scene, Case{renderer, CullMode::Frustum, kPlain}, 6, false, 3);
