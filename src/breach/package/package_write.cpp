@@ -207,61 +207,74 @@ void put64(std::vector<uint8_t>& b, size_t at, uint64_t v) {
 
 uint64_t alignUp(uint64_t v) { return (v + kAlignment - 1) / kAlignment * kAlignment; }
 
-void encode(const Scene& s, std::vector<uint8_t>& out) {
+// The array sections of a package being written (each a section of its own; empty ones are left out).
+struct Sections {
     std::vector<uint8_t> pos, nrm, uv, idx2, idx4, texl, objs, names, poolWords, poolUvWords;
-    json meshes = json::array(), materials = json::array(), textures = json::array(), lights = json::array(),
-         cameras = json::array();
+};
+
+// Level 0, then its LOD levels, in the mesh's index section: u16 where every index fits (half the index bytes on
+// disk; the loader widens them for the u32 pool).
+void storeIndices(const std::vector<uint32_t>& v, bool index16, Sections& out, uint64_t& indices16,
+                  uint64_t& indices32) {
+    if (index16) {
+        const size_t base = out.idx2.size();
+        out.idx2.resize(base + v.size() * 2);
+        for (size_t k = 0; k < v.size(); ++k) {
+            out.idx2[base + 2 * k] = uint8_t(v[k]);
+            out.idx2[base + 2 * k + 1] = uint8_t(v[k] >> 8);
+        }
+        indices16 += v.size();
+    } else {
+        appendBytes(out.idx4, v);
+        indices32 += v.size();
+    }
+}
+
+json encodeMeshes(const Scene& s, Sections& out) {
+    json meshes = json::array();
     uint64_t vertices = 0, normals = 0, uvs = 0, indices16 = 0, indices32 = 0;
     for (size_t i = 0; i < s.meshes.size(); ++i) {
         const Mesh& m = s.meshes[i];
-        // u16 where every index fits: half the index bytes on disk (the loader widens them for the u32 pool).
         const bool index16 = m.positions.size() <= kMaxIndex16Vertices;
         meshes.push_back(meshJson(m, i, vertices, normals, uvs, index16 ? indices16 : indices32, index16,
-                                  poolWords.size() / 4, poolUvWords.size() / 4));
+                                  out.poolWords.size() / 4, out.poolUvWords.size() / 4));
         if (m.poolVertices) {
-            appendBytes(poolWords, m.poolVertices->vertexWords);
-            appendBytes(poolUvWords, m.poolVertices->uvWords);
+            appendBytes(out.poolWords, m.poolVertices->vertexWords);
+            appendBytes(out.poolUvWords, m.poolVertices->uvWords);
         }
-        appendBytes(pos, m.positions);
-        appendBytes(nrm, m.normals);
-        appendBytes(uv, m.uvs);
-        // Level 0, then its LOD levels (checked in meshJson), in the mesh's index section.
-        for (size_t k = 0; k < m.indices.size(); ++k)
+        appendBytes(out.pos, m.positions);
+        appendBytes(out.nrm, m.normals);
+        appendBytes(out.uv, m.uvs);
+        for (size_t k = 0; k < m.indices.size(); ++k) // LOD levels are checked in meshJson
             if (m.indices[k] >= m.positions.size())
                 throw WriteFailure(at("meshes", i) + ".indices: index " + std::to_string(m.indices[k]) + " at " +
                                    std::to_string(k) + " >= vertex count " + std::to_string(m.positions.size()));
-        auto store = [&](const std::vector<uint32_t>& v) {
-            if (index16) {
-                const size_t base = idx2.size();
-                idx2.resize(base + v.size() * 2);
-                for (size_t k = 0; k < v.size(); ++k) {
-                    idx2[base + 2 * k] = uint8_t(v[k]);
-                    idx2[base + 2 * k + 1] = uint8_t(v[k] >> 8);
-                }
-                indices16 += v.size();
-            } else {
-                appendBytes(idx4, v);
-                indices32 += v.size();
-            }
-        };
-        store(m.indices);
-        for (const MeshLod& l : m.lods) store(l.indices);
+        storeIndices(m.indices, index16, out, indices16, indices32);
+        for (const MeshLod& l : m.lods) storeIndices(l.indices, index16, out, indices16, indices32);
         vertices += m.positions.size();
         normals += m.normals.size();
         uvs += m.uvs.size();
     }
-    for (const Material& m : s.materials) materials.push_back(materialJson(m));
+    return meshes;
+}
+
+void checkTexture(const Texture& t, size_t i) {
+    if (uint64_t(t.width) * t.height * 4 != t.rgba8.size())
+        throw WriteFailure(at("textures", i) + ": " + std::to_string(t.rgba8.size()) + " bytes for " +
+                           std::to_string(t.width) + "x" + std::to_string(t.height) + " rgba8 texels");
+    if (!t.mips.empty() && !hasMipChain(t))
+        throw WriteFailure(at("textures", i) + ".mips: " + std::to_string(t.mips.size()) + " bytes, not the " +
+                           std::to_string(mipChainBytes(t.width, t.height)) + " of a whole chain");
+}
+
+json encodeTextures(const Scene& s, std::vector<uint8_t>& texl) {
+    json textures = json::array();
     // Textures with identical pixels (one glTF image used as sRGB colour and as linear data) share one texel range.
     std::multimap<uint64_t, size_t> seen; // hash -> texture whose bytes were stored
     std::vector<uint64_t> offsets(s.textures.size(), 0);
     for (size_t i = 0; i < s.textures.size(); ++i) {
         const Texture& t = s.textures[i];
-        if (uint64_t(t.width) * t.height * 4 != t.rgba8.size())
-            throw WriteFailure(at("textures", i) + ": " + std::to_string(t.rgba8.size()) + " bytes for " +
-                               std::to_string(t.width) + "x" + std::to_string(t.height) + " rgba8 texels");
-        if (!t.mips.empty() && !hasMipChain(t))
-            throw WriteFailure(at("textures", i) + ".mips: " + std::to_string(t.mips.size()) + " bytes, not the " +
-                               std::to_string(mipChainBytes(t.width, t.height)) + " of a whole chain");
+        checkTexture(t, i);
         // A texture stores level 0 alone or its whole chain (a 1x1 texture's chain is empty: one level either way).
         const uint32_t levels = t.mips.empty() ? 1u : mipLevelCount(t.width, t.height);
         const uint64_t h = textureHash(t);
@@ -280,20 +293,17 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
             appendBytes(texl, t.mips);
             seen.emplace(h, i);
         }
-        textures.push_back({{"name", t.name},
-                            {"width", t.width},
-                            {"height", t.height},
-                            {"format", "rgba8"},
-                            {"srgb", t.srgb},
-                            {"wrap_s", t.wrapS},
-                            {"wrap_t", t.wrapT},
-                            {"min_filter", t.minFilter},
-                            {"mag_filter", t.magFilter},
-                            {"levels", levels},
-                            {"texel_offset", offsets[i]},
+        textures.push_back({{"name", t.name},         {"width", t.width},         {"height", t.height},
+                            {"format", "rgba8"},      {"srgb", t.srgb},           {"wrap_s", t.wrapS},
+                            {"wrap_t", t.wrapT},      {"min_filter", t.minFilter}, {"mag_filter", t.magFilter},
+                            {"levels", levels},       {"texel_offset", offsets[i]},
                             {"texel_bytes", uint64_t(t.rgba8.size() + t.mips.size())}});
     }
-    objs.resize(s.objects.size() * sizeof(ObjectRecord));
+    return textures;
+}
+
+void encodeObjects(const Scene& s, Sections& out) {
+    out.objs.resize(s.objects.size() * sizeof(ObjectRecord));
     for (size_t i = 0; i < s.objects.size(); ++i) {
         const Object& o = s.objects[i];
         checkObject(o, i, s);
@@ -304,30 +314,17 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
         r.reserved = 0;
         for (int c = 0; c < 4; ++c)
             for (int k = 0; k < 4; ++k) r.world[c * 4 + k] = o.world[c][k];
-        std::memcpy(objs.data() + i * sizeof(ObjectRecord), &r, sizeof r); // little-endian host (docs/package.md)
-        names.insert(names.end(), o.name.begin(), o.name.end());
+        std::memcpy(out.objs.data() + i * sizeof(ObjectRecord), &r, sizeof r); // little-endian host (docs/package.md)
+        out.names.insert(out.names.end(), o.name.begin(), o.name.end());
     }
     // NAME must be UTF-8 like every other name (the JSON dump throws on anything else), by the check the reader makes.
     for (size_t i = 0; i < s.objects.size(); ++i)
         if (!strictjson::validUtf8(reinterpret_cast<const uint8_t*>(s.objects[i].name.data()), s.objects[i].name.size()))
             throw WriteFailure(at("objects", i) + ".name: not UTF-8");
-    for (const Light& l : s.lights) lights.push_back(lightJson(l));
-    for (const Camera& c : s.cameras) cameras.push_back(cameraJson(c));
+}
 
-    const json doc = {{"breach_package", kVersion}, {"source", s.source}, {"meshes", std::move(meshes)},
-                      {"materials", std::move(materials)}, {"textures", std::move(textures)},
-                      {"object_count", uint64_t(s.objects.size())}, {"lights", std::move(lights)},
-                      {"cameras", std::move(cameras)}};
-    const std::string text = doc.dump(); // throws on names that are not UTF-8
-    std::vector<uint8_t> jsonBytes(text.begin(), text.end());
-
-    // Fixed order; empty array sections are left out (an absent section reads as an empty one).
-    std::vector<std::pair<uint32_t, const std::vector<uint8_t>*>> sections = {{kJson, &jsonBytes}};
-    for (auto [kind, bytes] : {std::pair<uint32_t, const std::vector<uint8_t>*>{kPositions, &pos}, {kNormals, &nrm},
-                               {kUvs, &uv}, {kIndices16, &idx2}, {kIndices, &idx4}, {kPoolVertices, &poolWords},
-                               {kPoolUvs, &poolUvWords}, {kTexels, &texl}, {kObjects, &objs}, {kNames, &names}})
-        if (!bytes->empty()) sections.emplace_back(kind, bytes);
-
+// Header, section table and the sections, each 16-byte aligned, in a fixed order.
+void assemble(const std::vector<std::pair<uint32_t, const std::vector<uint8_t>*>>& sections, std::vector<uint8_t>& out) {
     uint64_t offset = alignUp(kHeaderBytes + kSectionEntryBytes * sections.size());
     std::vector<uint64_t> starts;
     for (auto& [kind, bytes] : sections) {
@@ -351,6 +348,30 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
         put32(out, e + 28, 0); // reserved
         if (!bytes->empty()) std::memcpy(out.data() + starts[i], bytes->data(), bytes->size());
     }
+}
+
+void encode(const Scene& s, std::vector<uint8_t>& out) {
+    Sections sec;
+    json meshes = encodeMeshes(s, sec), materials = json::array(), lights = json::array(), cameras = json::array();
+    for (const Material& m : s.materials) materials.push_back(materialJson(m));
+    json textures = encodeTextures(s, sec.texl);
+    encodeObjects(s, sec);
+    for (const Light& l : s.lights) lights.push_back(lightJson(l));
+    for (const Camera& c : s.cameras) cameras.push_back(cameraJson(c));
+    const json doc = {{"breach_package", kVersion}, {"source", s.source}, {"meshes", std::move(meshes)},
+                      {"materials", std::move(materials)}, {"textures", std::move(textures)},
+                      {"object_count", uint64_t(s.objects.size())}, {"lights", std::move(lights)},
+                      {"cameras", std::move(cameras)}};
+    const std::string text = doc.dump(); // throws on names that are not UTF-8
+    std::vector<uint8_t> jsonBytes(text.begin(), text.end());
+    // Fixed order; empty array sections are left out (an absent section reads as an empty one).
+    std::vector<std::pair<uint32_t, const std::vector<uint8_t>*>> sections = {{kJson, &jsonBytes}};
+    for (auto [kind, bytes] : {std::pair<uint32_t, const std::vector<uint8_t>*>{kPositions, &sec.pos},
+                               {kNormals, &sec.nrm}, {kUvs, &sec.uv}, {kIndices16, &sec.idx2}, {kIndices, &sec.idx4},
+                               {kPoolVertices, &sec.poolWords}, {kPoolUvs, &sec.poolUvWords}, {kTexels, &sec.texl},
+                               {kObjects, &sec.objs}, {kNames, &sec.names}})
+        if (!bytes->empty()) sections.emplace_back(kind, bytes);
+    assemble(sections, out);
 }
 
 } // namespace
