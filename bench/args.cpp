@@ -4,6 +4,7 @@
 #include "sweep.h"
 
 #include "common/cli.h"
+#include "common/render_options_cli.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -48,8 +49,11 @@ int parseVariants(const std::string& a, const std::string& v, std::vector<std::s
         size_t comma = v.find(',', start);
         std::string name = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         const auto& all = allVariants();
-        if (std::find(all.begin(), all.end(), name) == all.end())
-            return fail(a, "unknown variant '" + name + "' (direct, instanced, mdi-cpu, indirect, expand)");
+        if (std::find(all.begin(), all.end(), name) == all.end()) {
+            std::string names;
+            for (const std::string& n : all) names += (names.empty() ? "" : ", ") + n;
+            return fail(a, "unknown variant '" + name + "' (" + names + ")");
+        }
         out.push_back(name);
         if (comma == std::string::npos) break;
         start = comma + 1;
@@ -78,8 +82,7 @@ bool parseFlag(const std::string& a, BenchOptions& o) {
 int parseChecked(const std::string& a, const std::string& v, BenchOptions& o) {
     int64_t n = 0;
     if (a == "--backend") {
-        if (!breach::context::parseBackend(v, o.backend))
-            return fail(a, "expected auto, osmesa, egl or wgl, got '" + v + "'");
+        return breach::cli::parseBackendOption(a, v, o.backend);
     } else if (a == "--size") {
         uint64_t w = 0, h = 0;
         if (!breach::cli::parseSize64(v, 1, 16384, 12, w, h))

@@ -11,6 +11,7 @@
 #include "breach/profile/gpu_timer.h"
 #include "breach/render/frame_loop.h"
 #include "breach/render/make_renderer.h"
+#include "breach/render/shadow_pass.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -179,7 +180,12 @@ void statisticsColumns(const Frames& frames, FrameCounts counts, Row& row) {
 void run(const Scene& scene, const View& view, const CaseSpec& c, const VariantSpec& v, FrameCounts counts,
          RenderTarget& target, VariantResult& res) {
     Row& row = res.row;
-    std::string why;
+    std::string why = validate(v.renderer, v.options); // what the programs refuse (render/capabilities.h)
+    if (why.empty()) why = validateScene(v.renderer, v.options, sceneCastsShadows(scene));
+    if (!why.empty()) {
+        row["error"] = "refused: " + why;
+        return;
+    }
     auto renderer = makeRenderer(v.renderer, why);
     if (!renderer) {
         row["error"] = "not available in this build: " + why;

@@ -4,6 +4,7 @@
 
 #include "breach/platform/files.h"
 #include "breach/platform/task_pool.h"
+#include "breach/render/capabilities.h"
 #include "breach/render/make_renderer.h"
 
 #include <algorithm>
@@ -15,6 +16,8 @@ using breach::DrawPath;
 using breach::VertexFormatChoice;
 
 const std::vector<std::string>& allVariants() {
+    // render/capabilities.h's rendererTable() names in the bench's render order (direct first: the reference image;
+    // the CPU-culled comparisons, then the GPU-culled renderers), which is not the table's.
     static const std::vector<std::string> v = {"direct", "instanced", "mdi-cpu", "indirect", "expand"};
     return v;
 }
@@ -61,7 +64,7 @@ public:
         for (const std::string& name : allVariants()) {
             if (!wanted(name)) continue;
             VariantSpec v = variant(name);
-            if (name != "indirect" && name != "expand" && objects > kPerObjectLimit)
+            if (!breach::findRenderer(name)->gpuCull && objects > kPerObjectLimit)
                 v.skip = "skipped: per-object variants stop at " + std::to_string(kPerObjectLimit) + " objects";
             out.push_back(v);
         }

@@ -1,6 +1,9 @@
 // breach-headless: renders a scene without a window (OSMesa or EGL), writes the frame as PNG and a frame report.
 // Exit codes: 0 success, 2 bad input or arguments ("error: <what>: <why>"), 3 no usable GL context.
 #include "common/cli.h"
+#include "common/defaults.h"
+#include "common/lod_options.h"
+#include "common/render_options_cli.h"
 
 #include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
@@ -19,6 +22,7 @@
 #include "breach/render/target.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -37,19 +41,17 @@ const char* kUsage =
     "         [--vertex-format packed|float32] [--vertex-fetch auto|pull|attributes] [--textures auto|arrays|bindless]\n"
     "         [--lights lights.json]\n"
     "         [--shadows on|off] [--shadow-atlas N] [--lod-error-px X] [--simplify-lods N]\n"
-    "         [--out frame.png] [--report report.json] [--quiet]\n";
+    "         [--out frame.png] [--report report.json] [--quiet]\n"
+    "  --renderer: default indirect (the renderer proper); direct is the reference the golden images hold\n"
+    "  --camera: default gltf (the scene's first camera), auto (framing the scene) for a scene without one\n";
 
 struct Options {
-    std::string scene, renderer = "direct", camera = "auto", out, report, lights;
-    context::Backend backend = context::Backend::Auto;
-    uint32_t width = 1280, height = 720, frames = 1;
+    std::string scene, camera = defaults::kCamera, out, report, lights;
+    bool cameraGiven = false;
+    cli::RenderArgs shared; // --renderer, its options, --debug, --backend (common/render_options_cli.h)
+    uint32_t width = defaults::kWidth, height = defaults::kHeight, frames = 1;
     uint32_t simplifyLods = 0; // LOD chains built at load (0: the scene's own, a package's)
-    RenderOptions render;
-    DebugView debug = DebugView::None;
     bool animate = false, quiet = false;
-    // Options given on the command line (not defaults): a renderer that cannot honour one is an error.
-    bool vertexFetchGiven = false;
-    bool pathGiven = false, vertexFormatGiven = false, texturesGiven = false, lodGiven = false;
 };
 
 using cli::fail;
@@ -74,64 +76,20 @@ int parseArgs(int argc, char** argv, Options& o) {
             o.quiet = true;
         } else if (a.rfind("--", 0) == 0 && !value(v)) {
             return fail(2, a, "needs a value");
+        } else if (int rc = cli::parseRenderOption(a, v, o.shared); rc != cli::kNotShared) {
+            if (rc) return rc;
         } else if (a == "--scene") {
             o.scene = v;
-        } else if (a == "--renderer") {
-            if (v != "direct" && v != "indirect" && v != "mdi-cpu" && v != "instanced" && v != "expand")
-                return fail(2, a, "expected direct, indirect, mdi-cpu, instanced or expand, got '" + v + "'");
-            o.renderer = v;
-        } else if (a == "--backend") {
-            if (!context::parseBackend(v, o.backend)) return fail(2, a, "expected auto, osmesa, egl or wgl, got '" + v + "'");
         } else if (a == "--size") {
             if (!cli::parseSize(v, 1, 16384, o.width, o.height))
                 return fail(2, a, "expected WxH with each side 1..16384, got '" + v + "'");
         } else if (a == "--camera") {
             o.camera = v;
+            o.cameraGiven = true;
         } else if (a == "--frames") {
             if (!parseUint(v, 1, 1000000, o.frames)) return fail(2, a, "expected a whole number 1..1000000, got '" + v + "'");
-        } else if (a == "--cull") {
-            if (!parseCullMode(v, o.render.cull)) return fail(2, a, "expected none, frustum or occlusion, got '" + v + "'");
-        } else if (a == "--path") {
-            if (!parseDrawPath(v, o.render.path))
-                return fail(2, a, "expected auto, mdic, mdi or baseinstance, got '" + v + "'");
-            o.pathGiven = true;
-        } else if (a == "--debug") {
-            if (!parseDebugView(v, o.debug))
-                return fail(2, a, "expected none, normals, basecolor, depth, objectid, uv, light-tiles or shadow-atlas, "
-                                  "got '" + v + "'");
-        } else if (a == "--vertex-fetch") {
-            if (!parseVertexFetch(v, o.render.vertexFetch))
-                return fail(2, a, "expected auto, pull or attributes, got '" + v + "'");
-            o.vertexFetchGiven = true;
-        } else if (a == "--vertex-format") {
-            if (v == "packed") o.render.vertexFormat = VertexFormatChoice::Packed;
-            else if (v == "float32") o.render.vertexFormat = VertexFormatChoice::Float32;
-            else return fail(2, a, "expected packed or float32, got '" + v + "'");
-            o.vertexFormatGiven = true;
-        } else if (a == "--textures") {
-            if (v == "auto") o.render.textures = TextureChoice::Auto;
-            else if (v == "arrays") o.render.textures = TextureChoice::Arrays;
-            else if (v == "bindless") o.render.textures = TextureChoice::Bindless;
-            else return fail(2, a, "expected auto, arrays or bindless, got '" + v + "'");
-            o.texturesGiven = true;
-        } else if (a == "--shadows") {
-            if (v == "on") o.render.shadows = true;
-            else if (v == "off") o.render.shadows = false;
-            else return fail(2, a, "expected on or off, got '" + v + "'");
-        } else if (a == "--shadow-atlas") {
-            if (!parseUint(v, 256, 16384, o.render.shadowAtlasSize) || (o.render.shadowAtlasSize & (o.render.shadowAtlasSize - 1)))
-                return fail(2, a, "expected a power of two 256..16384, got '" + v + "'");
-        } else if (a == "--lod-error-px") {
-            double px = 0;
-            if (!cli::parseDecimal(v, 0.0, 1000.0, px)) return fail(2, a, "expected a number of pixels 0..1000, got '" + v + "'");
-            o.render.lodErrorPx = float(px);
-            o.lodGiven = true;
         } else if (a == "--simplify-lods") {
-            if (!parseUint(v, 1, geometry::kMaxLodLevels, o.simplifyLods))
-                return fail(2, a, "expected a level count 1.." + std::to_string(geometry::kMaxLodLevels) + ", got '" + v + "'");
-            if (!geometryConditioningAvailable())
-                return fail(2, a, "LOD chains are built with meshoptimizer, which this build does not have (the Windows "
-                                 "build: Debian ships no meshoptimizer source); use a package conditioned with LODs");
+            if (int rc = cli::parseSimplifyLods(a, v, o.simplifyLods)) return rc;
         } else if (a == "--lights") {
             o.lights = v; // docs/lights.md; read after the scene, before any GL
         } else if (a == "--out") {
@@ -145,45 +103,48 @@ int parseArgs(int argc, char** argv, Options& o) {
     if (o.scene.empty()) {
         return fail(2, "arguments", "--scene is required");
     }
-    // Options the chosen renderer would silently ignore are refused instead.
-    if (o.renderer == "direct") {
-        if (o.pathGiven) return fail(2, "--path", "the direct renderer issues one glDrawElements per object; --path "
-                                                   "selects the GPU-driven renderer's multi-draw rung");
-        if (o.vertexFormatGiven)
-            return fail(2, "--vertex-format", "the direct renderer keeps float32 vertices per mesh; --vertex-format "
-                                              "selects the GPU-driven renderers' mesh pool layout");
-        if (o.vertexFetchGiven)
-            return fail(2, "--vertex-fetch", "the direct renderer draws each mesh from its own vertex arrays; "
-                                             "--vertex-fetch selects how the GPU-driven renderers read the mesh pool");
-        if (o.texturesGiven)
-            return fail(2, "--textures", "the direct renderer binds one texture per draw; --textures selects the "
-                                         "GPU-driven renderers' texture path");
+    // Options the chosen renderer would silently ignore are refused instead (render/capabilities.h).
+    return cli::validateRenderArgs(o.shared);
+}
+
+// Writes the frame (out) and the report, each when its path is given, so that a run that fails leaves neither: both
+// go to temporaries beside their paths (same folder, same file system) and are renamed into place only when both
+// were written. On failure the temporaries are removed, and a rename that fails after the first removes the file the
+// first put in place. false + what (the option) + why, naming the path the user gave.
+bool writeOutputs(const std::string& out, const Image& frame, const std::string& reportPath, const std::string& json,
+                  std::string& what, std::string& why) {
+    const std::string suffix = ".partial-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+    const std::string outTmp = out + suffix, reportTmp = reportPath + suffix;
+    auto named = [&](const std::string& tmp, const std::string& path, std::string w) { // the user's path, not tmp
+        if (w.rfind(tmp, 0) == 0) w = path + w.substr(tmp.size());
+        return w;
+    };
+    if (!out.empty() && !writePng(outTmp, frame, why)) {
+        what = "--out";
+        why = named(outTmp, out, why);
+        return false;
     }
-    if (o.lodGiven && o.renderer != "indirect" && o.renderer != "expand")
-        return fail(2, "--lod-error-px", "LOD levels are chosen by the GPU cull of the indirect renderer; " + o.renderer +
-                                             " draws level 0");
-    if (o.renderer == "mdi-cpu" && o.render.path == DrawPath::Mdic)
-        return fail(2, "--path", "mdi-cpu writes its commands on the CPU and knows their count: it draws with mdi or "
-                                 "baseinstance, not mdic");
-    if (o.renderer == "instanced" && o.pathGiven && o.render.path != DrawPath::Auto)
-        return fail(2, "--path", "instanced issues one instanced draw per mesh: it has no multi-draw rung to choose");
-    if (o.render.vertexFetch == VertexFetch::Attributes) {
-        if (o.renderer == "instanced")
-            return fail(2, "--vertex-fetch", "instanced lists its instances' objects: attributes fetch the object at each "
-                                             "command's baseInstance (use pull)");
-        if (o.renderer == "expand")
-            return fail(2, "--vertex-fetch", "expand finds the object from each expanded index in the vertex shader: it "
-                                             "pulls (use pull or auto)");
-        if (o.render.vertexFormat == VertexFormatChoice::Packed)
-            return fail(2, "--vertex-fetch", "attributes read the float32 pool; the packed pool's octahedral normals "
-                                             "are decoded by pulling");
+    if (!reportPath.empty() && !writeFileAtomically(reportTmp, json, why)) {
+        if (!out.empty()) std::remove(outTmp.c_str());
+        what = "--report";
+        why = named(reportTmp, reportPath, why);
+        return false;
     }
-    if (o.renderer == "expand" && o.pathGiven && o.render.path != DrawPath::Auto)
-        return fail(2, "--path", "expand draws one index stream per bucket: it has no multi-draw rung to choose");
-    if (o.render.cull == CullMode::Occlusion && o.renderer != "indirect")
-        return fail(2, "--cull", "occlusion culling is a pass of the indirect renderer's GPU cull; " + o.renderer +
-                                     " culls the frustum only");
-    return 0;
+    if (!out.empty() && std::rename(outTmp.c_str(), out.c_str()) != 0) {
+        std::remove(outTmp.c_str());
+        if (!reportPath.empty()) std::remove(reportTmp.c_str());
+        what = "--out";
+        why = out + ": cannot move the written PNG into place";
+        return false;
+    }
+    if (!reportPath.empty() && std::rename(reportTmp.c_str(), reportPath.c_str()) != 0) {
+        std::remove(reportTmp.c_str());
+        if (!out.empty()) std::remove(out.c_str());
+        what = "--report";
+        why = reportPath + ": cannot move the written report into place";
+        return false;
+    }
+    return true;
 }
 
 } // namespace
@@ -216,25 +177,25 @@ int main(int argc, char** argv) {
         }
     }
 
-    if (o.renderer == "expand" && o.render.shadows && sceneCastsShadows(scene))
-        return fail(2, "--renderer expand", "the scene's lights cast shadows and expand draws no shadow maps (it expands "
-                                            "the main view's commands only): add --shadows off");
+    const cli::RenderArgs& r = o.shared;
+    if (const std::string e = validateScene(r.renderer, r.render, sceneCastsShadows(scene)); !e.empty()) {
+        std::fprintf(stderr, "error: %s\n", e.c_str());
+        return 2;
+    }
     if (o.simplifyLods > 0) {
         // Chains at load (a package conditioned with --simplify-lods brings its own, which this replaces).
         stage.reset();
-        LodOptions lods;
-        lods.levels = o.simplifyLods;
-        buildLods(scene, lods);
+        cli::simplifyLods(scene, o.simplifyLods);
         startup.lods = stage.ms();
     }
 
     View view;
     std::string why;
-    if (!makeViewFromArgument(o.camera, scene, o.width, o.height, view, why)) return fail(2, "--camera", why);
+    if (!defaults::startView(o.camera, o.cameraGiven, scene, o.width, o.height, view, why)) return fail(2, "--camera", why);
 
     stage.reset();
-    auto glContext = context::createHeadlessContext(o.backend, /*debug=*/true, why);
-    if (!glContext) return fail(3, std::string("backend ") + context::backendName(o.backend), why);
+    auto glContext = context::createHeadlessContext(r.backend, /*debug=*/true, why);
+    if (!glContext) return fail(3, std::string("backend ") + context::backendName(r.backend), why);
     gl::ContextInfo info = gl::queryContextInfo();
     gl::installDebugOutput([&](const gl::DebugMessage& m) {
         std::fprintf(stderr, "%s: GL: %s\n", m.isError ? "error" : "warning", m.text.c_str());
@@ -243,13 +204,13 @@ int main(int argc, char** argv) {
 
     stage.reset();
     const double shadersBefore = gl::programBuildMs();
-    auto renderer = makeRenderer(o.renderer, why);
-    if (!renderer) return fail(3, "--renderer " + o.renderer, why);
+    auto renderer = makeRenderer(r.renderer, why);
+    if (!renderer) return fail(3, "--renderer " + r.renderer, why);
     RenderTarget target;
     if (!target.create(o.width, o.height, why)) return fail(2, "--size", why);
 
     World world(scene);
-    if (!renderer->init(world, o.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
+    if (!renderer->init(world, r.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
     glFinish(); // the uploads done, not only queued: they belong to this stage, not to the first frame
     startup.renderer = stage.ms();
     startup.shaders = gl::programBuildMs() - shadersBefore;
@@ -266,7 +227,7 @@ int main(int argc, char** argv) {
     GpuTimer gpu;
     gpu.create();
 
-    ViewGpu mainView("main", o.debug);
+    ViewGpu mainView("main", r.debug);
     mainView.setView(view);
     FrameLoop loop(*renderer, &gpu);
     FrameReport report;
@@ -291,14 +252,16 @@ int main(int argc, char** argv) {
     run.backend = glContext->description();
     run.glVersion = info.version;
     run.glRenderer = info.renderer;
-    run.cull = cullModeName(o.render.cull);
+    run.cull = cullModeName(r.render.cull);
     run.path = renderer->pathName();
     run.width = o.width;
     run.height = o.height;
     run.animate = o.animate;
-    run.lodErrorPx = o.renderer == "indirect" || o.renderer == "expand" ? o.render.lodErrorPx : 0.0f;
-    if (!o.out.empty() && !writePng(o.out, frame, why)) return fail(2, "--out", why);
-    if (!o.report.empty() && !writeFileAtomically(o.report, report.toJson(run), why)) return fail(2, "--report", why);
+    run.lodErrorPx = findRenderer(r.renderer)->lod ? r.render.lodErrorPx : 0.0f;
+    // A failed run writes nothing: both outputs go to temporaries beside their paths first, and are renamed into
+    // place only when both were written (a failure removes the temporaries, and a rename that fails after the
+    // first removes the file that first rename put in place).
+    if (std::string what; !writeOutputs(o.out, frame, o.report, report.toJson(run), what, why)) return fail(2, what, why);
     if (!o.quiet) {
         std::printf("GL %s | %s | %s\n", info.version.c_str(), info.renderer.c_str(), glContext->description().c_str());
         std::printf("scene %s: %zu objects, %zu meshes, %zu materials, %zu textures, %llu triangles\n",

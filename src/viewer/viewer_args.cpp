@@ -1,6 +1,8 @@
 // breach-viewer's command line.
 #include "viewer_args.h"
 
+#include "breach/render/capabilities.h"
+
 #include "common/cli.h"
 #include "common/lod_options.h"
 
@@ -10,6 +12,21 @@
 #include <cstdlib>
 
 namespace breach::viewer {
+
+bool viewerOffers(const std::string& renderer) {
+    // Every renderer of the table but expand (a benchmark comparison whose index streams need shadows off).
+    return findRenderer(renderer) && renderer != "expand";
+}
+
+std::string viewerRendererNames() {
+    std::string names;
+    std::vector<std::string> offered;
+    for (const RendererCaps& r : rendererTable())
+        if (viewerOffers(r.name)) offered.push_back(r.name);
+    for (size_t k = 0; k < offered.size(); ++k)
+        names += (k == 0 ? "" : k + 1 == offered.size() ? " or " : ", ") + offered[k];
+    return names;
+}
 
 #if defined(BREACH_VIEWER_DEBUG_BUILD)
 #define BREACH_VIEWER_BUILD_KIND "debug build"
@@ -60,8 +77,7 @@ int parseValue(const std::string& k, const std::string& v, Args& a, bool& sceneG
         a.scene = v;
         sceneGiven = true;
     } else if (k == "--renderer") {
-        if (v != "direct" && v != "indirect" && v != "mdi-cpu" && v != "instanced")
-            return fail(2, k, "expected direct, indirect, mdi-cpu or instanced, got '" + v + "'");
+        if (!viewerOffers(v)) return fail(2, k, "expected " + viewerRendererNames() + ", got '" + v + "'");
         a.renderer = v;
     } else if (k == "--camera") {
         a.camera = v;
@@ -128,9 +144,12 @@ int parseArgs(int argc, char** argv, Args& a) {
     }
     if (!a.screenshot.empty() && a.frames == 0) a.frames = 1;
     if (a.frames && a.screenshot.empty()) return fail(2, "--frames", "is for scripted runs: give --screenshot too");
-    if (a.cull == CullMode::Occlusion && a.renderer != "indirect")
-        return fail(2, "--cull", "occlusion culling is a pass of the indirect renderer's GPU cull; " + a.renderer +
-                                     " culls the frustum only");
+    RenderOptions o;
+    o.cull = a.cull;
+    if (const std::string why = validate(a.renderer, o); !why.empty()) {
+        const size_t colon = why.find(": ");
+        return fail(2, why.substr(0, colon), why.substr(colon + 2));
+    }
     return 0;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "breach/render/renderer_types.h"
+#include "common/defaults.h"
 
 #include <cstdint>
 #include <string>
@@ -14,10 +15,14 @@ namespace breach::viewer {
 extern const bool kGlDebugDefault;
 extern const char* const kBuildKind;
 
+// The renderers the viewer offers (--renderer, the panel): render/capabilities.h's table but expand.
+bool viewerOffers(const std::string& renderer);
+std::string viewerRendererNames(); // "direct, indirect, mdi-cpu or instanced"
+
 struct Args {
     std::string scene = "synthetic:objects=32000,meshes=10,seed=1"; // the demo scene
-    std::string renderer = "indirect", camera = "gltf", screenshot, drop, thenCamera, lights;
-    uint32_t width = 1280, height = 720, frames = 0;
+    std::string renderer = defaults::kRenderer, camera = defaults::kCamera, screenshot, drop, thenCamera, lights;
+    uint32_t width = defaults::kWidth, height = defaults::kHeight, frames = 0;
     bool vsync = true, hideUi = false, cameraGiven = false, freeze = false, quiet = false, shadows = true;
     float lodErrorPx = 1.0f;
     CullMode cull = CullMode::Frustum;

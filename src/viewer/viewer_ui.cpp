@@ -1,7 +1,9 @@
 // The viewer's ImGui panel.
 #include "viewer_ui.h"
 
+#include "breach/render/capabilities.h"
 #include "breach/render/make_renderer.h"
+#include "viewer_args.h"
 
 #include <imgui.h>
 
@@ -78,32 +80,34 @@ void panelHeader(const UiState& ui) {
     if (!ui.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s", ui.status.c_str());
 }
 
-// The renderer; options the new one does not take go back to their defaults (they would be refused).
+// The renderer; options the new one does not take go back to their defaults (they would be refused): what each
+// takes is render/capabilities.h's table.
 void rendererCombo(UiState& ui) {
+    std::vector<std::pair<const char*, std::string>> offered;
+    for (const RendererCaps& c : rendererTable())
+        if (viewer::viewerOffers(c.name)) offered.push_back({c.name, c.name});
     std::string r = ui.renderer;
-    if (!combo<std::string>("renderer", r, {{"direct", "direct"}, {"indirect", "indirect"}, {"mdi-cpu", "mdi-cpu"},
-                                            {"instanced", "instanced"}}))
-        return;
+    if (!combo<std::string>("renderer", r, offered)) return;
     ui.renderer = r;
-    if (r == "direct" || r == "instanced") ui.options.path = DrawPath::Auto;
-    if (r == "direct") {
+    const RendererCaps& caps = *findRenderer(r);
+    if (!caps.pathOption || !(caps.paths & optionBit(ui.options.path))) ui.options.path = DrawPath::Auto;
+    if (!caps.poolOptions) {
         ui.options.vertexFormat = RenderOptions{}.vertexFormat;
         ui.options.textures = TextureChoice::Auto;
     }
-    if (r == "mdi-cpu" && ui.options.path == DrawPath::Mdic) ui.options.path = DrawPath::Auto;
     ui.rebuildRenderer = true;
 }
 
-// Draw path, vertex format and texture path: the GPU-driven renderers' (the draw path not the instanced one's).
+// Draw path, vertex format and texture path: the GPU-driven renderers' (the rungs the renderer has).
 void gpuDrivenCombos(UiState& ui) {
-    const bool gpuDriven = ui.renderer != "direct";
-    ImGui::BeginDisabled(!gpuDriven || ui.renderer == "instanced");
-    std::vector<std::pair<const char*, DrawPath>> paths = {{"auto", DrawPath::Auto}, {"mdi", DrawPath::Mdi},
-                                                           {"baseinstance", DrawPath::BaseInstance}};
-    if (ui.renderer == "indirect") paths.insert(paths.begin() + 1, {"mdic", DrawPath::Mdic});
+    const RendererCaps& caps = *findRenderer(ui.renderer);
+    std::vector<std::pair<const char*, DrawPath>> paths = {{"auto", DrawPath::Auto}};
+    for (DrawPath p : {DrawPath::Mdic, DrawPath::Mdi, DrawPath::BaseInstance})
+        if (caps.pathOption && (caps.paths & optionBit(p))) paths.push_back({drawPathName(p), p});
+    ImGui::BeginDisabled(paths.size() == 1);
     ui.rebuildRenderer |= combo<DrawPath>("draw path", ui.options.path, paths);
     ImGui::EndDisabled();
-    ImGui::BeginDisabled(!gpuDriven);
+    ImGui::BeginDisabled(!caps.poolOptions);
     ui.rebuildRenderer |= combo<VertexFormatChoice>(
         "vertex format", ui.options.vertexFormat,
         {{"packed", VertexFormatChoice::Packed}, {"float32", VertexFormatChoice::Float32}});
@@ -113,24 +117,22 @@ void gpuDrivenCombos(UiState& ui) {
     ImGui::EndDisabled();
 }
 
-// Culling and LOD error: occlusion is a pass of the GPU cull, offered with the indirect renderer (and frustum again
-// without it), as is the LOD selection.
+// Culling and LOD error: the cull modes and the LOD selection the renderer has (render/capabilities.h; occlusion is
+// a pass of the GPU cull). A mode it lacks goes back to frustum.
 void cullingCombos(UiState& ui) {
-    if (ui.renderer == "indirect")
-        ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
-                                              {{"none", CullMode::None}, {"frustum", CullMode::Frustum},
-                                               {"occlusion", CullMode::Occlusion}});
-    else
-        ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull,
-                                              {{"none", CullMode::None}, {"frustum", CullMode::Frustum}});
+    const RendererCaps& caps = *findRenderer(ui.renderer);
+    std::vector<std::pair<const char*, CullMode>> culls;
+    for (CullMode c : {CullMode::None, CullMode::Frustum, CullMode::Occlusion})
+        if (caps.culls & optionBit(c)) culls.push_back({cullModeName(c), c});
+    ui.rebuildRenderer |= combo<CullMode>("culling", ui.options.cull, culls);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("occlusion: two-phase Hi-Z culling (what was visible last frame is drawn first; the rest "
                           "is tested against the depth it made)");
-    if (ui.renderer != "indirect" && ui.options.cull == CullMode::Occlusion) {
+    if (!(caps.culls & optionBit(ui.options.cull))) {
         ui.options.cull = CullMode::Frustum;
         ui.rebuildRenderer = true;
     }
-    ImGui::BeginDisabled(ui.renderer != "indirect");
+    ImGui::BeginDisabled(!caps.lod);
     ui.rebuildRenderer |= combo<float>("LOD error", ui.options.lodErrorPx,
                                        {{"off (level 0)", 0.0f}, {"0.5 px", 0.5f}, {"1 px", 1.0f}, {"2 px", 2.0f},
                                         {"4 px", 4.0f}});

@@ -95,12 +95,12 @@ TEST_F(RendererOptions, OptionsARendererCannotHonourAreRefused) {
     mdic.path = DrawPath::Mdic;
     baseInstance.path = DrawPath::BaseInstance;
     const Case cases[] = {
-        {"direct", path, "direct renderer takes no --path"},
-        {"direct", format, "direct renderer takes no --path, --vertex-format"},
-        {"direct", textures, "--textures"},
-        {"mdi-cpu", mdic, "mdi-cpu knows its draw count"},
-        {"instanced", mdic, "instanced renderer has no multi-draw rung"},
-        {"instanced", baseInstance, "instanced renderer has no multi-draw rung"},
+        {"direct", path, "--path: the direct renderer"},
+        {"direct", format, "--vertex-format: the direct renderer"},
+        {"direct", textures, "--textures: the direct renderer"},
+        {"mdi-cpu", mdic, "--path: mdi-cpu writes its commands on the CPU"},
+        {"instanced", mdic, "--path: instanced issues one instanced draw per mesh"},
+        {"instanced", baseInstance, "--path: instanced issues one instanced draw per mesh"},
     };
     for (const Case& c : cases) {
         auto r = makeRenderer(c.renderer, why);

@@ -36,8 +36,8 @@ class Cli : public ::testing::Test {};
 
 TEST_F(Cli, RendersAndWritesPngAndReport) {
     std::string png = tempDir() + "/frame.png", json = tempDir() + "/report.json";
-    CliRun r = run(headless() + " --scene synthetic:objects=200,meshes=5 --size 160x120 --frames 3 --out " + png +
-                " --report " + json);
+    CliRun r = run(headless() + " --scene synthetic:objects=200,meshes=5 --renderer direct --size 160x120 --frames 3 --out " +
+                   png + " --report " + json);
     ASSERT_EQ(r.code, 0) << r.err;
     Image img;
     std::string why;
@@ -55,6 +55,26 @@ TEST_F(Cli, RendersAndWritesPngAndReport) {
     EXPECT_EQ(j["frames"][0]["objects"], 200);
     EXPECT_EQ(j["run"]["renderer"], "direct");
     EXPECT_NE(r.out.find("cpu cpu_total"), std::string::npos) << r.out;
+}
+
+// The defaults are the viewer's (common/defaults.h): the indirect renderer, through the scene's own camera, or framing
+// a scene that has none; the same file opens on the same view in both programs.
+TEST_F(Cli, DefaultsAreTheIndirectRendererAndTheScenesCamera) {
+    const std::string png = tempDir() + "/default.png", ref = tempDir() + "/explicit.png", json = tempDir() + "/default.json";
+    const std::string scene = " --scene synthetic:objects=200,meshes=5 --size 160x120 --quiet";
+    CliRun r = run(headless() + scene + " --out " + png + " --report " + json);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(json))["run"]["renderer"], "indirect");
+    CliRun e = run(headless() + scene + " --renderer indirect --camera gltf --out " + ref);
+    ASSERT_EQ(e.code, 0) << e.err;
+    EXPECT_EQ(slurp(png), slurp(ref)) << "the default camera is not the scene's own";
+    // No camera in the file: framed, as --camera auto frames it (--camera gltf given is an error: see above).
+    const std::string bare = " --scene " BREACH_SOURCE_DIR "/tests/corpus/missing_normals.gltf --size 64x48 --quiet";
+    CliRun b = run(headless() + bare + " --out " + png);
+    ASSERT_EQ(b.code, 0) << b.err;
+    CliRun a = run(headless() + bare + " --camera auto --out " + ref);
+    ASSERT_EQ(a.code, 0) << a.err;
+    EXPECT_EQ(slurp(png), slurp(ref));
 }
 
 // The report's startup section (README, "frame report"): every stage, none negative, the first frame's pixels
@@ -98,20 +118,21 @@ TEST_F(Cli, BadArgumentsExitTwoWithOneLine) {
         {"--scene synthetic:objects=1,meshes=1 --camera eye=1,2,target=0,0,0", "error: --camera: eye and target need three finite numbers each, yfov one"},
         {"--scene " BREACH_SOURCE_DIR "/tests/corpus/missing_normals.gltf --camera gltf", "error: --camera: the scene has no camera"},
         {"--scene synthetic:objects=1,meshes=1 --wat", "error: arguments: unknown argument '--wat'"},
-        {"--scene synthetic:objects=1,meshes=1 --cull occlusion", "error: --cull: occlusion culling is a pass of the indirect renderer's GPU cull; direct culls the frustum only"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer direct --cull occlusion", "error: --cull: occlusion culling is a pass of the indirect renderer's GPU cull; direct culls the frustum only"},
         {"--scene synthetic:objects=1,meshes=1 --renderer indirect --lod-error-px -1", "error: --lod-error-px: expected a number of pixels 0..1000, got '-1'"},
-        {"--scene synthetic:objects=1,meshes=1 --lod-error-px 1", "error: --lod-error-px: LOD levels are chosen by the GPU cull of the indirect renderer; direct draws level 0"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer direct --lod-error-px 1", "error: --lod-error-px: LOD levels are chosen by the GPU cull of the indirect renderer; direct draws level 0"},
         {"--scene synthetic:objects=1", "error: synthetic:objects=1: objects=N and meshes=M are required"},
         {"--scene /nonexistent/x.gltf", "error: /nonexistent/x.gltf: "},
         {"--scene scene.obj", "error: scene.obj: scene: unknown scene type"},
         // Options the chosen renderer cannot honour are refused, never ignored.
         {"--scene synthetic:objects=1,meshes=1 --renderer direct --path mdic", "error: --path: the direct renderer"},
-        {"--scene synthetic:objects=1,meshes=1 --path mdi", "error: --path: the direct renderer"}, // direct is the default
-        {"--scene synthetic:objects=1,meshes=1 --vertex-format float32", "error: --vertex-format: the direct renderer"},
-        {"--scene synthetic:objects=1,meshes=1 --textures arrays", "error: --textures: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer direct --path auto", "error: --path: the direct renderer"}, // given, even at its default
+        {"--scene synthetic:objects=1,meshes=1 --renderer direct --vertex-format float32", "error: --vertex-format: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer direct --textures arrays", "error: --textures: the direct renderer"},
         {"--scene synthetic:objects=1,meshes=1 --renderer mdi-cpu --path mdic", "error: --path: mdi-cpu writes"},
         {"--scene synthetic:objects=1,meshes=1 --renderer instanced --path mdi", "error: --path: instanced issues"},
-        {"--scene synthetic:objects=1,meshes=1 --vertex-fetch pull", "error: --vertex-fetch: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer direct --vertex-fetch pull", "error: --vertex-fetch: the direct renderer"},
+        {"--scene synthetic:objects=1,meshes=1 --renderer mdi-cpu --lod-error-px 1", "error: --lod-error-px: LOD levels are chosen by the GPU cull of the indirect renderer; mdi-cpu draws level 0"},
         {"--scene synthetic:objects=1,meshes=1 --renderer indirect --vertex-fetch fast", "error: --vertex-fetch: expected auto, pull or attributes, got 'fast'"},
         {"--scene synthetic:objects=1,meshes=1 --renderer instanced --vertex-fetch attributes", "error: --vertex-fetch: instanced lists"},
         {"--scene synthetic:objects=1,meshes=1 --renderer indirect --vertex-format packed --vertex-fetch attributes", "error: --vertex-fetch: attributes read the float32 pool"},
@@ -312,4 +333,48 @@ TEST_F(Cli, OsmesaAndEglDrawTheSamePixels) {
     }
     std::printf("OSMesa == EGL: %d frames compared bit for bit\n", compared);
     EXPECT_GE(compared, 1); // the synthetic scenes are always there
+}
+
+// Exit 2 writes nothing, also when the failure comes after the frame: a report path that cannot be written leaves no
+// PNG (nor a temporary beside it), an --out that cannot be written leaves no report, and an earlier file of either
+// name is kept as it was.
+TEST_F(Cli, AnOutputThatCannotBeWrittenLeavesNeither) {
+    const std::string dir = tempDir() + "/outputs";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string png = dir + "/ok.png", json = dir + "/ok.json";
+    const std::string scene = headless() + " --scene synthetic:objects=10,meshes=2 --size 32x24 --quiet";
+    auto leftover = [&] {
+        std::vector<std::string> names;
+        for (auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    };
+    CliRun r = run(scene + " --out " + png + " --report /nonexistent/r.json");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("error: --report: /nonexistent/r.json: cannot write", 0), 0u) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+    EXPECT_EQ(leftover(), std::vector<std::string>{}) << "a failed run must write nothing";
+    r = run(scene + " --out /nonexistent/f.png --report " + json);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("error: --out: /nonexistent/f.png: cannot write", 0), 0u) << r.err;
+    EXPECT_EQ(leftover(), std::vector<std::string>{});
+    // Files from an earlier run are neither replaced nor removed by a failed one.
+    std::ofstream(png) << "earlier";
+    std::ofstream(json) << "earlier";
+    r = run(scene + " --out " + png + " --report /nonexistent/r.json");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(slurp(png), "earlier");
+    r = run(scene + " --out /nonexistent/f.png --report " + json);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(slurp(json), "earlier");
+    EXPECT_EQ(leftover(), (std::vector<std::string>{"ok.json", "ok.png"}));
+    // Both writable: both written, and nothing else.
+    r = run(scene + " --out " + png + " --report " + json);
+    ASSERT_EQ(r.code, 0) << r.err;
+    Image img;
+    std::string why;
+    EXPECT_TRUE(readPng(png, img, why)) << why;
+    EXPECT_EQ(nlohmann::json::parse(slurp(json))["frames"].size(), 1u);
+    EXPECT_EQ(leftover(), (std::vector<std::string>{"ok.json", "ok.png"}));
 }

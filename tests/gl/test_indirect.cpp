@@ -343,7 +343,7 @@ TEST(IndirectAuto, RungAndFetchFollowTheDriver) {
     EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_indirect_parameters"})),
               DrawPath::BaseInstance); // no gl_DrawID / gl_BaseInstance in the shader
     // The CPU-command variants know their count on the CPU: mdi wherever the GPU cull would take mdic.
-    for (CommandSource cpu : {CommandSource::CpuMdi, CommandSource::CpuInstanced}) {
+    for (SourceKind cpu : {SourceKind::CpuMdi, SourceKind::CpuInstanced}) {
         EXPECT_EQ(IndirectRenderer::defaultPath(nvidia, cpu), DrawPath::Mdi);
         EXPECT_EQ(IndirectRenderer::defaultPath(llvmpipe, cpu), DrawPath::Mdi);
         EXPECT_EQ(IndirectRenderer::defaultPath(driver("a GPU", 4, 5, {"GL_ARB_indirect_parameters"}), cpu),

@@ -9,10 +9,13 @@
 #include "breach/gl/shader.h"
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/gpu_timer.h"
+#include "breach/render/bucket_state.h"
+#include "breach/render/capabilities.h"
 #include "breach/render/cull_reference.h"
 #include "breach/render/draw_order.h"
 #include "breach/resources/gpu_scene.h"
 #include "breach/resources/light_table.h"
+#include "breach/resources/material_table.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
 
@@ -36,20 +39,49 @@ glm::mat3 normalMatrix(const glm::dmat4& world) {
 }
 } // namespace
 
+// Interleaved position, normal[, uv] in a VAO of its own: the layout a conventional renderer uses.
+DirectRenderer::GpuMesh DirectRenderer::uploadMesh(const Mesh& m) {
+    GpuMesh g;
+    g.hasUvs = m.hasUvs();
+    // Interleaved position, normal[, uv]: the layout a conventional renderer uses.
+    size_t stride = 6 + (g.hasUvs ? 2 : 0);
+    std::vector<float> v(m.positions.size() * stride);
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+        float* o = &v[i * stride];
+        o[0] = m.positions[i].x; o[1] = m.positions[i].y; o[2] = m.positions[i].z;
+        glm::vec3 n = m.hasNormals() ? m.normals[i] : glm::vec3(0, 0, 1);
+        o[3] = n.x; o[4] = n.y; o[5] = n.z;
+        if (g.hasUvs) { o[6] = m.uvs[i].x; o[7] = m.uvs[i].y; }
+    }
+    g.vertices = gl::createBuffer();
+    glNamedBufferStorage(g.vertices.get(), GLsizeiptr(std::max<size_t>(4, v.size() * 4)),
+                         v.empty() ? nullptr : v.data(), 0);
+    g.indices = gl::createBuffer();
+    glNamedBufferStorage(g.indices.get(), GLsizeiptr(std::max<size_t>(4, m.indices.size() * 4)),
+                         m.indices.empty() ? nullptr : m.indices.data(), 0);
+    g.indexCount = GLsizei(m.indices.size());
+    g.vao = gl::createVertexArray();
+    GLuint vao = g.vao.get();
+    glVertexArrayVertexBuffer(vao, 0, g.vertices.get(), 0, GLsizei(stride * 4));
+    glVertexArrayElementBuffer(vao, g.indices.get());
+    auto attrib = [&](int location, GLint size, GLuint offset) {
+        glEnableVertexArrayAttrib(vao, GLuint(location));
+        glVertexArrayAttribFormat(vao, GLuint(location), size, GL_FLOAT, GL_FALSE, offset);
+        glVertexArrayAttribBinding(vao, GLuint(location), 0);
+    };
+    attrib(gpu::kAttribPosition, 3, 0);
+    attrib(gpu::kAttribNormal, 3, 12);
+    if (g.hasUvs) attrib(gpu::kAttribUv, 2, 24);
+    return g;
+}
+
 bool DirectRenderer::init(const World& world, const RenderOptions& options, std::string& why) {
     const Scene& scene = world.scene();
     options_ = options;
-    // Options for the GPU-driven renderer's pool and draw rungs mean nothing here: refuse them, do not ignore them.
-    if (options.cull == CullMode::Occlusion) {
-        why = "the direct renderer culls the frustum only (--cull occlusion is a pass of the indirect renderer)";
-        return false;
-    }
-    if (options.path != DrawPath::Auto || options.vertexFormat != RenderOptions{}.vertexFormat ||
-        options.textures != TextureChoice::Auto) {
-        why = "the direct renderer takes no --path, --vertex-format or --textures (they select the GPU-driven "
-              "renderers' rung, pool layout and texture path)";
-        return false;
-    }
+    // Options for the GPU-driven renderer's pool and draw rungs mean nothing here: refused, not ignored
+    // (render/capabilities.h).
+    why = validate(name(), options);
+    if (!why.empty()) return false;
     // Only what the scene has is compiled in: the light loop where it has point/spot lights, each texture kind
     // where a drawn mesh with UVs has a material that uses it.
     bool metalRough = false, normalMaps = false, emissiveMaps = false;
@@ -61,65 +93,28 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
         emissiveMaps |= m.emissiveTexture >= 0;
     }
     lights_.create(scene);
-    shadows_ = options.shadows && sceneCastsShadows(scene);
+    const gl::ContextInfo info = gl::queryContextInfo();
+    if (options.shadows && sceneCastsShadows(scene)) // the casters' bounds' loops
+        framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads, lingerNs(options));
+    if (!shadows_.create(world, options, info, framePool_.get(), why)) return false;
     const std::vector<std::pair<std::string, std::string>> defines = {{"SCENE_LIGHTS", lights_.count() ? "1" : "0"},
-                                 {"SCENE_SHADOWS", shadows_ ? "1" : "0"},
+                                 {"SCENE_SHADOWS", shadows_.enabled() ? "1" : "0"},
                                  {"MATERIAL_METAL_ROUGH_MAPS", metalRough ? "1" : "0"},
                                  {"MATERIAL_NORMAL_MAPS", normalMaps ? "1" : "0"},
                                  {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"}};
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, defines, why);
     if (!program_) return false;
-    if (shadows_) {
+    if (shadows_.enabled()) {
         depthProgram_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct_depth.frag"}},
                                          defines, why);
         if (!depthProgram_) return false;
-        const uint32_t size = options.shadowAtlasSize ? options.shadowAtlasSize
-                                                      : defaultShadowAtlasSize(gl::queryContextInfo());
-        if (!atlas_.create(size, why)) return false;
-        shadowSettings_.atlasSize = atlas_.size();
-        framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads, lingerNs(options));
-        casterBounds_ = CasterBounds{framePool_.get()}; // this scene's tables and origin, also when init runs again
-        casterBounds_.reset(world);
     }
     frameUniforms_.create();
     frameUniforms_.write(makeFrameData(scene)); // the scene's lighting: written once
 
     meshes_.clear();
     meshes_.reserve(scene.meshes.size());
-    for (const Mesh& m : scene.meshes) {
-        GpuMesh g;
-        g.hasUvs = m.hasUvs();
-        // Interleaved position, normal[, uv]: the layout a conventional renderer uses.
-        size_t stride = 6 + (g.hasUvs ? 2 : 0);
-        std::vector<float> v(m.positions.size() * stride);
-        for (size_t i = 0; i < m.positions.size(); ++i) {
-            float* o = &v[i * stride];
-            o[0] = m.positions[i].x; o[1] = m.positions[i].y; o[2] = m.positions[i].z;
-            glm::vec3 n = m.hasNormals() ? m.normals[i] : glm::vec3(0, 0, 1);
-            o[3] = n.x; o[4] = n.y; o[5] = n.z;
-            if (g.hasUvs) { o[6] = m.uvs[i].x; o[7] = m.uvs[i].y; }
-        }
-        g.vertices = gl::createBuffer();
-        glNamedBufferStorage(g.vertices.get(), GLsizeiptr(std::max<size_t>(4, v.size() * 4)),
-                             v.empty() ? nullptr : v.data(), 0);
-        g.indices = gl::createBuffer();
-        glNamedBufferStorage(g.indices.get(), GLsizeiptr(std::max<size_t>(4, m.indices.size() * 4)),
-                             m.indices.empty() ? nullptr : m.indices.data(), 0);
-        g.indexCount = GLsizei(m.indices.size());
-        g.vao = gl::createVertexArray();
-        GLuint vao = g.vao.get();
-        glVertexArrayVertexBuffer(vao, 0, g.vertices.get(), 0, GLsizei(stride * 4));
-        glVertexArrayElementBuffer(vao, g.indices.get());
-        auto attrib = [&](int location, GLint size, GLuint offset) {
-            glEnableVertexArrayAttrib(vao, GLuint(location));
-            glVertexArrayAttribFormat(vao, GLuint(location), size, GL_FLOAT, GL_FALSE, offset);
-            glVertexArrayAttribBinding(vao, GLuint(location), 0);
-        };
-        attrib(gpu::kAttribPosition, 3, 0);
-        attrib(gpu::kAttribNormal, 3, 12);
-        if (g.hasUvs) attrib(gpu::kAttribUv, 2, 24);
-        meshes_.push_back(std::move(g));
-    }
+    for (const Mesh& m : scene.meshes) meshes_.push_back(uploadMesh(m));
     textures_.clear();
     // Chains the scene lacks are made with the plan its materials imply, as the material table does, so both
     // renderers sample the same levels even for a scene built in code.
@@ -140,7 +135,7 @@ void DirectRenderer::updateScene(const World& world, const FrameContext& frame, 
     } else {
         for (uint32_t i : world.changed()) normalMatrices_[i] = normalMatrix(world.transform(i));
     }
-    if (shadows_) casterBounds_.update(world);
+    shadows_.update(world);
     stats.times.upload += t.ms();
     stats.counters.objects = world.objectCount();
     if (world.undrawableCount() > 0 && !warnedUndrawable_) {
@@ -179,170 +174,155 @@ void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) 
 
 void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask mask,
                           FrameStats& stats) {
-    const Scene& scene = world.scene();
     PerView& pv = view.state<PerView>(this);
-    CpuTimer t;
-    GpuScope drawScope(frame_.timer, view.drawScope().c_str());
     // Objects are drawn camera-relative to the view's eye, in double (u_model); lights relative to the frame's anchor,
     // as the GPU-driven renderer keeps them, so they are rewritten only when the anchor moves, not every time the
     // camera does, and the shader's light - eye is the same float arithmetic in both renderers.
     view.updateUniforms(frame_.frame, frame_.anchor);
     lights_.update(frame_.anchor);
-    const double shadowMs0 = stats.times.shadows; // the shadow passes count in shadows, not in submit
-    if (shadows_) shadowPasses(pv, view, world, stats);
+    // The view's passes, in order; each times itself (CPU into its stage, GPU under its scope name).
+    if (shadows_.enabled()) shadowPasses(pv, view, world, stats);
+    colorPass(pv, view, world, target, mask, stats);
+}
+
+void DirectRenderer::colorPass(PerView& pv, ViewGpu& view, const World& world, const PassTarget& target,
+                               BucketMask mask, FrameStats& stats) {
+    CpuTimer t;
+    GpuScope drawScope(frame_.timer, view.drawScope().c_str());
     gl::StateScope state;
     beginPass(state, target);
     setDrawState(state);
     frameUniforms_.bind(gpu::kFrameBinding);
     view.bindUniforms();
     if (lights_.count()) lights_.bind();
-    if (shadows_) {
-        atlas_.bindForShading();
-        pv.shadows->bind();
-    }
+    if (shadows_.enabled()) shadows_.bindForShading(*pv.shadows);
     state.useProgram(program_.get());
-
     uint64_t draws = 0;
-    GLuint boundTextures[4] = {0, 0, 0, 0}, boundVao = 0;
-    auto bindTexture = [&](int slot, int unit, int texture) {
-        GLuint tex = textures_[size_t(texture)].get();
-        if (tex != boundTextures[slot]) {
-            glBindTextureUnit(GLuint(unit), tex);
-            boundTextures[slot] = tex;
-        }
-    };
+    BoundTextures bound;
     for (size_t b = 0; b < kBucketCount; ++b) {
-        Bucket bucket = Bucket(b);
-        const std::vector<uint32_t>& visible = pv.visible[b];
-        if (visible.empty() || !mask.has(bucket)) continue;
-        bool blend = bucket == Bucket::Blend;
-        if (blend) {
-            state.enable(GL_BLEND, true);
-            state.blendEquation(GL_FUNC_ADD);
-            state.blendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-            state.depthMask(false);
-        }
-        for (uint32_t i : visible) {
-            const Object& o = scene.objects[i];
-            const Material& mat = scene.materials[o.material];
-            const GpuMesh& gm = meshes_[o.mesh];
-            if (gm.indexCount == 0) continue;
-            state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(bucket)));
-            glm::dmat4 rel = world.transform(i);
-            rel[3] -= glm::dvec4(view.view().eye, 0.0); // camera-relative translation, in double
-            glm::mat4 model(rel);
-            glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
-            glUniformMatrix3fv(gpu::kLocNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
-            uint32_t flags = 0;
-            const bool textured = mat.baseColorTexture >= 0 && gm.hasUvs;
-            const bool metalRough = mat.metallicRoughnessTexture >= 0 && gm.hasUvs;
-            const bool normalMap = mat.normalTexture >= 0 && gm.hasUvs;
-            const bool emissiveMap = mat.emissiveTexture >= 0 && gm.hasUvs;
-            if (textured) flags |= gpu::kMaterialTextured;
-            if (metalRough) flags |= gpu::kMaterialHasMetalRough;
-            if (normalMap) flags |= gpu::kMaterialHasNormalMap;
-            if (emissiveMap) flags |= gpu::kMaterialHasEmissiveMap;
-            if (mat.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
-            if (mat.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
-            if (mat.doubleSided) flags |= gpu::kMaterialDoubleSided;
-            glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
-            glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
-            glUniform1ui(gpu::kLocMaterialFlags, flags);
-            glUniform1ui(gpu::kLocObjectId, i);
-            glUniform4f(gpu::kLocMetalRough, mat.metallic, mat.roughness, mat.normalScale, 0.0f);
-            const glm::vec3 emissive = mat.emissive * mat.emissiveStrength;
-            glUniform3fv(gpu::kLocEmissive, 1, glm::value_ptr(emissive));
-            if (textured) bindTexture(0, gpu::kBaseColorUnit, mat.baseColorTexture);
-            if (metalRough) bindTexture(1, gpu::kMetalRoughUnit, mat.metallicRoughnessTexture);
-            if (normalMap) bindTexture(2, gpu::kNormalMapUnit, mat.normalTexture);
-            if (emissiveMap) bindTexture(3, gpu::kEmissiveUnit, mat.emissiveTexture);
-            if (gm.vao.get() != boundVao) {
-                state.bindVertexArray(gm.vao.get());
-                boundVao = gm.vao.get();
-            }
-            glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
-            ++draws;
-        }
-        if (blend) {
-            state.enable(GL_BLEND, false);
-            state.depthMask(true);
-        }
+        const Bucket bucket = Bucket(b);
+        if (pv.visible[b].empty() || !mask.has(bucket)) continue;
+        beginBlendState(state, bucket);
+        for (uint32_t i : pv.visible[b]) draws += drawObject(state, world, view.view(), bucket, i, bound);
+        endBucket(state, bucket);
     }
-    if (shadows_) atlas_.unbind();
-    if (shadows_ && view.debugView() == DebugView::ShadowAtlas) atlas_.drawDebug(target, pv.shadows->block());
+    if (shadows_.enabled()) {
+        shadows_.unbind();
+        shadows_.drawDebug(view, target, *pv.shadows);
+    }
     stats.counters.drawCalls += draws;
     drawScope.end();
     stats.passes.push_back(view.drawScope());
-    stats.times.submit += t.ms() - (stats.times.shadows - shadowMs0);
+    stats.times.submit += t.ms();
+}
+
+uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, const View& v, Bucket bucket,
+                                    uint32_t i, BoundTextures& bound) const {
+    const Object& o = world.scene().objects[i];
+    const Material& mat = world.scene().materials[o.material];
+    const GpuMesh& gm = meshes_[o.mesh];
+    if (gm.indexCount == 0) return 0;
+    state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(bucket)));
+    glm::dmat4 rel = world.transform(i);
+    rel[3] -= glm::dvec4(v.eye, 0.0); // camera-relative translation, in double
+    const glm::mat4 model(rel);
+    glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
+    glUniformMatrix3fv(gpu::kLocNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
+    const MaterialMaps maps{mat.baseColorTexture >= 0 && gm.hasUvs, mat.metallicRoughnessTexture >= 0 && gm.hasUvs,
+                            mat.normalTexture >= 0 && gm.hasUvs, mat.emissiveTexture >= 0 && gm.hasUvs};
+    glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
+    glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
+    glUniform1ui(gpu::kLocMaterialFlags, materialFlags(mat, maps));
+    glUniform1ui(gpu::kLocObjectId, i);
+    glUniform4f(gpu::kLocMetalRough, mat.metallic, mat.roughness, mat.normalScale, 0.0f);
+    const glm::vec3 emissive = mat.emissive * mat.emissiveStrength;
+    glUniform3fv(gpu::kLocEmissive, 1, glm::value_ptr(emissive));
+    if (maps.baseColor) bindTexture(bound, 0, gpu::kBaseColorUnit, mat.baseColorTexture);
+    if (maps.metalRough) bindTexture(bound, 1, gpu::kMetalRoughUnit, mat.metallicRoughnessTexture);
+    if (maps.normal) bindTexture(bound, 2, gpu::kNormalMapUnit, mat.normalTexture);
+    if (maps.emissive) bindTexture(bound, 3, gpu::kEmissiveUnit, mat.emissiveTexture);
+    bindVao(state, bound, gm);
+    glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
+    return 1;
+}
+
+void DirectRenderer::bindTexture(BoundTextures& bound, int slot, int unit, int texture) const {
+    const GLuint tex = textures_[size_t(texture)].get();
+    if (tex == bound.textures[slot]) return;
+    glBindTextureUnit(GLuint(unit), tex);
+    bound.textures[slot] = tex;
+}
+
+void DirectRenderer::bindVao(gl::StateScope& state, BoundTextures& bound, const GpuMesh& gm) {
+    if (gm.vao.get() == bound.vao) return;
+    state.bindVertexArray(gm.vao.get());
+    bound.vao = gm.vao.get();
 }
 
 void DirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats) {
-    const Scene& scene = world.scene();
     CpuTimer t;
     GpuScope scope(frame_.timer, view.shadowScope().c_str());
-    if (!pv.shadows) pv.shadows = std::make_unique<ViewShadows>();
+    const ShadowPlan& plan = shadows_.plan(pv.shadows, world, view, frame_);
     ViewShadows& vs = *pv.shadows;
-    const ShadowPlan& plan = vs.update(world.scene(), view.view(), shadowSettings_, casterBounds_, frame_.anchor, frame_.frame,
-                                         view.name());
     uint64_t draws = 0, casters = 0, triangles = 0;
     std::vector<uint32_t> visible;
     for (size_t k = 0; k < plan.views.size(); ++k) {
         ViewGpu& sv = vs.view(k);
         sv.updateUniforms(frame_.frame, frame_.anchor);
-        const View& v = sv.view();
-        // The CPU reference cull against the light's frustum, then one depth draw per caster (blended objects cast
-        // no shadow: the GPU-driven renderer's caster buckets).
-        visible.clear();
-        for (Bucket b : kSolidBuckets)
-            for (uint32_t i : buckets_[size_t(b)]) {
-                if (!world.drawable(i) || meshes_[scene.objects[i].mesh].indexCount == 0) continue;
-                const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
-                if (options_.cull != CullMode::None && !objectInFrustum(v, mesh, world.transform(i))) continue;
-                visible.push_back(i);
-            }
+        shadowCasters(world, sv.view(), visible);
         gl::StateScope state;
-        beginPass(state, atlas_.tileTarget(plan.views[k].rect));
+        beginPass(state, shadows_.tileTarget(plan, k));
         setDrawState(state);
-        state.enable(GL_POLYGON_OFFSET_FILL, true);
-        state.polygonOffset(kShadowSlopeBias, kShadowConstantBias);
+        ShadowRig::depthBias(state);
         sv.bindUniforms();
         frameUniforms_.bind(gpu::kFrameBinding);
         state.useProgram(depthProgram_.get());
-        GLuint boundTexture = 0, boundVao = 0;
+        BoundTextures bound;
         for (uint32_t i : visible) {
-            const Object& o = scene.objects[i];
-            const Material& mat = scene.materials[o.material];
-            const GpuMesh& gm = meshes_[o.mesh];
-            const Bucket bucket = bucketOf(mat);
-            state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(bucket)));
-            glm::dmat4 rel = world.transform(i);
-            rel[3] -= glm::dvec4(v.eye, 0.0);
-            const glm::mat4 model(rel);
-            glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
-            const bool masked = mat.alphaMode == AlphaMode::Mask;
-            const bool textured = masked && mat.baseColorTexture >= 0 && gm.hasUvs;
-            glUniform1ui(gpu::kLocMaterialFlags,
-                         (masked ? gpu::kMaterialAlphaMask : 0u) | (textured ? gpu::kMaterialTextured : 0u));
-            if (masked) {
-                glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
-                glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
-            }
-            if (textured && textures_[size_t(mat.baseColorTexture)].get() != boundTexture) {
-                boundTexture = textures_[size_t(mat.baseColorTexture)].get();
-                glBindTextureUnit(GLuint(gpu::kBaseColorUnit), boundTexture);
-            }
-            if (gm.vao.get() != boundVao) {
-                state.bindVertexArray(gm.vao.get());
-                boundVao = gm.vao.get();
-            }
-            glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
+            drawCaster(state, world, sv.view(), i, bound);
             ++draws;
             ++casters;
-            triangles += uint64_t(gm.indexCount / 3);
+            triangles += uint64_t(meshes_[world.scene().objects[i].mesh].indexCount / 3);
         }
     }
     scope.end();
     recordShadowPass(plan, view, draws, true, casters, triangles, t.ms(), stats);
+}
+
+void DirectRenderer::shadowCasters(const World& world, const View& v, std::vector<uint32_t>& visible) const {
+    // The CPU reference cull against the light's frustum (blended objects cast no shadow: the GPU-driven
+    // renderer's caster buckets).
+    const Scene& scene = world.scene();
+    visible.clear();
+    for (Bucket b : kSolidBuckets)
+        for (uint32_t i : buckets_[size_t(b)]) {
+            if (!world.drawable(i) || meshes_[scene.objects[i].mesh].indexCount == 0) continue;
+            const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
+            if (options_.cull != CullMode::None && !objectInFrustum(v, mesh, world.transform(i))) continue;
+            visible.push_back(i);
+        }
+}
+
+void DirectRenderer::drawCaster(gl::StateScope& state, const World& world, const View& v, uint32_t i,
+                                BoundTextures& bound) const {
+    const Object& o = world.scene().objects[i];
+    const Material& mat = world.scene().materials[o.material];
+    const GpuMesh& gm = meshes_[o.mesh];
+    state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(bucketOf(mat))));
+    glm::dmat4 rel = world.transform(i);
+    rel[3] -= glm::dvec4(v.eye, 0.0);
+    const glm::mat4 model(rel);
+    glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
+    const bool masked = mat.alphaMode == AlphaMode::Mask;
+    const bool textured = masked && mat.baseColorTexture >= 0 && gm.hasUvs;
+    glUniform1ui(gpu::kLocMaterialFlags, (masked ? gpu::kMaterialAlphaMask : 0u) | (textured ? gpu::kMaterialTextured : 0u));
+    if (masked) {
+        glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
+        glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
+    }
+    if (textured) bindTexture(bound, 0, gpu::kBaseColorUnit, mat.baseColorTexture);
+    bindVao(state, bound, gm);
+    glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
 }
 
 } // namespace breach

@@ -7,7 +7,7 @@
 
 #include "breach/gl/handles.h"
 #include "breach/render/renderer.h"
-#include "breach/render/shadow_pass.h"
+#include "breach/render/shadow_rig.h"
 #include "breach/resources/light_table.h"
 #include "breach/resources/uniform_buffer.h"
 #include "shared/frame.h"
@@ -29,22 +29,35 @@ public:
 
 private:
     struct PerView; // visible lists of a view
-    // Shadows: plan for the view, then per shadow view a CPU cull and one depth draw per caster into its tile.
-    void shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats);
     struct GpuMesh {
         gl::VertexArray vao;
         gl::Buffer vertices, indices;
         GLsizei indexCount = 0;
         bool hasUvs = false;
     };
+    // What a run of draws has bound already (a repeated binding is skipped).
+    struct BoundTextures {
+        GLuint textures[4] = {0, 0, 0, 0};
+        GLuint vao = 0;
+    };
+    static GpuMesh uploadMesh(const Mesh& m);
+    // The colour pass: one draw per visible object of the buckets of mask, into target.
+    void colorPass(PerView& pv, ViewGpu& view, const World& world, const PassTarget& target, BucketMask mask,
+                   FrameStats& stats);
+    // One object's uniforms, textures and draw; 0 for a mesh without indices.
+    uint64_t drawObject(gl::StateScope& state, const World& world, const View& v, Bucket bucket, uint32_t i,
+                        BoundTextures& bound) const;
+    // Shadows: plan for the view, then per shadow view a CPU cull and one depth draw per caster into its tile.
+    void shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats);
+    void shadowCasters(const World& world, const View& v, std::vector<uint32_t>& visible) const;
+    void drawCaster(gl::StateScope& state, const World& world, const View& v, uint32_t i, BoundTextures& bound) const;
+    void bindTexture(BoundTextures& bound, int slot, int unit, int texture) const;
+    static void bindVao(gl::StateScope& state, BoundTextures& bound, const GpuMesh& gm);
     RenderOptions options_;
     gl::Program program_;
     gl::Program depthProgram_; // shadow depth passes
-    bool shadows_ = false;
-    ShadowAtlas atlas_;
-    ShadowSettings shadowSettings_;
     std::unique_ptr<platform::TaskPool> framePool_; // the casters' bounds' (platform::uploadThreads at init)
-    CasterBounds casterBounds_;                     // kept by updateScene
+    ShadowRig shadows_;                              // declared after the pool its caster bounds borrow
     UniformBuffer<gpu::FrameData> frameUniforms_;
     LightTable lights_; // relative to the frame's anchor
     std::vector<GpuMesh> meshes_;

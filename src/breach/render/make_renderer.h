@@ -1,6 +1,7 @@
 // Renderer by CLI name.
 #pragma once
 
+#include "breach/render/capabilities.h"
 #include "breach/render/renderer.h"
 
 #include <memory>
@@ -8,14 +9,8 @@
 
 namespace breach {
 
-// "direct" | "indirect"; nullptr + why for an unknown name.
+// One of rendererTable()'s names (render/capabilities.h); nullptr + why for an unknown name. The options' parse and
+// name functions (parseCullMode, drawPathName, ...) are render/renderer_types.h's.
 std::unique_ptr<Renderer> makeRenderer(const std::string& name, std::string& why);
-
-bool parseCullMode(const std::string& s, CullMode& out);
-bool parseDrawPath(const std::string& s, DrawPath& out);
-const char* cullModeName(CullMode c);
-const char* drawPathName(DrawPath p);
-bool parseVertexFetch(const std::string& s, VertexFetch& out);
-const char* vertexFetchName(VertexFetch f);
 
 } // namespace breach

@@ -9,6 +9,18 @@
 
 namespace breach {
 
+uint32_t materialFlags(const Material& m, const MaterialMaps& maps) {
+    uint32_t flags = 0;
+    if (maps.baseColor) flags |= gpu::kMaterialTextured;
+    if (maps.metalRough) flags |= gpu::kMaterialHasMetalRough;
+    if (maps.normal) flags |= gpu::kMaterialHasNormalMap;
+    if (maps.emissive) flags |= gpu::kMaterialHasEmissiveMap;
+    if (m.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
+    if (m.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
+    if (m.doubleSided) flags |= gpu::kMaterialDoubleSided;
+    return flags;
+}
+
 MaterialTable::~MaterialTable() {
     for (GLuint64 h : handles_) glMakeTextureHandleNonResidentARB(h);
 }
@@ -101,15 +113,8 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         r.textures1 = glm::uvec4(pack(normal), pack(emissive));
         r.params = glm::vec4(m.alphaCutoff, m.metallic, m.roughness, m.normalScale);
         r.emissive = glm::vec4(m.emissive * m.emissiveStrength, 0.0f);
-        uint32_t flags = 0;
         // Texture flags are cleared per mesh without UVs in the shader.
-        if (resident(base)) flags |= gpu::kMaterialTextured;
-        if (resident(mr)) flags |= gpu::kMaterialHasMetalRough;
-        if (resident(normal)) flags |= gpu::kMaterialHasNormalMap;
-        if (resident(emissive)) flags |= gpu::kMaterialHasEmissiveMap;
-        if (m.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
-        if (m.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
-        if (m.doubleSided) flags |= gpu::kMaterialDoubleSided;
+        const uint32_t flags = materialFlags(m, {resident(base), resident(mr), resident(normal), resident(emissive)});
         r.flags = glm::uvec4(flags, 0, 0, 0);
         records_.push_back(r);
     }

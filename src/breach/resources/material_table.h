@@ -13,6 +13,14 @@
 
 namespace breach {
 
+// Which of a material's texture maps a draw samples (present, resident, and the mesh has UVs).
+struct MaterialMaps {
+    bool baseColor = false, metalRough = false, normal = false, emissive = false;
+};
+// The shaders' material flags (shared/constants.h kMaterial*): the maps sampled, alpha mode, double-sidedness.
+// One function for the GPU-driven renderers' material table and the direct renderer's per-draw uniform.
+uint32_t materialFlags(const Material& m, const MaterialMaps& maps);
+
 enum class TexturePath { Auto, Arrays, Bindless };
 
 class MaterialTable {

@@ -1,0 +1,20 @@
+// The command sources' factory: the one place that maps a source kind to its implementation.
+#include "breach/render/command_source.h"
+
+#include "breach/render/cpu_commands_source.h"
+#include "breach/render/expand_source.h"
+#include "breach/render/gpu_cull_source.h"
+
+namespace breach {
+
+std::unique_ptr<CommandSource> makeCommandSource(SourceKind kind, bool expand) {
+    switch (kind) {
+    case SourceKind::CpuMdi: return std::make_unique<CpuMdiSource>();
+    case SourceKind::CpuInstanced: return std::make_unique<CpuInstancedSource>();
+    default: break;
+    }
+    if (expand) return std::make_unique<ExpandSource>();
+    return std::make_unique<GpuCullSource>();
+}
+
+} // namespace breach
