@@ -55,7 +55,10 @@ add_test(NAME scenes.one_lookup
 add_test(NAME windows.golden_skip_path
   COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/windows/golden.cmake
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden-skip -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_golden_skip.cmake)
-set_tests_properties(scenes.one_lookup windows.golden_skip_path PROPERTIES LABELS modules)
+# docs/ARCHITECTURE.md's binding tables hold every binding and unit of glsl/shared/constants.h, with its number.
+add_test(NAME docs.bindings
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_doc_bindings.cmake)
+set_tests_properties(scenes.one_lookup windows.golden_skip_path docs.bindings PROPERTIES LABELS modules)
 
 # The offline conditioning tool's link line, without GL: assets + vertex formats (and scene through them) only.
 add_executable(breach-no-gl-probe modules/no_gl_probe.cpp)

@@ -20,19 +20,21 @@ namespace {
 
 struct PackageCase {
     const char* name;
-    std::string path; // "" when absent
+    std::string (*locate)(const std::string&); // "" when absent; called by the test, not when the list is made
+    const char* path;
     const char* camera;
     const char* lights; // under assets/lights/, or none
 };
 
+std::string repoFile(const std::string& relative) { return std::string(BREACH_SOURCE_DIR) + "/" + relative; }
+
 std::vector<PackageCase> packageCases() {
-    const std::string src = BREACH_SOURCE_DIR;
     return {
-        {"shadow_box", src + "/assets/scenes/shadow-box.gltf", "gltf", "shadow-box.json"},
-        {"box_textured", assimpModel("BoxTextured-glTF/BoxTextured.gltf"), "eye=1.6,1.3,2.2,target=0,0,0", nullptr},
-        {"2cylinder_engine", assimpModel("2CylinderEngine-glTF-Binary/2CylinderEngine.glb"), "auto", nullptr},
+        {"shadow_box", repoFile, "assets/scenes/shadow-box.gltf", "gltf", "shadow-box.json"},
+        {"box_textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0", nullptr},
+        {"2cylinder_engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto", nullptr},
         // The largest test scene (38 MB, 20 textures with their mip chains) and one whose meshes merge (57 -> 45).
-        {"dungeon", sharedScene("dungeon/level-dungeon.gltf"), "auto", nullptr},
+        {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto", nullptr},
     };
 }
 
@@ -44,8 +46,9 @@ class PackageRender : public GlTest, public ::testing::WithParamInterface<Packag
 
 TEST_P(PackageRender, PackageDrawsTheGltfsPixels) {
     const PackageCase& c = GetParam();
-    if (c.path.empty()) GTEST_SKIP() << c.name << " is not on this machine (assimp-testmodels or ../shared/scenes)";
-    const Scene gltf = loadOrFail(c.path, c.lights ? std::string(BREACH_SOURCE_DIR) + "/assets/lights/" + c.lights : "");
+    const std::string path = c.locate(c.path);
+    if (path.empty()) GTEST_SKIP() << c.path << " is not on this machine (assimp-testmodels or ../shared/scenes)";
+    const Scene gltf = loadOrFail(path, c.lights ? std::string(BREACH_SOURCE_DIR) + "/assets/lights/" + c.lights : "");
     ASSERT_FALSE(gltf.objects.empty());
     const std::string pkg = tempDir() + "/" + c.name + ".breach";
     std::string why;
