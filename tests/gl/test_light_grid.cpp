@@ -11,11 +11,14 @@
 
 #include "breach/gl/handles.h"
 #include "breach/gl/shader.h"
+#include "breach/profile/frame_report.h"
 #include "breach/render/frame_loop.h"
 #include "breach/render/light_grid.h"
 #include "breach/render/make_renderer.h"
 #include "breach/resources/light_table.h"
 #include "shared/constants.h"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -495,6 +498,90 @@ TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
     std::printf("overflow: %u tiles over the limit, %llu (tile, light) pairs dropped, %u lights at most in a tile, "
                 "%d borderline moves to make the prediction exact\n",
                 over, (unsigned long long)dropped, maxTile, moves);
+}
+
+// The same overflow through the renderer and the frame report (README: "lights past a tile's list are dropped and
+// counted in the frame report"): the scene itself carries the 700 lights, the indirect renderer builds the main view's
+// grid from its own depth pre-pass, and the report's light_grid says dropped = the reference's exact count of the
+// (tile, light) pairs past kMaxLightsPerTile, on every frame once the index list has grown to what frames need.
+TEST_F(LightGridTest, PerTileOverflowIsCountedInTheFrameReport) {
+    const char* spec = "synthetic:objects=400,meshes=8,seed=2";
+    SceneDepth sd(spec);
+    double radius = 0;
+    const View v = closeUpView(sd.scene(), 7, 257, 131, radius);
+    DepthTarget probe;
+    sd.draw(v, probe, 0);
+    const std::vector<float> probeDepth = probe.readDepth();
+    ASSERT_GT(probeDepth[size_t(v.height / 2) * v.width + v.width / 2], 0.0f) << "the object is not in the middle";
+    const glm::dvec3 spot = v.eye + surfacePoint(v, probeDepth, v.width / 2, v.height / 2);
+    Rng rng(78);
+    std::vector<Light> lights = randomLights(rng, sd.scene(), 700, 0.01);
+    for (uint32_t k = 0; k < 600; ++k) {
+        lights[k].position = spot + uni3(rng, -0.05, 0.05) * radius;
+        lights[k].range = float(radius * uni(rng, 0.3, 0.6));
+    }
+    // Away from every tile's borderline (on the depth without lights, which the pre-pass must reproduce): then
+    // float and double decide every (tile, light) pair alike and the count is exact.
+    for (int attempt = 0;; ++attempt) {
+        ASSERT_LT(attempt, 50) << "could not place the lights away from every tile's borderline";
+        LightSet set;
+        set.upload(lights, sd.anchor());
+        const std::vector<uint32_t> b =
+            borderlineLights(computeLightGridReference(v, sd.anchor(), probeDepth, set.records, false));
+        if (b.empty()) break;
+        for (uint32_t i : b) lights[i].position += glm::dvec3(uni3(rng, -1.0, 1.0)) * 1e-2 * radius;
+    }
+
+    Scene lit = loadOrFail(spec);
+    for (const Material& m : lit.materials)
+        ASSERT_NE(m.alphaMode, AlphaMode::Blend) << "a blended object would make the grid near-to-far";
+    lit.lights.insert(lit.lights.end(), lights.begin(), lights.end());
+    World world(lit);
+    std::string why;
+    std::unique_ptr<Renderer> renderer = makeRenderer("indirect", why);
+    ASSERT_TRUE(renderer) << why;
+    ASSERT_TRUE(renderer->init(world, RenderOptions{}, why)) << why;
+    FrameLoop loop(*renderer);
+    ViewGpu view("main");
+    view.setView(v);
+    DepthTarget target;
+    target.create(v.width, v.height);
+    FrameReport report;
+    const uint64_t kFrames = 4;
+    for (uint64_t f = 0; f < kFrames; ++f) {
+        report.add(loop.render(world, f, {{&view, PassTarget::whole(target.fbo.get(), v.width, v.height)}}));
+        loop.collect(report, {&view}, true); // each frame's counters back before the next: the list grows at once
+    }
+    const std::vector<gpu::LightRecord> records = makeLightRecords(lit, loop.anchor());
+    ASSERT_EQ(records.size(), lights.size());
+    const LightGridReference ref = computeLightGridReference(v, loop.anchor(), target.readDepth(), records, false);
+    ASSERT_TRUE(borderlineLights(ref).empty()) << "the pre-pass depth is not the probe's: a light became borderline";
+    uint64_t over = 0, dropped = 0, maxTile = 0, written = 0;
+    for (const auto& a : ref.accepted) {
+        over += a.size() > gpu::kMaxLightsPerTile;
+        dropped += a.size() > gpu::kMaxLightsPerTile ? a.size() - gpu::kMaxLightsPerTile : 0;
+        written += std::min<size_t>(a.size(), gpu::kMaxLightsPerTile);
+        maxTile = std::max<uint64_t>(maxTile, a.size());
+    }
+    ASSERT_GT(dropped, 0u) << "the spot does not overflow a tile";
+    const nlohmann::json frames = nlohmann::json::parse(report.toJson(RunInfo{}))["frames"];
+    ASSERT_EQ(frames.size(), kFrames);
+    for (uint64_t f = 0; f < kFrames; ++f) { // the default budget (64 a tile, 9 792 entries here) holds frame 0 too
+        SCOPED_TRACE("frame " + std::to_string(f));
+        const nlohmann::json& g = frames[f]["views"]["main"]["light_grid"];
+        ASSERT_TRUE(g.is_object()) << frames[f].dump();
+        EXPECT_EQ(g["dropped"].get<uint64_t>(), dropped);
+        EXPECT_EQ(g["tiles_over_limit"].get<uint64_t>(), over);
+        EXPECT_EQ(g["max_per_tile"].get<uint64_t>(), maxTile);
+        EXPECT_EQ(g["listed"].get<uint64_t>(), written);
+    }
+    std::printf("frame report: %llu (tile, light) pairs dropped in %llu tiles (the reference: %llu in %llu), %llu at "
+                "most in a tile, %llu listed; frame 0 dropped %llu\n",
+                (unsigned long long)frames[kFrames - 1]["views"]["main"]["light_grid"]["dropped"].get<uint64_t>(),
+                (unsigned long long)frames[kFrames - 1]["views"]["main"]["light_grid"]["tiles_over_limit"].get<uint64_t>(),
+                (unsigned long long)dropped, (unsigned long long)over, (unsigned long long)maxTile,
+                (unsigned long long)written,
+                (unsigned long long)frames[0]["views"]["main"]["light_grid"]["dropped"].get<uint64_t>());
 }
 
 TEST_F(LightGridTest, GlobalBudgetDropsAreCountedAndTheIndexListGrowsToWhatFramesNeeded) {

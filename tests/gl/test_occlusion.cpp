@@ -1,6 +1,7 @@
 // Two-phase Hi-Z occlusion culling (render/occlusion.h, glsl/occlusion.glsl) against frustum culling alone:
-// - every golden scene on both cull code paths (mdi everywhere, mdic up to 1000 objects): the same image within
-//   the goldens' per-pixel bound, and visible + occluded = what the frustum keeps (the two phases partition it);
+// - every golden scene on both cull code paths (mdi everywhere, mdic on all but synthetic-20-lights, whose 2000
+//   objects and cull are synthetic-2000x10's): the same image bit for bit, and visible + occluded = what the
+//   frustum keeps (the two phases partition it);
 // - the wall scene (assets/scenes/occlusion-wall.gltf): exactly the 10 objects in front of the wall are drawn and
 //   every field box in the frustum is found hidden, with the same image; the first frame (no history) hides
 //   nothing;
@@ -34,9 +35,11 @@ using namespace breach;
 using namespace breach::test;
 
 namespace {
-// The goldens' bound (test_golden.cpp): at most 2 pixels may differ by more than 2 levels. Occlusion changes only
-// the order in which solid objects are drawn (early set, then late set), so only depth ties can differ.
-constexpr PixelBound kOcclusionBound{2, 2};
+// Bit for bit: occlusion changes only the order in which solid objects are drawn (early set, then late set), so
+// only exact depth ties could differ, and no frame of these tests has one: measured 0 differing pixels on every
+// golden scene (both rungs), every camera path frame, the animated frames and the inset, on OSMesa and EGL
+// (llvmpipe, Mesa 22.3.6). A scene with coplanar overlapping surfaces of different colours would need a bound.
+constexpr PixelBound kOcclusionBound{0, 0};
 // The wall scene: ground, wall and the 8 boxes in front of it (assets/scenes/make_occlusion_wall.py).
 constexpr uint64_t kWallSceneDrawn = 10;
 
@@ -98,19 +101,19 @@ TEST_P(OcclusionScenes, SameImageAsFrustumCullingOnBothCullPaths) {
     // Occlusion runs three frames: the first has no history (the late phase draws everything), the third draws
     // from history. Frustum culling of a static scene draws the same every frame: one is enough.
     RenderResult frustum = render(scene, request(CullMode::Frustum, DrawPath::Mdi, 1, c.camera));
-    // Both cull code paths: MDI (pass 1 writes every slot's command) and MDIC (compaction; on the scenes of up to
-    // 1000 objects, to keep the sanitized run short: the synthetic 2000-object ones run MDI); baseinstance culls as MDI.
+    // Both cull code paths: MDI (pass 1 writes every slot's command) and MDIC (compaction), MDIC on 2000 objects
+    // too (synthetic-2000x10); synthetic-20-lights, the same 2000 objects with point lights, runs MDI only, to keep
+    // the sanitized run short; baseinstance culls as MDI.
     for (DrawPath p : {DrawPath::Mdi, DrawPath::Mdic}) {
-        if (p == DrawPath::Mdic && scene.objects.size() > 1000) continue;
+        if (p == DrawPath::Mdic && std::string(c.name) == "synthetic-20-lights") continue;
         RenderResult occ = render(scene, request(CullMode::Occlusion, p, 3, c.camera));
         ImageDiff d = diffImages(frustum.image, occ.image);
-        expectWithin(d, kOcclusionBound, std::string(c.name) + " occlusion vs frustum, rung " + std::to_string(int(p)));
-        EXPECT_EQ(occ.counters.visible + occ.counters.occluded, frustum.counters.visible) << "rung " << int(p);
+        expectWithin(d, kOcclusionBound, std::string(c.name) + " occlusion vs frustum, " + drawPathName(p));
+        EXPECT_EQ(occ.counters.visible + occ.counters.occluded, frustum.counters.visible) << drawPathName(p);
         EXPECT_LE(occ.counters.triangles, frustum.counters.triangles);
-        if (p == DrawPath::Mdi)
-            std::printf("%s: frustum %llu visible; occlusion %llu visible, %llu occluded; %llu pixels differ (max %d)\n",
-                        c.name, (unsigned long long)frustum.counters.visible, (unsigned long long)occ.counters.visible,
-                        (unsigned long long)occ.counters.occluded, (unsigned long long)d.pixelsOver(0), d.maxDiff);
+        std::printf("%s, %s: frustum %llu visible; occlusion %llu visible, %llu occluded; %llu pixels differ (max %d)\n",
+                    c.name, drawPathName(p), (unsigned long long)frustum.counters.visible, (unsigned long long)occ.counters.visible,
+                    (unsigned long long)occ.counters.occluded, (unsigned long long)d.pixelsOver(0), d.maxDiff);
     }
 }
 

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 using namespace breach;
 using namespace breach::test;
@@ -83,6 +84,36 @@ Scene withoutObject(Scene s, const std::string& name) {
     EXPECT_NE(it, s.objects.end()) << name;
     if (it != s.objects.end()) s.objects.erase(it);
     return s;
+}
+
+// A UV sphere of radius r at the origin, smooth normals (the analytic ones), counter-clockwise from outside.
+Mesh sphereMesh(float r, uint32_t stacks, uint32_t slices) {
+    Mesh m;
+    m.name = "sphere";
+    for (uint32_t i = 0; i <= stacks; ++i) {
+        const float th = float(M_PI) * float(i) / float(stacks);
+        for (uint32_t j = 0; j <= slices; ++j) {
+            const float ph = 2.0f * float(M_PI) * float(j) / float(slices);
+            const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+            m.positions.push_back(n * r);
+            m.normals.push_back(n);
+        }
+    }
+    for (uint32_t i = 0; i < stacks; ++i)
+        for (uint32_t j = 0; j < slices; ++j) {
+            const uint32_t a = i * (slices + 1) + j, b = a + slices + 1;
+            m.indices.insert(m.indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+        }
+    computeBounds(m);
+    return m;
+}
+
+// The ray through the centre of pixel (x, y) of a w x h image (rows top to bottom), not normalised.
+glm::dvec3 pixelRay(const View& v, uint32_t w, uint32_t h, uint32_t x, uint32_t y) {
+    const double tanHalf = std::tan(double(v.yfov) * 0.5);
+    const double sx = (2.0 * (x + 0.5) / w - 1.0) * tanHalf * double(w) / h;
+    const double sy = (1.0 - 2.0 * (y + 0.5) / h) * tanHalf;
+    return viewForward(v) + viewRight(v) * sx + viewUp(v) * sy;
 }
 
 int luma(const Image& img, size_t pixel) {
@@ -164,11 +195,118 @@ TEST_P(Shadows, ReceiverNothingShadowsIsLitExactlyAsWithoutShadows) {
     EXPECT_EQ(checked, 4);
 }
 
+TEST_P(Shadows, SlopedAndCurvedReceiversHaveNoAcne) {
+    // No acne off the flat ground: a plane tilted 40 degrees, the sun 35, 12 and 5 degrees above it (so its angle to
+    // the world's axes is not the ground's), looks exactly as with shadows off; a sphere (smooth normals, 64 x 128
+    // facets) under a sun at 35, 12 and 5 degrees elevation: every pixel of its lit side where the light meets the
+    // surface at 5 degrees or more looks exactly as with shadows off: no shadowed speckles. "The surface" is the
+    // facet the pixel lies on, whose normal is up to kFacetDegrees from the smooth one computed here, so the pixels
+    // kept are those at 5 + kFacetDegrees from the terminator (measured: at a 5-degree sun the facets 5.9 and 6.5
+    // degrees from it by the smooth normal each have 1 pixel that differs from shadows off; none from 7 on).
+    const double kTilt = glm::radians(40.0);
+    const glm::dvec3 planeN(-std::sin(kTilt), std::cos(kTilt), 0.0), planeT(std::cos(kTilt), std::sin(kTilt), 0.0);
+    for (double above : {35.0, 12.0, 5.0}) {
+        SCOPED_TRACE("plane, sun " + std::to_string(above) + " degrees above it");
+        Scene s = groundScene(false);
+        s.objects[0].world = glm::rotate(glm::dmat4(1.0), kTilt, glm::dvec3(0, 0, 1));
+        // Towards the light: above the plane by `above`, across its slope (a third of the way round its normal).
+        const double a = glm::radians(above);
+        const glm::dvec3 side = glm::normalize(planeT * std::cos(1.0) + glm::dvec3(0, 0, 1) * std::sin(1.0));
+        const glm::dvec3 toLight = side * std::cos(a) + planeN * std::sin(a);
+        Light l = sun(45.0, 0.0);
+        l.direction = glm::vec3(-toLight);
+        s.lights.push_back(l);
+        RenderRequest req;
+        req.renderer = GetParam();
+        const glm::dvec3 eye = planeN * 3.0 + planeT * 6.0 + glm::dvec3(0, 0, 4);
+        char cam[160];
+        std::snprintf(cam, sizeof cam, "eye=%.6f,%.6f,%.6f,target=%.6f,%.6f,%.6f,yfov=60", eye.x, eye.y, eye.z,
+                      -6 * planeT.x, -6 * planeT.y, -6.0);
+        req.camera = cam; // along the plane, near and far: every cascade
+        const RenderResult on = render(s, req);
+        ASSERT_TRUE(on.main.shadows.ran);
+        req.options.shadows = false;
+        const RenderResult off = render(s, req);
+        EXPECT_GT(contentPixels(off.image), uint64_t(req.width) * req.height / 4) << "the plane is not in view";
+        const ImageDiff d = diffImages(on.image, off.image);
+        EXPECT_EQ(d.differingPixels, 0u) << "acne on the tilted plane: max diff " << d.maxDiff;
+    }
+    const double kRadius = 1.0;
+    const uint32_t kStacks = 64, kSlices = 128;
+    // Half a facet's diagonal: the most a facet's normal is off the smooth normal of a point on it.
+    const double kFacetDegrees = 0.5 * std::hypot(180.0 / kStacks, 360.0 / kSlices);
+    const double kMinNdotL = std::sin(glm::radians(5.0 + kFacetDegrees));
+    for (double elevation : {35.0, 12.0, 5.0}) {
+        SCOPED_TRACE("sphere, sun elevation " + std::to_string(elevation));
+        Scene s;
+        s.meshes.push_back(sphereMesh(float(kRadius), kStacks, kSlices));
+        s.materials.push_back(Material{});
+        s.materials[0].baseColor = glm::vec4(0.7f, 0.7f, 0.7f, 1.0f);
+        s.materials[0].roughness = 0.9f;
+        s.objects.push_back({"sphere", 0, 0, glm::dmat4(1.0)});
+        s.lights.push_back(sun(elevation, 30.0));
+        const glm::dvec3 toLight = -glm::dvec3(s.lights[0].direction);
+        RenderRequest req;
+        req.renderer = GetParam();
+        // From the light's side and above, so the lit side fills most of the sphere's disc.
+        const glm::dvec3 eye = glm::normalize(toLight + glm::dvec3(0, 0.6, 0)) * 4.0;
+        char cam[160];
+        std::snprintf(cam, sizeof cam, "eye=%.6f,%.6f,%.6f,target=0,0,0,yfov=40", eye.x, eye.y, eye.z);
+        req.camera = cam;
+        const RenderResult on = render(s, req);
+        ASSERT_TRUE(on.main.shadows.ran);
+        req.options.shadows = false;
+        const RenderResult off = render(s, req);
+        View v;
+        std::string why;
+        ASSERT_TRUE(makeViewFromArgument(req.camera, s, req.width, req.height, v, why)) << why;
+        // The sphere's normal at the centre of pixel (x, y), or none where the ray misses it.
+        auto normalAt = [&](int x, int y, glm::dvec3& n) {
+            if (x < 0 || y < 0 || x >= int(req.width) || y >= int(req.height)) return false;
+            const glm::dvec3 d = glm::normalize(pixelRay(v, req.width, req.height, uint32_t(x), uint32_t(y)));
+            const double b = glm::dot(v.eye, d), c = glm::dot(v.eye, v.eye) - kRadius * kRadius, disc = b * b - c;
+            if (disc <= 0) return false;
+            n = glm::normalize(v.eye + d * (-b - std::sqrt(disc)));
+            return true;
+        };
+        uint64_t lit = 0, speckles = 0, nearTerminator = 0, nearTerminatorShadowed = 0;
+        for (uint32_t y = 0; y < req.height; ++y)
+            for (uint32_t x = 0; x < req.width; ++x) {
+                glm::dvec3 n, nb;
+                bool interior = normalAt(int(x), int(y), n); // the sphere's silhouette pixels are mixed: left out
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) interior = interior && normalAt(int(x) + dx, int(y) + dy, nb);
+                if (!interior) continue;
+                const double ndl = glm::dot(n, toLight);
+                const size_t i = size_t(y) * req.width + x;
+                const bool differs = std::memcmp(&on.image.rgba[i * 4], &off.image.rgba[i * 4], 4) != 0;
+                if (ndl >= kMinNdotL) {
+                    ++lit;
+                    if (differs) {
+                        if (++speckles <= 5) ADD_FAILURE() << "acne on the sphere's lit side at " << x << "," << y << ", N.L " << ndl;
+                    }
+                } else if (ndl > 0.0) {
+                    ++nearTerminator;
+                    nearTerminatorShadowed += differs ? 1 : 0;
+                }
+            }
+        std::printf("%s: sphere, sun %.0f deg: %llu lit pixels (N.L >= sin %.2f deg), %llu differ from shadows off; "
+                    "%llu pixels nearer the terminator, %llu of them differ\n",
+                    GetParam(), elevation, (unsigned long long)lit, 5.0 + kFacetDegrees, (unsigned long long)speckles,
+                    (unsigned long long)nearTerminator, (unsigned long long)nearTerminatorShadowed);
+        EXPECT_GT(lit, 8000u) << "too little of the lit side in view";
+        EXPECT_EQ(speckles, 0u);
+    }
+}
+
 TEST_P(Shadows, BoxShadowStartsAtTheBoxAndCoversWhereGeometrySays) {
     // No peter-panning and no leak: a 1 m box on the ground, the sun 45 degrees high from +x, seen from straight
     // above. The ground in shadow is then exactly the strip x in [-1.5, -0.5], z in [-0.5, 0.5] (the box's top hides
-    // what is under it). Every ground pixel is classified by where its ray meets y = 0; pixels near an edge of the
-    // strip (the margin below) are left out, all others must be in shadow inside the strip and lit outside it.
+    // what is under it). Every ground pixel is classified by where its ray meets y = 0; pixels near the strip's three
+    // free edges (the margin below: the penumbra the filter makes) are left out, all others must be in shadow inside
+    // the strip and lit outside it. The contact edge x = -0.5, where the box stands on the ground, has no margin: the
+    // shadow must start at the contact, every ground pixel from the box's foot on is in shadow (the eye is above
+    // x = -0.5, so the box's side there is seen edge-on and the ground beside it is in view up to the contact).
     Scene s = groundScene(true, 10.0f);
     s.lights.push_back(sun(45.0, 0.0));
     RenderRequest req;
@@ -205,7 +343,8 @@ TEST_P(Shadows, BoxShadowStartsAtTheBoxAndCoversWhereGeometrySays) {
     const double pixelWorld = 2.0 * 12.0 * tanHalf / double(req.height);
     const double margin = 3.5 * texel + 1.5 * pixelWorld;
     std::printf("%s: cascade texel %.4f m, pixel %.4f m, margin %.4f m\n", GetParam(), texel, pixelWorld, margin);
-    uint64_t inStrip = 0, inStripShadowed = 0, outside = 0, outsideShadowed = 0;
+    uint64_t inStrip = 0, inStripShadowed = 0, outside = 0, outsideShadowed = 0, contactPixels = 0,
+             contactShadowed = 0;
     for (uint32_t y = 0; y < req.height; ++y)
         for (uint32_t x = 0; x < req.width; ++x) {
             const double sx = (2.0 * (x + 0.5) / req.width - 1.0) * tanHalf * double(req.width) / req.height;
@@ -213,12 +352,17 @@ TEST_P(Shadows, BoxShadowStartsAtTheBoxAndCoversWhereGeometrySays) {
             const glm::dvec3 dir = fwd + right * sx + up * sy;
             const double t = -eye.y / dir.y;
             const glm::dvec3 p = eye + dir * t;
-            if (std::abs(p.x) < 0.5 + margin && std::abs(p.z) < 0.5 + margin) continue; // the box's top (and its edge)
-            const bool inX = p.x > -1.5 + margin && p.x < -0.5 - margin, inZ = std::abs(p.z) < 0.5 - margin;
-            const bool nearEdge = !(inX && inZ) && p.x > -1.5 - margin && p.x < -0.5 + margin && std::abs(p.z) < 0.5 + margin;
+            // The box's top hides the ground from x = -0.5 on (and its sides at z = +-0.5 a little beyond).
+            if (p.x >= -0.5 && p.x < 0.5 + margin && std::abs(p.z) < 0.5 + margin) continue;
+            const bool inX = p.x > -1.5 + margin && p.x < -0.5, inZ = std::abs(p.z) < 0.5 - margin;
+            const bool nearEdge = !(inX && inZ) && p.x > -1.5 - margin && p.x < -0.5 && std::abs(p.z) < 0.5 + margin;
             if (nearEdge) continue;
             const size_t i = size_t(y) * req.width + x;
             const bool shadowed = luma(on.image, i) < luma(off.image, i) * 3 / 4;
+            if (inX && inZ && p.x > -0.5 - pixelWorld) { // the pixels at the box's foot
+                ++contactPixels;
+                contactShadowed += shadowed ? 1 : 0;
+            }
             if (inX && inZ) {
                 ++inStrip;
                 inStripShadowed += shadowed ? 1 : 0;
@@ -228,10 +372,13 @@ TEST_P(Shadows, BoxShadowStartsAtTheBoxAndCoversWhereGeometrySays) {
                 EXPECT_EQ(luma(on.image, i), luma(off.image, i)) << "lit ground changed at " << x << "," << y;
             }
         }
-    std::printf("%s: shadow strip %llu pixels, %llu in shadow; outside %llu pixels, %llu in shadow\n", GetParam(),
-                (unsigned long long)inStrip, (unsigned long long)inStripShadowed, (unsigned long long)outside,
-                (unsigned long long)outsideShadowed);
+    std::printf("%s: shadow strip %llu pixels, %llu in shadow (%llu of %llu within a pixel of the box's foot); outside "
+                "%llu pixels, %llu in shadow\n", GetParam(), (unsigned long long)inStrip,
+                (unsigned long long)inStripShadowed, (unsigned long long)contactShadowed,
+                (unsigned long long)contactPixels, (unsigned long long)outside, (unsigned long long)outsideShadowed);
     EXPECT_GT(inStrip, 2000u);
+    EXPECT_GE(contactPixels, 40u) << "the ground within a pixel of the box's foot is not in view";
+    EXPECT_EQ(contactShadowed, contactPixels) << "peter-panning: the shadow does not start at the box's foot";
     EXPECT_EQ(inStripShadowed, inStrip) << "a gap between the box and its shadow, or a hole in it";
     EXPECT_EQ(outsideShadowed, 0u) << "shadow where no caster is";
 }
@@ -256,3 +403,69 @@ TEST_P(Shadows, ShadowsOffIsTheSceneWithNoLightCasting) {
 
 INSTANTIATE_TEST_SUITE_P(Renderers, Shadows, ::testing::ValuesIn(kRenderers),
                          [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+
+// The GL calls a shadow view costs the GPU-driven renderer (bench/RESULTS.md: "28 GL calls per shadow view"): its
+// cull (its uniforms and view block, the cull program, its buffer bindings, the counter clear, the dispatch, a
+// barrier, the copy and fence of its late counters and their collection) and its depth pass (viewport, scissor,
+// clear, one multi-draw per caster bucket with the state that bucket changes), whatever the object count. Counted
+// through the loader (FrameCounters::glCalls, the report's gl_calls) on the last of 3 frames with 0, 1, 2 and 4 spot
+// lights casting (one view each; the same 4 spots light the scene, casting or not, so no other pass changes): every
+// view adds exactly perView calls, 3 more per further caster bucket; the first also brings the shadow passes' fixed
+// cost (their shared cull bindings and state scope: measured 59 on mdi, 61 on mdic, printed, not held).
+class ShadowCalls : public GlTest {};
+
+TEST_F(ShadowCalls, EachShadowViewAddsAFixedNumberOfGlCalls) {
+    struct Rung {
+        DrawPath path;
+        uint64_t perView; // one caster bucket
+    };
+    // mdic compacts each view's commands (10 calls more a view than mdi); baseinstance culls and draws as mdi here
+    // (measured the same numbers).
+    const Rung rungs[] = {{DrawPath::Mdi, 31}, {DrawPath::Mdic, 41}};
+    auto glCalls = [](DrawPath path, uint32_t casting, bool twoBuckets, uint64_t& views) {
+        Scene s = groundScene(true, 10.0f);
+        if (twoBuckets) s.materials[1].doubleSided = true; // the box in a bucket of its own: two multi-draws a view
+        for (uint32_t k = 0; k < 4; ++k) {
+            Light spot;
+            spot.name = "spot" + std::to_string(k);
+            spot.type = LightType::Spot;
+            const double a = k * 1.5707963;
+            spot.position = glm::dvec3(4 * std::cos(a), 5.0, 4 * std::sin(a));
+            spot.direction = glm::normalize(glm::vec3(-spot.position));
+            spot.intensity = 100.0f;
+            spot.range = 30.0f;
+            spot.outerCone = 0.6f;
+            spot.castShadows = k < casting;
+            s.lights.push_back(spot);
+        }
+        RenderRequest req;
+        req.renderer = "indirect";
+        req.options.path = path;
+        req.width = 160;
+        req.height = 120;
+        req.frames = 3; // the last frame: late counters of earlier ones arriving, as in any steady frame
+        req.camera = "eye=0,6,8,target=0,0,0,yfov=60";
+        const RenderResult r = render(s, req);
+        views = r.main.shadows.views;
+        return r.counters.glCalls;
+    };
+    for (const Rung& rung : rungs) {
+        SCOPED_TRACE(drawPathName(rung.path));
+        uint64_t views = 0, calls[5] = {};
+        for (uint32_t n : {0u, 1u, 2u, 4u}) {
+            calls[n] = glCalls(rung.path, n, false, views);
+            ASSERT_EQ(views, n) << "each casting spot is one shadow view";
+        }
+        EXPECT_EQ(calls[2] - calls[1], rung.perView);
+        EXPECT_EQ(calls[4] - calls[2], 2 * rung.perView);
+        const uint64_t first = calls[1] - calls[0];
+        uint64_t two[3] = {};
+        for (uint32_t n : {1u, 2u}) two[n] = glCalls(rung.path, n, true, views);
+        EXPECT_EQ(two[2] - two[1], rung.perView + 3) << "a second caster bucket: its multi-draw and its state";
+        std::printf("%s: %llu GL calls a frame without shadow views, +%llu with the first (%llu fixed), +%llu for each "
+                    "further view (%llu with two caster buckets); 4 views: %llu\n",
+                    drawPathName(rung.path), (unsigned long long)calls[0], (unsigned long long)first,
+                    (unsigned long long)(first - rung.perView), (unsigned long long)(calls[2] - calls[1]),
+                    (unsigned long long)(two[2] - two[1]), (unsigned long long)calls[4]);
+    }
+}

@@ -1248,3 +1248,91 @@ TEST(Package, ConditionSimplifyLods) {
     EXPECT_FALSE(fs::exists(d.file("bad.breach")));
 #endif
 }
+
+// docs/package.md: "Texels and pool words are not copied": loadPackage's PoolVertices words, like its texels, borrow
+// from the file mapping. Every borrowed block (both meshes' vertex words, the triangle's UV words, the texels) lies in
+// one image of the file, at the place in the file that holds those bytes; on Linux that image is a mapping of the
+// package file itself (/proc/self/maps names it). They outlive the Scene, copy on change (the file unchanged), and
+// from memory the caller owns they are copied.
+TEST(Package, PoolWordsAreBorrowedFromTheMapping) {
+    TempDir d;
+    const Scene s = smallScene();
+    const std::string path = d.file("pool.breach");
+    std::string why;
+    ASSERT_TRUE(writePackage(s, path, why)) << why;
+    std::vector<uint8_t> file;
+    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, file, why)) << why;
+
+    PoolVertices kept;
+    {
+        Scene a;
+        ASSERT_TRUE(loadPackage(path, a, why)) << why;
+        ASSERT_EQ(a.meshes.size(), 2u);
+        std::vector<const Bytes*> blocks;
+        for (size_t i = 0; i < a.meshes.size(); ++i) {
+            SCOPED_TRACE(a.meshes[i].name);
+            ASSERT_TRUE(a.meshes[i].poolVertices);
+            const PoolVertices& p = *a.meshes[i].poolVertices;
+            EXPECT_TRUE(p.vertexWords == s.meshes[i].poolVertices->vertexWords);
+            EXPECT_TRUE(p.uvWords == s.meshes[i].poolVertices->uvWords);
+            ASSERT_FALSE(p.vertexWords.empty());
+            EXPECT_TRUE(p.vertexWords.borrowed()) << "vertex words were copied";
+            blocks.push_back(&p.vertexWords);
+            if (!p.uvWords.empty()) {
+                EXPECT_TRUE(p.uvWords.borrowed()) << "uv words were copied";
+                blocks.push_back(&p.uvWords);
+            }
+        }
+        ASSERT_EQ(blocks.size(), 3u) << "the triangle's UV words are stored (unorm16)";
+        blocks.push_back(&a.textures[0].rgba8);
+        // One base address B for all: each block's bytes are the file's at (data - B). Candidates for B come from
+        // where the first block's bytes occur in the file.
+        int bases = 0;
+        for (auto at = file.begin(); (at = std::search(at, file.end(), blocks[0]->begin(), blocks[0]->end())) != file.end(); ++at) {
+            const uintptr_t base = uintptr_t(blocks[0]->data()) - uintptr_t(at - file.begin());
+            bool all = true;
+            for (const Bytes* b : blocks) {
+                const uintptr_t off = uintptr_t(b->data()) - base;
+                all = all && uintptr_t(b->data()) >= base && off + b->size() <= file.size() &&
+                      std::memcmp(file.data() + off, b->data(), b->size()) == 0;
+            }
+            bases += all ? 1 : 0;
+        }
+        EXPECT_GE(bases, 1) << "the borrowed blocks are not one image of the file";
+#ifdef __linux__
+        // The image is the package file mapped: every block lies in a mapping of that file.
+        std::ifstream maps("/proc/self/maps");
+        const std::string canonical = platform::canonicalPath(path);
+        std::vector<std::pair<uintptr_t, uintptr_t>> ranges;
+        for (std::string line; std::getline(maps, line);) {
+            if (line.size() < canonical.size() || line.compare(line.size() - canonical.size(), canonical.size(), canonical))
+                continue;
+            unsigned long lo = 0, hi = 0;
+            if (std::sscanf(line.c_str(), "%lx-%lx", &lo, &hi) == 2) ranges.push_back({lo, hi});
+        }
+        ASSERT_FALSE(ranges.empty()) << canonical << " is not mapped";
+        for (const Bytes* b : blocks) {
+            const uintptr_t p = uintptr_t(b->data());
+            EXPECT_TRUE(std::any_of(ranges.begin(), ranges.end(),
+                                    [&](auto r) { return p >= r.first && p + b->size() <= r.second; }))
+                << "a borrowed block is outside the file's mapping";
+        }
+#endif
+        kept = *a.meshes[0].poolVertices;
+    } // the Scene is gone; kept's words keep the mapping alive (ASan would see a dangling read)
+    EXPECT_TRUE(kept.vertexWords.borrowed());
+    EXPECT_TRUE(kept.vertexWords == s.meshes[0].poolVertices->vertexWords);
+    PoolVertices changed = kept;
+    changed.vertexWords.owned()[0] ^= 0xFF;
+    EXPECT_FALSE(changed.vertexWords.borrowed());
+    EXPECT_TRUE(kept.vertexWords == s.meshes[0].poolVertices->vertexWords) << "the change went to a copy";
+    std::vector<uint8_t> after;
+    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, after, why)) << why;
+    EXPECT_EQ(after, file) << "the mapping is private and read-only";
+
+    Scene m;
+    ASSERT_TRUE(loadPackageFromMemory(file.data(), file.size(), "pool.breach", m, why)) << why;
+    ASSERT_TRUE(m.meshes[0].poolVertices);
+    EXPECT_FALSE(m.meshes[0].poolVertices->vertexWords.borrowed()) << "memory the caller owns is copied";
+    EXPECT_TRUE(m.meshes[0].poolVertices->vertexWords == s.meshes[0].poolVertices->vertexWords);
+}

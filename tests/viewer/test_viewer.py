@@ -2,7 +2,8 @@
 """CTest viewer.xvfb: breach-viewer as a user runs it, in a real window under Xvfb (started here) with Mesa.
 - scripted runs (--screenshot --frames 5 --hide-ui) on six scenes (two with shadow maps, one with --cull occlusion) equal breach-headless at
   the same size and camera (and shadow-box conditioned to a .breach package, opened by the viewer, equals the
-  glTF in breach-headless bit for bit), under the goldens' per-pixel bound (breach-compare --pixel-bound 2:2 --max-rmse 1.0);
+  glTF in breach-headless bit for bit), bit for bit (breach-compare --pixel-bound 0:0: measured 0 differing pixels on
+  each of the six, and on 2CylinderEngine, the third where the truck is absent; Release build, llvmpipe);
 - with the panel on, the window shot differs from the scene shot inside the panel and nowhere else;
 - a hostile file opened through the drop path (--drop) leaves the viewer running, says the one-line error, and the
   previous scene stays on screen;
@@ -193,7 +194,9 @@ try:
         if rc != 0:
             failures.append(f"{name}: breach-headless exited {rc}: {e.strip()}")
             continue
-        rc, o, e = run([compare, shot, ref, "--pixel-bound", "2:2", "--max-rmse", "1.0", "--diff",
+        # Bit for bit: the same renderer, shaders and pool on the same Mesa; a window's default framebuffer against
+        # an offscreen target changes nothing the frame's pixels depend on.
+        rc, o, e = run([compare, shot, ref, "--pixel-bound", "0:0", "--diff",
                         f"{out}/{name}.diff.png"], env)
         print(f"viewer.xvfb: {name}: viewer vs headless: {o.strip()}")
         if rc != 0:
