@@ -147,17 +147,9 @@ bool writeOutputs(const std::string& out, const Image& frame, const std::string&
     return true;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    // Startup is timed from here (the report's "startup"); what precedes main (exec, dynamic linking) is in the
-    // whole-process time that bench/load-bench measures from outside.
-    const CpuTimer sinceStart;
-    StartupTimes startup;
-    Options o;
-    if (int rc = parseArgs(argc, argv, o)) return rc;
-
-    Scene scene;
+// The scene (file, package or generator), its lights file, the renderer's verdict on it and --simplify-lods: 0 or
+// the exit code after the one-line error.
+int loadInputs(const Options& o, Scene& scene, StartupTimes& startup) {
     CpuTimer stage;
     ImportResult imported = loadScene(o.scene, scene);
     startup.open = stage.ms();
@@ -176,7 +168,6 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-
     const cli::RenderArgs& r = o.shared;
     if (const std::string e = validateScene(r.renderer, r.render, sceneCastsShadows(scene)); !e.empty()) {
         std::fprintf(stderr, "error: %s\n", e.c_str());
@@ -188,28 +179,20 @@ int main(int argc, char** argv) {
         cli::simplifyLods(scene, o.simplifyLods);
         startup.lods = stage.ms();
     }
+    return 0;
+}
 
-    View view;
+// The renderer made and initialised for the scene, into startup's renderer/shaders/upload and pool fields: 0 or the
+// exit code after the one-line error.
+int initRenderer(const Options& o, const Scene& scene, World& world, std::unique_ptr<Renderer>& renderer,
+                 RenderTarget& target, StartupTimes& startup) {
+    const cli::RenderArgs& r = o.shared;
     std::string why;
-    if (!defaults::startView(o.camera, o.cameraGiven, scene, o.width, o.height, view, why)) return fail(2, "--camera", why);
-
-    stage.reset();
-    auto glContext = context::createHeadlessContext(r.backend, /*debug=*/true, why);
-    if (!glContext) return fail(3, std::string("backend ") + context::backendName(r.backend), why);
-    gl::ContextInfo info = gl::queryContextInfo();
-    gl::installDebugOutput([&](const gl::DebugMessage& m) {
-        std::fprintf(stderr, "%s: GL: %s\n", m.isError ? "error" : "warning", m.text.c_str());
-    });
-    startup.context = stage.ms();
-
-    stage.reset();
+    CpuTimer stage;
     const double shadersBefore = gl::programBuildMs();
-    auto renderer = makeRenderer(r.renderer, why);
+    renderer = makeRenderer(r.renderer, why);
     if (!renderer) return fail(3, "--renderer " + r.renderer, why);
-    RenderTarget target;
     if (!target.create(o.width, o.height, why)) return fail(2, "--size", why);
-
-    World world(scene);
     if (!renderer->init(world, r.render, why)) return fail(3, std::string("renderer ") + renderer->name(), why);
     glFinish(); // the uploads done, not only queued: they belong to this stage, not to the first frame
     startup.renderer = stage.ms();
@@ -224,13 +207,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "warning: %s: %zu meshes carry pool words in another vertex format than this run's; the mesh "
                              "pool encoded them from the floats (breach-condition --vertex-format picks the stored one)\n",
                      o.scene.c_str(), size_t(uploads.converted));
-    GpuTimer gpu;
-    gpu.create();
+    return 0;
+}
 
-    ViewGpu mainView("main", r.debug);
-    mainView.setView(view);
-    FrameLoop loop(*renderer, &gpu);
-    FrameReport report;
+// --frames frames through the frame loop (the first one timed into startup), then every late result collected.
+Image renderFrames(const Options& o, World& world, FrameLoop& loop, ViewGpu& mainView, const RenderTarget& target,
+                   FrameReport& report, StartupTimes& startup, const CpuTimer& sinceStart) {
+    CpuTimer stage;
     for (uint32_t f = 0; f < o.frames; ++f) {
         if (o.animate) world.animate(double(f) / 60.0);
         if (f == 0) stage.reset();
@@ -245,36 +228,82 @@ int main(int argc, char** argv) {
     }
     Image frame = target.readColor();
     loop.collect(report, {&mainView}, true);
+    return frame;
+}
 
+RunInfo runInfo(const Options& o, const Renderer& renderer, const context::HeadlessContext& glContext,
+                const gl::ContextInfo& info) {
+    const cli::RenderArgs& r = o.shared;
     RunInfo run;
     run.scene = o.scene;
-    run.renderer = renderer->name();
-    run.backend = glContext->description();
+    run.renderer = renderer.name();
+    run.backend = glContext.description();
     run.glVersion = info.version;
     run.glRenderer = info.renderer;
     run.cull = cullModeName(r.render.cull);
-    run.path = renderer->pathName();
+    run.path = renderer.pathName();
     run.width = o.width;
     run.height = o.height;
     run.animate = o.animate;
     run.lodErrorPx = findRenderer(r.renderer)->lod ? r.render.lodErrorPx : 0.0f;
-    // A failed run writes nothing: both outputs go to temporaries beside their paths first, and are renamed into
-    // place only when both were written (a failure removes the temporaries, and a rename that fails after the
-    // first removes the file that first rename put in place).
+    return run;
+}
+
+void printSummary(const Options& o, const Scene& scene, const View& view, const gl::ContextInfo& info,
+                  const context::HeadlessContext& glContext, const FrameReport& report, const RunInfo& run) {
+    std::printf("GL %s | %s | %s\n", info.version.c_str(), info.renderer.c_str(), glContext.description().c_str());
+    std::printf("scene %s: %zu objects, %zu meshes, %zu materials, %zu textures, %llu triangles\n", o.scene.c_str(),
+                scene.objects.size(), scene.meshes.size(), scene.materials.size(), scene.textures.size(),
+                (unsigned long long)scene.triangleCount());
+    glm::dvec3 mn, mx;
+    scene.worldBounds(mn, mx);
+    std::printf("bounds (%.3g, %.3g, %.3g) .. (%.3g, %.3g, %.3g); eye (%.4g, %.4g, %.4g)\n", mn.x, mn.y, mn.z, mx.x,
+                mx.y, mx.z, view.eye.x, view.eye.y, view.eye.z);
+    std::fputs(report.toText(run).c_str(), stdout);
+    if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
+    if (!o.report.empty()) std::printf("wrote %s\n", o.report.c_str());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // Startup is timed from here (the report's "startup"); what precedes main (exec, dynamic linking) is in the
+    // whole-process time that bench/load-bench measures from outside.
+    const CpuTimer sinceStart;
+    StartupTimes startup;
+    Options o;
+    if (int rc = parseArgs(argc, argv, o)) return rc;
+    Scene scene;
+    if (int rc = loadInputs(o, scene, startup)) return rc;
+    View view;
+    std::string why;
+    if (!defaults::startView(o.camera, o.cameraGiven, scene, o.width, o.height, view, why)) return fail(2, "--camera", why);
+
+    CpuTimer stage;
+    const cli::RenderArgs& r = o.shared;
+    auto glContext = context::createHeadlessContext(r.backend, /*debug=*/true, why);
+    if (!glContext) return fail(3, std::string("backend ") + context::backendName(r.backend), why);
+    gl::ContextInfo info = gl::queryContextInfo();
+    gl::installDebugOutput([&](const gl::DebugMessage& m) {
+        std::fprintf(stderr, "%s: GL: %s\n", m.isError ? "error" : "warning", m.text.c_str());
+    });
+    startup.context = stage.ms();
+
+    World world(scene);
+    std::unique_ptr<Renderer> renderer;
+    RenderTarget target;
+    if (int rc = initRenderer(o, scene, world, renderer, target, startup)) return rc;
+    GpuTimer gpu;
+    gpu.create();
+    ViewGpu mainView("main", r.debug);
+    mainView.setView(view);
+    FrameLoop loop(*renderer, &gpu);
+    FrameReport report;
+    const Image frame = renderFrames(o, world, loop, mainView, target, report, startup, sinceStart);
+    const RunInfo run = runInfo(o, *renderer, *glContext, info);
+    // A failed run writes nothing (writeOutputs).
     if (std::string what; !writeOutputs(o.out, frame, o.report, report.toJson(run), what, why)) return fail(2, what, why);
-    if (!o.quiet) {
-        std::printf("GL %s | %s | %s\n", info.version.c_str(), info.renderer.c_str(), glContext->description().c_str());
-        std::printf("scene %s: %zu objects, %zu meshes, %zu materials, %zu textures, %llu triangles\n",
-                    o.scene.c_str(), scene.objects.size(), scene.meshes.size(), scene.materials.size(),
-                    scene.textures.size(), (unsigned long long)scene.triangleCount());
-        glm::dvec3 mn, mx;
-        scene.worldBounds(mn, mx);
-        std::printf("bounds (%.3g, %.3g, %.3g) .. (%.3g, %.3g, %.3g); eye (%.4g, %.4g, %.4g)\n", mn.x, mn.y, mn.z, mx.x,
-                    mx.y, mx.z, view.eye.x, view.eye.y, view.eye.z);
-        std::fputs(report.toText(run).c_str(), stdout);
-        if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
-        if (!o.report.empty()) std::printf("wrote %s\n", o.report.c_str());
-    }
+    if (!o.quiet) printSummary(o, scene, view, info, *glContext, report, run);
     if (gl::debugErrorCount() > 0) return fail(3, "GL", gl::lastDebugError());
     return 0;
 }
