@@ -430,6 +430,17 @@ std::vector<uint32_t> borderlineLights(const LightGridReference& ref) {
 
 } // namespace
 
+namespace {
+// The scene's depth from v into target, and the surface point at the middle pixel (false: nothing there).
+bool surfaceSpot(SceneDepth& sd, const View& v, DepthTarget& target, std::vector<float>& depth, glm::dvec3& spot) {
+    sd.draw(v, target, 0);
+    depth = target.readDepth();
+    if (!(depth[size_t(v.height / 2) * v.width + v.width / 2] > 0.0f)) return false;
+    spot = v.eye + surfacePoint(v, depth, v.width / 2, v.height / 2);
+    return true;
+}
+} // namespace
+
 TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
     // 600 lights all around one surface spot (so the tiles around it touch far more than kMaxLightsPerTile) among
     // 100 small ones elsewhere, in shuffled order. Lights the reference calls borderline in any tile are moved until
@@ -439,10 +450,9 @@ TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
     double radius = 0;
     const View v = closeUpView(sd.scene(), 7, 257, 131, radius);
     DepthTarget target;
-    sd.draw(v, target, 0);
-    const std::vector<float> depth = target.readDepth();
-    ASSERT_GT(depth[size_t(v.height / 2) * v.width + v.width / 2], 0.0f) << "the object is not in the middle";
-    const glm::dvec3 spot = v.eye + surfacePoint(v, depth, v.width / 2, v.height / 2);
+    std::vector<float> depth;
+    glm::dvec3 spot;
+    ASSERT_TRUE(surfaceSpot(sd, v, target, depth, spot)) << "the object is not in the middle";
 
     Rng rng(77);
     std::vector<Light> lights = randomLights(rng, sd.scene(), 700, 0.01);
@@ -510,10 +520,9 @@ TEST_F(LightGridTest, PerTileOverflowIsCountedInTheFrameReport) {
     double radius = 0;
     const View v = closeUpView(sd.scene(), 7, 257, 131, radius);
     DepthTarget probe;
-    sd.draw(v, probe, 0);
-    const std::vector<float> probeDepth = probe.readDepth();
-    ASSERT_GT(probeDepth[size_t(v.height / 2) * v.width + v.width / 2], 0.0f) << "the object is not in the middle";
-    const glm::dvec3 spot = v.eye + surfacePoint(v, probeDepth, v.width / 2, v.height / 2);
+    std::vector<float> probeDepth;
+    glm::dvec3 spot;
+    ASSERT_TRUE(surfaceSpot(sd, v, probe, probeDepth, spot)) << "the object is not in the middle";
     Rng rng(78);
     std::vector<Light> lights = randomLights(rng, sd.scene(), 700, 0.01);
     for (uint32_t k = 0; k < 600; ++k) {
