@@ -10,7 +10,8 @@ DrawPath GpuCullSource::defaultPath(const gl::ContextInfo& info) const {
     if (!gl46 && !info.has("GL_ARB_shader_draw_parameters")) return DrawPath::BaseInstance;
     // A software rasteriser: plain MDI over every slot (the count draw waits for the compute result on the calling
     // thread). A hardware driver with the count draw: compaction + count (its draw of nothing in view is the
-    // cheap one at 10^6 objects). Measured: bench/RESULTS.md, "mdic against mdi".
+    // cheap one at 10^6 objects). Measured: bench/RESULTS.md, section "2026-12-22 06:45-07:12 UTC, NVIDIA H100 ...:
+    // issues #12 and #13".
     if (info.software() || (!gl46 && !info.has("GL_ARB_indirect_parameters"))) return DrawPath::Mdi;
     return DrawPath::Mdic;
 }

@@ -20,7 +20,8 @@ namespace breach {
 
 VertexFetch IndirectRenderer::defaultFetch(const gl::ContextInfo& info) {
     // A software rasteriser draws vertex arrays faster than pulled vertices (its vertex shader reads storage
-    // buffers lane by lane); a hardware GPU pulls faster. Measured: bench/RESULTS.md, "vertex fetch".
+    // buffers lane by lane); a hardware GPU pulls faster. Measured: bench/RESULTS.md, section
+    // "2026-12-15 17:25 UTC, this machine ...: dynamic upload, GPU-idle rows, vertex fetch (issue #13)".
     return info.software() ? VertexFetch::Attributes : VertexFetch::Pull;
 }
 
