@@ -124,24 +124,28 @@ bool writeOutputs(const std::string& out, const Image& frame, const std::string&
         why = named(outTmp, out, why);
         return false;
     }
+    struct Output {
+        const std::string &path, &tmp;
+        const char *option, *kind;
+    };
+    const Output outputs[2] = {{out, outTmp, "--out", "PNG"}, {reportPath, reportTmp, "--report", "report"}};
+    // Undo after a failure at output k: the outputs before it were moved into place, the rest are temporaries.
+    auto undo = [&](size_t k) {
+        for (size_t j = 0; j < 2; ++j)
+            if (!outputs[j].path.empty()) std::remove((j < k ? outputs[j].path : outputs[j].tmp).c_str());
+    };
     if (!reportPath.empty() && !writeFileAtomically(reportTmp, json, why)) {
-        if (!out.empty()) std::remove(outTmp.c_str());
+        undo(0);
         what = "--report";
         why = named(reportTmp, reportPath, why);
         return false;
     }
-    if (!out.empty() && std::rename(outTmp.c_str(), out.c_str()) != 0) {
-        std::remove(outTmp.c_str());
-        if (!reportPath.empty()) std::remove(reportTmp.c_str());
-        what = "--out";
-        why = out + ": cannot move the written PNG into place";
-        return false;
-    }
-    if (!reportPath.empty() && std::rename(reportTmp.c_str(), reportPath.c_str()) != 0) {
-        std::remove(reportTmp.c_str());
-        if (!out.empty()) std::remove(out.c_str());
-        what = "--report";
-        why = reportPath + ": cannot move the written report into place";
+    for (size_t k = 0; k < 2; ++k) {
+        const Output& o = outputs[k];
+        if (o.path.empty() || std::rename(o.tmp.c_str(), o.path.c_str()) == 0) continue;
+        undo(k);
+        what = o.option;
+        why = o.path + ": cannot move the written " + o.kind + " into place";
         return false;
     }
     return true;

@@ -439,6 +439,25 @@ bool surfaceSpot(SceneDepth& sd, const View& v, DepthTarget& target, std::vector
     spot = v.eye + surfacePoint(v, depth, v.width / 2, v.height / 2);
     return true;
 }
+
+// The overflow tests' close-up of the scene and its middle surface point, with what the depth pass left.
+struct CloseUp {
+    double radius = 0;
+    View view;
+    DepthTarget target;
+    std::vector<float> depth;
+    glm::dvec3 spot{0.0};
+};
+bool closeUpSpot(SceneDepth& sd, CloseUp& c) {
+    c.view = closeUpView(sd.scene(), 7, 257, 131, c.radius);
+    return surfaceSpot(sd, c.view, c.target, c.depth, c.spot);
+}
+
+// A light near the spot, reaching a fraction of the close-up's radius (the crowd that overflows the tiles there).
+void placeAtSpot(Rng& rng, Light& l, const glm::dvec3& spot, double radius) {
+    l.position = spot + uni3(rng, -0.05, 0.05) * radius;
+    l.range = float(radius * uni(rng, 0.3, 0.6));
+}
 } // namespace
 
 TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
@@ -447,23 +466,16 @@ TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
     // there are none: then the tile test decides every (tile, light) pair the same in float and in double, and the
     // counters and lists can be predicted exactly.
     SceneDepth sd("synthetic:objects=400,meshes=8,seed=2");
-    double radius = 0;
-    const View v = closeUpView(sd.scene(), 7, 257, 131, radius);
-    DepthTarget target;
-    std::vector<float> depth;
-    glm::dvec3 spot;
-    ASSERT_TRUE(surfaceSpot(sd, v, target, depth, spot)) << "the object is not in the middle";
-
+    CloseUp c;
+    ASSERT_TRUE(closeUpSpot(sd, c)) << "the object is not in the middle";
+    const View& v = c.view;
+    const std::vector<float>& depth = c.depth;
     Rng rng(77);
     std::vector<Light> lights = randomLights(rng, sd.scene(), 700, 0.01);
     std::vector<uint32_t> order(lights.size());
     for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
     std::shuffle(order.begin(), order.end(), rng);
-    auto placeAtSpot = [&](Light& l) {
-        l.position = spot + uni3(rng, -0.05, 0.05) * radius;
-        l.range = float(radius * uni(rng, 0.3, 0.6));
-    };
-    for (uint32_t k = 0; k < 600; ++k) placeAtSpot(lights[order[k]]);
+    for (uint32_t k = 0; k < 600; ++k) placeAtSpot(rng, lights[order[k]], c.spot, c.radius);
     LightSet set;
     LightGridReference ref;
     int moves = 0;
@@ -475,8 +487,8 @@ TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
         if (b.empty()) break;
         for (uint32_t i : b) {
             ++moves;
-            if (std::find(order.begin(), order.begin() + 600, i) != order.begin() + 600) placeAtSpot(lights[i]);
-            else lights[i].position += glm::dvec3(uni3(rng, -1.0, 1.0)) * 1e-3 * radius;
+            if (std::find(order.begin(), order.begin() + 600, i) != order.begin() + 600) placeAtSpot(rng, lights[i], c.spot, c.radius);
+            else lights[i].position += glm::dvec3(uni3(rng, -1.0, 1.0)) * 1e-3 * c.radius;
         }
     }
     uint32_t over = 0, maxTile = 0;
@@ -494,7 +506,7 @@ TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
     LightGrid grid;
     ASSERT_TRUE(grid.create(why)) << why;
     grid.setBudget(gpu::kMaxLightsPerTile, false);
-    const GridLists g = buildAndRead(grid, sd, target, set, false, 1);
+    const GridLists g = buildAndRead(grid, sd, c.target, set, false, 1);
     EXPECT_EQ(g.stats.tilesOverLimit, over);
     EXPECT_EQ(g.stats.droppedLights, dropped);
     EXPECT_EQ(g.stats.maxTileLights, maxTile);
@@ -517,18 +529,14 @@ TEST_F(LightGridTest, PerTileOverflowIsCountedExactlyAndKeepsTheLowestIndices) {
 TEST_F(LightGridTest, PerTileOverflowIsCountedInTheFrameReport) {
     const char* spec = "synthetic:objects=400,meshes=8,seed=2";
     SceneDepth sd(spec);
-    double radius = 0;
-    const View v = closeUpView(sd.scene(), 7, 257, 131, radius);
-    DepthTarget probe;
-    std::vector<float> probeDepth;
-    glm::dvec3 spot;
-    ASSERT_TRUE(surfaceSpot(sd, v, probe, probeDepth, spot)) << "the object is not in the middle";
+    CloseUp c;
+    ASSERT_TRUE(closeUpSpot(sd, c)) << "the object is not in the middle";
+    const View& v = c.view;
+    const std::vector<float>& probeDepth = c.depth;
+    const double radius = c.radius;
     Rng rng(78);
     std::vector<Light> lights = randomLights(rng, sd.scene(), 700, 0.01);
-    for (uint32_t k = 0; k < 600; ++k) {
-        lights[k].position = spot + uni3(rng, -0.05, 0.05) * radius;
-        lights[k].range = float(radius * uni(rng, 0.3, 0.6));
-    }
+    for (uint32_t k = 0; k < 600; ++k) placeAtSpot(rng, lights[k], c.spot, radius);
     // Away from every tile's borderline (on the depth without lights, which the pre-pass must reproduce): then
     // float and double decide every (tile, light) pair alike and the count is exact.
     for (int attempt = 0;; ++attempt) {

@@ -321,6 +321,11 @@ TEST(Package, WritesAtomicallyAndLoadsThroughLoadScene) {
     EXPECT_EQ(why.rfind(d.file("no/such/dir/s.breach") + ": cannot write: ", 0), 0u) << why;
 }
 
+// Writes s as a package at path and reads the file's bytes back (the mapping tests compare addresses with them).
+static bool writeAndReadBack(const Scene& s, const std::string& path, std::vector<uint8_t>& file, std::string& why) {
+    return writePackage(s, path, why) && platform::readWholeFile(path, 1 << 20, file, why);
+}
+
 // loadPackage hands texels out of the file mapping (no copy); from memory the caller owns, it copies. A borrowed
 // texture outlives the Scene it came from, and changing it changes a copy, never the file or the other Scene.
 TEST(Package, TexelsAreBorrowedFromTheMappingAndCopiedOnChange) {
@@ -335,9 +340,8 @@ TEST(Package, TexelsAreBorrowedFromTheMappingAndCopiedOnChange) {
     s.textures = {t};
     const std::string path = d.file("t.breach");
     std::string why;
-    ASSERT_TRUE(writePackage(s, path, why)) << why;
     std::vector<uint8_t> file;
-    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, file, why)) << why;
+    ASSERT_TRUE(writeAndReadBack(s, path, file, why)) << why;
 
     Texture kept;
     {
@@ -1259,9 +1263,8 @@ TEST(Package, PoolWordsAreBorrowedFromTheMapping) {
     const Scene s = smallScene();
     const std::string path = d.file("pool.breach");
     std::string why;
-    ASSERT_TRUE(writePackage(s, path, why)) << why;
     std::vector<uint8_t> file;
-    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, file, why)) << why;
+    ASSERT_TRUE(writeAndReadBack(s, path, file, why)) << why;
 
     PoolVertices kept;
     {
