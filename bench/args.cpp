@@ -6,28 +6,32 @@
 #include "common/cli.h"
 #include "common/render_options_cli.h"
 
+#include "breach/render/renderer_types.h"
+
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 
 namespace bench {
 
-const char* kUsage =
-    "usage: breach-bench [--quick | --full] [--backend auto|osmesa|egl|wgl] [--size WxH] [--frames N] [--warmup N]\n"
-    "         [--big-frames N] [--out DIR] [--machine NAME] [--variants direct,instanced,mdi-cpu,indirect]\n"
-    "         [--max-objects N] [--time-budget-s S] [--scenes-dir DIR] [--assimp-dir DIR]\n"
-    "         [--assets-dir DIR]\n"
-    "         [--filter TEXT] [--profile-overhead] [--gl-debug] [--images]\n"
-    "  --quick            small sweep for CI (about a minute on llvmpipe); default is the full sweep\n"
-    "  --size/--frames    default 1920x1080, 60 frames + 10 warmup on a hardware GPU; 320x180, 5 + 1 on llvmpipe\n"
-    "  --big-frames N     measured frames for cases above 64000 objects (default min(frames, 20))\n"
-    "  --time-budget-s S  skip the remaining cases (rows with a note) once S seconds have passed\n"
-    "  --filter TEXT      only the cases whose progress label contains TEXT, e.g. 'objects=64000 meshes=10 static'\n"
-    "  --gl-debug         debug GL context with synchronous KHR_debug output (slower; default: asynchronous)\n"
-    "  --images           write each variant's last frame to DIR/images/\n"
-    "writes DIR/bench.csv and DIR/bench.json; exit 0 ok, 1 a GL error happened, 2 bad arguments, 3 no GL context\n";
-
 namespace {
+
+// The usage text; the variant names are allVariants() (render/capabilities.h's renderers, in the bench's order).
+std::string usage() {
+    return "usage: breach-bench [--quick | --full] [--backend auto|osmesa|egl|wgl] [--size WxH] [--frames N] [--warmup N]\n"
+           "         [--big-frames N] [--out DIR] [--machine NAME] [--variants " +
+           breach::joinNames(allVariants(), ",", ",") + "]\n"
+           "         [--max-objects N] [--time-budget-s S] [--scenes-dir DIR] [--assimp-dir DIR]\n"
+           "         [--assets-dir DIR]\n"
+           "         [--filter TEXT] [--profile-overhead] [--gl-debug] [--images]\n"
+           "  --quick            small sweep for CI (about a minute on llvmpipe); default is the full sweep\n"
+           "  --size/--frames    default 1920x1080, 60 frames + 10 warmup on a hardware GPU; 320x180, 5 + 1 on llvmpipe\n"
+           "  --big-frames N     measured frames for cases above 64000 objects (default min(frames, 20))\n"
+           "  --time-budget-s S  skip the remaining cases (rows with a note) once S seconds have passed\n"
+           "  --filter TEXT      only the cases whose progress label contains TEXT, e.g. 'objects=64000 meshes=10 static'\n"
+           "  --gl-debug         debug GL context with synchronous KHR_debug output (slower; default: asynchronous)\n"
+           "  --images           write each variant's last frame to DIR/images/\n"
+           "writes DIR/bench.csv and DIR/bench.json; exit 0 ok, 1 a GL error happened, 2 bad arguments, 3 no GL context\n";
+}
 
 int fail(const std::string& what, const std::string& why) {
     return breach::cli::fail(2, what, why);
@@ -49,11 +53,8 @@ int parseVariants(const std::string& a, const std::string& v, std::vector<std::s
         size_t comma = v.find(',', start);
         std::string name = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         const auto& all = allVariants();
-        if (std::find(all.begin(), all.end(), name) == all.end()) {
-            std::string names;
-            for (const std::string& n : all) names += (names.empty() ? "" : ", ") + n;
-            return fail(a, "unknown variant '" + name + "' (" + names + ")");
-        }
+        if (std::find(all.begin(), all.end(), name) == all.end())
+            return fail(a, "unknown variant '" + name + "' (" + breach::joinNames(all, ", ", ", ") + ")");
         out.push_back(name);
         if (comma == std::string::npos) break;
         start = comma + 1;
@@ -63,10 +64,6 @@ int parseVariants(const std::string& a, const std::string& v, std::vector<std::s
 
 // The options without a value; false when a is not one of them.
 bool parseFlag(const std::string& a, BenchOptions& o) {
-    if (a == "--help" || a == "-h") {
-        std::fputs(kUsage, stdout);
-        std::exit(0);
-    }
     bool* flag = a == "--profile-overhead" ? &o.profileOverhead
                  : a == "--gl-debug"       ? &o.glDebug
                  : a == "--images"         ? &o.images
@@ -129,17 +126,14 @@ bool parseText(const std::string& a, const std::string& v, BenchOptions& o) {
 
 int parseArgs(int argc, char** argv, BenchOptions& o) {
     for (int i = 0; i < argc; ++i) o.commandLine += (i ? " " : "") + std::string(argv[i]);
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (parseFlag(a, o)) continue;
-        if (a.rfind("--", 0) != 0) return fail("arguments", "unexpected argument '" + a + "'");
-        if (i + 1 >= argc) return fail(a, "needs a value");
-        const std::string v = argv[++i];
-        if (parseText(a, v, o)) continue;
+    auto flag = [&](const std::string& a) { return parseFlag(a, o); };
+    auto positional = [](const std::string& a) { return fail("arguments", "unexpected argument '" + a + "'"); };
+    auto option = [&](const std::string& a, const std::string& v) {
+        if (parseText(a, v, o)) return 0;
         const int rc = parseChecked(a, v, o);
-        if (rc > 0) return rc;
-        if (rc < 0) return fail("arguments", "unknown argument '" + a + "'");
-    }
+        return rc >= 0 ? rc : fail("arguments", "unknown argument '" + a + "'");
+    };
+    if (int rc = breach::cli::readArgs(argc, argv, usage(), flag, positional, option)) return rc;
     if (o.out.empty()) return fail("--out", "must not be empty");
     return 0;
 }

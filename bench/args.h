@@ -22,9 +22,7 @@ struct BenchOptions {
     std::string commandLine;
 };
 
-extern const char* kUsage;
-
-// 0 when parsed, else the exit code (2) after printing "error: <what>: <why>".
+// 0 when parsed, else the exit code (2) after printing "error: <what>: <why>"; --help prints the usage and exits 0.
 int parseArgs(int argc, char** argv, BenchOptions& o);
 
 } // namespace bench

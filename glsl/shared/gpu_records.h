@@ -23,7 +23,7 @@ struct MeshLodRecord {
     uint firstIndex;
     uint indexCount;
     float error;
-    uint occluded;    // frustum-visible objects the occlusion cull found hidden and did not draw (0 without it)
+    uint pad;         // 0, read by no shader: fills the record to 16 bytes (four scalars, as every record here)
 };
 
 // One object's transform, the per-frame part of an object (ObjectInfo is the rest): the rows of its 3x4 affine

@@ -1,5 +1,6 @@
-// Command-line helpers the programs share (breach-headless, breach-viewer): the one-line error of the CLI
-// contract ("error: <what>: <why>", returning the exit code) and strict number parsing. Header-only, no library.
+// Command-line helpers the programs share (breach-headless, breach-viewer, breach-bench): the one-line error of the
+// CLI contract ("error: <what>: <why>", returning the exit code), the loop that reads the arguments, and strict
+// number parsing. Header-only, no library.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,29 @@ namespace breach::cli {
 inline int fail(int code, const std::string& what, const std::string& why) {
     std::fprintf(stderr, "error: %s: %s\n", what.c_str(), why.c_str());
     return code;
+}
+
+// The programs' one way of walking argv, so that each reads an argument the same way: --help or -h prints `usage`
+// on stdout and exits 0; flag(arg) takes an option without a value (true: it was one); an argument that is no
+// option (no "--") goes to positional(arg); any other option takes the next argument as its value,
+// option(arg, value), and is "<arg>: needs a value" (exit code 2) where none is left. positional and option
+// return 0 or an exit code; the first that is not 0 ends the loop and is returned.
+template <class Flag, class Positional, class Option>
+int readArgs(int argc, char** argv, const std::string& usage, Flag flag, Positional positional, Option option) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(usage.c_str(), stdout);
+            std::exit(0);
+        }
+        if (flag(arg)) continue;
+        int rc = 0;
+        if (arg.rfind("--", 0) != 0) rc = positional(arg);
+        else if (i + 1 >= argc) rc = fail(2, arg, "needs a value");
+        else rc = option(arg, std::string(argv[++i]));
+        if (rc) return rc;
+    }
+    return 0;
 }
 
 // Digits only (no sign, no spaces), lo <= value <= hi.

@@ -16,6 +16,7 @@
 #include "breach/profile/cpu_timer.h"
 #include "breach/profile/frame_report.h"
 #include "breach/profile/gpu_timer.h"
+#include "breach/render/capabilities.h"
 #include "breach/render/frame_loop.h"
 #include "breach/render/make_renderer.h"
 #include "breach/render/shadow_pass.h"
@@ -32,18 +33,20 @@ using namespace breach;
 
 namespace {
 
-const char* kUsage =
-    "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
-    "         [--renderer direct|indirect|mdi-cpu|instanced|expand] [--backend auto|osmesa|egl|wgl] [--size WxH]\n"
-    "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
-    "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
-    "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
-    "         [--vertex-format packed|float32] [--vertex-fetch auto|pull|attributes] [--textures auto|arrays|bindless]\n"
-    "         [--lights lights.json]\n"
-    "         [--shadows on|off] [--shadow-atlas N] [--lod-error-px X] [--simplify-lods N]\n"
-    "         [--out frame.png] [--report report.json] [--quiet]\n"
-    "  --renderer: default indirect (the renderer proper); direct is the reference the golden images hold\n"
-    "  --camera: default gltf (the scene's first camera), auto (framing the scene) for a scene without one\n";
+// The usage text; the renderer names are the capability table's (render/capabilities.h).
+std::string usage() {
+    return "usage: breach-headless --scene <file.gltf|file.glb|file.breach|synthetic:objects=N,meshes=M[,seed=S][,lights=L]>\n"
+           "         [--renderer " + rendererNames("|", "|") + "] [--backend auto|osmesa|egl|wgl] [--size WxH]\n"
+           "         [--camera auto|gltf|eye=x,y,z,target=x,y,z[,yfov=DEG]] [--frames N] [--cull none|frustum|occlusion]\n"
+           "         [--path auto|mdic|mdi|baseinstance] [--animate]\n"
+           "         [--debug none|normals|basecolor|depth|objectid|uv|light-tiles|shadow-atlas]\n"
+           "         [--vertex-format packed|float32] [--vertex-fetch auto|pull|attributes] [--textures auto|arrays|bindless]\n"
+           "         [--lights lights.json]\n"
+           "         [--shadows on|off] [--shadow-atlas N] [--lod-error-px X] [--simplify-lods N]\n"
+           "         [--out frame.png] [--report report.json] [--quiet]\n"
+           "  --renderer: default indirect (the renderer proper); direct is the reference the golden images hold\n"
+           "  --camera: default gltf (the scene's first camera), auto (framing the scene) for a scene without one\n";
+}
 
 struct Options {
     std::string scene, camera = defaults::kCamera, out, report, lights;
@@ -57,49 +60,48 @@ struct Options {
 using cli::fail;
 using cli::parseUint;
 
+int unknownArgument(const std::string& a) { return fail(2, "arguments", "unknown argument '" + a + "'"); }
+
+// The options without a value; false when a is none of them.
+bool parseFlag(const std::string& a, Options& o) {
+    bool* flag = a == "--animate" ? &o.animate : a == "--quiet" ? &o.quiet : nullptr;
+    if (flag) *flag = true;
+    return flag != nullptr;
+}
+
+// An option with its value (a, v): 0, or the exit code after the error line.
+int parseValue(const std::string& a, const std::string& v, Options& o) {
+    if (int rc = cli::parseRenderOption(a, v, o.shared); rc != cli::kNotShared) return rc;
+    if (a == "--scene") {
+        o.scene = v;
+    } else if (a == "--size") {
+        if (!cli::parseSize(v, 1, 16384, o.width, o.height))
+            return fail(2, a, "expected WxH with each side 1..16384, got '" + v + "'");
+    } else if (a == "--camera") {
+        o.camera = v;
+        o.cameraGiven = true;
+    } else if (a == "--frames") {
+        if (!parseUint(v, 1, 1000000, o.frames)) return fail(2, a, "expected a whole number 1..1000000, got '" + v + "'");
+    } else if (a == "--simplify-lods") {
+        return cli::parseSimplifyLods(a, v, o.simplifyLods);
+    } else if (a == "--lights") {
+        o.lights = v; // docs/lights.md; read after the scene, before any GL
+    } else if (a == "--out") {
+        o.out = v;
+    } else if (a == "--report") {
+        o.report = v;
+    } else {
+        return unknownArgument(a);
+    }
+    return 0;
+}
+
 // Returns 0 when parsed, else the exit code (after printing the error).
 int parseArgs(int argc, char** argv, Options& o) {
-    for (int i = 1; i < argc; ++i) {
-        std::string a = argv[i];
-        auto value = [&](std::string& v) {
-            if (i + 1 >= argc) return false;
-            v = argv[++i];
-            return true;
-        };
-        std::string v;
-        if (a == "--help" || a == "-h") {
-            std::fputs(kUsage, stdout);
-            std::exit(0);
-        } else if (a == "--animate") {
-            o.animate = true;
-        } else if (a == "--quiet") {
-            o.quiet = true;
-        } else if (a.rfind("--", 0) == 0 && !value(v)) {
-            return fail(2, a, "needs a value");
-        } else if (int rc = cli::parseRenderOption(a, v, o.shared); rc != cli::kNotShared) {
-            if (rc) return rc;
-        } else if (a == "--scene") {
-            o.scene = v;
-        } else if (a == "--size") {
-            if (!cli::parseSize(v, 1, 16384, o.width, o.height))
-                return fail(2, a, "expected WxH with each side 1..16384, got '" + v + "'");
-        } else if (a == "--camera") {
-            o.camera = v;
-            o.cameraGiven = true;
-        } else if (a == "--frames") {
-            if (!parseUint(v, 1, 1000000, o.frames)) return fail(2, a, "expected a whole number 1..1000000, got '" + v + "'");
-        } else if (a == "--simplify-lods") {
-            if (int rc = cli::parseSimplifyLods(a, v, o.simplifyLods)) return rc;
-        } else if (a == "--lights") {
-            o.lights = v; // docs/lights.md; read after the scene, before any GL
-        } else if (a == "--out") {
-            o.out = v;
-        } else if (a == "--report") {
-            o.report = v;
-        } else {
-            return fail(2, "arguments", "unknown argument '" + a + "'");
-        }
-    }
+    auto flag = [&](const std::string& a) { return parseFlag(a, o); };
+    auto option = [&](const std::string& a, const std::string& v) { return parseValue(a, v, o); };
+    // The scene is --scene's: an argument that is no option is none of breach-headless's.
+    if (int rc = cli::readArgs(argc, argv, usage(), flag, unknownArgument, option)) return rc;
     if (o.scene.empty()) {
         return fail(2, "arguments", "--scene is required");
     }

@@ -1,5 +1,6 @@
 // breach-viewer's command line: the options with their defaults, the usage text, and the build's GL debug default
-// (on in debug and sanitizer builds: src/viewer/CMakeLists.txt). Parsed strictly, as breach-headless: a bad
+// (on in debug and sanitizer builds: src/viewer/CMakeLists.txt). Parsed strictly, as breach-headless (the same
+// argument loop, common/cli.h, and the same parsing of the options they share, common/render_options_cli.h): a bad
 // argument is the one-line error "error: <what>: <why>" and exit code 2.
 #pragma once
 
@@ -17,7 +18,8 @@ extern const char* const kBuildKind;
 
 // The renderers the viewer offers (--renderer, the panel): render/capabilities.h's table but expand.
 bool viewerOffers(const std::string& renderer);
-std::string viewerRendererNames(); // "direct, indirect, mdi-cpu or instanced"
+// Their names joined as joinNames joins them: "direct, indirect, mdi-cpu or instanced" by default.
+std::string viewerRendererNames(const char* last = " or ", const char* between = ", ");
 
 struct Args {
     std::string scene = "synthetic:objects=32000,meshes=10,seed=1"; // the demo scene

@@ -1,6 +1,7 @@
 // The renderer table (render/capabilities.h) and the checks made against it, without GL: every renderer name against
 // a set of options, the verdict as the table says, each refusal naming its option; the name list is makeRenderer's.
 #include "breach/render/capabilities.h"
+#include "breach/render/command_source.h"
 #include "breach/render/make_renderer.h"
 
 #include <gtest/gtest.h>
@@ -83,6 +84,36 @@ TEST(Capabilities, TheNameListIsTheFiveRenderersInOrder) {
     EXPECT_EQ(findRenderer("fancy"), nullptr);
     EXPECT_EQ(rendererNames(), "direct, indirect, mdi-cpu, instanced, expand");
     EXPECT_EQ(rendererNames(" or "), "direct, indirect, mdi-cpu, instanced or expand");
+    EXPECT_EQ(rendererNames("|", "|"), "direct|indirect|mdi-cpu|instanced|expand"); // breach-headless's usage
+    EXPECT_EQ(joinNames({}, ", ", " or "), "");
+    EXPECT_EQ(joinNames({"a"}, ", ", " or "), "a");
+    EXPECT_EQ(joinNames({"a", "b", "c"}, ", ", " or "), "a, b or c");
+}
+
+// A renderer with --path but no rung to choose draws on its own rung, the table's (RendererCaps::rung): its command
+// source resolves every --path to it. The others have none: their sources take the rung asked, auto their default.
+TEST(Capabilities, SourcesDrawOnTheTablesOwnRung) {
+    for (const RendererCaps& r : rendererTable())
+        EXPECT_EQ(r.rung.path != DrawPath::Auto, r.pathOption && r.paths == 0) << r.name;
+    EXPECT_EQ(findRenderer("expand")->rung.path, DrawPath::Mdic);
+    EXPECT_EQ(findRenderer("instanced")->rung.path, DrawPath::Mdi);
+    const struct {
+        SourceKind kind;
+        bool expand;
+    } sources[] = {{SourceKind::Gpu, false}, {SourceKind::Gpu, true}, {SourceKind::CpuMdi, false},
+                   {SourceKind::CpuInstanced, false}};
+    gl::ContextInfo info;
+    info.major = 4, info.minor = 6;
+    for (const auto& k : sources) {
+        const std::unique_ptr<CommandSource> source = makeCommandSource(k.kind, k.expand);
+        const OwnRung own = findRenderer(source->name())->rung;
+        for (DrawPath asked : {DrawPath::Auto, DrawPath::Mdic, DrawPath::Mdi, DrawPath::BaseInstance}) {
+            const DrawPath expected = own.path != DrawPath::Auto ? own.path
+                                      : asked == DrawPath::Auto ? source->defaultPath(info)
+                                                                : asked;
+            EXPECT_EQ(source->resolvePath(asked, info), expected) << source->name() << " " << drawPathName(asked);
+        }
+    }
 }
 
 TEST(Capabilities, TheNameListIsWhatMakeRendererAccepts) {

@@ -321,10 +321,31 @@ TEST(Package, WritesAtomicallyAndLoadsThroughLoadScene) {
     EXPECT_EQ(why.rfind(d.file("no/such/dir/s.breach") + ": cannot write: ", 0), 0u) << why;
 }
 
-// Writes s as a package at path and reads the file's bytes back (the mapping tests compare addresses with them).
-static bool writeAndReadBack(const Scene& s, const std::string& path, std::vector<uint8_t>& file, std::string& why) {
-    return writePackage(s, path, why) && platform::readWholeFile(path, 1 << 20, file, why);
+namespace {
+
+// The mapping tests' setup: s written as a package at path, the file's bytes read back into file (the tests compare
+// addresses with them), then the package loaded from the file into a Scene handed to inspect(const Scene&), which
+// keeps what is to outlive that Scene: it is gone when inspect returns.
+template <class Inspect>
+void loadFromTheMapping(const Scene& s, const std::string& path, std::vector<uint8_t>& file, Inspect inspect) {
+    std::string why;
+    ASSERT_TRUE(writePackage(s, path, why) && platform::readWholeFile(path, 1 << 20, file, why)) << why;
+    Scene a;
+    ASSERT_TRUE(loadPackage(path, a, why)) << why;
+    inspect(a);
 }
+
+// After a borrowed block was changed: the file still holds the bytes it was written with (the mapping is private
+// and read-only), and loaded from memory the caller owns, the same bytes give m, a Scene of copies.
+void expectFileUnchangedAndLoadFromMemory(const std::string& path, const std::vector<uint8_t>& file, Scene& m) {
+    std::string why;
+    std::vector<uint8_t> after;
+    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, after, why)) << why;
+    EXPECT_EQ(after, file) << "the mapping is private and read-only";
+    ASSERT_TRUE(loadPackageFromMemory(file.data(), file.size(), fs::path(path).filename().string(), m, why)) << why;
+}
+
+} // namespace
 
 // loadPackage hands texels out of the file mapping (no copy); from memory the caller owns, it copies. A borrowed
 // texture outlives the Scene it came from, and changing it changes a copy, never the file or the other Scene.
@@ -339,21 +360,18 @@ TEST(Package, TexelsAreBorrowedFromTheMappingAndCopiedOnChange) {
     t.mips = {40, 41, 42, 43};
     s.textures = {t};
     const std::string path = d.file("t.breach");
-    std::string why;
-    std::vector<uint8_t> file;
-    ASSERT_TRUE(writeAndReadBack(s, path, file, why)) << why;
-
     Texture kept;
-    {
-        Scene a;
-        ASSERT_TRUE(loadPackage(path, a, why)) << why;
+    auto inspect = [&](const Scene& a) {
         ASSERT_EQ(a.textures.size(), 1u);
         EXPECT_TRUE(a.textures[0].rgba8.borrowed());
         EXPECT_TRUE(a.textures[0].mips.borrowed());
         EXPECT_TRUE(a.textures[0].rgba8 == t.rgba8);
         EXPECT_TRUE(a.textures[0].mips == t.mips);
         kept = a.textures[0];
-    } // the Scene and its own reference to the mapping are gone; kept's keep it alive (ASan would see a dangling read)
+    };
+    std::vector<uint8_t> file;
+    ASSERT_NO_FATAL_FAILURE(loadFromTheMapping(s, path, file, inspect));
+    // The Scene and its own reference to the mapping are gone; kept's keep it alive (ASan would see a dangling read).
     EXPECT_TRUE(kept.rgba8 == t.rgba8);
     EXPECT_TRUE(kept.mips == t.mips);
     Texture changed = kept;
@@ -361,12 +379,9 @@ TEST(Package, TexelsAreBorrowedFromTheMappingAndCopiedOnChange) {
     EXPECT_FALSE(changed.rgba8.borrowed());
     EXPECT_EQ(changed.rgba8[0], 99);
     EXPECT_EQ(kept.rgba8[0], 1) << "the change went to a copy";
-    std::vector<uint8_t> after;
-    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, after, why)) << why;
-    EXPECT_EQ(after, file) << "the mapping is private and read-only";
 
     Scene m;
-    ASSERT_TRUE(loadPackageFromMemory(file.data(), file.size(), "t.breach", m, why)) << why;
+    ASSERT_NO_FATAL_FAILURE(expectFileUnchangedAndLoadFromMemory(path, file, m));
     EXPECT_FALSE(m.textures[0].rgba8.borrowed()) << "memory the caller owns is copied";
     EXPECT_TRUE(m.textures[0].rgba8 == t.rgba8);
 }
@@ -580,9 +595,8 @@ struct Damaged {
     std::string why;       // the message after "<file>: "
 };
 
-std::vector<Damaged> damagedPackages() {
-    const std::vector<uint8_t> good = smallPackage();
-    std::vector<Damaged> d;
+// The file's size and its header: magic, version, section count.
+void addHeaderCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     auto truncated = [&](size_t n) { return std::vector<uint8_t>(good.begin(), good.begin() + long(n)); };
     const size_t size = good.size();
     d.push_back({"empty", {}, "file: 0 bytes, shorter than the 24-byte header"});
@@ -620,6 +634,11 @@ std::vector<Damaged> damagedPackages() {
         put32(b, 12, 1000000);
         d.push_back({"absurd_section_count", b, "header: 1000000 sections, expected 1..64"});
     }
+}
+
+// Where the section table puts the sections: in the file, in order, apart, aligned.
+void addSectionPlacementCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
+    const size_t size = good.size();
     {
         std::vector<uint8_t> b = good;
         put64(b, entry(1) + 8, 1ull << 62);
@@ -656,6 +675,11 @@ std::vector<Damaged> damagedPackages() {
         d.push_back({"section_misaligned", b,
                      "sections[1] (POS3): offset " + std::to_string(get64(good, entry(1) + 8) + 4) + " is not a multiple of 16"});
     }
+}
+
+// The sections' bytes and kinds: checksums, reserved fields, required and duplicate kinds, element sizes,
+// padding.
+void addSectionCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     {
         std::vector<uint8_t> b = good;
         const size_t at = get64(good, entry(1) + 8) + 5; // a byte of POS3
@@ -711,6 +735,10 @@ std::vector<Damaged> damagedPackages() {
             d.push_back({"padding_not_zero", b, "sections[1] (POS3): padding byte " + std::to_string(jsonEnd) + " before the section is not 0"});
         }
     }
+}
+
+// The JSON document's syntax and schema: keys, nesting, version, types.
+void addJsonCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     {
         Parts p = split(good);
         std::string text(p.of(package::kJson).begin(), p.of(package::kJson).end());
@@ -746,6 +774,10 @@ std::vector<Damaged> damagedPackages() {
                  "meshes[0].index_size: 2-byte indices for 70000 vertices (at most 65536)"});
     d.push_back({"json_missing_key", withDoc([](json& j) { j["materials"][0].erase("roughness"); }),
                  "materials[0].roughness: required property missing"});
+}
+
+// The meshes: their ranges in the vertex and index sections, their values, their material.
+void addMeshCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     {
         Parts p = split(good);
         std::vector<uint8_t>& idx = p.of(package::kIndices16); // both meshes are small: u16 indices
@@ -753,6 +785,33 @@ std::vector<Damaged> damagedPackages() {
         idx[3] = 0;
         d.push_back({"index_past_vertex_count", assemble(p), "meshes[0].indices: index 3 at 1 >= vertex count 3"});
     }
+    d.push_back({"mesh_range_past_section", withDoc([](json& j) { j["meshes"][1]["positions"] = 4; }),
+                 "meshes[1].positions: vertices 4..4+4 run past POS3 (7 vertices)"});
+    d.push_back({"mesh_ranges_overclaim", withDoc([](json& j) { j["meshes"][1]["positions"] = 0; j["meshes"][1]["vertex_count"] = 6; }),
+                 "meshes[1].positions: the meshes claim more vertices than POS3 holds (7)"});
+    d.push_back({"mesh_normals_past_section", withDoc([](json& j) { j["meshes"][1]["normals"] = 0; }),
+                 "meshes[1].normals: normals 0..0+4 run past NRM3 (3 normals)"});
+    d.push_back({"index_count_not_triangles", withDoc([](json& j) { j["meshes"][1]["index_count"] = 5; }),
+                 "meshes[1].index_count: 5 is not a multiple of 3"});
+    {
+        Parts p = split(good);
+        std::vector<uint8_t>& pos = p.of(package::kPositions);
+        const float inf = INFINITY;
+        std::memcpy(pos.data() + 12 * 4 + 4, &inf, 4); // quad vertex 1, y
+        d.push_back({"position_not_finite", assemble(p), "meshes[1].positions: element 1 is not finite"});
+    }
+    d.push_back({"bounds_not_finite_as_float", withDoc([](json& j) { j["meshes"][0]["bounds"]["max"][1] = 1e39; }),
+                 "meshes[0].bounds.max: value 1 is not finite as a float"});
+    d.push_back({"mesh_material_out_of_range", withDoc([](json& j) { j["meshes"][0]["material"] = 9; }),
+                 "meshes[0].material: index 9 >= material count 2"});
+    d.push_back({"absurd_vertex_count", withDoc([](json& j) { j["meshes"][0]["vertex_count"] = uint64_t(1) << 62; }),
+                 "meshes[0].vertex_count: 4611686018427387904 is over the limit of 4294967295"});
+    d.push_back({"absurd_first_vertex", withDoc([](json& j) { j["meshes"][0]["positions"] = UINT64_MAX; }),
+                 "meshes[0].positions: vertices 18446744073709551615..18446744073709551615+3 run past POS3 (7 vertices)"});
+}
+
+// The meshes' LOD chains.
+void addLodCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     // The quad's LOD chain: one level of 3 indices after its 6 in IDX2 (the triangle's 3, the quad's 6, then these 3).
     d.push_back({"lod_unknown_key", withDoc([](json& j) { j["meshes"][1]["lods"][0]["vertices"] = 3; }),
                  "meshes[1].lods[0].vertices: unknown key (expected indices, index_count, error)"});
@@ -794,29 +853,16 @@ std::vector<Damaged> damagedPackages() {
         put16(p.of(package::kIndices16), 2 * 10, 4); // the level's second index: the quad has 4 vertices
         d.push_back({"lod_index_past_vertex_count", assemble(p), "meshes[1].lods[0].indices: index 4 at 1 >= vertex count 4"});
     }
-    d.push_back({"mesh_range_past_section", withDoc([](json& j) { j["meshes"][1]["positions"] = 4; }),
-                 "meshes[1].positions: vertices 4..4+4 run past POS3 (7 vertices)"});
-    d.push_back({"mesh_ranges_overclaim", withDoc([](json& j) { j["meshes"][1]["positions"] = 0; j["meshes"][1]["vertex_count"] = 6; }),
-                 "meshes[1].positions: the meshes claim more vertices than POS3 holds (7)"});
-    d.push_back({"mesh_normals_past_section", withDoc([](json& j) { j["meshes"][1]["normals"] = 0; }),
-                 "meshes[1].normals: normals 0..0+4 run past NRM3 (3 normals)"});
-    d.push_back({"index_count_not_triangles", withDoc([](json& j) { j["meshes"][1]["index_count"] = 5; }),
-                 "meshes[1].index_count: 5 is not a multiple of 3"});
-    {
-        Parts p = split(good);
-        std::vector<uint8_t>& pos = p.of(package::kPositions);
-        const float inf = INFINITY;
-        std::memcpy(pos.data() + 12 * 4 + 4, &inf, 4); // quad vertex 1, y
-        d.push_back({"position_not_finite", assemble(p), "meshes[1].positions: element 1 is not finite"});
-    }
+}
+
+// The objects: their records (OBJS), names (NAME) and count.
+void addObjectCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     {
         Parts p = split(good);
         const double nan = NAN;
         std::memcpy(p.of(package::kObjects).data() + 144 + 16 + 8 * 5, &nan, 8); // object 1, world[5]
         d.push_back({"world_not_finite", assemble(p), "objects[1].world: value 5 is not finite"});
     }
-    d.push_back({"bounds_not_finite_as_float", withDoc([](json& j) { j["meshes"][0]["bounds"]["max"][1] = 1e39; }),
-                 "meshes[0].bounds.max: value 1 is not finite as a float"});
     auto objectEdit = [&](const char* name, size_t object, size_t field, uint32_t value, const std::string& why) {
         Parts p = split(good);
         put32(p.of(package::kObjects), object * 144 + field * 4, value);
@@ -840,16 +886,14 @@ std::vector<Damaged> damagedPackages() {
         d.push_back({"objects_not_records", assemble(p), "sections[" + std::to_string(p.sections.size() - 2) +
                                                              "] (OBJS): size 424 is not a multiple of 144-byte elements"});
     }
+}
+
+// Materials, textures, lights and cameras (edits of the JSON document only).
+void addMaterialTextureLightCameraCases(const std::vector<uint8_t>& /*good*/, std::vector<Damaged>& d) {
     d.push_back({"material_texture_out_of_range", withDoc([](json& j) { j["materials"][0]["normal_texture"] = 1; }),
                  "materials[0].normal_texture: index 1 >= texture count 1"});
     d.push_back({"material_roughness_out_of_range", withDoc([](json& j) { j["materials"][1]["roughness"] = 1.5; }),
                  "materials[1].roughness: must be in 0..1"});
-    d.push_back({"mesh_material_out_of_range", withDoc([](json& j) { j["meshes"][0]["material"] = 9; }),
-                 "meshes[0].material: index 9 >= material count 2"});
-    d.push_back({"absurd_vertex_count", withDoc([](json& j) { j["meshes"][0]["vertex_count"] = uint64_t(1) << 62; }),
-                 "meshes[0].vertex_count: 4611686018427387904 is over the limit of 4294967295"});
-    d.push_back({"absurd_first_vertex", withDoc([](json& j) { j["meshes"][0]["positions"] = UINT64_MAX; }),
-                 "meshes[0].positions: vertices 18446744073709551615..18446744073709551615+3 run past POS3 (7 vertices)"});
     d.push_back({"absurd_texture_size", withDoc([](json& j) { j["textures"][0]["width"] = 1000000; }),
                  "textures[0].width: 1000000 is over the limit of 16384"});
     d.push_back({"texture_bytes_mismatch", withDoc([](json& j) { j["textures"][0]["texel_bytes"] = 15; }),
@@ -871,6 +915,10 @@ std::vector<Damaged> damagedPackages() {
                      j["lights"] = many;
                  }),
                  "lights: 70000 elements, over the limit of 65536"});
+}
+
+// The meshes' stored pool words (VTXW, UVSW) against the meshes.
+void addPoolCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     // The meshes' pool words (VTXW: the triangle's 3 x 4 words, then the quad's 4 x 4; UVSW: the triangle's 3 codes).
     d.push_back({"pool_unknown_key", withDoc([](json& j) { j["meshes"][0]["pool"]["stride"] = 4; }),
                  "meshes[0].pool.stride: unknown key (expected format, vertex_words, uv_format, uv_words, uv_offset, uv_step)"});
@@ -920,6 +968,16 @@ std::vector<Damaged> damagedPackages() {
         d.push_back({"pool_uv_not_the_meshes", assemble(p),
                      "meshes[0].pool: uv words: vertex 2's UV decodes more than half a step from the mesh's"});
     }
+}
+
+// Every damaged package, each with the one-line message it is refused with, grouped by what is damaged.
+std::vector<Damaged> damagedPackages() {
+    using AddCases = void (*)(const std::vector<uint8_t>& good, std::vector<Damaged>& d);
+    const AddCases groups[] = {addHeaderCases, addSectionPlacementCases, addSectionCases, addJsonCases, addMeshCases,
+                               addLodCases, addObjectCases, addMaterialTextureLightCameraCases, addPoolCases};
+    const std::vector<uint8_t> good = smallPackage();
+    std::vector<Damaged> d;
+    for (AddCases add : groups) add(good, d);
     return d;
 }
 
@@ -1253,6 +1311,52 @@ TEST(Package, ConditionSimplifyLods) {
 #endif
 }
 
+namespace {
+
+// One base address B for all blocks: each block's bytes are the file's at (data - B). Candidates for B come from
+// where the first block's bytes occur in the file.
+void expectOneImageOfTheFile(const std::vector<const Bytes*>& blocks, const std::vector<uint8_t>& file) {
+    int bases = 0;
+    for (auto at = file.begin(); (at = std::search(at, file.end(), blocks[0]->begin(), blocks[0]->end())) != file.end(); ++at) {
+        const uintptr_t base = uintptr_t(blocks[0]->data()) - uintptr_t(at - file.begin());
+        bool all = true;
+        for (const Bytes* b : blocks) {
+            const uintptr_t off = uintptr_t(b->data()) - base;
+            all = all && uintptr_t(b->data()) >= base && off + b->size() <= file.size() &&
+                  std::memcmp(file.data() + off, b->data(), b->size()) == 0;
+        }
+        bases += all ? 1 : 0;
+    }
+    EXPECT_GE(bases, 1) << "the borrowed blocks are not one image of the file";
+}
+
+// On Linux the image is the package file mapped: every block lies in a mapping of that file (/proc/self/maps).
+void expectInTheFilesMapping(const std::vector<const Bytes*>& blocks, const std::string& path) {
+#ifdef __linux__
+    std::ifstream maps("/proc/self/maps");
+    const std::string canonical = platform::canonicalPath(path);
+    std::vector<std::pair<uintptr_t, uintptr_t>> ranges;
+    for (std::string line; std::getline(maps, line);) {
+        if (line.size() < canonical.size() || line.compare(line.size() - canonical.size(), canonical.size(), canonical))
+            continue;
+        unsigned long lo = 0, hi = 0;
+        if (std::sscanf(line.c_str(), "%lx-%lx", &lo, &hi) == 2) ranges.push_back({lo, hi});
+    }
+    ASSERT_FALSE(ranges.empty()) << canonical << " is not mapped";
+    for (const Bytes* b : blocks) {
+        const uintptr_t p = uintptr_t(b->data());
+        EXPECT_TRUE(std::any_of(ranges.begin(), ranges.end(),
+                                [&](auto r) { return p >= r.first && p + b->size() <= r.second; }))
+            << "a borrowed block is outside the file's mapping";
+    }
+#else
+    (void)blocks;
+    (void)path;
+#endif
+}
+
+} // namespace
+
 // docs/package.md: "Texels and pool words are not copied": loadPackage's PoolVertices words, like its texels, borrow
 // from the file mapping. Every borrowed block (both meshes' vertex words, the triangle's UV words, the texels) lies in
 // one image of the file, at the place in the file that holds those bytes; on Linux that image is a mapping of the
@@ -1262,14 +1366,9 @@ TEST(Package, PoolWordsAreBorrowedFromTheMapping) {
     TempDir d;
     const Scene s = smallScene();
     const std::string path = d.file("pool.breach");
-    std::string why;
     std::vector<uint8_t> file;
-    ASSERT_TRUE(writeAndReadBack(s, path, file, why)) << why;
-
     PoolVertices kept;
-    {
-        Scene a;
-        ASSERT_TRUE(loadPackage(path, a, why)) << why;
+    auto inspect = [&](const Scene& a) {
         ASSERT_EQ(a.meshes.size(), 2u);
         std::vector<const Bytes*> blocks;
         for (size_t i = 0; i < a.meshes.size(); ++i) {
@@ -1288,53 +1387,21 @@ TEST(Package, PoolWordsAreBorrowedFromTheMapping) {
         }
         ASSERT_EQ(blocks.size(), 3u) << "the triangle's UV words are stored (unorm16)";
         blocks.push_back(&a.textures[0].rgba8);
-        // One base address B for all: each block's bytes are the file's at (data - B). Candidates for B come from
-        // where the first block's bytes occur in the file.
-        int bases = 0;
-        for (auto at = file.begin(); (at = std::search(at, file.end(), blocks[0]->begin(), blocks[0]->end())) != file.end(); ++at) {
-            const uintptr_t base = uintptr_t(blocks[0]->data()) - uintptr_t(at - file.begin());
-            bool all = true;
-            for (const Bytes* b : blocks) {
-                const uintptr_t off = uintptr_t(b->data()) - base;
-                all = all && uintptr_t(b->data()) >= base && off + b->size() <= file.size() &&
-                      std::memcmp(file.data() + off, b->data(), b->size()) == 0;
-            }
-            bases += all ? 1 : 0;
-        }
-        EXPECT_GE(bases, 1) << "the borrowed blocks are not one image of the file";
-#ifdef __linux__
-        // The image is the package file mapped: every block lies in a mapping of that file.
-        std::ifstream maps("/proc/self/maps");
-        const std::string canonical = platform::canonicalPath(path);
-        std::vector<std::pair<uintptr_t, uintptr_t>> ranges;
-        for (std::string line; std::getline(maps, line);) {
-            if (line.size() < canonical.size() || line.compare(line.size() - canonical.size(), canonical.size(), canonical))
-                continue;
-            unsigned long lo = 0, hi = 0;
-            if (std::sscanf(line.c_str(), "%lx-%lx", &lo, &hi) == 2) ranges.push_back({lo, hi});
-        }
-        ASSERT_FALSE(ranges.empty()) << canonical << " is not mapped";
-        for (const Bytes* b : blocks) {
-            const uintptr_t p = uintptr_t(b->data());
-            EXPECT_TRUE(std::any_of(ranges.begin(), ranges.end(),
-                                    [&](auto r) { return p >= r.first && p + b->size() <= r.second; }))
-                << "a borrowed block is outside the file's mapping";
-        }
-#endif
+        expectOneImageOfTheFile(blocks, file);
+        ASSERT_NO_FATAL_FAILURE(expectInTheFilesMapping(blocks, path));
         kept = *a.meshes[0].poolVertices;
-    } // the Scene is gone; kept's words keep the mapping alive (ASan would see a dangling read)
+    };
+    ASSERT_NO_FATAL_FAILURE(loadFromTheMapping(s, path, file, inspect));
+    // The Scene is gone; kept's words keep the mapping alive (ASan would see a dangling read).
     EXPECT_TRUE(kept.vertexWords.borrowed());
     EXPECT_TRUE(kept.vertexWords == s.meshes[0].poolVertices->vertexWords);
     PoolVertices changed = kept;
     changed.vertexWords.owned()[0] ^= 0xFF;
     EXPECT_FALSE(changed.vertexWords.borrowed());
     EXPECT_TRUE(kept.vertexWords == s.meshes[0].poolVertices->vertexWords) << "the change went to a copy";
-    std::vector<uint8_t> after;
-    ASSERT_TRUE(platform::readWholeFile(path, 1 << 20, after, why)) << why;
-    EXPECT_EQ(after, file) << "the mapping is private and read-only";
 
     Scene m;
-    ASSERT_TRUE(loadPackageFromMemory(file.data(), file.size(), "pool.breach", m, why)) << why;
+    ASSERT_NO_FATAL_FAILURE(expectFileUnchangedAndLoadFromMemory(path, file, m));
     ASSERT_TRUE(m.meshes[0].poolVertices);
     EXPECT_FALSE(m.meshes[0].poolVertices->vertexWords.borrowed()) << "memory the caller owns is copied";
     EXPECT_TRUE(m.meshes[0].poolVertices->vertexWords == s.meshes[0].poolVertices->vertexWords);

@@ -9,13 +9,21 @@ constexpr uint32_t kAllFormats = optionBit(VertexFormatChoice::Packed) | optionB
 constexpr uint32_t kAllTextures =
     optionBit(TextureChoice::Auto) | optionBit(TextureChoice::Arrays) | optionBit(TextureChoice::Bindless);
 constexpr uint32_t kFrustumCulls = optionBit(CullMode::None) | optionBit(CullMode::Frustum);
+// The renderers' own rungs (RendererCaps::rung). kChoosesRung: --path's (or, direct, none).
+constexpr OwnRung kChoosesRung{};
+// expand: the GPU cull's compacted commands, as on mdic, expanded and drawn one per bucket: the count stays on the
+// GPU (no count draw). It needs draw parameters as it always has (issue #30 kept the verdict), though its vertex
+// shader (EXPANDED_INDICES in glsl/indirect.vert) reads neither gl_DrawID nor gl_BaseInstance.
+constexpr OwnRung kCompactedNoCount{DrawPath::Mdic, /*countDraw=*/false, /*drawParameters=*/true};
+// instanced: plain instanced draws over mdi's ring, the object from the instance list (no count, no draw id).
+constexpr OwnRung kPlainInstanced{DrawPath::Mdi, /*countDraw=*/false, /*drawParameters=*/false};
 
 } // namespace
 
 const std::vector<RendererCaps>& rendererTable() {
     static const std::vector<RendererCaps> table = {
         {"direct", "the reference: one glDrawElements per visible object after the CPU's double-precision cull",
-         /*gpuCull=*/false, /*pathOption=*/false, 0, /*fetchOption=*/false, 0, /*poolOptions=*/false,
+         /*gpuCull=*/false, /*pathOption=*/false, 0, kChoosesRung, /*fetchOption=*/false, 0, /*poolOptions=*/false,
          optionBit(VertexFormatChoice::Float32), 0, kFrustumCulls, /*lod=*/false, /*shadows=*/true,
          /*pointSpotLights=*/true,
          "the direct renderer issues one glDrawElements per object; --path selects the GPU-driven renderer's "
@@ -27,23 +35,24 @@ const std::vector<RendererCaps>& rendererTable() {
          "the direct renderer binds one texture per draw; --textures selects the GPU-driven renderers' texture path",
          nullptr},
         {"indirect", "the renderer proper: a compute cull writes the commands, one multi-draw per pipeline bucket",
-         true, true, optionBit(DrawPath::Mdic) | optionBit(DrawPath::Mdi) | optionBit(DrawPath::BaseInstance), true,
+         true, true, optionBit(DrawPath::Mdic) | optionBit(DrawPath::Mdi) | optionBit(DrawPath::BaseInstance),
+         kChoosesRung, true,
          optionBit(VertexFetch::Pull) | optionBit(VertexFetch::Attributes), true, kAllFormats, kAllTextures,
          kFrustumCulls | optionBit(CullMode::Occlusion), true, true, true, nullptr, nullptr, nullptr, nullptr, nullptr},
         {"mdi-cpu", "benchmark comparison: the CPU culls and writes the commands, one multi-draw per bucket", false,
-         true, optionBit(DrawPath::Mdi) | optionBit(DrawPath::BaseInstance), true,
+         true, optionBit(DrawPath::Mdi) | optionBit(DrawPath::BaseInstance), kChoosesRung, true,
          optionBit(VertexFetch::Pull) | optionBit(VertexFetch::Attributes), true, kAllFormats, kAllTextures,
          kFrustumCulls, false, true, true,
          "mdi-cpu writes its commands on the CPU and knows their count: it draws with mdi or baseinstance, not mdic",
          nullptr, nullptr, nullptr, nullptr},
         {"instanced", "benchmark comparison: the CPU culls and lists instances, one instanced draw per mesh", false,
-         true, 0, true, optionBit(VertexFetch::Pull), true, kAllFormats, kAllTextures, kFrustumCulls, false, true,
-         true, "instanced issues one instanced draw per mesh: it has no multi-draw rung to choose",
+         true, 0, kPlainInstanced, true, optionBit(VertexFetch::Pull), true, kAllFormats, kAllTextures, kFrustumCulls,
+         false, true, true, "instanced issues one instanced draw per mesh: it has no multi-draw rung to choose",
          "instanced lists its instances' objects: attributes fetch the object at each command's baseInstance (use "
          "pull)",
          nullptr, nullptr, nullptr},
         {"expand", "the thesis's method: the GPU cull's objects expanded into one index stream per bucket", true, true,
-         0, true, optionBit(VertexFetch::Pull), true, kAllFormats, kAllTextures, kFrustumCulls, true,
+         0, kCompactedNoCount, true, optionBit(VertexFetch::Pull), true, kAllFormats, kAllTextures, kFrustumCulls, true,
          /*shadows=*/false, true, "expand draws one index stream per bucket: it has no multi-draw rung to choose",
          "expand finds the object from each expanded index in the vertex shader: it pulls (use pull or auto)", nullptr,
          nullptr,
@@ -59,11 +68,10 @@ const RendererCaps* findRenderer(const std::string& name) {
     return nullptr;
 }
 
-std::string rendererNames(const char* last) {
-    const std::vector<RendererCaps>& t = rendererTable();
-    std::string s;
-    for (size_t i = 0; i < t.size(); ++i) s += (i == 0 ? "" : i + 1 == t.size() ? last : ", ") + std::string(t[i].name);
-    return s;
+std::string rendererNames(const char* last, const char* between) {
+    std::vector<std::string> names;
+    for (const RendererCaps& r : rendererTable()) names.push_back(r.name);
+    return joinNames(names, between, last);
 }
 
 std::string rendererExpected(const std::string& name) {
@@ -135,12 +143,14 @@ DriverFacts driverFacts(const gl::ContextInfo& info) {
 std::string validateOnDriver(const std::string& renderer, DrawPath path, const DriverFacts& facts) {
     const RendererCaps* r = findRenderer(renderer);
     if (!r || !r->pathOption) return ""; // direct: no rung
-    const bool expand = renderer == "expand", instanced = renderer == "instanced";
-    if (path == DrawPath::Mdic && !facts.indirectParameters && !expand)
-        return "--path mdic needs GL 4.6 or GL_ARB_indirect_parameters";
-    if (!instanced && path != DrawPath::BaseInstance && !facts.shaderDrawParameters)
-        return "--path " + std::string(expand ? "expand" : drawPathName(path)) +
-               " needs GL_ARB_shader_draw_parameters (use --path baseinstance)";
+    // A chosen rung's needs follow from the rung; a renderer's own rung states its own (OwnRung).
+    const bool own = r->rung.path != DrawPath::Auto;
+    const bool countDraw = own ? r->rung.countDraw : path == DrawPath::Mdic;
+    const bool drawParameters = own ? r->rung.drawParameters : path != DrawPath::BaseInstance;
+    const std::string rung = own ? r->name : drawPathName(path);
+    if (countDraw && !facts.indirectParameters) return "--path " + rung + " needs GL 4.6 or GL_ARB_indirect_parameters";
+    if (drawParameters && !facts.shaderDrawParameters)
+        return "--path " + rung + " needs GL_ARB_shader_draw_parameters (use --path baseinstance)";
     return "";
 }
 

@@ -19,6 +19,16 @@ constexpr uint32_t optionBit(E e) {
     return 1u << uint32_t(e);
 }
 
+// The one draw rung of a renderer that has none to choose (expand, instanced): what its command source resolves
+// every --path to (render/command_source.h), and what its draws need of the driver (validateOnDriver). Its needs
+// are stated, not derived from the rung: expand compacts as mdic does but draws without the count, instanced issues
+// plain instanced draws on mdi's ring.
+struct OwnRung {
+    DrawPath path = DrawPath::Auto; // Auto: no rung of its own (it takes --path's, or, direct, has none)
+    bool countDraw = false;         // glMultiDrawElementsIndirectCount: GL 4.6 or GL_ARB_indirect_parameters
+    bool drawParameters = false;    // gl_DrawID, gl_BaseInstance: GL 4.6 or GL_ARB_shader_draw_parameters
+};
+
 struct RendererCaps {
     const char* name;        // makeRenderer's and --renderer's name
     const char* description; // one line
@@ -27,6 +37,7 @@ struct RendererCaps {
     // besides auto (DrawPath bits).
     bool pathOption;
     uint32_t paths;
+    OwnRung rung; // where paths is 0 and pathOption true: the rung it always draws on
     // --vertex-fetch: false where it is no option; else the fetches it takes besides auto (VertexFetch bits).
     bool fetchOption;
     uint32_t fetches;
@@ -52,9 +63,9 @@ struct RendererCaps {
 const std::vector<RendererCaps>& rendererTable();
 // The renderer's row; null for a name that is none of them.
 const RendererCaps* findRenderer(const std::string& name);
-// The names joined for a message: ", " between them and `last` before the last one
-// ("direct, indirect, mdi-cpu, instanced or expand" with " or ").
-std::string rendererNames(const char* last = ", ");
+// The names joined for a message or a usage line (joinNames): `between` between them and `last` before the last one
+// ("direct, indirect, mdi-cpu, instanced or expand" with " or "; "direct|indirect|...|expand" with "|", "|").
+std::string rendererNames(const char* last = ", ", const char* between = ", ");
 // --renderer's refusal of a name that is none of them: "expected direct, indirect, mdi-cpu, instanced or expand,
 // got '<name>'".
 std::string rendererExpected(const std::string& name);
@@ -84,8 +95,8 @@ DriverFacts driverFacts(const gl::ContextInfo& info);
 
 // "" or the renderer's init error for the rung it resolved (`path`: options.path, or what auto chose) on this
 // driver: "--path mdic needs GL 4.6 or GL_ARB_indirect_parameters", "--path <rung> needs
-// GL_ARB_shader_draw_parameters (use --path baseinstance)". expand draws through mdic's compaction without the
-// count draw; instanced draws plain instanced draws (neither count nor draw id).
+// GL_ARB_shader_draw_parameters (use --path baseinstance)". A renderer with its own rung (RendererCaps::rung) is
+// checked for that rung's needs, whatever `path` says, and named as the rung ("--path expand needs ...").
 std::string validateOnDriver(const std::string& renderer, DrawPath path, const DriverFacts& facts);
 
 } // namespace breach

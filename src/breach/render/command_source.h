@@ -65,11 +65,11 @@ public:
     virtual SourceKind kind() const = 0;
     // The multi-draw rung Auto picks on this driver (from measurements: bench/RESULTS.md).
     virtual DrawPath defaultPath(const gl::ContextInfo& info) const = 0;
-    // The rung the source draws on for the asked one (Auto: defaultPath). Sources with one way of drawing
-    // (expand, instanced) always say theirs.
-    virtual DrawPath resolvePath(DrawPath asked, const gl::ContextInfo& info) const {
-        return asked == DrawPath::Auto ? defaultPath(info) : asked;
-    }
+    // The rung the source draws on for the asked one (Auto: defaultPath). A renderer with one way of drawing
+    // (expand, instanced) always says its own, the capability table's (RendererCaps::rung, render/capabilities.h).
+    DrawPath resolvePath(DrawPath asked, const gl::ContextInfo& info) const;
+    // How the report names the way it draws on the resolved rung: the rung's name, or a draw method of its own.
+    virtual std::string pathName(DrawPath resolved) const { return drawPathName(resolved); }
     // Programs and buffers for scene (after its upload); path: the rung resolved from the options.
     virtual bool create(const GpuScene& scene, DrawPath path, bool occlusion, std::string& why) = 0;
     // The vertex shader's defines for where the object and its vertices come from.

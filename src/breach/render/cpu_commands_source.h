@@ -51,10 +51,9 @@ private:
 
 class CpuInstancedSource final : public CpuCommandsSource {
 public:
+    // Draws on its own rung (render/capabilities.h): plain instanced draws, no count, no draw id.
     const char* name() const override { return "instanced"; }
     SourceKind kind() const override { return SourceKind::CpuInstanced; }
-    // Plain instanced draws: no count, no draw id.
-    DrawPath resolvePath(DrawPath, const gl::ContextInfo&) const override { return DrawPath::Mdi; }
     void addDefines(Defines& defines) const override;
 
 private:

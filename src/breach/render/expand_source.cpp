@@ -7,9 +7,9 @@
 namespace breach {
 
 bool ExpandSource::create(const GpuScene& scene, DrawPath path, bool occlusion, std::string& why) {
-    // The cull compacts (as on the mdic rung) so the expansion finds each bucket's commands and their count.
-    (void)path;
-    if (!GpuCullSource::create(scene, DrawPath::Mdic, occlusion, why) || !expander_.create(scene, why)) return false;
+    // path is expand's own rung (resolvePath: mdic): the cull compacts so the expansion finds each bucket's commands
+    // and their count.
+    if (!GpuCullSource::create(scene, path, occlusion, why) || !expander_.create(scene, why)) return false;
     vao_ = gl::createVertexArray();
     return true;
 }
@@ -25,13 +25,13 @@ void ExpandSource::programsBuilt(std::initializer_list<GLuint> programs) const {
 }
 
 void ExpandSource::cullView(SourceView& sv, const GpuScene& scene, const CullRequest& r, FrameStats& stats) const {
-    GpuScope scope(r.timer, r.view.cullScope().c_str());
+    GpuScope scope(r.timer, r.view.scope(Pass::Cull).c_str());
     scene.bindForCull();
     r.view.bindUniforms();
     View& v = static_cast<View&>(sv);
     culler_.dispatch(scene, v.outputs, r.cull, r.lodErrorPx, r.frame);
     expander_.dispatch(scene, v.outputs, v.expanded);
-    stats.passes.push_back(r.view.cullScope());
+    stats.passes.push_back(r.view.scope(Pass::Cull));
 }
 
 void ExpandSource::submit(const SubmitContext& ctx, const GpuScene& scene, SourceView& sv, BucketMask mask,

@@ -13,9 +13,13 @@ public:
     struct View : GpuCullSource::View {
         ExpandedIndices expanded; // the cull's commands as one index stream per bucket
     };
+    // Draws on its own rung (render/capabilities.h): compacted commands and their count, as on the mdic rung,
+    // without the count draw.
     const char* name() const override { return "expand"; }
-    // Compacted commands and their count, as on the mdic rung, without the count draw.
-    DrawPath resolvePath(DrawPath, const gl::ContextInfo&) const override { return DrawPath::Mdic; }
+    std::string pathName(DrawPath resolved) const override { // the thesis's draw method, whatever rung it culls for
+        (void)resolved;
+        return "expand";
+    }
     bool create(const GpuScene& scene, DrawPath path, bool occlusion, std::string& why) override;
     void addDefines(Defines& defines) const override;
     void programsBuilt(std::initializer_list<GLuint> programs) const override;

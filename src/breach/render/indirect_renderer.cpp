@@ -37,8 +37,7 @@ Renderer::PoolUploads IndirectRenderer::poolUploads() const {
 std::string IndirectRenderer::vertexFetchName() const { return breach::vertexFetchName(fetch_); }
 
 std::string IndirectRenderer::pathName() const {
-    if (source_->name() == std::string("expand")) return "expand";
-    return drawPathName(path_ == DrawPath::Auto ? DrawPath::Mdi : path_);
+    return source_->pathName(path_ == DrawPath::Auto ? DrawPath::Mdi : path_);
 }
 
 bool IndirectRenderer::init(const World& world, const RenderOptions& options, std::string& why) {
@@ -56,7 +55,6 @@ bool IndirectRenderer::init(const World& world, const RenderOptions& options, st
         if (!probe.create(why)) return false;
     }
     buildVertexArray(world);
-    passes_ = viewPasses();
     return true;
 }
 
@@ -246,7 +244,7 @@ void IndirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats
 
     t.reset();
     view.updateUniforms(frame_.frame, frame_.anchor);
-    if (occlusion_) occlusionEarly(pv, r, stats); // the late phase runs in the view's depth or colour pass
+    if (occlusion_) occlusionEarly(pv, r, stats); // its late phase is a pass of the draw
     else source_->cullView(*pv.commands, scene_, r, stats);
     stats.times.cull += t.ms();
 }
@@ -261,7 +259,7 @@ void IndirectRenderer::prepareOcclusion(PerView& pv, const CullRequest& r, bool 
 }
 
 void IndirectRenderer::occlusionEarly(PerView& pv, const CullRequest& r, FrameStats& stats) {
-    GpuScope scope(frame_.timer, r.view.cullScope().c_str());
+    GpuScope scope(frame_.timer, r.view.scope(Pass::Cull).c_str());
     scene_.bindForCull();
     r.view.bindUniforms();
     pv.occlusion->beginFrame(uint32_t(r.world.scene().objects.size()));
@@ -270,7 +268,7 @@ void IndirectRenderer::occlusionEarly(PerView& pv, const CullRequest& r, FrameSt
                                 frame_.frame, &early);
     pv.culledFrame = frame_.frame;
     pv.lateReady = false;
-    stats.passes.push_back(r.view.cullScope());
+    stats.passes.push_back(r.view.scope(Pass::Cull));
 }
 
 uint32_t IndirectRenderer::blendFirstSlot() const {

@@ -1,4 +1,5 @@
-// The options' command-line names: one table per enum, read by its parse, name and choices functions.
+// The options' command-line names: one table per enum, read by its parse, name and choices functions; and the
+// join of names the messages and usage lines share.
 #include "breach/render/renderer_types.h"
 
 #include "breach/platform/task_pool.h"
@@ -6,6 +7,12 @@
 #include <cstddef>
 
 namespace breach {
+
+std::string joinNames(const std::vector<std::string>& names, const char* between, const char* last) {
+    std::string s;
+    for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? last : between) + names[i];
+    return s;
+}
 
 namespace {
 
@@ -35,9 +42,9 @@ const char* nameOf(const Named<E> (&table)[N], E value) {
 // "a, b or c".
 template <class E, size_t N>
 std::string choicesOf(const Named<E> (&table)[N]) {
-    std::string s;
-    for (size_t i = 0; i < N; ++i) s += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(table[i].name);
-    return s;
+    std::vector<std::string> names;
+    for (const Named<E>& n : table) names.push_back(n.name);
+    return joinNames(names, ", ", " or ");
 }
 
 const Named<CullMode> kCullModes[] = {
@@ -57,29 +64,20 @@ const Named<VertexFetch> kVertexFetches[] = {
 
 } // namespace
 
-bool parseCullMode(const std::string& s, CullMode& out) { return parseNamed(kCullModes, s, out); }
-const char* cullModeName(CullMode c) { return nameOf(kCullModes, c); }
-std::string cullModeChoices() { return choicesOf(kCullModes); }
+// Every enum's three functions are the same three calls on its table: written once, here.
+#define BREACH_NAMED_ENUM(E, table, parse, name, choices)                                                         \
+    bool parse(const std::string& s, E& out) { return parseNamed(table, s, out); }                                 \
+    const char* name(E value) { return nameOf(table, value); }                                                     \
+    std::string choices() { return choicesOf(table); }
 
-bool parseDrawPath(const std::string& s, DrawPath& out) { return parseNamed(kDrawPaths, s, out); }
-const char* drawPathName(DrawPath p) { return nameOf(kDrawPaths, p); }
-std::string drawPathChoices() { return choicesOf(kDrawPaths); }
+BREACH_NAMED_ENUM(CullMode, kCullModes, parseCullMode, cullModeName, cullModeChoices)
+BREACH_NAMED_ENUM(DrawPath, kDrawPaths, parseDrawPath, drawPathName, drawPathChoices)
+BREACH_NAMED_ENUM(DebugView, kDebugViews, parseDebugView, debugViewName, debugViewChoices)
+BREACH_NAMED_ENUM(VertexFormatChoice, kVertexFormats, parseVertexFormatChoice, vertexFormatChoiceName, vertexFormatChoices)
+BREACH_NAMED_ENUM(TextureChoice, kTextures, parseTextureChoice, textureChoiceName, textureChoices)
+BREACH_NAMED_ENUM(VertexFetch, kVertexFetches, parseVertexFetch, vertexFetchName, vertexFetchChoices)
 
-bool parseDebugView(const std::string& name, DebugView& out) { return parseNamed(kDebugViews, name, out); }
-const char* debugViewName(DebugView v) { return nameOf(kDebugViews, v); }
-std::string debugViewChoices() { return choicesOf(kDebugViews); }
-
-bool parseVertexFormatChoice(const std::string& s, VertexFormatChoice& out) { return parseNamed(kVertexFormats, s, out); }
-const char* vertexFormatChoiceName(VertexFormatChoice f) { return nameOf(kVertexFormats, f); }
-std::string vertexFormatChoices() { return choicesOf(kVertexFormats); }
-
-bool parseTextureChoice(const std::string& s, TextureChoice& out) { return parseNamed(kTextures, s, out); }
-const char* textureChoiceName(TextureChoice t) { return nameOf(kTextures, t); }
-std::string textureChoices() { return choicesOf(kTextures); }
-
-bool parseVertexFetch(const std::string& s, VertexFetch& out) { return parseNamed(kVertexFetches, s, out); }
-const char* vertexFetchName(VertexFetch f) { return nameOf(kVertexFetches, f); }
-std::string vertexFetchChoices() { return choicesOf(kVertexFetches); }
+#undef BREACH_NAMED_ENUM
 
 int64_t lingerNs(const RenderOptions& options) {
     return options.workerLingerUs > 0 ? options.workerLingerUs * 1000 : 0;

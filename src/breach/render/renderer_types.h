@@ -5,8 +5,13 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace breach {
+
+// Names joined for a message or a usage line: `between` between them and `last` before the last one ("a, b or c"
+// with ", " and " or "; "a|b|c" with "|" and "|").
+std::string joinNames(const std::vector<std::string>& names, const char* between, const char* last);
 
 // Each enum's command-line names sit beside it: parseX (false for a name that is none of them), xName, and xChoices,
 // the names as the one-line error lists them ("none, frustum or occlusion").

@@ -191,7 +191,7 @@ uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
         uint64_t at = slot.indexOffset + level0;
         for (const MeshLod& l : mesh.lods) {
             glNamedBufferSubData(indices_.get(), GLintptr(at * 4), GLsizeiptr(l.indices.size() * 4), l.indices.data());
-            lodRecords.push_back({uint32_t(at), uint32_t(l.indices.size()), l.error, 0u});
+            lodRecords.push_back({uint32_t(at), uint32_t(l.indices.size()), l.error, /*pad=*/0u});
             at += l.indices.size();
         }
         lodIndicesUsed_ += icount - level0;
