@@ -31,12 +31,20 @@ std::vector<double> measured(const FrameReport& r, const std::string& field, uin
 }
 
 // GPU pass times over the measured frames where the pass has a result (empty when the driver gave none).
-std::vector<double> gpuSeries(const FrameReport& r, const std::string& pass, uint32_t warmup) {
+// Per frame after warmup, the sum of the GPU scopes passes (frames with none of them are left out).
+std::vector<double> gpuSeries(const FrameReport& r, const std::vector<const char*>& passes, uint32_t warmup) {
     std::vector<double> v;
     const auto& frames = r.frames();
     for (size_t i = warmup; i < frames.size(); ++i) {
-        auto it = frames[i].gpuMs.find(pass);
-        if (it != frames[i].gpuMs.end()) v.push_back(it->second);
+        double sum = 0;
+        bool any = false;
+        for (const char* pass : passes) {
+            auto it = frames[i].gpuMs.find(pass);
+            if (it == frames[i].gpuMs.end()) continue;
+            sum += it->second;
+            any = true;
+        }
+        if (any) v.push_back(sum);
     }
     return v;
 }
@@ -152,12 +160,15 @@ void statisticsColumns(const Frames& frames, FrameCounts counts, Row& row) {
     if (!frames.simulationMs.empty()) row["simulation_ms_median"] = formatMs(summarize(frames.simulationMs).median);
     row["frame_ms_median"] =
         formatMs(summarize(std::vector<double>(frames.wall.begin() + counts.warmup, frames.wall.end())).median);
-    // Timer scopes of the one view, "main"; the columns keep the pass names.
-    const std::pair<const char*, const char*> passes[] = {
-        {"upload", "upload"}, {"cull", "cull.main"}, {"hiz", "hiz.main"}, {"depth", "depth.main"}, {"lights", "lights.main"},
-        {"shadows", "shadows.main"}, {"draw", "draw.main"}, {"frame", "frame"}};
-    for (const auto& [column, pass] : passes) {
-        std::vector<double> g = gpuSeries(report, pass, counts.warmup);
+    // Timer scopes of the one view, "main" (render/pass.h); a column sums a stage's passes: cull with its late phase,
+    // depth with the late set's, draw with the late set's and the blended bucket's.
+    const std::pair<const char*, std::vector<const char*>> passes[] = {
+        {"upload", {"upload"}},          {"cull", {"cull.main", "cull-late.main"}},
+        {"hiz", {"hiz.main"}},           {"depth", {"depth.main", "depth-late.main"}},
+        {"lights", {"lights.main"}},     {"shadows", {"shadows.main"}},
+        {"draw", {"draw.main", "draw-late.main", "blend.main"}}, {"frame", {"frame"}}};
+    for (const auto& [column, names] : passes) {
+        std::vector<double> g = gpuSeries(report, names, counts.warmup);
         if (g.empty()) continue;
         Stat s = summarize(g);
         row[std::string("gpu_") + column + "_ms_median"] = formatMs(s.median);

@@ -42,7 +42,6 @@ int ViewerApp::start() {
     describeScene(args_.scene);
     if (!makeRenderer()) return fail(3, "renderer " + ui_.renderer, why_);
     placeCamera(args_.camera);
-    if (!lines_.create(why_)) addLog(ui_, "warning: debug lines: " + why_);
     shaders_.start(std::getenv("BREACH_GLSL_DIR"));
     return 0;
 }

@@ -16,7 +16,6 @@
 
 #include "breach/gl/loader.h"
 #include "breach/profile/gpu_timer.h"
-#include "breach/render/debug_lines.h"
 #include "breach/render/frame_loop.h"
 #include "breach/render/target.h"
 #include "breach/render/view_gpu.h"
@@ -120,7 +119,6 @@ private:
     View initialView_;
     bool cameraMoved_ = false;
     glm::dvec3 sceneMin_{0.0}, sceneMax_{0.0};
-    DebugLines lines_;
     View frozenView_; // the view of the last cull: what freeze culling keeps
     ShaderWatch shaders_;
     bool shaderReload_ = false; // this rebuild is for changed shaders: say how it went

@@ -8,6 +8,7 @@
 
 #include "common/cli.h"
 
+#include "breach/render/debug_lines.h"
 #include "breach/render/view.h"
 
 #define GLFW_INCLUDE_NONE
@@ -220,7 +221,7 @@ void ViewerApp::rebuildRenderer() {
 }
 
 // The frame: the library's loop into the target; with freeze culling, the frustum of the last cull drawn from the
-// moving camera.
+// moving camera (the renderer's overlay pass draws the view's debug lines).
 void ViewerApp::drawScene() {
     if (ui_.animate) cur_.world->animate(double(frame_) / 60.0);
     cur_.view->setDebugView(ui_.debug);
@@ -228,15 +229,16 @@ void ViewerApp::drawScene() {
                                     : resizeView(initialView_, uint32_t(fbw_), uint32_t(fbh_)));
     const bool cull = !ui_.freezeCulling || cur_.report.frames().empty();
     if (cull) frozenView_ = cur_.view->view();
-    cur_.report.add(cur_.loop->render(*cur_.world, frame_, {{cur_.view.get(), target_.passTarget(), BucketMask::all(), cull}}));
-    cur_.loop->collect(cur_.report, {cur_.view.get()}, false);
-    cur_.report.keepLast(1000); // the graphs show the last 240, a written report the last 1000
+    std::vector<ViewGpu::LineSet> lines;
     if (ui_.freezeCulling) {
         const glm::dvec3 centre = 0.5 * (sceneMin_ + sceneMax_);
         const double farDistance = 0.5 * glm::length(sceneMax_ - sceneMin_) + glm::length(frozenView_.eye - centre);
-        lines_.draw(cur_.view->view(), frustumEdges(frozenView_, farDistance), glm::vec4(1.0f, 0.85f, 0.1f, 1.0f),
-                    target_.passTarget());
+        lines.push_back({frustumEdges(frozenView_, farDistance), glm::vec4(1.0f, 0.85f, 0.1f, 1.0f)});
     }
+    cur_.view->setDebugLines(std::move(lines));
+    cur_.report.add(cur_.loop->render(*cur_.world, frame_, {{cur_.view.get(), target_.passTarget(), BucketMask::all(), cull}}));
+    cur_.loop->collect(cur_.report, {cur_.view.get()}, false);
+    cur_.report.keepLast(1000); // the graphs show the last 240, a written report the last 1000
 }
 
 // The target onto the window.

@@ -228,8 +228,12 @@ void statsSection(UiState& ui, const FrameReport& report, double fps) {
     graph("cpu cull", lastValues(report, "cull"));
     graph("cpu submit", lastValues(report, "submit"));
     shadowGraphs(report);
-    for (const char* pass : {"frame", "upload", "cull.main", "draw.main"}) gpuGraph(report, pass);
-    if (ui.options.cull == CullMode::Occlusion) gpuGraph(report, "hiz.main");
+    // The GPU time of each pass the last frame ran (render/pass.h: the list follows the scene and options; a
+    // report entry may add words to its scope name: "shadows.main (2 views)").
+    gpuGraph(report, "frame");
+    if (!report.frames().empty())
+        for (const std::string& pass : report.frames().back().passes)
+            gpuGraph(report, pass.substr(0, pass.find(' ')).c_str());
     if (ImGui::Button("write frame report")) ui.writeReport = true;
 }
 

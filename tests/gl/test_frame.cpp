@@ -20,9 +20,10 @@ namespace {
 
 // A synthetic scene with every pipeline bucket (opaque, double-sided, masked, blended), so per-view blend order
 // and every draw state are exercised.
-Scene bucketScene(uint32_t objects) {
+Scene bucketScene(uint32_t objects, uint32_t lights = 0) {
     SyntheticParams p;
     p.objects = objects;
+    p.lights = lights;
     p.meshes = 10;
     p.seed = 5;
     Scene s = makeSyntheticScene(p);
@@ -347,23 +348,36 @@ TEST_F(FrameState, PassesLeaveTheCallersGlStateAsTheyFoundIt) {
         glClearDepth(0.75);
         glPixelStorei(GL_PACK_ALIGNMENT, 8);
     };
+    // Every pass of the pass list (render/pass.h) runs in one of these: Forward+ (the lit scene), the occlusion
+    // passes, the blended bucket (both scenes), expand's own vertex array.
+    const Scene lit = bucketScene(600, 12);
     struct Variant {
         const char* renderer;
         DrawPath path;
+        CullMode cull = CullMode::Frustum;
+        bool lit = false;
     };
     for (Variant v : {Variant{"direct", DrawPath::Auto}, Variant{"indirect", DrawPath::Mdi},
                       Variant{"indirect", DrawPath::Mdic}, Variant{"indirect", DrawPath::BaseInstance},
-                      Variant{"mdi-cpu", DrawPath::Auto}, Variant{"instanced", DrawPath::Auto}}) {
-        std::string what = std::string(v.renderer) + " path " + std::to_string(int(v.path));
+                      Variant{"mdi-cpu", DrawPath::Auto}, Variant{"instanced", DrawPath::Auto},
+                      Variant{"direct", DrawPath::Auto, CullMode::Frustum, true},
+                      Variant{"indirect", DrawPath::Mdi, CullMode::Frustum, true},
+                      Variant{"indirect", DrawPath::Mdi, CullMode::Occlusion, false},
+                      Variant{"indirect", DrawPath::Mdic, CullMode::Occlusion, true},
+                      Variant{"expand", DrawPath::Auto, CullMode::Frustum, true}}) {
+        std::string what = std::string(v.renderer) + " path " + std::to_string(int(v.path)) + " cull " +
+                           cullModeName(v.cull) + (v.lit ? " lit" : "");
         SCOPED_TRACE(what);
         auto r = makeRenderer(v.renderer, why);
         ASSERT_TRUE(r) << why;
-        World world(s);
+        World world(v.lit ? lit : s);
         RenderOptions o;
         o.path = v.path;
+        o.cull = v.cull;
+        o.shadows = std::string(v.renderer) != "expand"; // expand draws no shadow maps
         ASSERT_TRUE(r->init(world, o, why)) << why;
         ViewGpu view("main");
-        view.setView(mainCamera(s, 160, 120));
+        view.setView(mainCamera(v.lit ? lit : s, 160, 120));
         FrameLoop loop(*r);
         FrameReport report;
         setCallerState();
@@ -387,12 +401,12 @@ TEST_F(FrameState, PassesLeaveTheCallersGlStateAsTheyFoundIt) {
         glPixelStorei(GL_PACK_ALIGNMENT, 4);
         RenderRequest req;
         req.renderer = v.renderer;
-        req.options.path = v.path;
+        req.options = o;
         req.camera = "gltf";
         req.width = 160;
         req.height = 120;
         req.frames = 2;
         req.animate = true;
-        EXPECT_EQ(img.rgba, render(s, req).image.rgba);
+        EXPECT_EQ(img.rgba, render(v.lit ? lit : s, req).image.rgba);
     }
 }

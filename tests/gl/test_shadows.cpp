@@ -272,7 +272,7 @@ TEST_P(Shadows, SlopedAndCurvedReceiversHaveNoAcne) {
         uint64_t lit = 0, speckles = 0, nearTerminator = 0, nearTerminatorShadowed = 0;
         for (uint32_t y = 0; y < req.height; ++y)
             for (uint32_t x = 0; x < req.width; ++x) {
-                glm::dvec3 n, nb;
+                glm::dvec3 n(0.0), nb(0.0);
                 bool interior = normalAt(int(x), int(y), n); // the sphere's silhouette pixels are mixed: left out
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) interior = interior && normalAt(int(x) + dx, int(y) + dy, nb);

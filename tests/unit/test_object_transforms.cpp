@@ -300,13 +300,20 @@ TEST(TaskPool, WorkersLingerOnlyWhileLoopsComeOftenOrRegularly) {
     }
     { // loops regularly 30 ms apart, a 10 ms linger: from the 5th loop on the worker sleeps until 5 ms before the
       // next is due, then spins for it (10 ms and the intervals' spread), so it is spinning when each of loops
-      // 6..12 comes unless its own wake-up was over 5 ms late
-        platform::TaskPool pool(2, 10000000);
-        loops(pool, 12, std::chrono::milliseconds(30));
-        EXPECT_GE(pool.wakesAhead(), 1u);
-        EXPECT_LE(pool.wakesAhead(), 7u);
-        EXPECT_GE(pool.partsTakenSpinning(), 1u);
-        EXPECT_LE(pool.partsTakenSpinning(), pool.wakesAhead());
+      // 6..12 comes unless its own wake-up was over 5 ms late. A loaded machine (seen: Wine on 2 busy cores) can
+      // make all 7 late: up to 3 runs of 12 loops, one with a wake-up ahead and a part taken spinning
+      // suffices; a pool that never wakes ahead fails all 3.
+        uint64_t ahead = 0, spinning = 0;
+        for (int attempt = 0; attempt < 3 && (ahead == 0 || spinning == 0); ++attempt) {
+            platform::TaskPool pool(2, 10000000);
+            loops(pool, 12, std::chrono::milliseconds(30));
+            ahead = pool.wakesAhead();
+            spinning = pool.partsTakenSpinning();
+            EXPECT_LE(ahead, 7u);
+            EXPECT_LE(spinning, ahead);
+        }
+        EXPECT_GE(ahead, 1u);
+        EXPECT_GE(spinning, 1u);
     }
     { // destroyed while its worker lingers for 10 s: returns at once
         const auto t0 = std::chrono::steady_clock::now();
@@ -331,7 +338,8 @@ TEST(UploadThreads, OneOnTwoCoresElseOnePerSliceOfWork) {
 
 TEST(RunOnAnotherCore, RunsTheWorkOnceOffTheCallersCpu) {
     for (bool spin : {false, true}) {
-        int runs = 0, ranOn = -2;
+        int runs = 0;
+        [[maybe_unused]] int ranOn = -2; // read on Linux only (sched_getcpu)
         const int avoided = platform::runOnAnotherCore(
             [&] {
                 std::this_thread::sleep_for(std::chrono::milliseconds(2)); // the caller waits, asleep or spinning

@@ -24,6 +24,7 @@ void CpuCommandsSource::cullView(SourceView& sv, const GpuScene& scene, const Cu
     static_cast<View&>(sv).commands.build(r.world, r.view.view(), scene, r.order, instanced(), r.cull,
                                           stats.counters.visible, stats.counters.triangles);
     stats.counters.cullCounted = true;
+    stats.passes.push_back(r.view.scope(Pass::Cull) + " (cpu)"); // no GPU work: no timer scope
 }
 
 void CpuCommandsSource::cullShadowView(SourceView& sv, const GpuScene& scene, const CullRequest& r,

@@ -13,6 +13,7 @@
 #include "breach/render/capabilities.h"
 #include "breach/render/cull_reference.h"
 #include "breach/render/draw_order.h"
+#include "breach/render/pass_clock.h"
 #include "breach/resources/gpu_scene.h"
 #include "breach/resources/light_table.h"
 #include "breach/resources/material_table.h"
@@ -169,7 +170,16 @@ void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) 
     stats.counters.triangles = triangles;
     stats.counters.cullCounted = true;
     stats.times.cull += t.ms();
-    stats.passes.push_back(view.cullScope() + " (cpu)");
+    stats.passes.push_back(view.scope(Pass::Cull) + " (cpu)");
+}
+
+std::vector<Pass> DirectRenderer::viewPasses(const PerView& pv, const ViewGpu& view, BucketMask mask) const {
+    std::vector<Pass> passes;
+    if (shadows_.enabled()) passes.push_back(Pass::Shadows);
+    passes.push_back(Pass::Draw);
+    if (mask.has(Bucket::Blend) && !pv.visible[size_t(Bucket::Blend)].empty()) passes.push_back(Pass::Blended);
+    if (OverlayPass::wanted(view, shadows_.enabled())) passes.push_back(Pass::Overlay);
+    return passes;
 }
 
 void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& target, BucketMask mask,
@@ -181,15 +191,21 @@ void DirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget& t
     view.updateUniforms(frame_.frame, frame_.anchor);
     lights_.update(frame_.anchor);
     // The view's passes, in order; each times itself (CPU into its stage, GPU under its scope name).
-    if (shadows_.enabled()) shadowPasses(pv, view, world, stats);
-    colorPass(pv, view, world, target, mask, stats);
+    ColorRun run;
+    for (Pass p : viewPasses(pv, view, mask)) {
+        switch (p) {
+        case Pass::Shadows: shadowPasses(pv, view, world, stats); break;
+        case Pass::Draw: case Pass::Blended: colorPass(p, run, pv, view, world, target, mask, stats); break;
+        case Pass::Overlay: closeColor(run); overlayPass(pv, view, target, stats); break;
+        default: break; // passes of the GPU-driven renderer only
+        }
+    }
+    closeColor(run);
 }
 
-void DirectRenderer::colorPass(PerView& pv, ViewGpu& view, const World& world, const PassTarget& target,
-                               BucketMask mask, FrameStats& stats) {
-    CpuTimer t;
-    GpuScope drawScope(frame_.timer, view.drawScope().c_str());
-    gl::StateScope state;
+gl::StateScope& DirectRenderer::openColor(ColorRun& run, PerView& pv, ViewGpu& view, const PassTarget& target) {
+    if (run.state) return *run.state;
+    gl::StateScope& state = run.state.emplace();
     beginPass(state, target);
     setDrawState(state);
     frameUniforms_.bind(gpu::kFrameBinding);
@@ -197,23 +213,33 @@ void DirectRenderer::colorPass(PerView& pv, ViewGpu& view, const World& world, c
     if (lights_.count()) lights_.bind();
     if (shadows_.enabled()) shadows_.bindForShading(*pv.shadows);
     state.useProgram(program_.get());
+    return state;
+}
+
+void DirectRenderer::closeColor(ColorRun& run) {
+    if (run.state && shadows_.enabled()) shadows_.unbind();
+    run.state.reset();
+}
+
+void DirectRenderer::colorPass(Pass pass, ColorRun& run, PerView& pv, ViewGpu& view, const World& world,
+                               const PassTarget& target, BucketMask mask, FrameStats& stats) {
+    PassClock clock(frame_.timer, view, pass, stats, &StageTimes::submit);
+    gl::StateScope& state = openColor(run, pv, view, target);
     uint64_t draws = 0;
-    BoundTextures bound;
     for (size_t b = 0; b < kBucketCount; ++b) {
         const Bucket bucket = Bucket(b);
-        if (pv.visible[b].empty() || !mask.has(bucket)) continue;
+        if (pv.visible[b].empty() || !mask.has(bucket) || (bucket == Bucket::Blend) != (pass == Pass::Blended))
+            continue;
         beginBlendState(state, bucket);
-        for (uint32_t i : pv.visible[b]) draws += drawObject(state, world, view.view(), bucket, i, bound);
+        for (uint32_t i : pv.visible[b]) draws += drawObject(state, world, view.view(), bucket, i, run.bound);
         endBucket(state, bucket);
     }
-    if (shadows_.enabled()) {
-        shadows_.unbind();
-        shadows_.drawDebug(view, target, *pv.shadows);
-    }
     stats.counters.drawCalls += draws;
-    drawScope.end();
-    stats.passes.push_back(view.drawScope());
-    stats.times.submit += t.ms();
+}
+
+void DirectRenderer::overlayPass(PerView& pv, ViewGpu& view, const PassTarget& target, FrameStats& stats) {
+    PassClock clock(frame_.timer, view, Pass::Overlay, stats, &StageTimes::submit);
+    overlay_.draw(view, target, shadows_, shadows_.enabled() ? pv.shadows.get() : nullptr);
 }
 
 uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, const View& v, Bucket bucket,
@@ -261,7 +287,7 @@ void DirectRenderer::bindVao(gl::StateScope& state, BoundTextures& bound, const 
 
 void DirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats) {
     CpuTimer t;
-    GpuScope scope(frame_.timer, view.shadowScope().c_str());
+    GpuScope scope(frame_.timer, view.scope(Pass::Shadows).c_str());
     const ShadowPlan& plan = shadows_.plan(pv.shadows, world, view, frame_);
     ViewShadows& vs = *pv.shadows;
     uint64_t draws = 0, casters = 0, triangles = 0;

@@ -6,6 +6,8 @@
 #pragma once
 
 #include "breach/gl/handles.h"
+#include "breach/render/overlay_pass.h"
+#include "breach/render/pass.h"
 #include "breach/render/renderer.h"
 #include "breach/render/shadow_rig.h"
 #include "breach/resources/light_table.h"
@@ -13,6 +15,7 @@
 #include "shared/frame.h"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace breach {
@@ -41,9 +44,20 @@ private:
         GLuint vao = 0;
     };
     static GpuMesh uploadMesh(const Mesh& m);
-    // The colour pass: one draw per visible object of the buckets of mask, into target.
-    void colorPass(PerView& pv, ViewGpu& view, const World& world, const PassTarget& target, BucketMask mask,
-                   FrameStats& stats);
+    // A view's passes this frame (render/pass.h): shadows (a light casts), draw (the solid buckets), blend (visible
+    // blended objects), overlay (the shadow-atlas view, debug lines).
+    std::vector<Pass> viewPasses(const PerView& pv, const ViewGpu& view, BucketMask mask) const;
+    // The colour target's state, opened by the first colour pass and shared with the next.
+    struct ColorRun {
+        std::optional<gl::StateScope> state;
+        BoundTextures bound;
+    };
+    gl::StateScope& openColor(ColorRun& run, PerView& pv, ViewGpu& view, const PassTarget& target);
+    void closeColor(ColorRun& run);
+    // Draw (the solid buckets of mask) or Blended: one draw per visible object, into target.
+    void colorPass(Pass pass, ColorRun& run, PerView& pv, ViewGpu& view, const World& world,
+                   const PassTarget& target, BucketMask mask, FrameStats& stats);
+    void overlayPass(PerView& pv, ViewGpu& view, const PassTarget& target, FrameStats& stats);
     // One object's uniforms, textures and draw; 0 for a mesh without indices.
     uint64_t drawObject(gl::StateScope& state, const World& world, const View& v, Bucket bucket, uint32_t i,
                         BoundTextures& bound) const;
@@ -58,6 +72,7 @@ private:
     gl::Program depthProgram_; // shadow depth passes
     std::unique_ptr<platform::TaskPool> framePool_; // the casters' bounds' (platform::uploadThreads at init)
     ShadowRig shadows_;                              // declared after the pool its caster bounds borrow
+    OverlayPass overlay_;
     UniformBuffer<gpu::FrameData> frameUniforms_;
     LightTable lights_; // relative to the frame's anchor
     std::vector<GpuMesh> meshes_;

@@ -36,11 +36,11 @@ void GpuCullSource::prepareView(SourceView& sv, const GpuScene& scene, const Cul
 }
 
 void GpuCullSource::cullView(SourceView& sv, const GpuScene& scene, const CullRequest& r, FrameStats& stats) const {
-    GpuScope scope(r.timer, r.view.cullScope().c_str());
+    GpuScope scope(r.timer, r.view.scope(Pass::Cull).c_str());
     scene.bindForCull();
     r.view.bindUniforms();
     culler_.dispatch(scene, outputs(sv), r.cull, r.lodErrorPx, r.frame);
-    stats.passes.push_back(r.view.cullScope());
+    stats.passes.push_back(r.view.scope(Pass::Cull));
 }
 
 void GpuCullSource::cullShadowView(SourceView& sv, const GpuScene& scene, const CullRequest& r, uint64_t& visible,

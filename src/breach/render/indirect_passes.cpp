@@ -1,13 +1,13 @@
-// The GPU-driven renderer's passes of a view's draw: the list (viewPasses) and each pass. Every pass times itself:
-// CPU into its stage of StageTimes (shadows; cull for the occlusion late phase; submit for the rest), GPU under
-// its own scope, and names itself in the frame's passes.
+// The GPU-driven renderer's draw of a view: its pass list (viewPasses), the runner, the targets its passes share,
+// and the passes that draw (depth, colour, blended), the light grid and the overlay. The occlusion passes are in
+// indirect_occlusion_passes.cpp, the shadow passes in indirect_shadow_passes.cpp. Every pass times itself: CPU
+// into its stage of StageTimes (shadows; cull for the occlusion passes; submit for the rest), GPU under its own
+// scope, and names itself in the frame's passes.
 #include "breach/render/indirect_renderer.h"
 
-#include "breach/gl/diagnostics.h"
-#include "breach/profile/cpu_timer.h"
-#include "breach/profile/gpu_timer.h"
 #include "breach/render/indirect_view.h"
 #include "breach/render/light_grid.h"
+#include "breach/render/pass_clock.h"
 #include "shared/constants.h"
 
 #include <stdexcept>
@@ -23,14 +23,25 @@ BucketMask solidBuckets(BucketMask mask) {
 }
 } // namespace
 
-std::vector<IndirectRenderer::Pass> IndirectRenderer::viewPasses() const {
+std::vector<Pass> IndirectRenderer::viewPasses(const PerView& pv, const ViewGpu& view, BucketMask mask) const {
+    // With occlusion, the late phase runs where the view was culled this frame; a frozen view draws its last
+    // cull's late set (none before its first late phase).
+    const bool late = occlusion_ && pv.culledFrame == frame_.frame;
+    const bool lateSet = occlusion_ && (late || pv.lateReady);
+    const bool blended = mask.has(Bucket::Blend) && scene_.findBucket(Bucket::Blend) && (!occlusion_ || lateSet);
     std::vector<Pass> passes;
     if (shadows_.enabled()) passes.push_back(Pass::Shadows); // a light casts: its maps first
     if (lightsTiled_) {                                      // point/spot lights: Forward+
         passes.push_back(Pass::Depth);
+        if (late) passes.insert(passes.end(), {Pass::Hiz, Pass::LateCull});
+        if (lateSet) passes.push_back(Pass::LateDepth);
         passes.push_back(Pass::Lights);
     }
     passes.push_back(Pass::Draw);
+    if (late && !lightsTiled_) passes.insert(passes.end(), {Pass::Hiz, Pass::LateCull});
+    if (lateSet) passes.push_back(Pass::LateDraw);
+    if (blended) passes.push_back(Pass::Blended);
+    if (OverlayPass::wanted(view, shadows_.enabled())) passes.push_back(Pass::Overlay);
     return passes;
 }
 
@@ -45,188 +56,123 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
         poolGeneration_ = scene_.pool().generation();
     }
     view.updateUniforms(frame_.frame, frame_.anchor);
-    for (Pass p : passes_) runPass(p, pv, view, world, target, buckets, stats);
+    PassRun run{pv, view, world, target, buckets, stats, viewPasses(pv, view, buckets), PassRun::Open::None, {}, false};
+    for (Pass p : run.passes) runPass(p, run);
+    closeTarget(run);
 }
 
-void IndirectRenderer::runPass(Pass pass, PerView& pv, ViewGpu& view, const World& world, const PassTarget& target,
-                               BucketMask mask, FrameStats& stats) {
+void IndirectRenderer::runPass(Pass pass, PassRun& run) {
     switch (pass) {
-    case Pass::Shadows: shadowPasses(pv, view, world, stats); break;
-    case Pass::Depth: depthPrepass(pv, view, target, mask, stats); break;
-    case Pass::Lights: lightGrid(pv, view, mask, stats); break;
-    case Pass::Draw: colorPass(pv, view, target, mask, stats); break;
+    case Pass::Shadows: closeTarget(run); shadowPasses(run.pv, run.view, run.world, run.stats); break;
+    case Pass::Depth: case Pass::LateDepth: depthPass(run, pass); break;
+    case Pass::Hiz: hizPass(run); break;
+    case Pass::LateCull: lateCullPass(run); break;
+    case Pass::Lights: closeTarget(run); lightGridPass(run); break;
+    case Pass::Draw: case Pass::LateDraw: case Pass::Blended: colorPass(run, pass); break;
+    case Pass::Overlay: closeTarget(run); overlayPass(run); break;
+    case Pass::Cull: break; // the view's cull ran before its draw (cull)
     }
 }
 
-void IndirectRenderer::colorPass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask,
-                                 FrameStats& stats) {
-    CpuTimer t;
-    GpuScope scope(frame_.timer, view.drawScope().c_str());
-    {
-        gl::StateScope state;
-        beginColorPass(state, pv, view, target);
-        const SubmitContext ctx = submitContext(state);
-        if (!occlusion_) {
-            source_->submit(ctx, scene_, *pv.commands, mask, stats.counters.drawCalls, true);
-        } else {
-            // Early set (solids visible last frame), then, once its depth is in the target, the late phase and
-            // its set (newly visible solids, every visible blended object). With Forward+ the pre-pass ran both.
-            gpuCull_->submitOutputs(ctx, scene_, GpuCullSource::outputs(*pv.commands), solidBuckets(mask),
-                                    stats.counters.drawCalls);
-            drawLateSet(state, pv, view, target, 0, !lightsTiled_ && pv.culledFrame == frame_.frame, mask, scope,
-                        view.drawScope(), stats.counters.drawCalls, t, stats);
-        }
-        if (shadows_.enabled()) shadows_.unbind();
-    }
-    if (shadows_.enabled()) shadows_.drawDebug(view, target, *pv.shadows);
-    scope.end();
-    stats.passes.push_back(view.drawScope());
-    stats.times.submit += t.ms();
-}
-
-void IndirectRenderer::beginColorPass(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target) {
-    beginPass(state, target);
-    setDrawState(state);
-    scene_.bindForDraw();
-    view.bindUniforms();
-    state.useProgram(program_.get());
-    if (lightsTiled_) {
-        pv.lighting->grid.bindForDraw();
-        glUniform2i(gpu::kLocViewportOrigin, target.viewport.x, target.viewport.y);
-    }
-    if (shadows_.enabled()) shadows_.bindForShading(*pv.shadows);
-    state.bindVertexArray(vao_.get());
-}
-
-void IndirectRenderer::drawLateSet(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target,
-                                   GLuint depthTexture, bool runLate, BucketMask mask, GpuScope& scope,
-                                   const std::string& scopeName, uint64_t& draws, CpuTimer& passTimer,
-                                   FrameStats& stats) {
-    const SubmitContext ctx = submitContext(state);
-    if (runLate) {
-        scope.end(); // the pass's GPU and CPU time resume after the late phase, under the same name
-        passTimer.pause();
-        occlusionLate(pv, view, target, depthTexture, stats);
-        passTimer.resume();
-        scene_.bindForDraw(); // the cull bound its own buffers at the shared points
-        view.bindUniforms();
-        GpuScope late(frame_.timer, scopeName.c_str());
-        gpuCull_->submitOutputs(ctx, scene_, pv.occlusion->lateOutputs(), mask, draws);
-    } else if (pv.lateReady) {
-        gpuCull_->submitOutputs(ctx, scene_, pv.occlusion->lateOutputs(), mask, draws); // a frozen view: its last cull's late set
-    }
-}
-
-void IndirectRenderer::occlusionLate(PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture,
-                                     FrameStats& stats) {
-    ViewOcclusion& occ = *pv.occlusion;
-    CpuTimer t;
-    {
-        GpuScope scope(frame_.timer, view.hizScope().c_str());
-        if (depthTexture) {
-            occ.buildFromTexture(depthTexture, uint32_t(std::max(1, target.viewport.z)),
-                                 uint32_t(std::max(1, target.viewport.w)));
-        } else {
-            std::string why;
-            if (!occ.buildFromTarget(target, why) && !pv.warnedNoPyramid) {
-                pv.warnedNoPyramid = true;
-                warn("view " + view.name() + ": no occlusion culling (" + why + "); every object in the frustum is drawn");
-            }
-        }
-        stats.passes.push_back(view.hizScope());
-    }
-    {
-        GpuScope scope(frame_.timer, view.cullScope().c_str());
-        scene_.bindForCull();
-        view.bindUniforms();
-        const OcclusionPhase late = occ.late(blendFirstSlot(), GpuCullSource::outputs(*pv.commands));
-        gpuCull_->culler().dispatch(scene_, occ.lateOutputs(), true, options_.lodErrorPx, frame_.frame, &late);
-        pv.lateReady = true;
-    }
-    stats.times.cull += t.ms();
-}
-
-void IndirectRenderer::depthPrepass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask,
-                                    FrameStats& stats) {
-    CpuTimer t;
+gl::StateScope& IndirectRenderer::openDepth(PassRun& run) {
+    if (run.open == PassRun::Open::Depth) return *run.state;
+    closeTarget(run);
+    PerView& pv = run.pv;
     if (!pv.lighting) {
         pv.lighting = std::make_unique<PerView::Lighting>();
         std::string why;
         if (!pv.lighting->grid.create(why)) throw std::runtime_error("light grid: " + why); // built at init
     }
-    PerView::Lighting& L = *pv.lighting;
-    L.resize(glm::ivec2(std::max(1, target.viewport.z), std::max(1, target.viewport.w)));
-    GpuScope scope(frame_.timer, view.depthScope().c_str());
-    gl::StateScope state;
-    PassTarget depthTarget = PassTarget::whole(L.fbo.get(), uint32_t(L.size.x), uint32_t(L.size.y));
-    beginPass(state, depthTarget);
+    pv.lighting->resize(glm::ivec2(std::max(1, run.target.viewport.z), std::max(1, run.target.viewport.w)));
+    gl::StateScope& state = run.state.emplace();
+    const glm::ivec2 size = pv.lighting->size;
+    beginPass(state, PassTarget::whole(pv.lighting->fbo.get(), uint32_t(size.x), uint32_t(size.y)));
     setDrawState(state);
     scene_.bindForDraw();
-    view.bindUniforms();
+    run.view.bindUniforms();
     state.useProgram(depthProgram_.get());
     state.bindVertexArray(vao_.get());
-    // Blended objects are not in the depth: they are drawn over what is behind them.
-    const BucketMask solid = solidBuckets(mask);
-    uint64_t draws = 0;
-    source_->submit(submitContext(state), scene_, *pv.commands, solid, draws, false);
-    // The pre-pass depth of the early set is the pyramid's source; the late set's depth joins it after.
-    if (occlusion_)
-        drawLateSet(state, pv, view, depthTarget, L.depth.get(), pv.culledFrame == frame_.frame, solid, scope,
-                    view.depthScope(), draws, t, stats);
-    stats.counters.drawCalls += draws;
-    stats.passes.push_back(view.depthScope());
-    stats.times.submit += t.ms();
+    run.open = PassRun::Open::Depth;
+    run.rebind = false;
+    return state;
 }
 
-void IndirectRenderer::lightGrid(PerView& pv, ViewGpu& view, BucketMask mask, FrameStats& stats) {
-    CpuTimer t;
-    GpuScope scope(frame_.timer, view.lightScope().c_str());
-    gl::StateScope state;
+gl::StateScope& IndirectRenderer::openColor(PassRun& run) {
+    if (run.open == PassRun::Open::Color) return *run.state;
+    closeTarget(run);
+    gl::StateScope& state = run.state.emplace();
+    beginPass(state, run.target);
+    setDrawState(state);
+    scene_.bindForDraw();
+    run.view.bindUniforms();
+    state.useProgram(program_.get());
+    if (lightsTiled_) {
+        run.pv.lighting->grid.bindForDraw();
+        glUniform2i(gpu::kLocViewportOrigin, run.target.viewport.x, run.target.viewport.y);
+    }
+    if (shadows_.enabled()) shadows_.bindForShading(*run.pv.shadows);
+    state.bindVertexArray(vao_.get());
+    run.open = PassRun::Open::Color;
+    run.rebind = false;
+    return state;
+}
+
+void IndirectRenderer::closeTarget(PassRun& run) {
+    if (run.open == PassRun::Open::Color && shadows_.enabled()) shadows_.unbind();
+    run.state.reset();
+    run.open = PassRun::Open::None;
+}
+
+void IndirectRenderer::rebindForDraw(PassRun& run) {
+    if (!run.rebind) return;
+    scene_.bindForDraw();
+    run.view.bindUniforms();
+    run.rebind = false;
+}
+
+// The pre-pass depth of the solid buckets (blended objects are drawn over what is behind them, not in the depth):
+// Depth, the view's commands (with occlusion: the early set, the pyramid's source); LateDepth, the late set.
+void IndirectRenderer::depthPass(PassRun& run, Pass pass) {
+    PassClock clock(frame_.timer, run.view, pass, run.stats, &StageTimes::submit);
+    gl::StateScope& state = openDepth(run);
+    rebindForDraw(run);
+    const BucketMask solid = solidBuckets(run.mask);
+    if (pass == Pass::Depth)
+        source_->submit(submitContext(state), scene_, *run.pv.commands, solid, run.stats.counters.drawCalls, false);
+    else
+        gpuCull_->submitOutputs(submitContext(state), scene_, run.pv.occlusion->lateOutputs(), solid,
+                                run.stats.counters.drawCalls);
+}
+
+void IndirectRenderer::lightGridPass(PassRun& run) {
+    PassClock clock(frame_.timer, run.view, Pass::Lights, run.stats, &StageTimes::submit);
     scene_.bindForDraw(); // the LightRecords
-    view.bindUniforms();
-    const bool hasBlend = scene_.findBucket(Bucket::Blend) != nullptr && mask.has(Bucket::Blend);
-    pv.lighting->grid.build(pv.lighting->depth.get(), scene_.lights().count(), hasBlend, view.view(), frame_.frame);
-    stats.passes.push_back(view.lightScope());
-    stats.times.submit += t.ms();
+    run.view.bindUniforms();
+    const bool hasBlend = scene_.findBucket(Bucket::Blend) != nullptr && run.mask.has(Bucket::Blend);
+    run.pv.lighting->grid.build(run.pv.lighting->depth.get(), scene_.lights().count(), hasBlend, run.view.view(),
+                                frame_.frame);
 }
 
-void IndirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats) {
-    CpuTimer t;
-    GpuScope scope(frame_.timer, view.shadowScope().c_str());
-    const ShadowPlan& plan = shadows_.plan(pv.shadows, world, view, frame_);
-    ViewShadows& vs = *pv.shadows;
-    // Casters: every solid bucket, whatever the view draws (a view of blended objects still receives shadows);
-    // blended objects cast none.
-    const BucketMask casters = solidBuckets(BucketMask::all());
-    uint64_t draws = 0, visible = 0, triangles = 0;
-    // Every shadow view's cull first (the scene's cull bindings once), then every depth draw in one state scope:
-    // the GL calls per shadow view are its uniforms, its dispatches and its multi-draws.
-    if (!plan.views.empty()) source_->beginShadowCulls(scene_);
-    for (size_t k = 0; k < plan.views.size(); ++k) {
-        ViewGpu& sv = vs.view(k);
-        PerView& spv = perView(sv);
-        sv.updateUniforms(frame_.frame, frame_.anchor);
-        for (const CullCounters& c : source_->collect(*spv.commands, false))
-            vs.addCasters(c.frame, c.stats.visible, c.stats.triangles);
-        source_->cullShadowView(*spv.commands, scene_, cullRequest(world, sv, spv), visible, triangles);
-    }
-    if (!plan.views.empty()) {
-        gl::StateScope state;
-        setDrawState(state);
-        ShadowRig::depthBias(state);
-        scene_.bindForDraw();
-        state.useProgram(depthProgram_.get());
-        state.bindVertexArray(vao_.get());
-        for (size_t k = 0; k < plan.views.size(); ++k) {
-            ViewGpu& sv = vs.view(k);
-            beginPass(state, shadows_.tileTarget(plan, k));
-            sv.bindUniforms();
-            source_->submit(submitContext(state), scene_, *perView(sv).commands, casters, draws, true);
-        }
-    }
-    scope.end();
-    // The GPU cull's caster counts come late (collectLateCounters); the CPU sources counted theirs.
-    recordShadowPass(plan, view, draws, source_->countsOnCpu(), visible, triangles, t.ms(), stats);
+// Draw: the view's commands for the solid buckets (with occlusion: the early set); LateDraw: the late set's
+// solids; Blended: the blended bucket, from the view's commands or (occlusion) the late set, which holds every
+// visible blended object.
+void IndirectRenderer::colorPass(PassRun& run, Pass pass) {
+    PassClock clock(frame_.timer, run.view, pass, run.stats, &StageTimes::submit);
+    gl::StateScope& state = openColor(run);
+    rebindForDraw(run);
+    const SubmitContext ctx = submitContext(state);
+    uint64_t& draws = run.stats.counters.drawCalls;
+    const BucketMask mask = pass == Pass::Blended ? BucketMask::of(Bucket::Blend) : solidBuckets(run.mask);
+    const bool fromLateSet = pass == Pass::LateDraw || (pass == Pass::Blended && occlusion_);
+    if (fromLateSet)
+        gpuCull_->submitOutputs(ctx, scene_, run.pv.occlusion->lateOutputs(), mask, draws);
+    else // finish: the view's last submission this frame
+        source_->submit(ctx, scene_, *run.pv.commands, mask, draws, pass == Pass::Blended || !run.has(Pass::Blended));
+}
+
+void IndirectRenderer::overlayPass(PassRun& run) {
+    PassClock clock(frame_.timer, run.view, Pass::Overlay, run.stats, &StageTimes::submit);
+    overlay_.draw(run.view, run.target, shadows_, shadows_.enabled() ? run.pv.shadows.get() : nullptr);
 }
 
 } // namespace breach

@@ -5,14 +5,21 @@
 // uploaded, once per frame whatever the number of views; blended objects, if any, are ordered on the CPU per view:
 // see draw order below).
 //
-// A view's frame is a list of passes (viewPasses), built from what the scene and options ask for and run in
-// order, each timing itself:
-//   shadows     (a light casts)         the shadow views' culls and depth draws into the atlas
-//   depth       (point/spot lights)     the view's depth pre-pass (with occlusion: early set, pyramid, late cull,
-//                                        late set)
-//   lights      (point/spot lights)     the Forward+ light grid from that depth
-//   draw        always                  the colour pass (with occlusion and no pre-pass: early set, pyramid, late
-//                                        cull, late set)
+// A view's frame is a list of passes (render/pass.h), built each frame by viewPasses from what the scene, the
+// options and the view ask for, and run in order; each times itself under its own scope:
+//   shadows                  a light casts: the shadow views' culls and depth draws into the atlas
+//   depth [hiz cull-late] [depth-late] lights
+//                            point/spot lights (Forward+): the solids' depth pre-pass; with occlusion the pyramid
+//                            is built from it, the late phase culled against it and the late set added to it; then
+//                            the light grid from that depth
+//   draw                     the solid buckets (with occlusion: the early set)
+//   [hiz cull-late]          occlusion without Forward+: pyramid from the colour target's depth, then the late phase
+//   [draw-late]              occlusion: the late set's solids
+//   [blend]                  the scene has blended objects: back to front, over the solids
+//   [overlay]                the shadow-atlas debug view or the view's debug lines
+// Consecutive passes into one target (the pre-pass depth, the colour target) share its GL state scope: the pass
+// list costs no state calls the frame did not need. A frozen view (drawn, not culled, this frame) skips hiz and
+// cull-late and draws its last cull's late set.
 // Draw order: buckets as the direct renderer (opaque, double-sided, masked, blended); inside a bucket object order,
 // which the stable compaction preserves. Blended objects are sorted back to front on the CPU for each view and
 // that view's slot order uploaded (O(blended) CPU work, none when the scene has no blending).
@@ -24,6 +31,8 @@
 #include "breach/render/command_source.h"
 #include "breach/render/gpu_cull_source.h"
 #include "breach/render/occlusion.h"
+#include "breach/render/overlay_pass.h"
+#include "breach/render/pass.h"
 #include "breach/render/renderer.h"
 #include "breach/render/shadow_rig.h"
 #include "breach/resources/gpu_scene.h"
@@ -64,40 +73,33 @@ public:
 private:
     struct PerView; // this renderer's state in a ViewGpu
     PerView& perView(ViewGpu& view);
-    // The passes of a view's draw, in order (see the header comment): what this scene and these options ask for,
-    // decided at init (passes_). A coming pass (skinning, environment prefilter, MSAA resolve, tone map) is one
-    // more entry and one more case of runPass.
-    enum class Pass { Shadows, Depth, Lights, Draw };
-    std::vector<Pass> viewPasses() const;
-    std::vector<Pass> passes_;
-    void runPass(Pass pass, PerView& pv, ViewGpu& view, const World& world, const PassTarget& target,
-                 BucketMask mask, FrameStats& stats);
+    struct PassRun; // one view's draw in progress: what its passes share (render/indirect_view.h)
+    std::vector<Pass> viewPasses(const PerView& pv, const ViewGpu& view, BucketMask mask) const;
+    void runPass(Pass pass, PassRun& run);
     SubmitContext submitContext(gl::StateScope& state) const { return {state, vao_.get(), path_}; }
     bool initSource(const World& world, const RenderOptions& options, const gl::ContextInfo& info, std::string& why);
     bool buildPrograms(std::string& why);
     void buildVertexArray(const World& world);
-    // The colour pass's state: target bound (and cleared as it says), raster state, scene and view bindings,
-    // the colour program and what it reads (light grid, shadows), the vertex array.
-    void beginColorPass(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target);
-    void colorPass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask, FrameStats& stats);
+    // The state of consecutive passes into one target, opened by the first of them: the Forward+ pre-pass depth
+    // (depth program) or the colour target (bound and cleared as it says, the colour program and what it reads:
+    // light grid, shadows). closeTarget puts the caller's state back.
+    gl::StateScope& openDepth(PassRun& run);
+    gl::StateScope& openColor(PassRun& run);
+    void closeTarget(PassRun& run);
+    // Before a draw: the scene's and view's bindings again where a compute pass (the late cull) took them.
+    void rebindForDraw(PassRun& run);
     // --cull occlusion: the view's occlusion state and late outputs made ready for this cull (package time).
     void prepareOcclusion(PerView& pv, const CullRequest& r, bool hasBlend);
     // --cull occlusion: the early phase of the view's cull (last frame's visible solids).
     void occlusionEarly(PerView& pv, const CullRequest& r, FrameStats& stats);
-    // --cull occlusion: the view's pyramid (from depthTexture, the Forward+ pre-pass's depth of the viewport's
-    // size, or else from target's depth), then the late cull phase. Once per cull: a frozen view reuses both.
-    void occlusionLate(PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture, FrameStats& stats);
-    // Inside a pass that just drew the early set: the late phase (runLate: the view was culled this frame) and its
-    // set, or, for a frozen view, the last cull's late set. scope (named scopeName) and the pass's CPU timer are
-    // paused around the late phase, which times itself.
-    void drawLateSet(gl::StateScope& state, PerView& pv, ViewGpu& view, const PassTarget& target, GLuint depthTexture,
-                     bool runLate, BucketMask mask, GpuScope& scope, const std::string& scopeName, uint64_t& draws,
-                     CpuTimer& passTimer, FrameStats& stats);
     uint32_t blendFirstSlot() const;
-    // Forward+ (scenes with point/spot lights): depth of the opaque and masked buckets into the view's own depth
-    // texture, then the light grid from it. The colour pass then reads the tiles.
-    void depthPrepass(PerView& pv, ViewGpu& view, const PassTarget& target, BucketMask mask, FrameStats& stats);
-    void lightGrid(PerView& pv, ViewGpu& view, BucketMask mask, FrameStats& stats);
+    // The passes (render/indirect_passes.cpp, indirect_occlusion_passes.cpp).
+    void depthPass(PassRun& run, Pass pass);  // Depth, LateDepth
+    void hizPass(PassRun& run);               // from the pre-pass depth, else from the colour target's
+    void lateCullPass(PassRun& run);
+    void lightGridPass(PassRun& run);
+    void colorPass(PassRun& run, Pass pass);  // Draw, LateDraw, Blended
+    void overlayPass(PassRun& run);
     // Shadows (scenes with a casting light): plan for the view, then each shadow view's cull and depth multi-draw
     // per caster bucket into its atlas tile.
     void shadowPasses(PerView& pv, ViewGpu& view, const World& world, FrameStats& stats);
@@ -118,6 +120,7 @@ private:
     bool lightsTiled_ = false;
     bool occlusion_ = false; // --cull occlusion (GPU source only)
     ShadowRig shadows_;
+    OverlayPass overlay_;
     gl::VertexArray vao_;
     gl::Buffer objectIds_; // baseinstance rung: 0..N-1
     uint64_t poolGeneration_ = 0;

@@ -1,10 +1,14 @@
 // The GPU-driven renderer's state in one view (ViewGpu::state): its command source's outputs, its slot order,
 // and what its passes keep between frames (the Forward+ depth and light grid, the shadow plan, the occlusion
-// history). Private to render/indirect_renderer.cpp and render/indirect_passes.cpp.
+// history), and one draw's pass run. Private to render/indirect_renderer.cpp, indirect_passes.cpp and
+// indirect_occlusion_passes.cpp.
 #pragma once
 
 #include "breach/render/indirect_renderer.h"
 #include "breach/render/light_grid.h"
+
+#include <algorithm>
+#include <optional>
 
 namespace breach {
 
@@ -38,6 +42,22 @@ struct IndirectRenderer::PerView : ViewState {
     uint64_t culledFrame = ~0ull; // the frame of the last cull: its draw runs the late phase
     bool lateReady = false;       // the late outputs hold that cull's result (a frozen view draws them again)
     bool warnedNoPyramid = false;
+};
+
+// One view's draw in progress: its inputs, its pass list and the state its consecutive passes into one target
+// share (openDepth, openColor).
+struct IndirectRenderer::PassRun {
+    PerView& pv;
+    ViewGpu& view;
+    const World& world;
+    const PassTarget& target;
+    BucketMask mask;
+    FrameStats& stats;
+    std::vector<Pass> passes;
+    enum class Open { None, Depth, Color } open = Open::None;
+    std::optional<gl::StateScope> state;
+    bool rebind = false; // the late cull bound its buffers at the shared points since the target was opened
+    bool has(Pass p) const { return std::find(passes.begin(), passes.end(), p) != passes.end(); }
 };
 
 } // namespace breach

@@ -163,7 +163,7 @@ void recordShadowPass(const ShadowPlan& plan, const ViewGpu& view, uint64_t draw
     s.hasCasters = hasCasters;
     s.casters = hasCasters ? casters : 0;
     s.casterTriangles = hasCasters ? casterTriangles : 0;
-    stats.passes.push_back(view.shadowScope() + " (" + std::to_string(plan.views.size()) + " views)");
+    stats.passes.push_back(view.scope(Pass::Shadows) + " (" + std::to_string(plan.views.size()) + " views)");
     stats.times.shadows += cpuMs;
 }
 

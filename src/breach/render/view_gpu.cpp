@@ -25,9 +25,9 @@ gpu::ViewData makeViewData(const View& view, DebugView debug, const glm::dvec3& 
 }
 
 ViewGpu::ViewGpu(std::string name, DebugView debug)
-    : name_(std::move(name)), cullScope_("cull." + name_), drawScope_("draw." + name_),
-      depthScope_("depth." + name_), lightScope_("lights." + name_), shadowScope_("shadows." + name_),
-      hizScope_("hiz." + name_), debug_(debug) {}
+    : name_(std::move(name)), debug_(debug) {
+    for (size_t p = 0; p < kPassCount; ++p) scopes_[p] = std::string(passName(Pass(p))) + "." + name_;
+}
 
 void ViewGpu::setView(const View& view) {
     bool resized = view.width != view_.width || view.height != view_.height;

@@ -6,13 +6,16 @@
 // they are per-view renderer state too.
 #pragma once
 
+#include "breach/render/pass.h"
 #include "breach/render/renderer_types.h"
 #include "breach/render/view.h"
 #include "breach/resources/uniform_buffer.h"
 #include "shared/frame.h"
 
+#include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace breach {
 
@@ -28,21 +31,14 @@ public:
 
 class ViewGpu {
 public:
-    // name: used in GPU timer scopes ("cull.<name>", "draw.<name>") and late counters.
+    // name: used in GPU timer scopes ("cull.<name>", "draw.<name>": scope) and late counters.
     explicit ViewGpu(std::string name, DebugView debug = DebugView::None);
     ViewGpu(const ViewGpu&) = delete;
     ViewGpu& operator=(const ViewGpu&) = delete;
 
     const std::string& name() const { return name_; }
-    const std::string& cullScope() const { return cullScope_; }
-    const std::string& drawScope() const { return drawScope_; }
-    // Forward+ passes of this view: "depth.<name>" (the depth pre-pass), "lights.<name>" (the light grid).
-    const std::string& depthScope() const { return depthScope_; }
-    const std::string& lightScope() const { return lightScope_; }
-    // Its shadow passes (every shadow view's cull and depth draw): "shadows.<name>".
-    const std::string& shadowScope() const { return shadowScope_; }
-    // --cull occlusion: the copy of its depth and the Hi-Z pyramid built from it, "hiz.<name>".
-    const std::string& hizScope() const { return hizScope_; }
+    // The timer scope and report name of this view's pass p: "<pass>.<name>" (render/pass.h).
+    const std::string& scope(Pass p) const { return scopes_[size_t(p)]; }
 
     // The camera for the coming frames; a new size regrows the renderer's size-dependent state.
     void setView(const View& view);
@@ -54,6 +50,14 @@ public:
         dirty_ = true;
     }
     DebugView debugView() const { return debug_; }
+    // Line segments the renderer's overlay pass draws over this view's frame (the viewer's frozen culling frustum):
+    // pairs of world points, one colour per set, kept until replaced. None: no overlay pass for them.
+    struct LineSet {
+        std::vector<glm::dvec3> segments;
+        glm::vec4 color{1.0f};
+    };
+    void setDebugLines(std::vector<LineSet> sets) { lines_ = std::move(sets); }
+    const std::vector<LineSet>& debugLines() const { return lines_; }
 
     // Writes the UBO for this frame (anchor: the frame's object-translation origin). Once per frame: later calls
     // with the same frame number write nothing, unless the view changed in between.
@@ -72,9 +76,11 @@ public:
     }
 
 private:
-    std::string name_, cullScope_, drawScope_, depthScope_, lightScope_, shadowScope_, hizScope_;
+    std::string name_;
+    std::array<std::string, kPassCount> scopes_;
     View view_;
     DebugView debug_;
+    std::vector<LineSet> lines_;
     UniformBuffer<gpu::ViewData> ubo_;
     gpu::ViewData data_{};
     uint64_t uploadedFrame_ = ~0ull;
