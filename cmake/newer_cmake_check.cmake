@@ -20,6 +20,8 @@ file(GLOB_RECURSE _breach_cmake_files RELATIVE "${CMAKE_SOURCE_DIR}" CONFIGURE_D
      "${CMAKE_SOURCE_DIR}/tests/*.cmake" "${CMAKE_SOURCE_DIR}/tests/*CMakeLists.txt"
      "${CMAKE_SOURCE_DIR}/bench/*CMakeLists.txt" "${CMAKE_SOURCE_DIR}/bench/*.cmake")
 list(FILTER _breach_cmake_files EXCLUDE REGEX "^cmake/newer_cmake_check[.]cmake$")
+# npm packages (tests/reference/node_modules, git-ignored) ship CMake files of their own: not the project's.
+list(FILTER _breach_cmake_files EXCLUDE REGEX "/node_modules/")
 set(_breach_found "")
 foreach(f IN LISTS _breach_cmake_files)
   file(STRINGS "${CMAKE_SOURCE_DIR}/${f}" _lines)

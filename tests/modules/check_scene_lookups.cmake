@@ -7,6 +7,7 @@
 cmake_policy(VERSION 3.25)
 file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/tests/*.cpp" "${SOURCE_DIR}/tests/*.h"
      "${SOURCE_DIR}/tests/*.py" "${SOURCE_DIR}/tests/*.cmake" "${SOURCE_DIR}/tests/*CMakeLists.txt")
+list(FILTER files EXCLUDE REGEX "/node_modules/") # tests/reference's npm packages (git-ignored)
 set(allowed tests/common/shared_scenes.h tests/viewer/test_viewer.py tests/windows/CMakeLists.txt
             tests/modules/check_scene_lookups.cmake)
 set(bad "")
