@@ -38,6 +38,7 @@ else()
   set(BREACH_MESHOPTIMIZER_TARGET meshoptimizer::meshoptimizer)
 endif()
 find_package(Threads REQUIRED)
+include(cmake/optional_decoders.cmake) # draco and libwebp: compiled in when found
 
 set(BREACH_WARNINGS -Wall -Wextra)
 # Unity builds (the asan, fuzz and windows presets) #include each .cpp into a generated one, so GCC takes a test

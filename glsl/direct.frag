@@ -4,6 +4,7 @@
 #include "frame_block.glsl"
 #include "shared/gpu_records.h"
 #include "shading.glsl"
+#include "uv_transform.glsl"
 
 layout(location = kLocBaseColor) uniform vec4 u_baseColor;
 layout(location = kLocAlphaCutoff) uniform float u_alphaCutoff;
@@ -11,6 +12,9 @@ layout(location = kLocMaterialFlags) uniform uint u_materialFlags;
 layout(location = kLocObjectId) uniform uint u_objectId;
 layout(location = kLocMetalRough) uniform vec4 u_metalRough; // metallic, roughness, normal scale
 layout(location = kLocEmissive) uniform vec3 u_emissive;
+#if MATERIAL_UV_TRANSFORMS
+layout(location = kLocUvTransform) uniform vec4 u_uvTransform[8]; // MaterialRecord.uvTransform
+#endif
 layout(binding = kBaseColorUnit) uniform sampler2D u_baseColorTexture;
 #if MATERIAL_METAL_ROUGH_MAPS
 layout(binding = kMetalRoughUnit) uniform sampler2D u_metalRoughTexture;
@@ -27,6 +31,19 @@ in vec3 v_normal;
 in vec2 v_uv;
 layout(location = kFragColor) out vec4 o_color;
 
+// Texture slot k's coordinates (TextureSlot order), as indirect.frag's slotUv.
+SlotUv slotUv(uint flags, uint k, vec2 dx, vec2 dy) {
+#if MATERIAL_UV_TRANSFORMS
+    if ((flags & kMaterialUvTransform) != 0u) return breachSlotUv(u_uvTransform[2u * k], u_uvTransform[2u * k + 1u], v_uv, dx, dy);
+#endif
+    return SlotUv(v_uv, dx, dy);
+}
+
+vec4 sampleSlot(sampler2D t, uint flags, uint k, vec2 dx, vec2 dy) {
+    SlotUv s = slotUv(flags, k, dx, dy);
+    return textureGrad(t, s.uv, s.dx, s.dy);
+}
+
 void main() {
     vec4 base = u_baseColor;
     uint flags = u_materialFlags;
@@ -35,7 +52,7 @@ void main() {
 #if MATERIAL_NORMAL_MAPS
     vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
 #endif
-    if ((flags & kMaterialTextured) != 0u) base *= textureGrad(u_baseColorTexture, v_uv, dx, dy);
+    if ((flags & kMaterialTextured) != 0u) base *= sampleSlot(u_baseColorTexture, flags, 0u, dx, dy);
     if ((flags & kMaterialAlphaMask) != 0u && base.a < u_alphaCutoff) discard;
     BreachSurface s;
     s.baseColor = base;
@@ -47,19 +64,20 @@ void main() {
     s.geometricNormal = s.normal;
 #if MATERIAL_METAL_ROUGH_MAPS
     if ((flags & kMaterialHasMetalRough) != 0u) {
-        vec4 mr = textureGrad(u_metalRoughTexture, v_uv, dx, dy);
+        vec4 mr = sampleSlot(u_metalRoughTexture, flags, 1u, dx, dy);
         s.metallic *= mr.b;
         s.roughness *= mr.g;
     }
 #endif
 #if MATERIAL_EMISSIVE_MAPS
-    if ((flags & kMaterialHasEmissiveMap) != 0u) s.emissive *= textureGrad(u_emissiveTexture, v_uv, dx, dy).rgb;
+    if ((flags & kMaterialHasEmissiveMap) != 0u) s.emissive *= sampleSlot(u_emissiveTexture, flags, 3u, dx, dy).rgb;
 #endif
 #if MATERIAL_NORMAL_MAPS
     if ((flags & kMaterialHasNormalMap) != 0u) {
-        vec3 t = textureGrad(u_normalTexture, v_uv, dx, dy).xyz * 2.0 - 1.0;
+        SlotUv n = slotUv(flags, 2u, dx, dy);
+        vec3 t = textureGrad(u_normalTexture, n.uv, n.dx, n.dy).xyz * 2.0 - 1.0;
         t.xy *= u_metalRough.z;
-        s.normal = breachPerturbNormal(s.normal, dpdx, dpdy, dx, dy, t);
+        s.normal = breachPerturbNormal(s.normal, dpdx, dpdy, n.dx, n.dy, t);
     }
 #endif
     o_color = breachShade(s, v_uv, flags, u_objectId);

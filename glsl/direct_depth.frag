@@ -3,11 +3,15 @@
 // cuts out (the GPU-driven renderer's indirect_depth.frag, with per-draw uniforms).
 #include "shared/constants.h"
 #include "shared/gpu_records.h"
+#include "uv_transform.glsl"
 
 layout(location = kLocBaseColor) uniform vec4 u_baseColor;
 layout(location = kLocAlphaCutoff) uniform float u_alphaCutoff;
 layout(location = kLocMaterialFlags) uniform uint u_materialFlags;
 layout(binding = kBaseColorUnit) uniform sampler2D u_baseColorTexture;
+#if MATERIAL_UV_TRANSFORMS
+layout(location = kLocUvTransform) uniform vec4 u_uvTransform[8]; // MaterialRecord.uvTransform: rows 0, 1 base colour
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -16,7 +20,10 @@ in vec2 v_uv;
 void main() {
     if ((u_materialFlags & kMaterialAlphaMask) == 0u) return;
     float alpha = u_baseColor.a;
-    vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
-    if ((u_materialFlags & kMaterialTextured) != 0u) alpha *= textureGrad(u_baseColorTexture, v_uv, dx, dy).a;
+    SlotUv b = SlotUv(v_uv, dFdx(v_uv), dFdy(v_uv));
+#if MATERIAL_UV_TRANSFORMS
+    if ((u_materialFlags & kMaterialUvTransform) != 0u) b = breachSlotUv(u_uvTransform[0], u_uvTransform[1], b.uv, b.dx, b.dy);
+#endif
+    if ((u_materialFlags & kMaterialTextured) != 0u) alpha *= textureGrad(u_baseColorTexture, b.uv, b.dx, b.dy).a;
     if (alpha < u_alphaCutoff) discard;
 }

@@ -6,6 +6,7 @@
 #include "frame_block.glsl"
 #include "shared/gpu_records.h"
 #include "shading.glsl"
+#include "uv_transform.glsl"
 
 layout(std430, binding = kMaterialBinding) readonly buffer Materials { MaterialRecord materials[]; };
 #if !TEXTURE_BINDLESS && TEXTURE_ARRAY_COUNT > 0
@@ -36,6 +37,21 @@ vec4 sampleTexture(uvec2 slot, vec2 uv, vec2 dx, vec2 dy) {
 #endif
 }
 
+// Texture slot k's coordinates (TextureSlot order): TEXCOORD_0, through the slot's KHR_texture_transform where
+// the material has any.
+SlotUv slotUv(MaterialRecord m, uint flags, uint k, vec2 dx, vec2 dy) {
+#if MATERIAL_UV_TRANSFORMS
+    if ((flags & kMaterialUvTransform) != 0u)
+        return breachSlotUv(m.uvTransform[2u * k], m.uvTransform[2u * k + 1u], v_uv, dx, dy);
+#endif
+    return SlotUv(v_uv, dx, dy);
+}
+
+vec4 sampleSlot(MaterialRecord m, uint flags, uint k, uvec2 texture, vec2 dx, vec2 dy) {
+    SlotUv s = slotUv(m, flags, k, dx, dy);
+    return sampleTexture(texture, s.uv, s.dx, s.dy);
+}
+
 void main() {
     MaterialRecord m = materials[v_material];
     vec4 base = m.baseColor;
@@ -55,7 +71,7 @@ void main() {
 #if MATERIAL_NORMAL_MAPS
     vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
 #endif
-    if ((flags & kMaterialTextured) != 0u) base *= sampleTexture(m.textures0.xy, v_uv, dx, dy);
+    if ((flags & kMaterialTextured) != 0u) base *= sampleSlot(m, flags, 0u, m.textures0.xy, dx, dy);
 #endif
     if ((flags & kMaterialAlphaMask) != 0u && base.a < m.params.x) discard;
     // The blended bucket is drawn without face culling (its objects are one back-to-front sequence, whatever
@@ -65,19 +81,20 @@ void main() {
 #if VERTEX_HAS_UV
 #if MATERIAL_METAL_ROUGH_MAPS
     if ((flags & kMaterialHasMetalRough) != 0u) {
-        vec4 mr = sampleTexture(m.textures0.zw, v_uv, dx, dy);
+        vec4 mr = sampleSlot(m, flags, 1u, m.textures0.zw, dx, dy);
         s.metallic *= mr.b;
         s.roughness *= mr.g;
     }
 #endif
 #if MATERIAL_EMISSIVE_MAPS
-    if ((flags & kMaterialHasEmissiveMap) != 0u) s.emissive *= sampleTexture(m.textures1.zw, v_uv, dx, dy).rgb;
+    if ((flags & kMaterialHasEmissiveMap) != 0u) s.emissive *= sampleSlot(m, flags, 3u, m.textures1.zw, dx, dy).rgb;
 #endif
 #if MATERIAL_NORMAL_MAPS
     if ((flags & kMaterialHasNormalMap) != 0u) {
-        vec3 t = sampleTexture(m.textures1.xy, v_uv, dx, dy).xyz * 2.0 - 1.0;
+        SlotUv n = slotUv(m, flags, 2u, dx, dy);
+        vec3 t = sampleTexture(m.textures1.xy, n.uv, n.dx, n.dy).xyz * 2.0 - 1.0;
         t.xy *= m.params.w;
-        s.normal = breachPerturbNormal(s.normal, dpdx, dpdy, dx, dy, t);
+        s.normal = breachPerturbNormal(s.normal, dpdx, dpdy, n.dx, n.dy, t);
     }
 #endif
 #endif

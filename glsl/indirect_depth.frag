@@ -6,6 +6,7 @@
 // shading. Only alpha-masked materials run code here (their cut-out must be in the depth the light grid reads).
 #include "shared/constants.h"
 #include "shared/gpu_records.h"
+#include "uv_transform.glsl"
 
 layout(std430, binding = kMaterialBinding) readonly buffer Materials { MaterialRecord materials[]; };
 #if !TEXTURE_BINDLESS && TEXTURE_ARRAY_COUNT > 0
@@ -25,13 +26,16 @@ void main() {
     if ((flags & kMaterialAlphaMask) == 0u) return;
     float alpha = m.baseColor.a;
 #if VERTEX_HAS_UV
-    vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
+    SlotUv b = SlotUv(v_uv, dFdx(v_uv), dFdy(v_uv));
+#if MATERIAL_UV_TRANSFORMS
+    if ((flags & kMaterialUvTransform) != 0u) b = breachSlotUv(m.uvTransform[0], m.uvTransform[1], b.uv, b.dx, b.dy);
+#endif
     if ((flags & kMaterialTextured) != 0u && v_uvFormat != kUvNone) {
 #if TEXTURE_BINDLESS
-        alpha *= textureGrad(sampler2D(m.textures0.xy), v_uv, dx, dy).a;
+        alpha *= textureGrad(sampler2D(m.textures0.xy), b.uv, b.dx, b.dy).a;
 #elif TEXTURE_ARRAY_COUNT > 0
         for (int i = 0; i < TEXTURE_ARRAY_COUNT; ++i)
-            if (uint(i) == m.textures0.x) alpha *= textureGrad(u_arrays[i], vec3(v_uv, float(m.textures0.y)), dx, dy).a;
+            if (uint(i) == m.textures0.x) alpha *= textureGrad(u_arrays[i], vec3(b.uv, float(m.textures0.y)), b.dx, b.dy).a;
 #endif
     }
 #endif

@@ -10,6 +10,12 @@ target_compile_definitions(breach-unit-tests PRIVATE
   BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}"
   BREACH_CONDITION_EXE="$<TARGET_FILE:breach-condition>")
 add_dependencies(breach-unit-tests breach-condition)
+# The optional decoders' tests (unit/test_gltf_draco.cpp, test_gltf_webp.cpp) encode their input with the same
+# libraries; where a decoder is not compiled in they test its one-line refusal instead.
+target_link_libraries(breach-unit-tests PRIVATE ${BREACH_DRACO_TARGET} ${BREACH_WEBP_TARGET})
+target_compile_definitions(breach-unit-tests PRIVATE BREACH_HAVE_DRACO=${BREACH_HAVE_DRACO} BREACH_HAVE_WEBP=${BREACH_HAVE_WEBP})
+# unit/test_gltf_meshopt.cpp makes its EXT_meshopt_compression streams with meshoptimizer's encoders.
+target_link_libraries(breach-unit-tests PRIVATE ${BREACH_MESHOPTIMIZER_TARGET})
 # The test programs' own files at -O1 with line tables only (-g1, which sanitizer reports need): they are mostly
 # GoogleTest macros, whose optimised, fully debug-annotated build under the sanitizers was most of the test build
 # (5m10 -> 3m38 with -O1 -> 2m38 with -g1 too, of CI's 15 minutes, measured on 2 cores); the code under test keeps
@@ -30,6 +36,9 @@ target_compile_definitions(breach-gl-tests PRIVATE
   BREACH_HEADLESS_EXE="$<TARGET_FILE:breach-headless>" BREACH_COMPARE_EXE="$<TARGET_FILE:breach-compare>"
   BREACH_CONDITION_EXE="$<TARGET_FILE:breach-condition>")
 add_dependencies(breach-gl-tests breach-headless breach-compare breach-condition)
+# gl/test_compressed_render.cpp reads draco's quantization from the streams it compares (skips without draco).
+target_link_libraries(breach-gl-tests PRIVATE ${BREACH_DRACO_TARGET})
+target_compile_definitions(breach-gl-tests PRIVATE BREACH_HAVE_DRACO=${BREACH_HAVE_DRACO})
 target_compile_options(breach-gl-tests PRIVATE ${BREACH_TEST_OPT})
 foreach(backend osmesa egl)
   gtest_discover_tests(breach-gl-tests TEST_SUFFIX .${backend} DISCOVERY_TIMEOUT 60
@@ -77,6 +86,32 @@ add_test(NAME modules.condition_links
   COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:breach-condition> -DNM=${CMAKE_NM}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_no_gl_link.cmake)
 set_tests_properties(modules.condition_links PROPERTIES LABELS modules)
+
+# libtinygltf.so ahead of libdraco.so in every binary that needs both (cmake/optional_decoders.cmake says why).
+if(BREACH_HAVE_DRACO AND CMAKE_READELF)
+  set(draco_exes $<TARGET_FILE:breach-headless> $<TARGET_FILE:breach-unit-tests> $<TARGET_FILE:breach-gl-tests>
+                 $<TARGET_FILE:breach-condition> $<TARGET_FILE:breach-no-gl-probe>)
+  foreach(t breach-viewer breach-bench)
+    if(TARGET ${t})
+      list(APPEND draco_exes $<TARGET_FILE:${t}>)
+    endif()
+  endforeach()
+  add_test(NAME modules.tinygltf_before_draco
+    COMMAND ${CMAKE_COMMAND} -DREADELF=${CMAKE_READELF} "-DEXES=${draco_exes}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/modules/check_tinygltf_first.cmake)
+  set_tests_properties(modules.tinygltf_before_draco PROPERTIES LABELS modules)
+endif()
+
+# gltf-transform's draco and WebP outputs of BoxTextured drawn against the original (tests/reference/make-compressed
+# --check): lossless WebP pixel for pixel, draco within its quantization. Skips, saying so, without the npm tools.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME reference.compressed
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/reference/make-compressed --build ${CMAKE_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/compressed --check)
+  set_tests_properties(reference.compressed PROPERTIES SKIP_RETURN_CODE 77 LABELS reference
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
 
 # The viewer in a real window under Xvfb (started by the test), against breach-headless (tests/viewer).
 if(TARGET breach-viewer)

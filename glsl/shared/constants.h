@@ -101,6 +101,7 @@ BREACH_CONST int kLocMaterialFlags = 6;      // uint: kMaterial* flags
 BREACH_CONST int kLocObjectId = 7;           // uint: scene object index (debug view objectid)
 BREACH_CONST int kLocMetalRough = 8;         // vec4: metallic, roughness, normal scale, unused
 BREACH_CONST int kLocEmissive = 9;           // vec3: emissive factor * strength (linear)
+BREACH_CONST int kLocUvTransform = 16;       // vec4[8] (locations 16-23): MaterialRecord.uvTransform (direct renderer)
 // direct.frag and indirect.frag with Forward+: the view's viewport origin in the framebuffer (tiles count from it)
 BREACH_CONST int kLocViewportOrigin = 10;    // ivec2
 // Vertex attributes and fragment outputs.
@@ -156,6 +157,7 @@ BREACH_CONST uint kMaterialDoubleSided = 8u;
 BREACH_CONST uint kMaterialHasMetalRough = 16u; // metallic-roughness texture resident and the mesh has UVs
 BREACH_CONST uint kMaterialHasNormalMap = 32u;
 BREACH_CONST uint kMaterialHasEmissiveMap = 64u;
+BREACH_CONST uint kMaterialUvTransform = 128u;  // a sampled slot has a KHR_texture_transform (MaterialRecord.uvTransform)
 
 // Debug views (ViewData.params.x); render/renderer.h DebugView takes its values from these.
 BREACH_CONST uint kDebugNone = 0u;

@@ -57,6 +57,9 @@ struct MaterialRecord {
     vec4 params;      // x alpha cutoff, y metallic factor, z roughness factor, w normal scale
     vec4 emissive;    // rgb: emissive factor * strength (linear), w unused
     uvec4 flags;      // x kMaterial* flags, yzw unused
+    // KHR_texture_transform per texture slot k (base colour, metallic-roughness, normal, emissive): rows 2k and
+    // 2k+1 of its 2x3 map, uv' = (dot(row.xy, uv) + row.z) per row; read only with kMaterialUvTransform.
+    vec4 uvTransform[8];
 };
 
 // Exactly GL's DrawElementsIndirectCommand (20 bytes, tightly packed: the indirect stride is 20).
@@ -129,7 +132,7 @@ static_assert(sizeof(breach::gpu::MeshRecord) == 112, "MeshRecord std430 size");
 static_assert(sizeof(breach::gpu::MeshLodRecord) == 16, "MeshLodRecord std430 size");
 static_assert(sizeof(breach::gpu::ObjectTransform) == 48, "ObjectTransform std430 size");
 static_assert(sizeof(breach::gpu::ObjectInfo) == 16, "ObjectInfo std430 size");
-static_assert(sizeof(breach::gpu::MaterialRecord) == 96, "MaterialRecord std430 size");
+static_assert(sizeof(breach::gpu::MaterialRecord) == 224, "MaterialRecord std430 size");
 static_assert(sizeof(breach::gpu::ShadowRecord) == 128, "ShadowRecord std430 size");
 static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
 static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");

@@ -87,7 +87,12 @@ breach_module(package NO_GL DEPS scene vertex platform strictjson
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${BREACH_MESHOPTIMIZER_TARGET})
 target_compile_definitions(breach_package PRIVATE BREACH_HAVE_MESHOPTIMIZER=${BREACH_HAVE_MESHOPTIMIZER})
 breach_module(assets NO_GL DEPS scene platform package strictjson
-  PRIVATE_LIBS TinyGLTF::TinyGLTF ${BREACH_MESHOPTIMIZER_TARGET} PkgConfig::STB nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS TinyGLTF::TinyGLTF ${BREACH_MESHOPTIMIZER_TARGET} PkgConfig::STB nlohmann_json::nlohmann_json
+               ${BREACH_DRACO_TARGET} ${BREACH_WEBP_TARGET})
+# Optional decoders (cmake/optional_decoders.cmake): 0 compiles the refusal in their place.
+target_compile_definitions(breach_assets PRIVATE BREACH_HAVE_DRACO=${BREACH_HAVE_DRACO} BREACH_HAVE_WEBP=${BREACH_HAVE_WEBP})
+# EXT_meshopt_compression is decoded with meshoptimizer where the build has it (assets/meshopt_decode.cpp).
+target_compile_definitions(breach_assets PRIVATE BREACH_HAVE_MESHOPTIMIZER=${BREACH_HAVE_MESHOPTIMIZER})
 breach_module(profile DEPS gl PRIVATE_LIBS nlohmann_json::nlohmann_json)
 breach_module(resources DEPS gl scene vertex platform)
 breach_module(render DEPS resources profile image gl scene platform)

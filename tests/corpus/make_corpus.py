@@ -154,9 +154,10 @@ mutate('ref_texture_source.gltf', lambda d: d.update(textures=[{'source': 2}]))
 mutate('ref_texture_sampler.gltf', lambda d: d.update(textures=[{'sampler': 1}]))
 mutate('index_too_large_for_int.gltf', lambda d: d['nodes'][0].update(mesh=2 ** 32))
 
-# Extensions.
-mutate('extension_required_unsupported.gltf', lambda d: d.update(extensionsUsed=['KHR_draco_mesh_compression'],
-                                                                 extensionsRequired=['KHR_draco_mesh_compression']))
+# Extensions. KHR_materials_variants: one no issue plans to read (it was KHR_draco_mesh_compression until breach
+# decoded draco; make_compressed_corpus.py has the draco and WebP files).
+mutate('extension_required_unsupported.gltf', lambda d: d.update(extensionsUsed=['KHR_materials_variants'],
+                                                                 extensionsRequired=['KHR_materials_variants']))
 
 # Valid references for the tests and the fuzz seeds.
 gltf('triangle.gltf', base())
@@ -209,6 +210,18 @@ def emissive_strength_negative(d):
     d['extensionsUsed'] = ['KHR_materials_emissive_strength']
     d['materials'][0]['extensions'] = {'KHR_materials_emissive_strength': {'emissiveStrength': -2}}
 mutate('emissive_strength_negative.gltf', emissive_strength_negative)
+# KHR_texture_transform on a texture reference: offset and scale two numbers, rotation one, each finite as a float,
+# texCoord an index >= 0 (gltf_texture_transform.cpp).
+def texture_transform(ext):
+    def change(d):
+        d['extensionsUsed'] = ['KHR_texture_transform']
+        d['textures'] = [{}]
+        d['materials'][0]['pbrMetallicRoughness']['baseColorTexture'] = {
+            'index': 0, 'extensions': {'KHR_texture_transform': ext}}
+    return change
+mutate('texture_transform_offset_arity.gltf', texture_transform({'offset': [1]}))
+mutate('texture_transform_rotation_1e39.gltf', texture_transform({'rotation': 1e39}))
+mutate('texture_transform_texcoord_negative.gltf', texture_transform({'texCoord': -1}))
 
 # Valid: every texture slot of a metallic-roughness material. Image 0 is both colour and data (glTF texture 0 is the
 # base colour and the metallic-roughness texture of material 0, texture 3 repeats its (image, sampler) pair as an

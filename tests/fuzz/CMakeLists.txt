@@ -69,3 +69,36 @@ target_link_options(fuzz_package PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(fuzz_package PRIVATE breach_package)
 add_custom_command(TARGET fuzz_package POST_BUILD VERBATIM
   COMMAND sh -c "if ldd \"$1\" | grep -E 'lib(tinygltf|stb|OSMesa|EGL|GL)[.]so'; then echo \"$1 loads a shared library it must not\" >&2; exit 1; fi" sh $<TARGET_FILE:fuzz_package>)
+
+# fuzz_meshopt: one EXT_meshopt_compression stream decode (assets/meshopt_decode.cpp: the layout rules, then
+# meshoptimizer's decoders and filters). Debian's libmeshoptimizer is not instrumented, so libFuzzer's coverage stops
+# at its entry points; ASan still sees every read and write of the stream and output buffers, which the target
+# allocates to their exact sizes. Seeds: tests/fuzz/seeds-meshopt (tests/corpus/meshopt/make_meshopt_corpus.cpp).
+add_executable(fuzz_meshopt fuzz_meshopt.cpp)
+target_compile_options(fuzz_meshopt PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+target_link_options(fuzz_meshopt PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(fuzz_meshopt PRIVATE breach_assets)
+
+# fuzz_draco, fuzz_webp: the optional decoders (cmake/optional_decoders.cmake), built where their library is.
+# fuzz_draco drives the draco primitive decode directly with accessors made to match the stream; fuzz_webp an image
+# through the whole importer. libdraco and libwebp stay Debian's shared libraries (uninstrumented: see each file).
+set(optional_fuzzers "")
+if(BREACH_HAVE_DRACO)
+  list(APPEND optional_fuzzers fuzz_draco)
+endif()
+if(BREACH_HAVE_WEBP)
+  list(APPEND optional_fuzzers fuzz_webp)
+endif()
+foreach(target IN LISTS optional_fuzzers)
+  add_executable(${target} ${target}.cpp)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${target} PRIVATE breach_assets)
+  add_custom_command(TARGET ${target} POST_BUILD VERBATIM
+    COMMAND sh -c "if ldd \"$1\" | grep -E 'lib(tinygltf|stb)[.]so'; then echo \"$1 loads the shared tinygltf/stb\" >&2; exit 1; fi" sh $<TARGET_FILE:${target}>)
+endforeach()
+if(BREACH_HAVE_DRACO)
+  target_link_libraries(fuzz_draco PRIVATE ${BREACH_DRACO_TARGET}) # it decodes once itself, to describe the stream
+  # The importer's own include: its detail headers name tinygltf's types (the instrumented copy's headers).
+  target_link_libraries(fuzz_draco PRIVATE breach_fuzz_thirdparty)
+endif()

@@ -181,6 +181,7 @@ const std::vector<TestScene>& testScenes() {
         {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto", false},
         {"tiled-uvs", repoScene, "tiled_uvs.gltf", "eye=0,1.6,0,target=-3,1.0,-30,yfov=60", false},
         {"mixed-uvs", repoScene, "mixed_uvs.gltf", "eye=6,5,9,target=0,0.5,0,yfov=50", false},
+        {"texture-transform", assimpModel, "textureTransform/TextureTransformTest.gltf", "auto", false},
     };
     return scenes;
 }

@@ -33,6 +33,8 @@ std::vector<PackageCase> packageCases() {
         {"shadow_box", repoFile, "assets/scenes/shadow-box.gltf", "gltf", "shadow-box.json"},
         {"box_textured", assimpModel, "BoxTextured-glTF/BoxTextured.gltf", "eye=1.6,1.3,2.2,target=0,0,0", nullptr},
         {"2cylinder_engine", assimpModel, "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "auto", nullptr},
+        // KHR_texture_transform on every cell: the package carries each material's transforms.
+        {"texture_transform", assimpModel, "textureTransform/TextureTransformTest.gltf", "auto", nullptr},
         // The largest test scene (38 MB, 20 textures with their mip chains) and one whose meshes merge (57 -> 45).
         {"dungeon", sharedScene, "dungeon/level-dungeon.gltf", "auto", nullptr},
     };

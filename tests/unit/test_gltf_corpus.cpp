@@ -20,6 +20,13 @@ struct Hostile {
     const char* error; // after "<path>: "
 };
 
+// The optional decoders' files (tests/corpus/make_compressed_corpus.py): the decoder's message where it is compiled
+// in, else the refusal of the required extension (the Windows cross-build has neither library).
+#define BREACH_DRACO_ERROR(message) \
+    (BREACH_HAVE_DRACO ? message : "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported")
+#define BREACH_WEBP_ERROR(message) (BREACH_HAVE_WEBP ? message : "extensionsRequired[0]: extension EXT_texture_webp is not supported")
+#define BREACH_DRACO_PATH "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression"
+
 const Hostile kHostile[] = {
     {"glb_bin_chunk_past_eof.glb", "glb.chunks[1]: BIN chunk of 4096 bytes runs past the GLB length 816"},
     {"glb_chunk_header_truncated.glb", "glb.chunks[1]: chunk header runs past the GLB length"},
@@ -67,7 +74,7 @@ const Hostile kHostile[] = {
     {"ref_texture_source.gltf", "textures[0].source: index 2 >= image count 0"},
     {"ref_texture_sampler.gltf", "textures[0].sampler: index 1 >= sampler count 0"},
     {"index_too_large_for_int.gltf", "nodes[0].mesh: expected an integer index 0..2147483647"},
-    {"extension_required_unsupported.gltf", "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported"},
+    {"extension_required_unsupported.gltf", "extensionsRequired[0]: extension KHR_materials_variants is not supported"},
     // Found by scripts/fuzz-long once stb_image was instrumented: memcpy to a null buffer inside stb_image 2.27.
     {"png_first_idat_empty.glb", "images[0]: PNG's first IDAT chunk is empty"},
     // stb_image quotes the raw chunk type (ESC [ 2 J) in its failure reason: escaped, not passed to the terminal.
@@ -77,6 +84,37 @@ const Hostile kHostile[] = {
     {"normal_scale_1e39.gltf", "materials[0].normalTexture.scale: value 0 is not finite as a float"},
     {"emissive_strength_negative.gltf",
      "materials[0].extensions.KHR_materials_emissive_strength.emissiveStrength: must be a finite number >= 0"},
+    {"texture_transform_offset_arity.gltf",
+     "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform.offset: must be an array of 2 "
+     "numbers"},
+    {"texture_transform_rotation_1e39.gltf",
+     "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform.rotation: must be a finite "
+     "number"},
+    {"texture_transform_texcoord_negative.gltf",
+     "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform.texCoord: must be an integer "
+     ">= 0"},
+    {"draco_truncated.gltf", BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": draco: Failed to decode point attributes.")},
+    {"draco_attribute_id_missing.gltf",
+     BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": attribute POSITION: unique id 7 is not in the draco stream")},
+    {"draco_count_mismatch.gltf",
+     BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": attribute POSITION: the draco stream has 3 points, accessors[0].count is 4")},
+    {"draco_type_mismatch.gltf",
+     BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": attribute NORMAL: decodes to 3 x FLOAT, accessors[1] is 2 x FLOAT")},
+    {"draco_index_past_vertex_count.gltf", BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": index 7 >= vertex count 3 (triangle 0)")},
+    {"draco_indices_count_mismatch.gltf",
+     BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": the draco stream has 1 triangles (3 indices), accessors[2].count is 6")},
+    {"draco_point_cloud.gltf",
+     BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": the draco stream is not a triangle mesh (geometry type 0)")},
+    {"draco_bufferview_out_of_range.gltf", BREACH_DRACO_ERROR(BREACH_DRACO_PATH ".bufferView: index 3 >= bufferView count 1")},
+    {"draco_attribute_not_in_primitive.gltf",
+     BREACH_DRACO_ERROR(BREACH_DRACO_PATH ".attributes.TEXCOORD_0: is not an attribute of the primitive")},
+    // Found by fuzz_draco on draco's own source, instrumented: 110 bytes for which draco 1.5.5 allocates 3.8 GB.
+    {"draco_declared_faces_huge.gltf",
+     BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": the draco stream declares 320017171 triangles, more than the 1 its accessors "
+                                          "describe")},
+    {"webp_truncated.gltf", BREACH_WEBP_ERROR("images[0]: WebP decoding failed (bitstream error)")},
+    // WebP's largest size, one colour: a file of 1.4 KB refused from its header before 1 GiB is decoded.
+    {"webp_16383x16383.gltf", BREACH_WEBP_ERROR("images[0]: 16383x16383 decodes to 1073610756 bytes, over the limit of 268435456")},
 };
 
 class HostileFile : public testing::TestWithParam<Hostile> {};
@@ -102,7 +140,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, HostileFile, testing::ValuesIn(kHostile), [](co
 const char* const kDedicatedHostile[] = {"image_uri_fifo.gltf"};
 const char* const kValidOrRepaired[] = {"missing_normals.gltf", "triangle.gltf", "triangle.glb",
                                         "uri_percent_encoded_ok.gltf", "no_scenes.gltf", "textured_triangle.glb",
-                                        "pbr_textures.glb", "lights_punctual.gltf"}; // the last two: test_gltf_materials.cpp
+                                        "pbr_textures.glb", "lights_punctual.gltf", // these two: test_gltf_materials.cpp
+                                        "draco_triangle.gltf", "webp_texture.gltf"}; // test_gltf_draco/_webp.cpp
 
 TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
     // The count the README and the notes quote comes from here, not from a hand count.

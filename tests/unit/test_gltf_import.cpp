@@ -114,7 +114,9 @@ const Broken kBroken[] = {
     {"TestNoRootNode/NoScene.gltf", "scene: index 0 >= scene count 0", nullptr},
     {"TestNoRootNode/SceneWithoutNodes.gltf", nullptr, nullptr},
     {"issue_3269/texcoord_crash.gltf", nullptr, "meshes[0].primitives[0].attributes.TEXCOORD_1: attribute TEXCOORD_1 is ignored"},
-    {"draco/2CylinderEngine.gltf", "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported", nullptr},
+    // Decoded where draco is compiled in (cmake/optional_decoders.cmake; unit/test_gltf_draco.cpp checks what it holds).
+    {"draco/2CylinderEngine.gltf", BREACH_HAVE_DRACO ? nullptr : "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported",
+     nullptr},
     {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "extensionsRequired[0]: extension KHR_technique_webgl is not supported", nullptr},
     {"simple_skin/simple_skin.gltf", nullptr, "nodes[0].skin: skins are ignored"},
     {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", nullptr,

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sys/stat.h>
@@ -233,6 +235,54 @@ TEST(GltfMaterials, BoxTexcoordsDropsItsSecondUvSetTexture) {
     EXPECT_NE(std::find(r.warnings.begin(), r.warnings.end(),
                         path + ": materials[0].pbrMetallicRoughness.metallicRoughnessTexture.texCoord: " + kTexcoordWarning),
               r.warnings.end());
+}
+
+TEST(GltfMaterials, TextureTransformTestCarriesTheTransformsOfItsJson) {
+    const std::string path = kMaterialsModels + "textureTransform/TextureTransformTest.gltf";
+    REQUIRE_MODEL_FILE(path);
+    breach::Scene s;
+    const breach::ImportResult r = breach::importGltf(path, s);
+    ASSERT_TRUE(r.ok) << r.error;
+    auto byName = [&](const std::string& name) -> const breach::Material* {
+        for (const breach::Material& m : s.materials)
+            if (m.name == name) return &m;
+        return nullptr;
+    };
+    // Its JSON: "Offset U" offset [0.5, 0], "Rotation" rotation 0.392699..., "Scale" scale [1.5, 1.5], all on the
+    // base colour texture; "Correct" has none.
+    const breach::Material *offsetU = byName("Offset U"), *rotation = byName("Rotation"), *scale = byName("Scale"),
+                           *plain = byName("Correct");
+    ASSERT_TRUE(offsetU && rotation && scale && plain);
+    const size_t base = size_t(breach::TextureSlot::BaseColor);
+    EXPECT_EQ(offsetU->uvTransforms[base].offset, glm::vec2(0.5f, 0.0f));
+    EXPECT_EQ(rotation->uvTransforms[base].rotation, float(0.39269908169872415));
+    EXPECT_EQ(scale->uvTransforms[base].scale, glm::vec2(1.5f, 1.5f));
+    EXPECT_TRUE(offsetU->hasUvTransform());
+    EXPECT_FALSE(plain->hasUvTransform());
+    for (const std::string& w : r.warnings) EXPECT_EQ(w.find("KHR_texture_transform"), std::string::npos) << w;
+}
+
+TEST(GltfMaterials, TextureTransformMatrixIsTheExtensionsProduct) {
+    // T * R * S of the extension's README, in double, against rows() (rounded once to float).
+    breach::UvTransform t;
+    t.offset = glm::vec2(0.25f, -3.0f);
+    t.rotation = 1.1f;
+    t.scale = glm::vec2(-2.0f, 0.5f);
+    const double c = std::cos(double(t.rotation)), s = std::sin(double(t.rotation));
+    const double T[3][3] = {{1, 0, 0.25}, {0, 1, -3.0}, {0, 0, 1}}, R[3][3] = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}},
+                 S[3][3] = {{-2.0, 0, 0}, {0, 0.5, 0}, {0, 0, 1}};
+    double TR[3][3] = {}, M[3][3] = {};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) TR[i][j] += T[i][k] * R[k][j];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) M[i][j] += TR[i][k] * S[k][j];
+    const std::array<glm::vec3, 2> rows = t.rows();
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) EXPECT_EQ(rows[size_t(i)][j], float(M[i][j])) << i << "," << j;
+    EXPECT_TRUE(breach::UvTransform{}.identity());
+    EXPECT_FALSE(t.identity());
 }
 
 TEST(GltfMaterials, SyntheticMaterialsAreDielectricsWithARoughnessSpread) {

@@ -95,6 +95,12 @@ void expectMaterialEqual(const Material& a, const Material& b, const std::string
     EXPECT_FIELD(a.metallicRoughnessTexture, b.metallicRoughnessTexture, ".metallicRoughnessTexture");
     EXPECT_FIELD(a.normalTexture, b.normalTexture, ".normalTexture");
     EXPECT_BITS(a.normalScale, b.normalScale, ".normalScale");
+    for (size_t k = 0; k < kTextureSlotCount; ++k) {
+        const std::string slot = ".uvTransforms[" + std::to_string(k) + "]";
+        EXPECT_BITS(a.uvTransforms[k].offset, b.uvTransforms[k].offset, slot + ".offset");
+        EXPECT_BITS(a.uvTransforms[k].scale, b.uvTransforms[k].scale, slot + ".scale");
+        EXPECT_BITS(a.uvTransforms[k].rotation, b.uvTransforms[k].rotation, slot + ".rotation");
+    }
 }
 
 void expectTextureEqual(const Texture& a, const Texture& b, const std::string& where) {
@@ -211,6 +217,7 @@ std::vector<NamedScene> testScenes() {
         {"dungeon", ifExists(sharedScenePath("dungeon/level-dungeon.gltf")), ""},
         {"tiled-uvs", ifExists(src + "/tests/scenes/tiled_uvs.gltf"), ""},
         {"mixed-uvs", ifExists(src + "/tests/scenes/mixed_uvs.gltf"), ""},
+        {"texture-transform", ifExists(assimp + "textureTransform/TextureTransformTest.gltf"), ""},
     };
 }
 

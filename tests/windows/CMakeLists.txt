@@ -24,11 +24,13 @@ add_subdirectory(${BREACH_GTEST_SOURCE} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_F
 set(unit_dir ${CMAKE_SOURCE_DIR}/tests/unit)
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${unit_dir}/*.cpp)
 list(FILTER UNIT_SOURCES EXCLUDE REGEX "/test_condition_geometry[.]cpp$")
+list(FILTER UNIT_SOURCES EXCLUDE REGEX "/test_gltf_meshopt(_corpus)?[.]cpp$") # EXT_meshopt_compression: meshoptimizer too
 add_executable(breach-unit-tests ${UNIT_SOURCES})
 target_compile_options(breach-unit-tests PRIVATE ${BREACH_WARNINGS})
 target_link_libraries(breach-unit-tests PRIVATE breach breach_viewer_input gtest_main TinyGLTF::TinyGLTF)
 target_compile_definitions(breach-unit-tests PRIVATE
-  BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  BREACH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BREACH_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  BREACH_HAVE_DRACO=${BREACH_HAVE_DRACO} BREACH_HAVE_WEBP=${BREACH_HAVE_WEBP}) # 0 here: the refusals are tested
 # What the .exe files import (no Wine needed): system DLLs only.
 add_test(NAME windows.imports
   COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP}

@@ -1,6 +1,7 @@
 // Guards around tinygltf 2.7: GLB chunk bounds, JSON nesting, confined file access and budgeted image decoding.
 // Each measured failure mode of tinygltf 2.7 (tests/corpus/README.md) is stopped here before the library sees the input.
 #include "breach/assets/detail/gltf_guard.h"
+#include "breach/assets/detail/gltf_webp.h"
 #include "breach/platform/files.h"
 
 #include <tiny_gltf.h>
@@ -231,14 +232,18 @@ bool ImageGate::load(tinygltf::Image* image, int index, std::string* err, std::s
     }
     if (bytes == nullptr || size <= 0) return self.reject(path, "no image data", err);
     int width = 0, height = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes, size, &width, &height, &channels))
+    // WebP (EXT_texture_webp) goes through the same limits as stb_image's formats; libwebp reads its header.
+    const bool webp = isWebp(bytes, size_t(size));
+    std::string why;
+    if (webp && !webpInfo(bytes, size_t(size), width, height, why)) return self.reject(path, why, err);
+    if (!webp && !stbi_info_from_memory(bytes, size, &width, &height, &channels))
         return self.reject(path, std::string("not a decodable image (") + stbi_failure_reason() + ")", err);
     const uint32_t maxDim = self.limits_.maxTextureDimension;
     if (width <= 0 || height <= 0 || uint32_t(width) > maxDim || uint32_t(height) > maxDim)
         return self.reject(path, std::to_string(width) + "x" + std::to_string(height) + " exceeds the texture size limit " +
                                      std::to_string(maxDim), err);
     // The decoder's peak is the image at its native depth (16-bit PNGs decode at 2 bytes a channel) before RGBA8.
-    const uint64_t bytesPerChannel = stbi_is_16_bit_from_memory(bytes, size) ? 2 : 1;
+    const uint64_t bytesPerChannel = !webp && stbi_is_16_bit_from_memory(bytes, size) ? 2 : 1;
     const uint64_t decoded = uint64_t(width) * uint64_t(height) * 4 * bytesPerChannel;
     if (decoded > self.limits_.maxDecodedImageBytes)
         return self.reject(path, std::to_string(width) + "x" + std::to_string(height) + " decodes to " + std::to_string(decoded) +
@@ -248,6 +253,19 @@ bool ImageGate::load(tinygltf::Image* image, int index, std::string* err, std::s
                                      " bytes", err);
     if (pngFirstIdatIsEmpty(bytes, size_t(size))) return self.reject(path, "PNG's first IDAT chunk is empty", err);
     self.decodedTotal_ += decoded;
+    if (webp) {
+        image->image.resize(size_t(decoded));
+        if (!webpDecode(bytes, size_t(size), width, height, image->image, why)) {
+            image->image.clear();
+            return self.reject(path, why, err);
+        }
+        image->width = width;
+        image->height = height;
+        image->component = 4;
+        image->bits = 8;
+        image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+        return true;
+    }
     int w = 0, h = 0, c = 0;
     unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
     if (!pixels) return self.reject(path, std::string("decoding failed (") + stbi_failure_reason() + ")", err);

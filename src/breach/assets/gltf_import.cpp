@@ -2,10 +2,16 @@
 // then conversion into the plain-data Scene. Nothing reaches `out` unless the whole file is accepted.
 #include "breach/assets/gltf_import.h"
 
+#include "breach/assets/detail/gltf_draco.h"
+#include "breach/assets/detail/gltf_draco_indices.h"
+#include "breach/assets/detail/gltf_extensions.h"
 #include "breach/assets/detail/gltf_guard.h"
 #include "breach/assets/detail/gltf_mesh.h"
+#include "breach/assets/detail/gltf_meshopt.h"
 #include "breach/assets/detail/gltf_schema.h"
+#include "breach/assets/detail/gltf_texture_transform.h"
 #include "breach/assets/detail/gltf_validate.h"
+#include "breach/assets/detail/gltf_webp.h"
 #include "breach/platform/files.h"
 
 #include <tiny_gltf.h>
@@ -134,16 +140,19 @@ private:
             m.name = src.name.empty() ? path : src.name;
             const auto& f = pbr.baseColorFactor;
             m.baseColor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
-            m.baseColorTexture = textureSlot(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                             path + ".pbrMetallicRoughness.baseColorTexture", true);
+            m.baseColorTexture = textureSlot(pbr.baseColorTexture, path + ".pbrMetallicRoughness.baseColorTexture", true,
+                                             m.uvTransforms[size_t(TextureSlot::BaseColor)]);
             // Factors were checked finite and in 0..1 by validateMaterials; tinygltf fills the spec defaults (1, 1).
             m.metallic = float(pbr.metallicFactor);
             m.roughness = float(pbr.roughnessFactor);
-            m.metallicRoughnessTexture = textureSlot(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                                                     path + ".pbrMetallicRoughness.metallicRoughnessTexture", false);
-            m.normalTexture = textureSlot(src.normalTexture.index, src.normalTexture.texCoord, path + ".normalTexture", false);
+            m.metallicRoughnessTexture = textureSlot(pbr.metallicRoughnessTexture,
+                                                     path + ".pbrMetallicRoughness.metallicRoughnessTexture", false,
+                                                     m.uvTransforms[size_t(TextureSlot::MetalRough)]);
+            m.normalTexture = textureSlot(src.normalTexture, path + ".normalTexture", false,
+                                          m.uvTransforms[size_t(TextureSlot::Normal)]);
             m.normalScale = float(src.normalTexture.scale);
-            m.emissiveTexture = textureSlot(src.emissiveTexture.index, src.emissiveTexture.texCoord, path + ".emissiveTexture", true);
+            m.emissiveTexture = textureSlot(src.emissiveTexture, path + ".emissiveTexture", true,
+                                            m.uvTransforms[size_t(TextureSlot::Emissive)]);
             m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
             m.alphaCutoff = float(src.alphaCutoff);
             m.doubleSided = src.doubleSided;
@@ -161,31 +170,37 @@ private:
         }
     }
 
-    // A material's texture reference: only TEXCOORD_0 is supported (another set drops the texture with a warning,
-    // once per kind of slot and file). srgb: colour (base colour, emissive) or data (metallic-roughness, normal).
-    int textureSlot(int index, int texCoord, const std::string& path, bool srgb) {
-        if (index < 0) return -1;
+    // A material's texture reference (TextureInfo or NormalTextureInfo) and its KHR_texture_transform: only
+    // TEXCOORD_0 is supported (another set, named by the reference or by its transform, drops the texture with a
+    // warning, once per kind of slot and file). srgb: colour (base colour, emissive) or data (metallic-roughness,
+    // normal).
+    template <class Info>
+    int textureSlot(const Info& info, const std::string& path, bool srgb, UvTransform& transform) {
+        if (info.index < 0) return -1;
+        int texCoord = info.texCoord;
+        transform = readTextureTransform(info.extensions, path, texCoord);
         if (texCoord != 0) {
             const std::string slot = path.substr(path.find('.') + 1); // "normalTexture", "pbrMetallicRoughness...."
             warnings_.once("texcoord:" + slot, path + ".texCoord", "only TEXCOORD_0 is supported; texture ignored");
             return -1;
         }
-        return texture(size_t(index), srgb);
+        return texture(size_t(info.index), srgb);
     }
 
     // One Scene texture per (image, sampler, encoding): glTF textures that repeat a pair share it, and one image
     // used both as colour (sRGB) and as data (linear) becomes two textures with the same pixels, decoded once.
     int texture(size_t gltfTexture, bool srgb) {
         const tinygltf::Texture& src = model_.textures[gltfTexture];
-        const std::tuple<int, int, bool> key(src.source, src.sampler, srgb);
+        const int source = textureImage(src); // EXT_texture_webp's image where this build decodes WebP
+        const std::tuple<int, int, bool> key(source, src.sampler, srgb);
         if (const auto found = textures_.find(key); found != textures_.end()) return found->second;
         int result = -1;
-        if (src.source < 0) {
+        if (source < 0) {
             warnings_.once("nosource", at("textures", gltfTexture), "texture without an image source is ignored");
         } else {
-            tinygltf::Image& image = model_.images[size_t(src.source)];
+            tinygltf::Image& image = model_.images[size_t(source)];
             Texture t;
-            t.name = image.name.empty() ? at("images", size_t(src.source)) : image.name;
+            t.name = image.name.empty() ? at("images", size_t(source)) : image.name;
             t.width = uint32_t(image.width);
             t.height = uint32_t(image.height);
             // The image gate decoded it to RGBA8 once, within the budget; copies for other (sampler, encoding)
@@ -195,11 +210,11 @@ private:
                 throw ImportFailure(at("textures", gltfTexture), "scene textures take " + std::to_string(textureBytes_ + bytes) +
                                                                      " bytes, over the limit of " + std::to_string(limits_.maxTotalImageBytes));
             textureBytes_ += bytes;
-            if (const auto first = imageTexture_.find(src.source); first != imageTexture_.end()) {
+            if (const auto first = imageTexture_.find(source); first != imageTexture_.end()) {
                 t.rgba8 = scene_.textures[first->second].rgba8;
             } else {
                 t.rgba8 = std::move(image.image);
-                imageTexture_[src.source] = scene_.textures.size();
+                imageTexture_[source] = scene_.textures.size();
             }
             t.srgb = srgb;
             if (src.sampler >= 0) {
@@ -280,7 +295,7 @@ private:
         if (!model_.animations.empty()) warnings_.once("anim", "animations", "animations are ignored");
         for (size_t i = 0; i < model_.extensionsUsed.size(); ++i) {
             const std::string& e = model_.extensionsUsed[i];
-            if (e != "KHR_lights_punctual" && e != "KHR_materials_emissive_strength")
+            if (extensionSupport(e) != ExtensionSupport::Read)
                 warnings_.once("ext:" + e, at("extensionsUsed", i), "extension " + e + " is ignored");
         }
     }
@@ -321,6 +336,7 @@ void importDocument(const uint8_t* data, size_t size, const std::string& baseDir
     checkSchema(doc);
     checkTinygltfPreconditions(doc);
     checkRequiredExtensions(doc, warnings);
+    const MeshoptPlan meshopt = planMeshopt(doc, binary, limits);
     FileGate files(baseDir, limits.maxFileBytes);
     checkSources(doc, files, binary ? &glb : nullptr);
 
@@ -330,13 +346,23 @@ void importDocument(const uint8_t* data, size_t size, const std::string& baseDir
     ImageGate images(model, limits);
     images.install(loader);
     std::string err, warn;
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(glb.declaredLength), baseDir)
-                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data), unsigned(size), baseDir);
+    // Draco primitives' indices are parsed apart (gltf_draco_indices.h); before the meshopt patch, which copies doc.
+    const TinygltfInput dracoInput = detachDracoIndices(doc, data, size, binary ? &glb : nullptr);
+    // A file whose EXT_meshopt_compression buffers have no data is loaded as a patched copy (gltf_meshopt.h).
+    const std::vector<uint8_t> patched = documentForTinygltf(doc, meshopt, binary ? &glb : nullptr);
+    const uint8_t* bytes = patched.empty() ? dracoInput.data : patched.data();
+    const size_t length = !patched.empty() ? patched.size() : dracoInput.size;
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(length), baseDir)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes), unsigned(length), baseDir);
     if (images.failed()) throw images.failure();
     // tinygltf 2.7 reports some type errors in err yet returns true: any message is a failure.
     if (!ok || !err.empty()) throw ImportFailure("document", "tinygltf: " + oneLine(err.empty() ? "load failed" : err));
     if (!warn.empty()) warnings.add("document", "tinygltf: " + oneLine(warn));
+    restoreDracoIndices(model, dracoInput.detached);
+    decodeMeshoptViews(meshopt, model); // before validation: accessors are checked against the decoded bytes
     const int sceneIndex = validateModel(model, warnings);
+    validateWebpTextures(model);
+    decodeDracoPrimitives(model, limits); // after validation: its references and ranges are checked
     SceneBuilder(model, limits, warnings, scene).build(sceneIndex);
 }
 

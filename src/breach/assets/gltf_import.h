@@ -17,6 +17,8 @@ struct ImportLimits {
     uint32_t maxTextureDimension = 16384;        // GL_MAX_TEXTURE_SIZE of common drivers
     uint64_t maxDecodedImageBytes = 256ull << 20;  // per image, RGBA8
     uint64_t maxTotalImageBytes = 1024ull << 20;   // over all images
+    uint64_t maxDecodedGeometryBytes = 1024ull << 20; // compressed geometry (draco) decoded, over all primitives
+    uint64_t maxMeshoptBytes = 1024ull << 20;  // EXT_meshopt_compression: the data-less buffers its streams fill, in all
 };
 
 struct ImportResult {

@@ -2,6 +2,7 @@
 // legal attribute formats, finite values, every index below the vertex count (indices feed indirect draws).
 #include "breach/assets/detail/gltf_mesh.h"
 
+#include "breach/assets/detail/gltf_quantization.h"
 #include "breach/assets/detail/gltf_validate.h"
 
 #include <tiny_gltf.h>
@@ -25,27 +26,8 @@ const char* componentName(int type) {
     }
 }
 
-double readComponent(const uint8_t* p, int type, bool normalized) {
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? v / 65535.0 : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-        float v;
-        std::memcpy(&v, p, 4);
-        return v;
-    }
-    default: return 0.0; // validated: only the types above reach here
-    }
-}
+// Every storage glTF and KHR_mesh_quantization allow (gltf_quantization.cpp).
+double readComponent(const uint8_t* p, int type, bool normalized) { return readStoredComponent(p, type, normalized); }
 
 // Element i of an accessor (or of its sparse values), `components` doubles.
 struct ElementReader {
@@ -159,7 +141,8 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
     mesh.name = path;
     const std::string positionPath = path + ".attributes.POSITION";
     const tinygltf::Accessor& positions = model.accessors[size_t(position->second)];
-    requireFormat(positions, TINYGLTF_TYPE_VEC3, true, false, false, positionPath, "VEC3 FLOAT");
+    const bool quantized = usesMeshQuantization(model);
+    requireAttributeFormat("POSITION", positions, quantized, positionPath);
     mesh.positions = readVectors<glm::vec3>(model, position->second, positionPath);
     const size_t vertexCount = mesh.positions.size();
 
@@ -167,6 +150,7 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
         const std::string attributePath = path + ".attributes." + name;
         const tinygltf::Accessor& a = model.accessors[size_t(index)];
         if (name == "POSITION") continue;
+        requireAttributeFormat(name, a, quantized, attributePath); // also the ones skipped below: a bad type is a bad file
         if (name != "NORMAL" && name != "TEXCOORD_0") {
             warnings.once("attr:" + name, attributePath, "attribute " + name + " is ignored");
             continue;
@@ -174,10 +158,8 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
         if (a.count != vertexCount)
             throw ImportFailure(attributePath, "count " + std::to_string(a.count) + " != POSITION count " + std::to_string(vertexCount));
         if (name == "NORMAL") {
-            requireFormat(a, TINYGLTF_TYPE_VEC3, true, false, false, attributePath, "VEC3 FLOAT");
             mesh.normals = readVectors<glm::vec3>(model, index, attributePath);
         } else {
-            requireFormat(a, TINYGLTF_TYPE_VEC2, true, true, false, attributePath, "VEC2 FLOAT or normalized UNSIGNED_BYTE/SHORT");
             mesh.uvs = readVectors<glm::vec2>(model, index, attributePath);
         }
     }
@@ -201,6 +183,9 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
     }
     mesh.indices = triangleList(std::move(order), prim.mode, path);
 
+    const auto normal = prim.attributes.find("NORMAL");
+    const bool quantizedNormals =
+        normal != prim.attributes.end() && model.accessors[size_t(normal->second)].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
     if (!mesh.hasNormals()) {
         warnings.once("normals", path + ".attributes", "NORMAL missing; smooth normals generated");
         generateNormals(mesh);
@@ -214,7 +199,7 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
         if (zero > 0) {
             warnings.add(path + ".attributes.NORMAL", std::to_string(zero) + " zero-length normals; normals regenerated");
             generateNormals(mesh);
-        } else if (nonUnit > 0) {
+        } else if (nonUnit > 0 && !quantizedNormals) { // quantized normals are never unit length (KHR_mesh_quantization)
             warnings.add(path + ".attributes.NORMAL", std::to_string(nonUnit) + " normals not unit length; normalized");
         }
     }

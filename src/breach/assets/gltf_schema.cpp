@@ -1,6 +1,8 @@
 // Table-driven type checks of the glTF JSON (the part of the glTF 2.0 schema the importer reads), plus the checks
 // on extensionsRequired and on buffer/image sources, which must run before tinygltf loads anything.
 #include "breach/assets/detail/gltf_schema.h"
+#include "breach/assets/detail/gltf_extensions.h"
+#include "breach/assets/detail/gltf_meshopt.h"
 
 #include <climits>
 
@@ -33,9 +35,12 @@ const Field kMaterial[] = {{"pbrMetallicRoughness", Kind::Object, false, kPbr},
                            {"emissiveTexture", Kind::Object, false, kTextureInfo},
                            {"emissiveFactor", Kind::NumberArray, false, nullptr}, {"alphaMode", Kind::String, false, nullptr},
                            {"alphaCutoff", Kind::Number, false, nullptr}, {"doubleSided", Kind::Bool, false, nullptr}, kEnd};
+const Field kDraco[] = {{"bufferView", Kind::Index, true, nullptr}, {"attributes", Kind::IndexMap, true, nullptr}, kEnd};
+const Field kPrimitiveExtensions[] = {{"KHR_draco_mesh_compression", Kind::Object, false, kDraco}, kEnd};
 const Field kPrimitive[] = {{"attributes", Kind::IndexMap, true, nullptr}, {"indices", Kind::Index, false, nullptr},
                             {"material", Kind::Index, false, nullptr}, {"mode", Kind::Count, false, nullptr},
-                            {"targets", Kind::ObjectArray, false, nullptr}, kEnd};
+                            {"targets", Kind::ObjectArray, false, nullptr},
+                            {"extensions", Kind::Object, false, kPrimitiveExtensions}, kEnd};
 const Field kMesh[] = {{"primitives", Kind::ObjectArray, true, kPrimitive}, {"weights", Kind::NumberArray, false, nullptr}, kEnd};
 const Field kLightRef[] = {{"light", Kind::Index, true, nullptr}, kEnd};
 const Field kNodeExtensions[] = {{"KHR_lights_punctual", Kind::Object, false, kLightRef}, kEnd};
@@ -61,7 +66,10 @@ const Field kBufferView[] = {{"buffer", Kind::Index, true, nullptr}, {"byteOffse
 const Field kBuffer[] = {{"uri", Kind::String, false, nullptr}, {"byteLength", Kind::Count, true, nullptr}, kEnd};
 const Field kImage[] = {{"uri", Kind::String, false, nullptr}, {"mimeType", Kind::String, false, nullptr},
                         {"bufferView", Kind::Index, false, nullptr}, kEnd};
-const Field kTexture[] = {{"sampler", Kind::Index, false, nullptr}, {"source", Kind::Index, false, nullptr}, kEnd};
+const Field kWebp[] = {{"source", Kind::Index, true, nullptr}, kEnd};
+const Field kTextureExtensions[] = {{"EXT_texture_webp", Kind::Object, false, kWebp}, kEnd};
+const Field kTexture[] = {{"sampler", Kind::Index, false, nullptr}, {"source", Kind::Index, false, nullptr},
+                          {"extensions", Kind::Object, false, kTextureExtensions}, kEnd};
 const Field kSampler[] = {{"magFilter", Kind::Count, false, nullptr}, {"minFilter", Kind::Count, false, nullptr},
                           {"wrapS", Kind::Count, false, nullptr}, {"wrapT", Kind::Count, false, nullptr}, kEnd};
 const Field kPerspective[] = {{"aspectRatio", Kind::Number, false, nullptr}, {"yfov", Kind::Number, true, nullptr},
@@ -210,12 +218,11 @@ void checkRequiredExtensions(const json& doc, Warnings& warnings) {
     for (size_t i = 0; i < required->size(); ++i) {
         const std::string& name = (*required)[i].get_ref<const std::string&>();
         const std::string path = "extensionsRequired[" + std::to_string(i) + "]";
-        if (name == "KHR_lights_punctual" || name == "KHR_materials_emissive_strength") continue;
-        if (name == "KHR_texture_transform" || name == "KHR_materials_unlit") {
-            warnings.once("ext:" + name, path, "extension " + name + " is ignored");
-            continue;
+        switch (extensionSupport(name)) {
+        case ExtensionSupport::Read: break;
+        case ExtensionSupport::Ignored: warnings.once("ext:" + name, path, "extension " + name + " is ignored"); break;
+        case ExtensionSupport::Refused: throw ImportFailure(path, "extension " + name + " is not supported" + refusalNote(name));
         }
-        throw ImportFailure(path, "extension " + name + " is not supported");
     }
 }
 
@@ -230,6 +237,7 @@ void checkSources(const json& doc, FileGate& files, const GlbChunks* glb) {
                 checkSource(buffer, path, files);
                 continue;
             }
+            if (isMeshoptPlaceholder(doc, i, glb != nullptr)) continue; // no data of its own: decoded streams fill it
             // glTF 2.0 5.10: only the first buffer of a GLB may omit uri, and it then is the BIN chunk.
             if (!glb) throw ImportFailure(path + ".uri", "required property missing");
             if (i != 0) throw ImportFailure(path + ".uri", "only buffers[0] of a GLB may use the BIN chunk");

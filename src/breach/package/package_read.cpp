@@ -494,11 +494,30 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
     return m;
 }
 
+// [offset x, offset y, scale x, scale y, rotation] per texture slot (package_write.cpp's addUvTransforms).
+void readUvTransforms(const json& v, const std::string& path, Material& m) {
+    if (!v.is_array() || v.size() != kTextureSlotCount)
+        throw Failure(path, "expected " + std::to_string(kTextureSlotCount) + " transforms");
+    for (size_t k = 0; k < kTextureSlotCount; ++k) {
+        const json& e = v[k];
+        const std::string p = at(path, k);
+        double t[5];
+        if (!e.is_array() || e.size() != 5) throw Failure(p, "expected 5 numbers, finite as floats");
+        for (size_t c = 0; c < 5; ++c) {
+            t[c] = e[c].is_number() ? e[c].get<double>() : NAN;
+            if (!finiteAsFloat(t[c])) throw Failure(p, "value " + std::to_string(c) + " is not finite as a float");
+        }
+        m.uvTransforms[k].offset = glm::vec2(float(t[0]), float(t[1]));
+        m.uvTransforms[k].scale = glm::vec2(float(t[2]), float(t[3]));
+        m.uvTransforms[k].rotation = float(t[4]);
+    }
+}
+
 Material readMaterial(const json& v, size_t i, uint64_t textures) {
     const std::string path = at("materials", i);
     expectObject(v, path, {"name", "base_color", "base_color_texture", "alpha_mode", "alpha_cutoff", "double_sided", "emissive",
                            "emissive_strength", "emissive_texture", "metallic", "roughness", "metallic_roughness_texture",
-                           "normal_texture", "normal_scale"});
+                           "normal_texture", "normal_scale", "uv_transforms"});
     Material m;
     m.name = text(v, path, "name");
     double c[4];
@@ -524,6 +543,7 @@ Material readMaterial(const json& v, size_t i, uint64_t textures) {
     m.metallicRoughnessTexture = int(reference(v, path, "metallic_roughness_texture", textures, "texture", true));
     m.normalTexture = int(reference(v, path, "normal_texture", textures, "texture", true));
     m.normalScale = floatKey(v, path, "normal_scale");
+    if (const json* t = find(v, "uv_transforms")) readUvTransforms(*t, member(path, "uv_transforms"), m);
     return m;
 }
 

@@ -148,8 +148,20 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
     return j;
 }
 
+// KHR_texture_transform per slot as [offset x, offset y, scale x, scale y, rotation]; absent where all are identity
+// (a package of a scene without transforms has the same bytes as before they existed).
+void addUvTransforms(json& j, const Material& m) {
+    bool any = false;
+    json slots = json::array();
+    for (const UvTransform& t : m.uvTransforms) {
+        any = any || !t.identity();
+        slots.push_back({double(t.offset.x), double(t.offset.y), double(t.scale.x), double(t.scale.y), double(t.rotation)});
+    }
+    if (any) j["uv_transforms"] = std::move(slots);
+}
+
 json materialJson(const Material& m) {
-    return {{"name", m.name},
+    json j = {{"name", m.name},
             {"base_color", f4(m.baseColor)},
             {"base_color_texture", m.baseColorTexture},
             {"alpha_mode", alphaModeName(m.alphaMode)},
@@ -163,6 +175,8 @@ json materialJson(const Material& m) {
             {"metallic_roughness_texture", m.metallicRoughnessTexture},
             {"normal_texture", m.normalTexture},
             {"normal_scale", double(m.normalScale)}};
+    addUvTransforms(j, m);
+    return j;
 }
 
 void checkObject(const Object& o, size_t i, const Scene& s) {

@@ -85,13 +85,14 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     if (!why.empty()) return false;
     // Only what the scene has is compiled in: the light loop where it has point/spot lights, each texture kind
     // where a drawn mesh with UVs has a material that uses it.
-    bool metalRough = false, normalMaps = false, emissiveMaps = false;
+    bool metalRough = false, normalMaps = false, emissiveMaps = false, uvTransforms = false;
     for (const Object& o : scene.objects) {
         if (!scene.meshes[o.mesh].hasUvs()) continue;
         const Material& m = scene.materials[o.material];
         metalRough |= m.metallicRoughnessTexture >= 0;
         normalMaps |= m.normalTexture >= 0;
         emissiveMaps |= m.emissiveTexture >= 0;
+        uvTransforms |= m.hasUvTransform();
     }
     lights_.create(scene);
     const gl::ContextInfo info = gl::queryContextInfo();
@@ -102,7 +103,8 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
                                  {"SCENE_SHADOWS", shadows_.enabled() ? "1" : "0"},
                                  {"MATERIAL_METAL_ROUGH_MAPS", metalRough ? "1" : "0"},
                                  {"MATERIAL_NORMAL_MAPS", normalMaps ? "1" : "0"},
-                                 {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"}};
+                                 {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"},
+                                 {"MATERIAL_UV_TRANSFORMS", uvTransforms ? "1" : "0"}};
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, defines, why);
     if (!program_) return false;
     if (shadows_.enabled()) {
@@ -258,7 +260,9 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
                             mat.normalTexture >= 0 && gm.hasUvs, mat.emissiveTexture >= 0 && gm.hasUvs};
     glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
     glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
-    glUniform1ui(gpu::kLocMaterialFlags, materialFlags(mat, maps));
+    const uint32_t flags = materialFlags(mat, maps);
+    glUniform1ui(gpu::kLocMaterialFlags, flags);
+    if (flags & gpu::kMaterialUvTransform) setUvTransforms(mat);
     glUniform1ui(gpu::kLocObjectId, i);
     glUniform4f(gpu::kLocMetalRough, mat.metallic, mat.roughness, mat.normalScale, 0.0f);
     const glm::vec3 emissive = mat.emissive * mat.emissiveStrength;
@@ -270,6 +274,12 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     bindVao(state, bound, gm);
     glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
     return 1;
+}
+
+void DirectRenderer::setUvTransforms(const Material& m) {
+    glm::vec4 rows[2 * kTextureSlotCount];
+    writeUvTransforms(m, rows);
+    glUniform4fv(gpu::kLocUvTransform, GLsizei(2 * kTextureSlotCount), glm::value_ptr(rows[0]));
 }
 
 void DirectRenderer::bindTexture(BoundTextures& bound, int slot, int unit, int texture) const {
@@ -341,7 +351,10 @@ void DirectRenderer::drawCaster(gl::StateScope& state, const World& world, const
     glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
     const bool masked = mat.alphaMode == AlphaMode::Mask;
     const bool textured = masked && mat.baseColorTexture >= 0 && gm.hasUvs;
-    glUniform1ui(gpu::kLocMaterialFlags, (masked ? gpu::kMaterialAlphaMask : 0u) | (textured ? gpu::kMaterialTextured : 0u));
+    const bool transformed = textured && !mat.uvTransforms[size_t(TextureSlot::BaseColor)].identity();
+    glUniform1ui(gpu::kLocMaterialFlags, (masked ? gpu::kMaterialAlphaMask : 0u) | (textured ? gpu::kMaterialTextured : 0u) |
+                                             (transformed ? gpu::kMaterialUvTransform : 0u));
+    if (transformed) setUvTransforms(mat);
     if (masked) {
         glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
         glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);

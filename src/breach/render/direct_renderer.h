@@ -66,6 +66,8 @@ private:
     void shadowCasters(const World& world, const View& v, std::vector<uint32_t>& visible) const;
     void drawCaster(gl::StateScope& state, const World& world, const View& v, uint32_t i, BoundTextures& bound) const;
     void bindTexture(BoundTextures& bound, int slot, int unit, int texture) const;
+    // The material's KHR_texture_transform rows into u_uvTransform (only for a draw whose flags say it has one).
+    static void setUvTransforms(const Material& m);
     static void bindVao(gl::StateScope& state, BoundTextures& bound, const GpuMesh& gm);
     RenderOptions options_;
     gl::Program program_;

@@ -18,7 +18,18 @@ uint32_t materialFlags(const Material& m, const MaterialMaps& maps) {
     if (m.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
     if (m.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
     if (m.doubleSided) flags |= gpu::kMaterialDoubleSided;
+    const bool sampled[kTextureSlotCount] = {maps.baseColor, maps.metalRough, maps.normal, maps.emissive};
+    for (size_t k = 0; k < kTextureSlotCount; ++k)
+        if (sampled[k] && !m.uvTransforms[k].identity()) flags |= gpu::kMaterialUvTransform;
     return flags;
+}
+
+void writeUvTransforms(const Material& m, glm::vec4 (&rows)[2 * kTextureSlotCount]) {
+    for (size_t k = 0; k < kTextureSlotCount; ++k) {
+        const std::array<glm::vec3, 2> r = m.uvTransforms[k].rows();
+        rows[2 * k] = glm::vec4(r[0], 0.0f);
+        rows[2 * k + 1] = glm::vec4(r[1], 0.0f);
+    }
 }
 
 MaterialTable::~MaterialTable() {
@@ -116,6 +127,7 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         // Texture flags are cleared per mesh without UVs in the shader.
         const uint32_t flags = materialFlags(m, {resident(base), resident(mr), resident(normal), resident(emissive)});
         r.flags = glm::uvec4(flags, 0, 0, 0);
+        writeUvTransforms(m, r.uvTransform);
         records_.push_back(r);
     }
     table_ = gl::createBuffer();
@@ -138,7 +150,8 @@ std::vector<std::pair<std::string, std::string>> MaterialTable::shaderDefines() 
             {"TEXTURE_BINDLESS", bindless_ ? "1" : "0"},
             {"MATERIAL_METAL_ROUGH_MAPS", has(gpu::kMaterialHasMetalRough)},
             {"MATERIAL_NORMAL_MAPS", has(gpu::kMaterialHasNormalMap)},
-            {"MATERIAL_EMISSIVE_MAPS", has(gpu::kMaterialHasEmissiveMap)}};
+            {"MATERIAL_EMISSIVE_MAPS", has(gpu::kMaterialHasEmissiveMap)},
+            {"MATERIAL_UV_TRANSFORMS", has(gpu::kMaterialUvTransform)}};
 }
 
 } // namespace breach

@@ -20,6 +20,9 @@ struct MaterialMaps {
 // The shaders' material flags (shared/constants.h kMaterial*): the maps sampled, alpha mode, double-sidedness.
 // One function for the GPU-driven renderers' material table and the direct renderer's per-draw uniform.
 uint32_t materialFlags(const Material& m, const MaterialMaps& maps);
+// The material's UV transforms as the shaders read them: slot k's two rows at 2k, 2k + 1 (MaterialRecord, and the
+// direct renderer's u_uvTransform).
+void writeUvTransforms(const Material& m, glm::vec4 (&rows)[2 * kTextureSlotCount]);
 
 enum class TexturePath { Auto, Arrays, Bindless };
 

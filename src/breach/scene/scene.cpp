@@ -13,6 +13,13 @@ uint64_t Scene::triangleCount() const {
     return total;
 }
 
+bool Material::hasUvTransform() const {
+    const int textures[kTextureSlotCount] = {baseColorTexture, metallicRoughnessTexture, normalTexture, emissiveTexture};
+    for (size_t k = 0; k < kTextureSlotCount; ++k)
+        if (textures[k] >= 0 && !uvTransforms[k].identity()) return true;
+    return false;
+}
+
 void Scene::worldBounds(glm::dvec3& min, glm::dvec3& max) const {
     min = glm::dvec3(std::numeric_limits<double>::infinity());
     max = -min;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "breach/scene/bytes.h"
+#include "breach/scene/uv_transform.h"
 #include "breach/scene/vertex_encoding.h"
 
 #include <glm/glm.hpp>
@@ -95,6 +96,10 @@ struct Material {
     int metallicRoughnessTexture = -1; // linear texture (srgb false): B = metallic, G = roughness, multiplying the factors
     int normalTexture = -1;           // linear tangent-space normal map (srgb false), RGB = XYZ * 0.5 + 0.5
     float normalScale = 1.0f;         // normalTexture.scale: scales the map's X and Y
+    // Per texture slot (TextureSlot order), KHR_texture_transform's map of TEXCOORD_0; identity without one.
+    std::array<UvTransform, kTextureSlotCount> uvTransforms{};
+    // A slot that samples a texture through a transform other than the identity.
+    bool hasUvTransform() const;
 };
 
 // One mesh instance placed in the world.
