@@ -14,18 +14,6 @@ namespace breach::gltf {
 
 namespace {
 
-const char* componentName(int type) {
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
-    default: return "?";
-    }
-}
-
 // Every storage glTF and KHR_mesh_quantization allow (gltf_quantization.cpp).
 double readComponent(const uint8_t* p, int type, bool normalized) { return readStoredComponent(p, type, normalized); }
 
@@ -84,7 +72,7 @@ void requireFormat(const tinygltf::Accessor& a, int type, bool floatOk, bool nor
                                        (integerOk && isUnsigned && !a.normalized));
     if (!ok)
         throw ImportFailure(path, std::string("must be ") + what + ", got " + (a.normalized ? "normalized " : "") +
-                                      componentName(a.componentType) + " with " + std::to_string(elementSize(a) /
+                                      componentTypeName(a.componentType) + " with " + std::to_string(elementSize(a) /
                                       std::max<size_t>(1, componentSize(a.componentType))) + " components");
 }
 
