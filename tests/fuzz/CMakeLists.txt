@@ -102,3 +102,7 @@ if(BREACH_HAVE_DRACO)
   # The importer's own include: its detail headers name tinygltf's types (the instrumented copy's headers).
   target_link_libraries(fuzz_draco PRIVATE breach_fuzz_thirdparty)
 endif()
+
+# Every fuzz target this configuration has (the optional decoders' where their library was found): what the fuzz
+# build preset builds and tests/fuzz/run-fuzzers runs.
+add_custom_target(fuzzers DEPENDS fuzz_gltf_text fuzz_glb fuzz_lights_json fuzz_package fuzz_meshopt ${optional_fuzzers})
