@@ -11,30 +11,6 @@ namespace breach::gltf {
 
 namespace {
 
-void putU32(std::vector<uint8_t>& out, uint32_t v) {
-    for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
-}
-
-// The GLB container around new JSON text and the original BIN chunk (copied: tinygltf copies it again anyway).
-std::vector<uint8_t> rebuildGlb(std::string json, const GlbChunks& glb) {
-    json.append((4 - json.size() % 4) % 4, ' '); // chunk lengths are multiples of 4; JSON pads with spaces
-    std::vector<uint8_t> out;
-    out.reserve(28 + json.size() + glb.binSize);
-    const uint64_t total = 12 + 8 + json.size() + (glb.bin ? 8 + glb.binSize : 0);
-    if (total > 0xFFFFFFFFull) throw ImportFailure("glb", "too large to re-serialize");
-    out.insert(out.end(), {'g', 'l', 'T', 'F'});
-    putU32(out, 2);
-    putU32(out, uint32_t(total));
-    putU32(out, uint32_t(json.size()));
-    putU32(out, 0x4E4F534Au); // JSON
-    out.insert(out.end(), json.begin(), json.end());
-    if (glb.bin) {
-        putU32(out, uint32_t(glb.binSize));
-        putU32(out, 0x004E4942u); // BIN
-        out.insert(out.end(), glb.bin, glb.bin + glb.binSize);
-    }
-    return out;
-}
 
 } // namespace
 

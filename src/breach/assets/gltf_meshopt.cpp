@@ -212,26 +212,7 @@ std::vector<uint8_t> documentForTinygltf(const json& doc, const MeshoptPlan& pla
     }
     std::string text = patched.dump();
     if (!glb) return std::vector<uint8_t>(text.begin(), text.end());
-    text.append((4 - text.size() % 4) % 4, ' '); // GLB 2.0: chunks are 4-byte aligned, JSON padded with spaces
-    auto u32 = [](std::vector<uint8_t>& out, uint64_t v) {
-        for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
-    };
-    const uint64_t total = 12 + 8 + text.size() + (glb->bin ? 8 + glb->binSize : 0);
-    if (total > 0xFFFFFFFFull) throw ImportFailure("glb", "GLB with its decoded JSON is over 4 GiB");
-    std::vector<uint8_t> out;
-    out.reserve(size_t(total));
-    out.insert(out.end(), {'g', 'l', 'T', 'F'});
-    u32(out, 2);
-    u32(out, total);
-    u32(out, text.size());
-    u32(out, 0x4E4F534Au); // JSON
-    out.insert(out.end(), text.begin(), text.end());
-    if (glb->bin) {
-        u32(out, glb->binSize);
-        u32(out, 0x004E4942u); // BIN
-        out.insert(out.end(), glb->bin, glb->bin + glb->binSize);
-    }
-    return out;
+    return rebuildGlb(std::move(text), *glb);
 }
 
 void decodeMeshoptViews(const MeshoptPlan& plan, tinygltf::Model& model) {

@@ -44,6 +44,10 @@ struct GlbChunks {
     size_t binSize = 0;
 };
 
+// The GLB container around new JSON text and glb's BIN chunk (copied): what the importer hands tinygltf after it
+// rewrote the JSON (draco indices detached, meshopt fallback buffers given a placeholder).
+std::vector<uint8_t> rebuildGlb(std::string json, const GlbChunks& glb);
+
 // tinygltf 2.7 checks the BIN chunk against the file length without its 8-byte header (an over-read).
 GlbChunks checkGlbContainer(const uint8_t* data, size_t size);
 
