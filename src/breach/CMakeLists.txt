@@ -86,7 +86,7 @@ breach_module(strictjson NO_GL LIBS nlohmann_json::nlohmann_json)
 breach_module(package NO_GL DEPS scene vertex platform strictjson
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${BREACH_MESHOPTIMIZER_TARGET})
 target_compile_definitions(breach_package PRIVATE BREACH_HAVE_MESHOPTIMIZER=${BREACH_HAVE_MESHOPTIMIZER})
-breach_module(assets NO_GL DEPS scene platform package strictjson
+breach_module(assets NO_GL DEPS scene platform package strictjson image
   PRIVATE_LIBS TinyGLTF::TinyGLTF ${BREACH_MESHOPTIMIZER_TARGET} PkgConfig::STB nlohmann_json::nlohmann_json
                ${BREACH_DRACO_TARGET} ${BREACH_WEBP_TARGET})
 # Optional decoders (cmake/optional_decoders.cmake): 0 compiles the refusal in their place.

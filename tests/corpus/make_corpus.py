@@ -197,6 +197,9 @@ files['png_first_idat_empty.glb'] = textured_glb(png_chunks(
 # An unknown critical chunk whose type bytes are ESC [ 2 J: stb_image quotes them raw in its failure reason.
 files['png_chunk_type_control_bytes.glb'] = textured_glb(png_chunks(
     (b'IHDR', IHDR_2X2), (b'\x1b[2J', b''), (b'IDAT', zlib.compress(TEXTURE_ROWS, 9)), (b'IEND', b'')))
+# A binary PGM whose width is a long run of digits (fuzz_webp, CI): stb_image's PNM reader overflows a signed int
+# (UBSan). glTF images are PNG, JPEG or WebP; the gate refuses anything else before a decoder sees it.
+files['image_pnm_long_width.glb'] = textured_glb(b'P5' + b'5' * 100 + b'NG')
 
 # Metallic-roughness materials: factors in 0..1, finite normal scale, emissive strength >= 0 (gltf_validate.cpp,
 # gltf_import.cpp).

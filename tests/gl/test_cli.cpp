@@ -201,6 +201,17 @@ TEST_F(Cli, CompareReportsMetricsAndThresholds) {
     CliRun missing = run(compare() + " " + a + " /nonexistent.png");
     EXPECT_EQ(missing.code, 2);
     EXPECT_EQ(missing.err, "error: /nonexistent.png: not a readable image\n");
+    // A PGM named .png (stb_image would parse it; its PNM reader overflows on a long width): refused as not a PNG.
+    const std::string pgm = a + ".pgm.png";
+    {
+        FILE* f = std::fopen(pgm.c_str(), "wb");
+        ASSERT_TRUE(f);
+        std::fputs(("P5 " + std::string(100, '5') + " 1 255\n").c_str(), f);
+        std::fclose(f);
+    }
+    CliRun notPng = run(compare() + " " + a + " " + pgm);
+    EXPECT_EQ(notPng.code, 2);
+    EXPECT_EQ(notPng.err, "error: " + pgm + ": not a PNG file\n");
     // Per-pixel bound: at most N pixels may differ by more than T. One pixel by 10: 9:0 fails, 10:0 and 9:1 hold.
     CliRun bound = run(compare() + " " + a + " " + b + " --pixel-bound 9:0");
     EXPECT_EQ(bound.code, 1) << bound.out;

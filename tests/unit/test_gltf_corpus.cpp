@@ -79,6 +79,7 @@ const Hostile kHostile[] = {
     {"png_first_idat_empty.glb", "images[0]: PNG's first IDAT chunk is empty"},
     // stb_image quotes the raw chunk type (ESC [ 2 J) in its failure reason: escaped, not passed to the terminal.
     {"png_chunk_type_control_bytes.glb", "images[0]: decoding failed (\\x1b[2J PNG chunk not known)"},
+    {"image_pnm_long_width.glb", "images[0]: not a PNG, JPEG or WebP image"},
     {"metallic_factor_out_of_range.gltf", "materials[0].pbrMetallicRoughness.metallicFactor: must be in 0..1"},
     {"roughness_factor_negative.gltf", "materials[0].pbrMetallicRoughness.roughnessFactor: must be in 0..1"},
     {"normal_scale_1e39.gltf", "materials[0].normalTexture.scale: value 0 is not finite as a float"},

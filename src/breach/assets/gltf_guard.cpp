@@ -2,6 +2,7 @@
 // Each measured failure mode of tinygltf 2.7 (tests/corpus/README.md) is stopped here before the library sees the input.
 #include "breach/assets/detail/gltf_guard.h"
 #include "breach/assets/detail/gltf_webp.h"
+#include "breach/image/format.h"
 #include "breach/platform/files.h"
 
 #include <tiny_gltf.h>
@@ -232,8 +233,10 @@ bool ImageGate::load(tinygltf::Image* image, int index, std::string* err, std::s
     }
     if (bytes == nullptr || size <= 0) return self.reject(path, "no image data", err);
     int width = 0, height = 0, channels = 0;
-    // WebP (EXT_texture_webp) goes through the same limits as stb_image's formats; libwebp reads its header.
-    const bool webp = isWebp(bytes, size_t(size));
+    // WebP (EXT_texture_webp) goes through the same limits as PNG and JPEG; libwebp reads its header.
+    const ImageFormat format = sniffImageFormat(bytes, size_t(size));
+    if (format == ImageFormat::Other) return self.reject(path, "not a PNG, JPEG or WebP image", err);
+    const bool webp = format == ImageFormat::Webp;
     std::string why;
     if (webp && !webpInfo(bytes, size_t(size), width, height, why)) return self.reject(path, why, err);
     if (!webp && !stbi_info_from_memory(bytes, size, &width, &height, &channels))

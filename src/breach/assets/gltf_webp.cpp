@@ -10,7 +10,6 @@
 #include <webp/decode.h>
 #endif
 
-#include <cstring>
 
 namespace breach::gltf {
 
@@ -41,10 +40,6 @@ std::string webpStatusText(VP8StatusCode status) {
 #endif
 
 } // namespace
-
-bool isWebp(const unsigned char* bytes, size_t size) {
-    return size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "WEBP", 4) == 0;
-}
 
 #if BREACH_HAVE_WEBP
 

@@ -1,5 +1,6 @@
 // PNG through Debian's stb (libstb.a holds the implementations).
 #include "breach/image/image.h"
+#include "breach/image/format.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -32,8 +33,23 @@ bool writePng(const std::string& path, const Image& img, std::string& why) {
     return true;
 }
 
+// Only a PNG reaches stb: its other readers (PNM's header parser among them) are not for files we are handed.
+static bool firstBytes(const std::string& path, unsigned char (&head)[8], size_t& got) {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    got = std::fread(head, 1, sizeof head, f);
+    std::fclose(f);
+    return true;
+}
+
 bool readPng(const std::string& path, Image& img, std::string& why) {
     int w = 0, h = 0, n = 0;
+    unsigned char head[8] = {};
+    size_t got = 0;
+    if (firstBytes(path, head, got) && sniffImageFormat(head, got) != ImageFormat::Png) {
+        why = path + ": not a PNG file";
+        return false;
+    }
     if (!stbi_info(path.c_str(), &w, &h, &n)) {
         why = path + ": not a readable image";
         return false;

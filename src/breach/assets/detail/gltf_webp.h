@@ -14,9 +14,6 @@ struct Texture;
 
 namespace breach::gltf {
 
-// "RIFF" <size> "WEBP": what every WebP file starts with (the image's mimeType is not trusted, as for PNG/JPEG).
-bool isWebp(const unsigned char* bytes, size_t size);
-
 // The header's dimensions, read without decoding; false with a reason for a broken header, an animation, or a
 // build without libwebp.
 bool webpInfo(const unsigned char* bytes, size_t size, int& width, int& height, std::string& why);
