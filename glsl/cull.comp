@@ -77,7 +77,7 @@ void main() {
 #endif
         if (visible) level = chooseLod(m, b, u_lodErrorPx);
         range = lodRange(m, level);
-        tris = visible ? range.y / 3u : 0u;
+        tris = visible && m.range.w == kTopologyTriangles ? range.y / 3u : 0u;
     }
     if (u_directWrite != 0u && slot < u_slotCount) {
         if (object != kNoObject) commands[slot] = DrawCommand(range.y, visible ? 1u : 0u, range.x, m.range.z, object);

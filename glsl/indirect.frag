@@ -19,6 +19,7 @@ in vec2 v_uv;
 flat in uint v_object;
 flat in uint v_material;
 flat in uint v_uvFormat;
+flat in uint v_objectFlags;
 layout(location = kFragColor) out vec4 o_color;
 
 // dx, dy: UV gradients taken before any branch (implicit ones are undefined in divergent control flow); the
@@ -59,6 +60,7 @@ void main() {
     // A textured material on a mesh without UVs is drawn untextured (the direct renderer's rule).
     if (v_uvFormat == kUvNone) flags &= ~(kMaterialTextured | kMaterialHasMetalRough | kMaterialHasNormalMap |
                                           kMaterialHasEmissiveMap);
+    if ((v_objectFlags & kObjectUnlit) != 0u) flags |= kMaterialUnlit;
     BreachSurface s;
     s.position = v_position;
     s.metallic = m.params.y;

@@ -50,6 +50,7 @@ out vec2 v_uv;
 flat out uint v_object;
 flat out uint v_material;
 flat out uint v_uvFormat; // the mesh's: kUvNone is drawn untextured, as the direct renderer draws a mesh without UVs
+flat out uint v_objectFlags; // ObjectInfo.flags: kObjectUnlit
 
 void main() {
     uint object = OBJECT_INDEX;
@@ -90,4 +91,5 @@ void main() {
     v_object = object;
     v_material = info.material;
     v_uvFormat = info.uvFormat;
+    v_objectFlags = info.flags;
 }

@@ -61,6 +61,7 @@ vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
     if (debugView == kDebugDepth) return vec4(vec3(pow(gl_FragCoord.z, 0.25)), 1.0);
     if (debugView == kDebugObjectId) return vec4(breachObjectColor(objectId), 1.0);
     if (debugView == kDebugUv) return vec4(fract(uv), 0.0, 1.0);
+    if ((flags & kMaterialUnlit) != 0u) return s.baseColor; // linear, no light and no tone mapping
 #if SCENE_LIGHTS && LIGHTS_TILED
     if (debugView == kDebugLightTiles) return vec4(breachHeatColor(breachTileLights(breachPixelInView()).y), 1.0);
 #elif SCENE_LIGHTS

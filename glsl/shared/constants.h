@@ -146,8 +146,14 @@ BREACH_CONST uint kUvNone = 0u;              // the mesh has no UVs: no words st
 BREACH_CONST uint kUvUnorm16 = 1u;           // one word per vertex: u, v as unorm16 codes over the mesh's UV rectangle
 BREACH_CONST uint kUvFloat2 = 2u;            // two words per vertex: u, v as float bits
 
+// Mesh topologies (MeshRecord.range.w; scene.h Topology): triangles are counted as triangles, lines and points not.
+BREACH_CONST uint kTopologyTriangles = 0u;
+BREACH_CONST uint kTopologyLines = 1u;
+BREACH_CONST uint kTopologyPoints = 2u;
+
 // Object flags (ObjectInfo.flags).
 BREACH_CONST uint kObjectSkip = 1u;          // non-finite transform: never drawn (warned at upload)
+BREACH_CONST uint kObjectUnlit = 2u;         // its mesh is points or lines without normals: shaded unlit
 
 // Material flags (MaterialData.flags, and the direct renderer's u_materialFlags).
 BREACH_CONST uint kMaterialTextured = 1u;    // base colour texture bound and the mesh has UVs
@@ -158,6 +164,7 @@ BREACH_CONST uint kMaterialHasMetalRough = 16u; // metallic-roughness texture re
 BREACH_CONST uint kMaterialHasNormalMap = 32u;
 BREACH_CONST uint kMaterialHasEmissiveMap = 64u;
 BREACH_CONST uint kMaterialUvTransform = 128u;  // a sampled slot has a KHR_texture_transform (MaterialRecord.uvTransform)
+BREACH_CONST uint kMaterialUnlit = 256u;     // shaded without lights: base colour only (set per draw for kObjectUnlit)
 
 // Debug views (ViewData.params.x); render/renderer.h DebugView takes its values from these.
 BREACH_CONST uint kDebugNone = 0u;

@@ -8,7 +8,8 @@ BREACH_NAMESPACE_BEGIN
 // One mesh in the pool: its index range, vertex base, object-space bounds, where and how its UVs are stored, and its
 // LOD chain (levels 1.. in MeshLodRecord[]; level 0 is range.xy).
 struct MeshRecord {
-    uvec4 range;      // x firstIndex, y indexCount, z baseVertex (as uint; pools never exceed 2^31 vertices), w unused
+    uvec4 range;      // x firstIndex, y indexCount, z baseVertex (as uint; pools never exceed 2^31 vertices),
+                      // w topology (kTopology*: what the indices list)
     vec4 sphere;      // xyz centre, w radius
     vec4 aabbMin;     // xyz, w unused
     vec4 aabbMax;     // xyz, w unused

@@ -111,6 +111,7 @@ mutate('accessor_past_bufferview.gltf', lambda d: d['accessors'][0].update(byteO
 mutate('indices_float.gltf', lambda d: d['accessors'][1].update(componentType=5126, count=1))
 mutate('component_type_bogus.gltf', lambda d: d['accessors'][0].update(componentType=1234))
 mutate('mode_bogus.gltf', lambda d: d['meshes'][0]['primitives'][0].update(mode=9))
+mutate('lines_odd_count.gltf', lambda d: d['meshes'][0]['primitives'][0].update(mode=1))  # 3 indices: 1.5 segments
 mutate('stride_smaller_than_element.gltf', lambda d: d['bufferViews'][0].update(byteStride=4))
 mutate('attribute_count_mismatch.gltf', lambda d: d['accessors'][2].update(count=2))
 def sparse_negative(d):

@@ -51,6 +51,7 @@ const Hostile kHostile[] = {
     {"indices_float.gltf", "meshes[0].primitives[0].indices: must be SCALAR UNSIGNED_BYTE/SHORT/INT, got FLOAT with 1 components"},
     {"component_type_bogus.gltf", "accessors[0].componentType: 1234 is not a glTF component type"},
     {"mode_bogus.gltf", "meshes[0].primitives[0].mode: 9 is not a glTF primitive mode"},
+    {"lines_odd_count.gltf", "meshes[0].primitives[0]: line list of 3 vertices is not a multiple of 2"},
     {"stride_smaller_than_element.gltf", "accessors[0]: bufferViews[0].byteStride 4 < element size 12"},
     {"sparse_negative_offset.gltf", "accessors[0].sparse.indices.byteOffset: expected an integer index 0..2147483647"},
     {"sparse_index_past_count.gltf", "accessors[0].sparse.indices: index 5 at 0 is not increasing or >= count 3"},

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sys/stat.h>
@@ -119,8 +120,6 @@ const Broken kBroken[] = {
      nullptr},
     {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "extensionsRequired[0]: extension KHR_technique_webgl is not supported", nullptr},
     {"simple_skin/simple_skin.gltf", nullptr, "nodes[0].skin: skins are ignored"},
-    {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", nullptr,
-     "meshes[0].primitives[0].mode: points and lines are not supported; such primitives are skipped"},
 };
 
 class BrokenModel : public testing::TestWithParam<Broken> {};
@@ -159,14 +158,49 @@ TEST(GltfImport, StripsAndFansBecomeTriangleLists) {
     EXPECT_EQ(load(fan).triangleCount(), 2u);
 }
 
+// Every Asset-Generator primitive-mode file: the topology and index list the glTF rules give, counted here from
+// the file's JSON (points: the vertices in order; lines: pairs; a strip of n: n - 1 segments; a loop: n, the last
+// closing back to the first; triangles, strips and fans: n / 3, n - 2, n - 2 triangles). The files have no
+// normals: points and lines are unlit, triangles get normals.
+TEST(GltfImport, EveryPrimitiveModeBecomesItsList) {
+    for (int k = 0; k <= 15; ++k) {
+        char name[96];
+        std::snprintf(name, sizeof name, "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_%02d.gltf", k);
+        const std::string path = kModels + name;
+        REQUIRE_FILE(path);
+        SCOPED_TRACE(path);
+        std::ifstream in(path);
+        const nlohmann::json j = nlohmann::json::parse(in);
+        const nlohmann::json& prim = j["meshes"][0]["primitives"][0];
+        const int mode = prim.value("mode", 4);
+        const size_t n = j["accessors"][size_t(prim.contains("indices") ? prim["indices"] : prim["attributes"]["POSITION"])]["count"];
+        const breach::Scene s = load(path);
+        ASSERT_EQ(s.meshes.size(), 1u);
+        const breach::Mesh& m = s.meshes[0];
+        const breach::Topology want = mode == 0 ? breach::Topology::Points : mode <= 3 ? breach::Topology::Lines
+                                                                                       : breach::Topology::Triangles;
+        EXPECT_EQ(m.topology, want);
+        const size_t indices[] = {n, n, 2 * n, 2 * (n - 1), 3 * (n / 3), 3 * (n - 2), 3 * (n - 2)};
+        EXPECT_EQ(m.indices.size(), indices[mode]);
+        EXPECT_EQ(m.unlit(), mode <= 3);
+        EXPECT_EQ(m.hasNormals(), mode >= 4);
+        if (mode == 2) { // the loop's last segment closes it
+            ASSERT_GE(m.indices.size(), 2u);
+            EXPECT_EQ(m.indices.back(), m.indices.front());
+        }
+        EXPECT_EQ(s.triangleCount(), mode >= 4 ? indices[mode] / 3 : 0u);
+    }
+}
+
 struct SharedScene {
     const char* file;
 };
 
 // What the importer must produce, counted here straight from the file's JSON (an independent reading of the
-// glTF rules, not the importer's): objects = (node, triangle primitive) pairs over the default scene's node
-// trees; meshes = distinct triangle primitives used by them; materials = the file's materials (one default when
-// it has none); triangles = sum over objects of the primitive's index count (or vertex count) / 3.
+// glTF rules, not the importer's): objects = (node, primitive) pairs over the default scene's node trees; meshes =
+// distinct primitives used by them; materials = the file's materials (one default when it has none); triangles =
+// sum over objects of the triangles of the primitive's index count (or vertex count): n / 3 for a list, n - 2 for
+// a strip or fan, none for points and lines.
 struct JsonCounts {
     size_t objects = 0, meshes = 0, materials = 0;
     uint64_t triangles = 0;
@@ -193,12 +227,14 @@ JsonCounts countFromJson(const std::string& path) {
         size_t m = node["mesh"];
         const auto& prims = meshes[m]["primitives"];
         for (size_t p = 0; p < prims.size(); ++p) {
-            if (prims[p].value("mode", 4) != 4) continue; // triangles only
             ++c.objects;
             primitivesUsed.insert({m, p});
             size_t accessor = prims[p].contains("indices") ? size_t(prims[p]["indices"])
                                                            : size_t(prims[p]["attributes"]["POSITION"]);
-            c.triangles += uint64_t(accessors[accessor]["count"]) / 3;
+            const uint64_t n = accessors[accessor]["count"];
+            const int mode = prims[p].value("mode", 4);
+            if (mode == 4) c.triangles += n / 3;
+            else if (mode >= 5 && n >= 3) c.triangles += n - 2; // strips and fans; points and lines have none
         }
     }
     c.meshes = primitivesUsed.size();

@@ -49,6 +49,7 @@ void expectMeshEqual(const Mesh& a, const Mesh& b, const std::string& where) {
     EXPECT_FIELD(a.normals.size(), b.normals.size(), ".normals");
     EXPECT_FIELD(a.uvs.size(), b.uvs.size(), ".uvs");
     EXPECT_FIELD(a.indices, b.indices, ".indices");
+    EXPECT_FIELD(a.topology, b.topology, ".topology");
     if (a.positions.size() == b.positions.size() && !a.positions.empty()) {
         EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * 12), 0) << where << ".positions";
     }
@@ -755,7 +756,7 @@ void addJsonCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     }
     d.push_back({"json_unknown_key", withDoc([](json& j) { j["meshes"][1]["lod"] = 1; }),
                  "meshes[1].lod: unknown key (expected name, material, vertex_count, index_count, positions, normals, uvs, "
-                 "indices, index_size, bounds, sphere, lods, pool)"});
+                 "indices, index_size, bounds, sphere, lods, pool, topology)"});
     d.push_back({"json_unknown_top_key", withDoc([](json& j) { j["animations"] = json::array(); }),
                  "animations: unknown key (expected breach_package, source, meshes, materials, textures, object_count, lights, "
                  "cameras)"});
@@ -800,6 +801,14 @@ void addMeshCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
                  "meshes[1].normals: normals 0..0+4 run past NRM3 (3 normals)"});
     d.push_back({"index_count_not_triangles", withDoc([](json& j) { j["meshes"][1]["index_count"] = 5; }),
                  "meshes[1].index_count: 5 is not a multiple of 3"});
+    d.push_back({"topology_unknown", withDoc([](json& j) { j["meshes"][0]["topology"] = "triangles"; }),
+                 "meshes[0].topology: \"triangles\" is not \"lines\" or \"points\""});
+    d.push_back({"topology_not_text", withDoc([](json& j) { j["meshes"][0]["topology"] = 2; }),
+                 "meshes[0].topology: expected a string"});
+    d.push_back({"lines_odd_index_count", withDoc([](json& j) { j["meshes"][0]["topology"] = "lines"; }),
+                 "meshes[0].index_count: 3 is not a multiple of 2"});
+    d.push_back({"lines_with_lods", withDoc([](json& j) { j["meshes"][1]["topology"] = "lines"; }),
+                 "meshes[1].lods: LOD levels on lines"});
     {
         Parts p = split(good);
         std::vector<uint8_t>& pos = p.of(package::kPositions);
@@ -1082,6 +1091,50 @@ TEST(Package, Crc32MatchesTheDefinition) {
 }
 
 // Indices are stored in 2 bytes where the mesh has at most 65536 vertices and in 4 above; both read back exactly.
+// Points and lines (with and without normals) beside triangles: stored with their topology, read back exactly,
+// conditioned (geometry optimisation and --simplify-lods work on triangles) without a change to their indices.
+TEST(Package, RoundTripsPointsAndLinesAndConditionsAroundThem) {
+    Scene s;
+    ASSERT_TRUE(loadScene("synthetic:objects=6,meshes=2,seed=4", s).ok);
+    Mesh lines, points;
+    lines.name = "lines";
+    lines.topology = Topology::Lines;
+    points.name = "points";
+    points.topology = Topology::Points;
+    for (int k = 0; k < 12; ++k) {
+        lines.positions.push_back({float(k), float(k * k % 5), 0.0f});
+        lines.normals.push_back({0.0f, 0.0f, 1.0f});
+        points.positions.push_back({float(k % 4), float(k / 4), 1.0f});
+        points.indices.push_back(uint32_t(11 - k));
+    }
+    for (uint32_t k = 0; k + 1 < 12; ++k) lines.indices.insert(lines.indices.end(), {k, k + 1});
+    for (Mesh* m : {&lines, &points}) {
+        m->material = 0;
+        computeBounds(*m);
+        Object o;
+        o.name = m->name;
+        o.mesh = uint32_t(s.meshes.size());
+        s.meshes.push_back(*m);
+        s.objects.push_back(o);
+    }
+    expectRoundTrip(s, "points-and-lines");
+    Scene conditioned = s;
+    conditionGeometry(conditioned);
+    LodOptions lods;
+    lods.levels = 2;
+    const LodStats stats = buildLods(conditioned, lods);
+    EXPECT_GT(stats.meshesWithLods, 0u) << "the triangles got levels";
+    expectRoundTrip(conditioned, "points-and-lines-conditioned");
+    for (const Mesh* want : {&lines, &points}) {
+        const auto it = std::find_if(conditioned.meshes.begin(), conditioned.meshes.end(),
+                                     [&](const Mesh& m) { return m.name == want->name; });
+        ASSERT_NE(it, conditioned.meshes.end()) << want->name;
+        EXPECT_EQ(it->topology, want->topology);
+        EXPECT_EQ(it->indices, want->indices) << want->name << ": conditioning reordered what it does not optimise";
+        EXPECT_TRUE(it->lods.empty()) << want->name;
+    }
+}
+
 TEST(Package, StoresU16IndicesWhereAMeshAllowsThemAndU32Above) {
     Scene s;
     Mesh small, big;

@@ -91,6 +91,29 @@ std::vector<Vec> readVectors(const tinygltf::Model& model, int index, const std:
     return out;
 }
 
+Topology topologyOf(int mode) {
+    if (mode == TINYGLTF_MODE_POINTS) return Topology::Points;
+    if (mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP || mode == TINYGLTF_MODE_LINE_STRIP)
+        return Topology::Lines;
+    return Topology::Triangles;
+}
+
+// Line strips and loops as segment lists (a loop closes back to its first vertex); a strip or loop of one vertex
+// draws nothing.
+std::vector<uint32_t> lineList(std::vector<uint32_t> order, int mode, const std::string& path) {
+    if (mode == TINYGLTF_MODE_LINE) {
+        if (order.size() % 2 != 0)
+            throw ImportFailure(path, "line list of " + std::to_string(order.size()) + " vertices is not a multiple of 2");
+        return order;
+    }
+    std::vector<uint32_t> list;
+    if (order.size() < 2) return list;
+    list.reserve(2 * order.size());
+    for (size_t i = 1; i < order.size(); ++i) list.insert(list.end(), {order[i - 1], order[i]});
+    if (mode == TINYGLTF_MODE_LINE_LOOP) list.insert(list.end(), {order.back(), order.front()});
+    return list;
+}
+
 std::vector<uint32_t> triangleList(std::vector<uint32_t> order, int mode, const std::string& path) {
     if (mode == TINYGLTF_MODE_TRIANGLES) {
         if (order.size() % 3 != 0)
@@ -110,14 +133,40 @@ std::vector<uint32_t> triangleList(std::vector<uint32_t> order, int mode, const 
     return list;
 }
 
+// The mesh's normals as glTF wants them: triangles without any get them generated; points and lines without
+// any stay without (drawn unlit); zero-length ones are regenerated (triangles) or dropped (points, lines).
+void acceptNormals(Mesh& mesh, const tinygltf::Primitive& prim, const tinygltf::Model& model, const std::string& path,
+                   Warnings& warnings) {
+    const auto normal = prim.attributes.find("NORMAL");
+    const bool quantizedNormals =
+        normal != prim.attributes.end() && model.accessors[size_t(normal->second)].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
+    if (!mesh.hasNormals()) {
+        if (!mesh.isTriangles()) return;
+        warnings.once("normals", path + ".attributes", "NORMAL missing; smooth normals generated");
+        generateNormals(mesh);
+    } else {
+        size_t zero = 0, nonUnit = 0;
+        for (glm::vec3& n : mesh.normals) {
+            const float length = glm::length(n);
+            if (!(length > 1e-6f)) ++zero;
+            else if (std::fabs(length - 1.0f) > 1e-3f) ++nonUnit, n /= length;
+        }
+        if (zero > 0 && !mesh.isTriangles()) {
+            warnings.add(path + ".attributes.NORMAL", std::to_string(zero) + " zero-length normals; drawn unlit");
+            mesh.normals.clear();
+        } else if (zero > 0) {
+            warnings.add(path + ".attributes.NORMAL", std::to_string(zero) + " zero-length normals; normals regenerated");
+            generateNormals(mesh);
+        } else if (nonUnit > 0 && !quantizedNormals) { // quantized normals are never unit length (KHR_mesh_quantization)
+            warnings.add(path + ".attributes.NORMAL", std::to_string(nonUnit) + " normals not unit length; normalized");
+        }
+    }
+}
+
 } // namespace
 
 std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim, const std::string& path,
                                      Warnings& warnings) {
-    if (prim.mode < TINYGLTF_MODE_TRIANGLES) {
-        warnings.once("mode", path + ".mode", "points and lines are not supported; such primitives are skipped");
-        return std::nullopt;
-    }
     const auto position = prim.attributes.find("POSITION");
     if (position == prim.attributes.end()) {
         warnings.once("noposition", path + ".attributes", "primitives without POSITION are skipped");
@@ -169,28 +218,11 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
         order.resize(vertexCount);
         for (size_t i = 0; i < vertexCount; ++i) order[i] = uint32_t(i);
     }
-    mesh.indices = triangleList(std::move(order), prim.mode, path);
-
-    const auto normal = prim.attributes.find("NORMAL");
-    const bool quantizedNormals =
-        normal != prim.attributes.end() && model.accessors[size_t(normal->second)].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
-    if (!mesh.hasNormals()) {
-        warnings.once("normals", path + ".attributes", "NORMAL missing; smooth normals generated");
-        generateNormals(mesh);
-    } else {
-        size_t zero = 0, nonUnit = 0;
-        for (glm::vec3& n : mesh.normals) {
-            const float length = glm::length(n);
-            if (!(length > 1e-6f)) ++zero;
-            else if (std::fabs(length - 1.0f) > 1e-3f) ++nonUnit, n /= length;
-        }
-        if (zero > 0) {
-            warnings.add(path + ".attributes.NORMAL", std::to_string(zero) + " zero-length normals; normals regenerated");
-            generateNormals(mesh);
-        } else if (nonUnit > 0 && !quantizedNormals) { // quantized normals are never unit length (KHR_mesh_quantization)
-            warnings.add(path + ".attributes.NORMAL", std::to_string(nonUnit) + " normals not unit length; normalized");
-        }
-    }
+    mesh.topology = topologyOf(prim.mode);
+    if (mesh.topology == Topology::Triangles) mesh.indices = triangleList(std::move(order), prim.mode, path);
+    else if (mesh.topology == Topology::Lines) mesh.indices = lineList(std::move(order), prim.mode, path);
+    else mesh.indices = std::move(order);
+    acceptNormals(mesh, prim, model, path, warnings);
     computeBounds(mesh);
     return mesh;
 }

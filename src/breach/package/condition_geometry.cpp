@@ -57,8 +57,10 @@ template <typename T> bool sameBytes(const std::vector<T>& a, const std::vector<
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
-// Scene's mesh invariants as meshoptimizer needs them (it asserts, or reads out of bounds without asserts).
+// Scene's mesh invariants as meshoptimizer needs them (it asserts, or reads out of bounds without asserts). Its
+// vertex cache, overdraw and simplification work on triangles: lines and points are left as they are.
 bool optimizable(const Mesh& m) {
+    if (!m.isTriangles()) return false;
     if (m.positions.size() > std::numeric_limits<uint32_t>::max() || m.indices.size() % 3 != 0) return false;
     if (!m.normals.empty() && m.normals.size() != m.positions.size()) return false;
     if (!m.uvs.empty() && m.uvs.size() != m.positions.size()) return false;
@@ -257,6 +259,7 @@ GeometryMetrics& GeometryMetrics::operator+=(const GeometryMetrics& o) {
 uint64_t meshContentHash(const Mesh& mesh) {
     ContentHash h;
     h.word(uint64_t(int64_t(mesh.material)));
+    h.word(uint64_t(mesh.topology));
     h.bytes(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
     h.bytes(mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
     h.bytes(mesh.uvs.data(), mesh.uvs.size() * sizeof(glm::vec2));
@@ -269,7 +272,7 @@ bool sameMeshContent(const Mesh& a, const Mesh& b) {
     for (size_t k = 0; k < a.lods.size(); ++k)
         if (!sameBytes(a.lods[k].indices, b.lods[k].indices) || std::memcmp(&a.lods[k].error, &b.lods[k].error, sizeof(float)) != 0)
             return false;
-    return a.material == b.material && sameBytes(a.positions, b.positions) && sameBytes(a.normals, b.normals) &&
+    return a.material == b.material && a.topology == b.topology && sameBytes(a.positions, b.positions) && sameBytes(a.normals, b.normals) &&
            sameBytes(a.uvs, b.uvs) && sameBytes(a.indices, b.indices);
 }
 
@@ -299,7 +302,7 @@ GeometryStats conditionGeometry(Scene& scene, const GeometryOptions& options, co
         if (options.optimize && !mesh.indices.empty() && optimizable(mesh)) {
             conditionMesh(mesh, blended[i], options.measureOverdraw && i % overdrawStride == 0, ms, t);
         } else {
-            stats.invalidMeshes += !optimizable(mesh);
+            stats.invalidMeshes += mesh.isTriangles() && !optimizable(mesh); // lines and points are not invalid
             const auto analyzeStart = Clock::now();
             if (optimizable(mesh)) {
                 measureCacheAndFetch(mesh.indices, mesh.positions.size(), ms.before);

@@ -242,6 +242,14 @@ std::string text(const json& o, const std::string& path, const char* key) {
     return v.get<std::string>();
 }
 
+// A mesh's "topology": "lines" or "points" (triangles leave the key out, so "triangles" is refused as well).
+Topology topologyKey(const json& o, const std::string& path) {
+    const std::string t = text(o, path, "topology");
+    if (t == topologyName(Topology::Lines)) return Topology::Lines;
+    if (t == topologyName(Topology::Points)) return Topology::Points;
+    throw Failure(member(path, "topology"), "\"" + t + "\" is not \"lines\" or \"points\"");
+}
+
 bool flag(const json& o, const std::string& path, const char* key) {
     const json& v = required(o, path, key);
     if (!v.is_boolean()) throw Failure(member(path, key), "expected true or false");
@@ -422,13 +430,16 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
               const PackageLimits& limits, const std::shared_ptr<const void>& keeper) {
     const std::string path = at("meshes", i);
     expectObject(v, path, {"name", "material", "vertex_count", "index_count", "positions", "normals", "uvs", "indices",
-                           "index_size", "bounds", "sphere", "lods", "pool"});
+                           "index_size", "bounds", "sphere", "lods", "pool", "topology"});
     Mesh m;
     m.name = text(v, path, "name");
     m.material = int(reference(v, path, "material", s.materials.size(), "material", true));
+    if (find(v, "topology")) m.topology = topologyKey(v, path);
     const uint64_t vertices = unsignedKey(v, path, "vertex_count", limits.maxVerticesPerMesh);
     const uint64_t indices = unsignedKey(v, path, "index_count", limits.maxIndicesPerMesh);
-    if (indices % 3 != 0) throw Failure(member(path, "index_count"), std::to_string(indices) + " is not a multiple of 3");
+    const uint32_t per = indicesPerPrimitive(m.topology);
+    if (indices % per != 0)
+        throw Failure(member(path, "index_count"), std::to_string(indices) + " is not a multiple of " + std::to_string(per));
     const uint64_t indexSize = unsignedKey(v, path, "index_size", 4);
     if (indexSize != 2 && indexSize != 4) throw Failure(member(path, "index_size"), std::to_string(indexSize) + " is not 2 or 4");
     if (indexSize == 2 && vertices > kMaxIndex16Vertices)
@@ -455,6 +466,7 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
     // The LOD chain (optional: absent = none): its ranges count against the same section claim as level 0's.
     std::vector<const uint8_t*> lodBytes;
     if (find(v, "lods")) {
+        if (!m.isTriangles()) throw Failure(member(path, "lods"), std::string("LOD levels on ") + topologyName(m.topology));
         const json& chain = array(v, path, "lods", limits.maxLodsPerMesh);
         if (chain.empty()) throw Failure(member(path, "lods"), "empty (a mesh without levels leaves the key out)");
         uint64_t previous = indices;

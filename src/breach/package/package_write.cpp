@@ -119,8 +119,10 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
         throw WriteFailure(path + ".normals: " + std::to_string(m.normals.size()) + " normals for " + std::to_string(n) + " vertices");
     if (!m.uvs.empty() && m.uvs.size() != n)
         throw WriteFailure(path + ".uvs: " + std::to_string(m.uvs.size()) + " uvs for " + std::to_string(n) + " vertices");
-    if (m.indices.size() % 3 != 0)
-        throw WriteFailure(path + ".indices: " + std::to_string(m.indices.size()) + " indices is not a triangle list");
+    if (m.indices.size() % indicesPerPrimitive(m.topology) != 0)
+        throw WriteFailure(path + ".indices: " + std::to_string(m.indices.size()) + " indices is not a " +
+                           topologyName(m.topology) + " list");
+    if (!m.isTriangles() && !m.lods.empty()) throw WriteFailure(path + ".lods: a chain of LOD levels on " + topologyName(m.topology));
     if (uint64_t(n) > 0xFFFFFFFFull) throw WriteFailure(path + ": more than 2^32 - 1 vertices");
     json j = {{"name", m.name},
               {"material", m.material},
@@ -133,6 +135,7 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
               {"sphere", {{"center", f3(m.sphere.center)}, {"radius", double(m.sphere.radius)}}}};
     if (m.hasNormals()) j["normals"] = firstNormal;
     if (m.hasUvs()) j["uvs"] = firstUv;
+    if (!m.isTriangles()) j["topology"] = topologyName(m.topology); // absent: triangles, as before points and lines
     if (m.poolVertices) j["pool"] = poolJson(m, path, firstPoolWord, firstPoolUvWord);
     // Present only for a mesh with a chain: a package without LODs is the bytes it was before LODs existed.
     checkLods(m, path);

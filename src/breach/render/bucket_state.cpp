@@ -3,6 +3,16 @@
 
 namespace breach {
 
+GLenum primitiveMode(Topology t) {
+    switch (t) {
+    case Topology::Lines: return GL_LINES;
+    case Topology::Points: return GL_POINTS;
+    default: return GL_TRIANGLES;
+    }
+}
+
+GLenum primitiveMode(Bucket b) { return primitiveMode(bucketTopology(b)); }
+
 void beginBlendState(gl::StateScope& s, Bucket b) {
     if (b != Bucket::Blend) return;
     s.enable(GL_BLEND, true);

@@ -7,6 +7,11 @@
 
 namespace breach {
 
+// The primitive mode bucket b's draws use: GL_TRIANGLES, GL_LINES (1 pixel wide: GL's default width, never
+// changed) or GL_POINTS (1 pixel: GL's default size, gl_PointSize never written).
+GLenum primitiveMode(Bucket b);
+GLenum primitiveMode(Topology t);
+
 // Blending and depth writes of bucket b (blended: source-over, premultiplied-alpha-safe, no depth writes).
 void beginBlendState(gl::StateScope& s, Bucket b);
 // Face culling (off for double-sided and blended buckets: indirect.frag handles a blended face's side), then the

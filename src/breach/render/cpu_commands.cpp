@@ -2,6 +2,7 @@
 #include "breach/render/cpu_commands.h"
 
 #include "breach/render/cull_reference.h"
+#include "shared/constants.h"
 
 #include <cstring>
 
@@ -37,7 +38,7 @@ void CpuCommands::build(const World& world, const View& view, const GpuScene& sc
             const gpu::MeshRecord& m = pool.record(meshOf[i]);
             if (m.range.y == 0) continue;
             ++visible;
-            triangles += m.range.y / 3;
+            if (m.range.w == gpu::kTopologyTriangles) triangles += m.range.y / 3;
             if (!instanced) {
                 gpu::DrawCommand c{m.range.y, 1, m.range.x, m.range.z, i};
                 std::memcpy(base + cursor * sizeof(c), &c, sizeof(c));

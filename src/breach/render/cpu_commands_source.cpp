@@ -44,7 +44,7 @@ void CpuCommandsSource::submit(const SubmitContext& ctx, const GpuScene& scene, 
         const CpuCommands::BucketDraws& d = c.bucket(k);
         if (!mask.has(buckets[k].bucket) || empty(d)) continue;
         beginBucket(ctx.state, buckets[k].bucket);
-        drawBucket(scene, d, draws);
+        drawBucket(scene, d, primitiveMode(buckets[k].bucket), draws);
         endBucket(ctx.state, buckets[k].bucket);
     }
     if (finish) c.finish();

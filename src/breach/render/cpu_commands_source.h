@@ -31,8 +31,9 @@ protected:
     virtual bool instanced() const = 0;
     // Binds the ring's slice for this view's draws.
     virtual void bindCommands(const SubmitContext& ctx, const CpuCommands& c) const = 0;
-    // The draws of bucket k (which has some).
-    virtual void drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, uint64_t& draws) const = 0;
+    // The draws of bucket k (which has some), in its primitive mode.
+    virtual void drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, GLenum mode,
+                            uint64_t& draws) const = 0;
     virtual bool empty(const CpuCommands::BucketDraws& d) const = 0;
 };
 
@@ -45,7 +46,8 @@ public:
 private:
     bool instanced() const override { return false; }
     void bindCommands(const SubmitContext& ctx, const CpuCommands& c) const override;
-    void drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, uint64_t& draws) const override;
+    void drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, GLenum mode,
+                    uint64_t& draws) const override;
     bool empty(const CpuCommands::BucketDraws& d) const override { return d.commandCount == 0; }
 };
 
@@ -59,7 +61,8 @@ public:
 private:
     bool instanced() const override { return true; }
     void bindCommands(const SubmitContext& ctx, const CpuCommands& c) const override;
-    void drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, uint64_t& draws) const override;
+    void drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, GLenum mode,
+                    uint64_t& draws) const override;
     bool empty(const CpuCommands::BucketDraws& d) const override { return d.draws.empty(); }
 };
 

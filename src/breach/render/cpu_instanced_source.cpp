@@ -17,11 +17,12 @@ void CpuInstancedSource::bindCommands(const SubmitContext& ctx, const CpuCommand
                       GLsizeiptr(c.sliceBytes()));
 }
 
-void CpuInstancedSource::drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, uint64_t& draws) const {
+void CpuInstancedSource::drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, GLenum mode,
+                                    uint64_t& draws) const {
     for (const CpuCommands::Draw& dr : d.draws) {
         const gpu::MeshRecord& m = scene.pool().record(dr.mesh);
         glUniform1ui(gpu::kLocListOffset, dr.listOffset);
-        glDrawElementsInstancedBaseVertex(GL_TRIANGLES, GLsizei(m.range.y), GL_UNSIGNED_INT,
+        glDrawElementsInstancedBaseVertex(mode, GLsizei(m.range.y), GL_UNSIGNED_INT,
                                           reinterpret_cast<const void*>(uintptr_t(m.range.x) * 4),
                                           GLsizei(dr.instances), GLint(m.range.z));
         ++draws;

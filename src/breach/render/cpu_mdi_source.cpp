@@ -14,9 +14,10 @@ void CpuMdiSource::bindCommands(const SubmitContext& ctx, const CpuCommands& c) 
     ctx.state.bindBuffer(GL_DRAW_INDIRECT_BUFFER, c.buffer());
 }
 
-void CpuMdiSource::drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, uint64_t& draws) const {
+void CpuMdiSource::drawBucket(const GpuScene& scene, const CpuCommands::BucketDraws& d, GLenum mode,
+                                    uint64_t& draws) const {
     (void)scene;
-    glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, reinterpret_cast<const void*>(uintptr_t(d.commandOffset)),
+    glMultiDrawElementsIndirect(mode, GL_UNSIGNED_INT, reinterpret_cast<const void*>(uintptr_t(d.commandOffset)),
                                 GLsizei(d.commandCount), sizeof(gpu::DrawCommand));
     ++draws;
 }

@@ -44,7 +44,9 @@ glm::mat3 normalMatrix(const glm::dmat4& world) {
 DirectRenderer::GpuMesh DirectRenderer::uploadMesh(const Mesh& m) {
     GpuMesh g;
     g.hasUvs = m.hasUvs();
-    // Interleaved position, normal[, uv]: the layout a conventional renderer uses.
+    g.mode = primitiveMode(m.topology);
+    g.unlit = m.unlit();
+    g.triangles = GLsizei(m.triangleCount());
     size_t stride = 6 + (g.hasUvs ? 2 : 0);
     std::vector<float> v(m.positions.size() * stride);
     for (size_t i = 0; i < m.positions.size(); ++i) {
@@ -163,7 +165,7 @@ void DirectRenderer::cull(const World& world, ViewGpu& view, FrameStats& stats) 
             if (options_.cull != CullMode::None && !objectInFrustum(view.view(), mesh, world.transform(i))) continue;
             out.push_back(i);
             if (blend) pv.distances.push_back(blendDistance(mesh, world.transform(i), view.view()));
-            triangles += uint64_t(meshes_[scene.objects[i].mesh].indexCount / 3);
+            triangles += uint64_t(meshes_[scene.objects[i].mesh].triangles);
         }
         visible += out.size();
         if (blend) sortBackToFront(out, pv.distances);
@@ -260,7 +262,7 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
                             mat.normalTexture >= 0 && gm.hasUvs, mat.emissiveTexture >= 0 && gm.hasUvs};
     glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
     glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
-    const uint32_t flags = materialFlags(mat, maps);
+    const uint32_t flags = materialFlags(mat, maps) | (gm.unlit ? gpu::kMaterialUnlit : 0u);
     glUniform1ui(gpu::kLocMaterialFlags, flags);
     if (flags & gpu::kMaterialUvTransform) setUvTransforms(mat);
     glUniform1ui(gpu::kLocObjectId, i);
@@ -272,7 +274,7 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     if (maps.normal) bindTexture(bound, 2, gpu::kNormalMapUnit, mat.normalTexture);
     if (maps.emissive) bindTexture(bound, 3, gpu::kEmissiveUnit, mat.emissiveTexture);
     bindVao(state, bound, gm);
-    glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(gm.mode, gm.indexCount, GL_UNSIGNED_INT, nullptr);
     return 1;
 }
 
@@ -318,7 +320,7 @@ void DirectRenderer::shadowPasses(PerView& pv, ViewGpu& view, const World& world
             drawCaster(state, world, sv.view(), i, bound);
             ++draws;
             ++casters;
-            triangles += uint64_t(meshes_[world.scene().objects[i].mesh].indexCount / 3);
+            triangles += uint64_t(meshes_[world.scene().objects[i].mesh].triangles);
         }
     }
     scope.end();
@@ -344,7 +346,7 @@ void DirectRenderer::drawCaster(gl::StateScope& state, const World& world, const
     const Object& o = world.scene().objects[i];
     const Material& mat = world.scene().materials[o.material];
     const GpuMesh& gm = meshes_[o.mesh];
-    state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(bucketOf(mat))));
+    state.enable(GL_CULL_FACE, !(mat.doubleSided || isDoubleSided(triangleBucketOf(mat))));
     glm::dmat4 rel = world.transform(i);
     rel[3] -= glm::dvec4(v.eye, 0.0);
     const glm::mat4 model(rel);

@@ -36,7 +36,10 @@ private:
         gl::VertexArray vao;
         gl::Buffer vertices, indices;
         GLsizei indexCount = 0;
+        GLsizei triangles = 0; // 0 for lines and points
+        GLenum mode = GL_TRIANGLES;
         bool hasUvs = false;
+        bool unlit = false;    // points or lines without normals
     };
     // What a run of draws has bound already (a repeated binding is skipped).
     struct BoundTextures {

@@ -47,7 +47,7 @@ void ExpandSource::submit(const SubmitContext& ctx, const GpuScene& scene, Sourc
     for (size_t k = 0; k < buckets.size(); ++k) {
         if (!mask.has(buckets[k].bucket)) continue;
         beginBucket(ctx.state, buckets[k].bucket);
-        glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+        glDrawElementsIndirect(primitiveMode(buckets[k].bucket), GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(uintptr_t(k) * sizeof(gpu::DrawCommand)));
         ++draws;
         endBucket(ctx.state, buckets[k].bucket);

@@ -70,10 +70,10 @@ void GpuCullSource::submitOutputs(const SubmitContext& ctx, const GpuScene& scen
         beginBucket(ctx.state, b.bucket);
         const void* offset = reinterpret_cast<const void*>(uintptr_t(b.firstSlot) * sizeof(gpu::DrawCommand));
         if (ctx.path == DrawPath::Mdic)
-            glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, GL_UNSIGNED_INT, offset, GLintptr(k * 4),
+            glMultiDrawElementsIndirectCountARB(primitiveMode(b.bucket), GL_UNSIGNED_INT, offset, GLintptr(k * 4),
                                                 GLsizei(b.objectCount), sizeof(gpu::DrawCommand));
         else
-            glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, offset, GLsizei(b.objectCount),
+            glMultiDrawElementsIndirect(primitiveMode(b.bucket), GL_UNSIGNED_INT, offset, GLsizei(b.objectCount),
                                         sizeof(gpu::DrawCommand));
         ++draws;
         endBucket(ctx.state, b.bucket);

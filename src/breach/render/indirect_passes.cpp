@@ -15,12 +15,17 @@
 namespace breach {
 
 namespace {
-BucketMask solidBuckets(BucketMask mask) {
-    BucketMask solid;
-    for (Bucket b : kSolidBuckets)
-        if (mask.has(b)) solid = solid | BucketMask::of(b);
-    return solid;
+template <size_t N>
+BucketMask within(BucketMask mask, const Bucket (&buckets)[N]) {
+    BucketMask out;
+    for (Bucket b : buckets)
+        if (mask.has(b)) out = out | BucketMask::of(b);
+    return out;
 }
+// What the depth passes draw: the triangles that write depth.
+BucketMask solidBuckets(BucketMask mask) { return within(mask, kSolidBuckets); }
+// What Draw and LateDraw draw: those, then lines and points.
+BucketMask opaqueBuckets(BucketMask mask) { return within(mask, kOpaqueBuckets); }
 } // namespace
 
 std::vector<Pass> IndirectRenderer::viewPasses(const PerView& pv, const ViewGpu& view, BucketMask mask) const {
@@ -153,8 +158,8 @@ void IndirectRenderer::lightGridPass(PassRun& run) {
                                 frame_.frame);
 }
 
-// Draw: the view's commands for the solid buckets (with occlusion: the early set); LateDraw: the late set's
-// solids; Blended: the blended bucket, from the view's commands or (occlusion) the late set, which holds every
+// Draw: the view's commands for the solid buckets, lines and points (with occlusion: the early set); LateDraw: the
+// late set's; Blended: the blended bucket, from the view's commands or (occlusion) the late set, which holds every
 // visible blended object.
 void IndirectRenderer::colorPass(PassRun& run, Pass pass) {
     PassClock clock(frame_.timer, run.view, pass, run.stats, &StageTimes::submit);
@@ -162,7 +167,7 @@ void IndirectRenderer::colorPass(PassRun& run, Pass pass) {
     rebindForDraw(run);
     const SubmitContext ctx = submitContext(state);
     uint64_t& draws = run.stats.counters.drawCalls;
-    const BucketMask mask = pass == Pass::Blended ? BucketMask::of(Bucket::Blend) : solidBuckets(run.mask);
+    const BucketMask mask = pass == Pass::Blended ? BucketMask::of(Bucket::Blend) : opaqueBuckets(run.mask);
     const bool fromLateSet = pass == Pass::LateDraw || (pass == Pass::Blended && occlusion_);
     if (fromLateSet)
         gpuCull_->submitOutputs(ctx, scene_, run.pv.occlusion->lateOutputs(), mask, draws);

@@ -38,14 +38,16 @@ bool GpuScene::create(const World& world, const GpuSceneOptions& options, std::s
     if (!pool_.create(layout, 0, 0, why) || !pool_.uploadScene(scene, meshOf_, why)) return false;
     if (!materials_.create(scene, options.textures, options.bindlessAvailable, why)) return false;
 
-    std::vector<uint32_t> meshOf(scene.objects.size()), materialOf(scene.objects.size()), uvOf(scene.objects.size());
+    std::vector<uint32_t> meshOf(scene.objects.size());
+    std::vector<gpu::ObjectInfo> infos(scene.objects.size());
     for (size_t i = 0; i < scene.objects.size(); ++i) {
-        meshOf[i] = meshOf_[scene.objects[i].mesh];
-        materialOf[i] = scene.objects[i].material;
-        uvOf[i] = pool_.record(meshOf[i]).uv.x;
+        const Object& o = scene.objects[i];
+        meshOf[i] = meshOf_[o.mesh];
+        const uint32_t flags = scene.meshes[o.mesh].unlit() ? gpu::kObjectUnlit : 0u;
+        infos[i] = {meshOf[i], o.material, flags, pool_.record(meshOf[i]).uv.x};
     }
     meshOf_ = meshOf;
-    if (!objects_.create(world, meshOf, materialOf, uvOf, options.pool, why)) return false;
+    if (!objects_.create(world, std::move(infos), options.pool, why)) return false;
 
     frameUniforms_.create();
     frameUniforms_.write(makeFrameData(scene)); // lights are part of the scene: written once

@@ -9,6 +9,10 @@
 
 namespace breach {
 
+static_assert(uint32_t(Topology::Triangles) == gpu::kTopologyTriangles && uint32_t(Topology::Lines) == gpu::kTopologyLines &&
+                  uint32_t(Topology::Points) == gpu::kTopologyPoints,
+              "MeshRecord.range.w holds the Topology as it is");
+
 namespace {
 
 constexpr uint64_t kRecordBytes = sizeof(gpu::MeshRecord);
@@ -203,7 +207,7 @@ uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     }
 
     gpu::MeshRecord r{};
-    r.range = glm::uvec4(uint32_t(slot.indexOffset), uint32_t(level0), uint32_t(slot.vertexOffset), 0u);
+    r.range = glm::uvec4(uint32_t(slot.indexOffset), uint32_t(level0), uint32_t(slot.vertexOffset), uint32_t(mesh.topology));
     r.lod = glm::uvec4(uint32_t(slot.lodOffset), uint32_t(lcount), 0u, 0u);
     r.sphere = glm::vec4(mesh.sphere.center, mesh.sphere.radius);
     r.aabbMin = glm::vec4(mesh.bounds.min, 0.0f);

@@ -25,15 +25,20 @@ std::string undrawableWarning(size_t objects) {
                                      "not drawn";
 }
 
-bool ObjectBuffer::create(const World& world, const std::vector<uint32_t>& meshOfObject,
-                          const std::vector<uint32_t>& materialOfObject, const std::vector<uint32_t>& uvFormatOfObject,
-                          platform::TaskPool* pool, std::string& why) {
+// The flags of object i with its finiteness: the fixed ones kept, kObjectSkip where the transform is not finite.
+static uint32_t flagsFor(const gpu::ObjectInfo& info, bool finite) {
+    return (info.flags & ~gpu::kObjectSkip) | (finite ? 0u : gpu::kObjectSkip);
+}
+
+bool ObjectBuffer::create(const World& world, std::vector<gpu::ObjectInfo> infos, platform::TaskPool* pool,
+                          std::string& why) {
     count_ = uint32_t(world.objectCount());
     pool_ = pool;
     scatter_ = gl::buildProgram({{GL_COMPUTE_SHADER, "object_scatter.comp"}}, {}, why);
     if (!scatter_) return false;
-    info_.assign(count_, gpu::ObjectInfo{});
-    for (uint32_t i = 0; i < count_; ++i) info_[i] = {meshOfObject[i], materialOfObject[i], 0u, uvFormatOfObject[i]};
+    info_ = std::move(infos);
+    info_.resize(count_);
+    for (gpu::ObjectInfo& info : info_) info.flags = flagsFor(info, true);
     finite_.assign(count_, 1);
     transforms_ = gl::createBuffer();
     glNamedBufferStorage(transforms_.get(), GLsizeiptr(std::max<size_t>(1, count_) * sizeof(gpu::ObjectTransform)),
@@ -47,7 +52,7 @@ bool ObjectBuffer::create(const World& world, const std::vector<uint32_t>& meshO
 }
 
 void ObjectBuffer::writeFlags(uint32_t first, uint32_t end) {
-    for (uint32_t i = first; i < end; ++i) info_[i].flags = finite_[i] ? 0u : gpu::kObjectSkip;
+    for (uint32_t i = first; i < end; ++i) info_[i].flags = flagsFor(info_[i], finite_[i] != 0);
     glNamedBufferSubData(infos_.get(), GLintptr(first * sizeof(gpu::ObjectInfo)),
                          GLsizeiptr((end - first) * sizeof(gpu::ObjectInfo)), info_.data() + first);
 }
@@ -91,7 +96,7 @@ uint32_t ObjectBuffer::upload(const World& world, const glm::dvec3& anchor) {
             uint32_t i = changed[k];
             gpu::ObjectUpdate u;
             const bool ok = makeObjectTransform(world.affine()[i], anchor_, u.transform);
-            u.target = glm::uvec4(i, ok ? 0u : gpu::kObjectSkip, 0u, 0u);
+            u.target = glm::uvec4(i, flagsFor(info_[i], ok), 0u, 0u);
             std::memcpy(&up[k], &u, sizeof u); // one sequential write per update into the mapped slice
             if (finite_[i] != uint8_t(ok)) {
                 skipped_ += ok ? uint32_t(-1) : 1u;

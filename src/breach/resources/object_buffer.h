@@ -26,12 +26,10 @@ std::string undrawableWarning(size_t objects);
 
 class ObjectBuffer {
 public:
-    // meshOfObject/materialOfObject: GPU ids per scene object; uvFormatOfObject: its mesh's UV format (kUv*).
-    // pool: the renderer's frame pool the full upload is split over (kept; it outlives this buffer), or null: one
-    // thread.
-    bool create(const World& world, const std::vector<uint32_t>& meshOfObject,
-                const std::vector<uint32_t>& materialOfObject, const std::vector<uint32_t>& uvFormatOfObject,
-                platform::TaskPool* pool, std::string& why);
+    // infos: per scene object, its GPU mesh and material ids, its mesh's UV format (kUv*) and the flags that never
+    // change (kObjectUnlit); kObjectSkip is this buffer's to set. pool: the renderer's frame pool the full upload
+    // is split over (kept; it outlives this buffer), or null: one thread.
+    bool create(const World& world, std::vector<gpu::ObjectInfo> infos, platform::TaskPool* pool, std::string& why);
     // Uploads what changed since the last call (everything on the first, or when the anchor moved). Returns the
     // number of records written. Objects with non-finite transforms are flagged kObjectSkip (never drawn); the
     // first upload that finds any raises one warning for the scene.

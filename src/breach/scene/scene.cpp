@@ -6,6 +6,14 @@
 
 namespace breach {
 
+const char* topologyName(Topology t) {
+    switch (t) {
+    case Topology::Lines: return "lines";
+    case Topology::Points: return "points";
+    default: return "triangles";
+    }
+}
+
 uint64_t Scene::triangleCount() const {
     uint64_t total = 0;
     for (const Object& o : objects)

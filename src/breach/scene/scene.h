@@ -37,14 +37,24 @@ struct MeshLod {
     float error = 0.0f;
 };
 
-// One triangle list with one material (a glTF primitive). Attributes the source lacks stay empty:
+// What a mesh's indices list: triangles (3 each), line segments (2 each) or points (1 each). glTF's strips, fans
+// and loops become lists at import. Lines and points are drawn 1 pixel wide (glTF's only width), never cast
+// shadows, never take part in depth pre-passes or LOD, and are shaded unlit when they have no normals (glTF 2.0:
+// "points and lines without normals ... rendered without lighting").
+enum class Topology : uint8_t { Triangles = 0, Lines = 1, Points = 2 };
+const char* topologyName(Topology t); // "triangles", "lines", "points"
+// Indices per primitive of a topology: 3, 2, 1.
+inline uint32_t indicesPerPrimitive(Topology t) { return t == Topology::Triangles ? 3u : t == Topology::Lines ? 2u : 1u; }
+
+// One index list with one material (a glTF primitive). Attributes the source lacks stay empty:
 // the renderer stores and shades only what a mesh has.
 struct Mesh {
     std::string name;                 // "meshes[i].primitives[j]" style or a generator name
     std::vector<glm::vec3> positions; // object space
     std::vector<glm::vec3> normals;   // empty or positions.size(); unit length
     std::vector<glm::vec2> uvs;       // empty or positions.size(); TEXCOORD_0
-    std::vector<uint32_t> indices;    // triangle list, every index < positions.size()
+    std::vector<uint32_t> indices;    // a list of `topology`'s primitives, every index < positions.size()
+    Topology topology = Topology::Triangles;
     Aabb bounds;                      // object space, of positions
     Sphere sphere;                    // object space, encloses every position
     int material = -1;                // default material of the primitive (index into Scene::materials), -1 = none
@@ -58,7 +68,11 @@ struct Mesh {
     // must reset it.
     std::optional<PoolVertices> poolVertices;
 
-    uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
+    uint32_t triangleCount() const { return topology == Topology::Triangles ? uint32_t(indices.size() / 3) : 0u; }
+    uint32_t primitiveCount() const { return uint32_t(indices.size() / indicesPerPrimitive(topology)); }
+    bool isTriangles() const { return topology == Topology::Triangles; }
+    // Shaded without lights: points and lines that have no normals.
+    bool unlit() const { return !isTriangles() && normals.empty(); }
     bool hasNormals() const { return !normals.empty(); }
     bool hasUvs() const { return !uvs.empty(); }
 };
