@@ -200,7 +200,7 @@ TEST(GltfCorpus, MissingNormalsAreGeneratedWithAWarning) {
     const breach::ImportResult r = breach::importGltf(path, scene);
     ASSERT_TRUE(r.ok) << r.error;
     ASSERT_EQ(r.warnings.size(), 1u);
-    EXPECT_EQ(r.warnings[0], path + ": meshes[0].primitives[0].attributes: NORMAL missing; smooth normals generated");
+    EXPECT_EQ(r.warnings[0], path + ": meshes[0].primitives[0].attributes: NORMAL missing; flat normals generated");
     ASSERT_EQ(scene.meshes.size(), 1u);
     ASSERT_EQ(scene.meshes[0].normals.size(), 3u);
     for (const glm::vec3& n : scene.meshes[0].normals) EXPECT_EQ(n, glm::vec3(0, 0, 1)); // triangle in the z = 0 plane, CCW

@@ -47,6 +47,27 @@ TEST(Scene, NormalsAreAreaWeightedAndSafe) {
     EXPECT_EQ(mesh.normals[4], glm::vec3(1, 0, 0));
 }
 
+TEST(Scene, FlatNormalsGiveEachTriangleItsFaceNormal) {
+    breach::Mesh mesh;
+    // A roof of two triangles sharing an edge (facing +Z+Y and +Z-Y), UVs per vertex, and a degenerate triangle.
+    mesh.positions = {{0, 0, 1}, {1, 0, 1}, {1, 1, 0}, {0, -1, 0}, {2, 0, 1}};
+    mesh.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {2, 0}};
+    mesh.indices = {0, 1, 2, 0, 3, 1, 0, 1, 4};
+    breach::generateFlatNormals(mesh);
+    ASSERT_EQ(mesh.positions.size(), 9u);
+    ASSERT_EQ(mesh.normals.size(), 9u);
+    ASSERT_EQ(mesh.uvs.size(), 9u);
+    EXPECT_EQ(mesh.indices, (std::vector<uint32_t>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+    const glm::vec3 up = glm::normalize(glm::vec3(0, 1, 1)), down = glm::normalize(glm::vec3(0, -1, 1));
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(glm::distance(mesh.normals[k], up), 0.0f, 1e-6f) << k;
+        EXPECT_NEAR(glm::distance(mesh.normals[3 + k], down), 0.0f, 1e-6f) << k;
+        EXPECT_EQ(mesh.normals[6 + k], glm::vec3(0, 0, 1)) << "degenerate: +Z";
+    }
+    EXPECT_EQ(mesh.positions[4], glm::vec3(0, -1, 0));
+    EXPECT_EQ(mesh.uvs[4], glm::vec2(0, 1));
+}
+
 TEST(Scene, WorldBoundsAndTriangleCount) {
     breach::Scene scene;
     breach::Mesh mesh;

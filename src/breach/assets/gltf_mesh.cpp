@@ -133,8 +133,9 @@ std::vector<uint32_t> triangleList(std::vector<uint32_t> order, int mode, const 
     return list;
 }
 
-// The mesh's normals as glTF wants them: triangles without any get them generated; points and lines without
-// any stay without (drawn unlit); zero-length ones are regenerated (triangles) or dropped (points, lines).
+// The mesh's normals as glTF wants them: triangles without any get flat ones (glTF 2.0 3.7.2.1: "client
+// implementations MUST calculate flat normals"); points and lines without any stay without (drawn unlit);
+// zero-length ones are regenerated smooth (triangles) or dropped (points, lines).
 void acceptNormals(Mesh& mesh, const tinygltf::Primitive& prim, const tinygltf::Model& model, const std::string& path,
                    Warnings& warnings) {
     const auto normal = prim.attributes.find("NORMAL");
@@ -142,8 +143,8 @@ void acceptNormals(Mesh& mesh, const tinygltf::Primitive& prim, const tinygltf::
         normal != prim.attributes.end() && model.accessors[size_t(normal->second)].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
     if (!mesh.hasNormals()) {
         if (!mesh.isTriangles()) return;
-        warnings.once("normals", path + ".attributes", "NORMAL missing; smooth normals generated");
-        generateNormals(mesh);
+        warnings.once("normals", path + ".attributes", "NORMAL missing; flat normals generated");
+        generateFlatNormals(mesh);
     } else {
         size_t zero = 0, nonUnit = 0;
         for (glm::vec3& n : mesh.normals) {

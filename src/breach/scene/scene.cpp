@@ -110,4 +110,32 @@ void generateNormals(Mesh& mesh) {
     }
 }
 
+void generateFlatNormals(Mesh& mesh) {
+    const size_t count = mesh.positions.size();
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uvs;
+    positions.reserve(mesh.indices.size());
+    normals.reserve(mesh.indices.size());
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const uint32_t c[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        if (c[0] >= count || c[1] >= count || c[2] >= count) continue;
+        const glm::dvec3 p0(mesh.positions[c[0]]), p1(mesh.positions[c[1]]), p2(mesh.positions[c[2]]);
+        const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+        const double length = glm::length(n);
+        const glm::vec3 face = length > 0.0 && std::isfinite(length) ? glm::vec3(n / length) : glm::vec3(0.0f, 0.0f, 1.0f);
+        for (uint32_t k : c) {
+            positions.push_back(mesh.positions[k]);
+            normals.push_back(face);
+            if (!mesh.uvs.empty()) uvs.push_back(mesh.uvs[k]);
+        }
+    }
+    mesh.positions = std::move(positions);
+    mesh.normals = std::move(normals);
+    mesh.uvs = std::move(uvs);
+    mesh.indices.resize(mesh.positions.size());
+    for (size_t i = 0; i < mesh.indices.size(); ++i) mesh.indices[i] = uint32_t(i);
+    mesh.lods.clear();
+    mesh.poolVertices.reset();
+}
+
 } // namespace breach

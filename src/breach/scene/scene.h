@@ -170,5 +170,9 @@ struct Scene {
 void computeBounds(Mesh& mesh);
 // Generates smooth per-vertex normals (area-weighted); degenerate triangles contribute nothing, isolated vertices get +Z.
 void generateNormals(Mesh& mesh);
+// Flat normals, as glTF asks for triangles without normals: every triangle gets its own three vertices (positions and
+// UVs copied) with its face normal (+Z for a degenerate one). Drops LOD levels and pool words (they index the old
+// vertices). Triangle meshes only.
+void generateFlatNormals(Mesh& mesh);
 
 } // namespace breach
