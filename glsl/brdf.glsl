@@ -11,6 +11,7 @@ struct BreachSurface {
     vec3 emissive;   // linear radiance
     vec3 position;   // camera-relative world (eye at the origin)
     vec3 geometricNormal; // unit interpolated normal before normal mapping (shadow normal offset), as drawn
+    float occlusion; // ambient occlusion, 1 + strength * (R - 1): scales the ambient only (MATERIAL_OCCLUSION_MAPS)
 };
 
 // Normal map without stored tangents: the cotangent frame from screen-space derivatives of position and UV

@@ -13,7 +13,14 @@ layout(location = kLocObjectId) uniform uint u_objectId;
 layout(location = kLocMetalRough) uniform vec4 u_metalRough; // metallic, roughness, normal scale
 layout(location = kLocEmissive) uniform vec3 u_emissive;
 #if MATERIAL_UV_TRANSFORMS
-layout(location = kLocUvTransform) uniform vec4 u_uvTransform[8]; // MaterialRecord.uvTransform
+layout(location = kLocUvTransform) uniform vec4 u_uvTransform[10]; // MaterialRecord.uvTransform
+#endif
+#if VERTEX_HAS_UV1
+layout(location = kLocUvSets) uniform uint u_uvSets; // MaterialRecord.flags.y: bit k, slot k samples TEXCOORD_1
+#endif
+#if MATERIAL_OCCLUSION_MAPS
+layout(location = kLocOcclusionStrength) uniform float u_occlusionStrength;
+layout(binding = kOcclusionUnit) uniform sampler2D u_occlusionTexture;
 #endif
 layout(binding = kBaseColorUnit) uniform sampler2D u_baseColorTexture;
 #if MATERIAL_METAL_ROUGH_MAPS
@@ -29,14 +36,26 @@ layout(binding = kEmissiveUnit) uniform sampler2D u_emissiveTexture;
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
+#if VERTEX_HAS_UV1
+in vec2 v_uv1;
+SlotUv g_uv1 = SlotUv(vec2(0.0), vec2(0.0), vec2(0.0)); // TEXCOORD_1 and its gradients, set in main before any branch
+#endif
+#if VERTEX_HAS_COLOR
+in vec4 v_color;
+#endif
 layout(location = kFragColor) out vec4 o_color;
 
 // Texture slot k's coordinates (TextureSlot order), as indirect.frag's slotUv.
 SlotUv slotUv(uint flags, uint k, vec2 dx, vec2 dy) {
-#if MATERIAL_UV_TRANSFORMS
-    if ((flags & kMaterialUvTransform) != 0u) return breachSlotUv(u_uvTransform[2u * k], u_uvTransform[2u * k + 1u], v_uv, dx, dy);
+    SlotUv set = SlotUv(v_uv, dx, dy);
+#if VERTEX_HAS_UV1
+    if (((u_uvSets >> k) & 1u) != 0u) set = g_uv1;
 #endif
-    return SlotUv(v_uv, dx, dy);
+#if MATERIAL_UV_TRANSFORMS
+    if ((flags & kMaterialUvTransform) != 0u)
+        return breachSlotUv(u_uvTransform[2u * k], u_uvTransform[2u * k + 1u], set.uv, set.dx, set.dy);
+#endif
+    return set;
 }
 
 vec4 sampleSlot(sampler2D t, uint flags, uint k, vec2 dx, vec2 dy) {
@@ -49,10 +68,16 @@ void main() {
     uint flags = u_materialFlags;
     // Explicit gradients, as the GPU-driven renderer samples (same mip selection, same image).
     vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
+#if VERTEX_HAS_UV1
+    g_uv1 = SlotUv(v_uv1, dFdx(v_uv1), dFdy(v_uv1));
+#endif
 #if MATERIAL_NORMAL_MAPS
     vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
 #endif
     if ((flags & kMaterialTextured) != 0u) base *= sampleSlot(u_baseColorTexture, flags, 0u, dx, dy);
+#if VERTEX_HAS_COLOR
+    base *= v_color; // COLOR_0 (1 for meshes without it)
+#endif
     if ((flags & kMaterialAlphaMask) != 0u && base.a < u_alphaCutoff) discard;
     BreachSurface s;
     s.baseColor = base;
@@ -62,6 +87,7 @@ void main() {
     s.emissive = u_emissive;
     s.normal = normalize(v_normal);
     s.geometricNormal = s.normal;
+    s.occlusion = 1.0;
 #if MATERIAL_METAL_ROUGH_MAPS
     if ((flags & kMaterialHasMetalRough) != 0u) {
         vec4 mr = sampleSlot(u_metalRoughTexture, flags, 1u, dx, dy);
@@ -71,6 +97,10 @@ void main() {
 #endif
 #if MATERIAL_EMISSIVE_MAPS
     if ((flags & kMaterialHasEmissiveMap) != 0u) s.emissive *= sampleSlot(u_emissiveTexture, flags, 3u, dx, dy).rgb;
+#endif
+#if MATERIAL_OCCLUSION_MAPS
+    if ((flags & kMaterialHasOcclusion) != 0u)
+        s.occlusion = 1.0 + u_occlusionStrength * (sampleSlot(u_occlusionTexture, flags, 4u, dx, dy).r - 1.0);
 #endif
 #if MATERIAL_NORMAL_MAPS
     if ((flags & kMaterialHasNormalMap) != 0u) {

@@ -7,6 +7,7 @@
 #include "shared/gpu_records.h"
 #include "shading.glsl"
 #include "uv_transform.glsl"
+#include "texture_slots.glsl"
 
 layout(std430, binding = kMaterialBinding) readonly buffer Materials { MaterialRecord materials[]; };
 #if !TEXTURE_BINDLESS && TEXTURE_ARRAY_COUNT > 0
@@ -16,6 +17,13 @@ layout(binding = kBaseColorUnit) uniform sampler2DArray u_arrays[TEXTURE_ARRAY_C
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
+#if VERTEX_HAS_UV1
+in vec2 v_uv1;
+SlotUv g_uv1 = SlotUv(vec2(0.0), vec2(0.0), vec2(0.0)); // TEXCOORD_1 and its gradients, set in main before any branch
+#endif
+#if VERTEX_HAS_COLOR
+in vec4 v_color;
+#endif
 flat in uint v_object;
 flat in uint v_material;
 flat in uint v_uvFormat;
@@ -37,14 +45,18 @@ vec4 sampleTexture(uvec2 slot, vec2 uv, vec2 dx, vec2 dy) {
 #endif
 }
 
-// Texture slot k's coordinates (TextureSlot order): TEXCOORD_0, through the slot's KHR_texture_transform where
-// the material has any.
+// Texture slot k's coordinates (TextureSlot order): the set it names (TEXCOORD_0, or TEXCOORD_1 where its bit of
+// flags.y says so), through the slot's KHR_texture_transform where the material has any.
 SlotUv slotUv(MaterialRecord m, uint flags, uint k, vec2 dx, vec2 dy) {
+    SlotUv set = SlotUv(v_uv, dx, dy);
+#if VERTEX_HAS_UV1
+    if (((m.flags.y >> k) & 1u) != 0u) set = g_uv1;
+#endif
 #if MATERIAL_UV_TRANSFORMS
     if ((flags & kMaterialUvTransform) != 0u)
-        return breachSlotUv(m.uvTransform[2u * k], m.uvTransform[2u * k + 1u], v_uv, dx, dy);
+        return breachSlotUv(m.uvTransform[2u * k], m.uvTransform[2u * k + 1u], set.uv, set.dx, set.dy);
 #endif
-    return SlotUv(v_uv, dx, dy);
+    return set;
 }
 
 vec4 sampleSlot(MaterialRecord m, uint flags, uint k, uvec2 texture, vec2 dx, vec2 dy) {
@@ -56,9 +68,13 @@ void main() {
     MaterialRecord m = materials[v_material];
     vec4 base = m.baseColor;
     uint flags = m.flags.x;
-    // A textured material on a mesh without UVs is drawn untextured (the direct renderer's rule).
+    // A slot is not sampled on a mesh without the coordinate set it names (the direct renderer's rule).
+#if VERTEX_HAS_UV1
+    flags &= ~breachSlotFlags(breachSlotsWithoutUvs(v_uvFormat, m.flags.y));
+#else
     if (v_uvFormat == kUvNone) flags &= ~(kMaterialTextured | kMaterialHasMetalRough | kMaterialHasNormalMap |
-                                          kMaterialHasEmissiveMap);
+                                          kMaterialHasEmissiveMap | kMaterialHasOcclusion);
+#endif
     BreachSurface s;
     s.position = v_position;
     s.metallic = m.params.y;
@@ -66,19 +82,26 @@ void main() {
     s.emissive = m.emissive.rgb;
     s.normal = normalize(v_normal);
     s.geometricNormal = s.normal;
-#if VERTEX_HAS_UV
+    s.occlusion = 1.0;
+#if VERTEX_HAS_UV || VERTEX_HAS_UV1
     vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
+#if VERTEX_HAS_UV1
+    g_uv1 = SlotUv(v_uv1, dFdx(v_uv1), dFdy(v_uv1));
+#endif
 #if MATERIAL_NORMAL_MAPS
     vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
 #endif
     if ((flags & kMaterialTextured) != 0u) base *= sampleSlot(m, flags, 0u, m.textures0.xy, dx, dy);
+#endif
+#if VERTEX_HAS_COLOR
+    base *= v_color; // COLOR_0 (1 for meshes without it)
 #endif
     if ((flags & kMaterialAlphaMask) != 0u && base.a < m.params.x) discard;
     // The blended bucket is drawn without face culling (its objects are one back-to-front sequence, whatever
     // their sidedness), so single-sided blended materials drop back faces here, as face culling would.
     if ((flags & (kMaterialAlphaBlend | kMaterialDoubleSided)) == kMaterialAlphaBlend && !gl_FrontFacing) discard;
     s.baseColor = base;
-#if VERTEX_HAS_UV
+#if VERTEX_HAS_UV || VERTEX_HAS_UV1
 #if MATERIAL_METAL_ROUGH_MAPS
     if ((flags & kMaterialHasMetalRough) != 0u) {
         vec4 mr = sampleSlot(m, flags, 1u, m.textures0.zw, dx, dy);
@@ -88,6 +111,10 @@ void main() {
 #endif
 #if MATERIAL_EMISSIVE_MAPS
     if ((flags & kMaterialHasEmissiveMap) != 0u) s.emissive *= sampleSlot(m, flags, 3u, m.textures1.zw, dx, dy).rgb;
+#endif
+#if MATERIAL_OCCLUSION_MAPS
+    if ((flags & kMaterialHasOcclusion) != 0u)
+        s.occlusion = 1.0 + m.emissive.w * (sampleSlot(m, flags, 4u, m.textures2.xy, dx, dy).r - 1.0);
 #endif
 #if MATERIAL_NORMAL_MAPS
     if ((flags & kMaterialHasNormalMap) != 0u) {

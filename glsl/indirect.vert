@@ -38,6 +38,12 @@ layout(location = kAttribNormal) in vec3 a_normal;
 #if VERTEX_HAS_UV
 layout(location = kAttribUv) in vec2 a_uv;
 #endif
+#if VERTEX_HAS_UV1
+layout(location = kAttribUv1) in vec2 a_uv1;
+#endif
+#if VERTEX_HAS_COLOR
+layout(location = kAttribColor) in vec4 a_color; // 1 for meshes without COLOR_0
+#endif
 layout(location = kAttribObjectRow0) in vec4 a_row0;
 layout(location = kAttribObjectRow0 + 1) in vec4 a_row1;
 layout(location = kAttribObjectRow0 + 2) in vec4 a_row2;
@@ -47,9 +53,15 @@ layout(location = kAttribObjectInfo) in uvec4 a_info;
 out vec3 v_position; // camera-relative world (the eye at the origin)
 out vec3 v_normal;
 out vec2 v_uv;
+#if VERTEX_HAS_UV1
+out vec2 v_uv1;
+#endif
+#if VERTEX_HAS_COLOR
+out vec4 v_color;
+#endif
 flat out uint v_object;
 flat out uint v_material;
-flat out uint v_uvFormat; // the mesh's: kUvNone is drawn untextured, as the direct renderer draws a mesh without UVs
+flat out uint v_uvFormat; // the mesh's (ObjectInfo.uvFormat): a slot whose set is kUvNone is not sampled (direct too)
 
 void main() {
     uint object = OBJECT_INDEX;
@@ -63,6 +75,12 @@ void main() {
     v.uv = a_uv;
 #else
     v.uv = vec2(0.0);
+#endif
+#if VERTEX_HAS_UV1
+    v.uv1 = a_uv1;
+#endif
+#if VERTEX_HAS_COLOR
+    v.color = a_color;
 #endif
 #else
     ObjectTransform o = objects[object];
@@ -87,6 +105,12 @@ void main() {
     float det = dot(c0, cross(c1, c2));
     v_normal = (det < 0.0 ? -1.0 : 1.0) * (cof * v.normal);
     v_uv = v.uv;
+#if VERTEX_HAS_UV1
+    v_uv1 = v.uv1;
+#endif
+#if VERTEX_HAS_COLOR
+    v_color = v.color;
+#endif
     v_object = object;
     v_material = info.material;
     v_uvFormat = info.uvFormat;

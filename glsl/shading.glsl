@@ -9,6 +9,7 @@
 //                  The tile lists are ascending and hold every light that reaches the tile, so both sum the
 //                  same non-zero terms in the same order.
 //   SCENE_SHADOWS  1 when a light of the scene casts shadows (shadow.glsl: the view's ShadowBlock and the atlas)
+//   MATERIAL_OCCLUSION_MAPS  1 when a material has an occlusion texture (BreachSurface.occlusion is read)
 
 #include "brdf.glsl"
 
@@ -20,6 +21,9 @@
 #endif
 #ifndef SCENE_SHADOWS
 #define SCENE_SHADOWS 0
+#endif
+#ifndef MATERIAL_OCCLUSION_MAPS
+#define MATERIAL_OCCLUSION_MAPS 0
 #endif
 #if SCENE_SHADOWS
 #include "shadow.glsl"
@@ -78,7 +82,12 @@ vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
 #endif
     vec3 v = -s.position * inversesqrt(max(dot(s.position, s.position), 1e-20));
     BreachBrdf b = breachBrdf(s);
+#if MATERIAL_OCCLUSION_MAPS
+    // glTF's occlusion applies to indirect light only: here the uniform ambient, diffuse and specular.
+    vec3 c = s.emissive + breachAmbient(b, s.roughness, max(dot(n, v), 1e-4), frame.ambient.rgb) * s.occlusion;
+#else
     vec3 c = s.emissive + breachAmbient(b, s.roughness, max(dot(n, v), 1e-4), frame.ambient.rgb);
+#endif
 #if SCENE_SHADOWS
     vec3 ng = s.geometricNormal;
     if ((flags & kMaterialDoubleSided) != 0u && !gl_FrontFacing) ng = -ng;

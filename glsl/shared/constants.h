@@ -101,7 +101,9 @@ BREACH_CONST int kLocMaterialFlags = 6;      // uint: kMaterial* flags
 BREACH_CONST int kLocObjectId = 7;           // uint: scene object index (debug view objectid)
 BREACH_CONST int kLocMetalRough = 8;         // vec4: metallic, roughness, normal scale, unused
 BREACH_CONST int kLocEmissive = 9;           // vec3: emissive factor * strength (linear)
-BREACH_CONST int kLocUvTransform = 16;       // vec4[8] (locations 16-23): MaterialRecord.uvTransform (direct renderer)
+BREACH_CONST int kLocUvTransform = 16;       // vec4[10] (locations 16-25): MaterialRecord.uvTransform (direct renderer)
+BREACH_CONST int kLocUvSets = 11;            // uint: MaterialRecord.flags.y, the slots that sample TEXCOORD_1
+BREACH_CONST int kLocOcclusionStrength = 12; // float: the occlusion texture's strength
 // direct.frag and indirect.frag with Forward+: the view's viewport origin in the framebuffer (tiles count from it)
 BREACH_CONST int kLocViewportOrigin = 10;    // ivec2
 // Vertex attributes and fragment outputs.
@@ -113,6 +115,8 @@ BREACH_CONST int kAttribUv = 2;              // idem: vec2
 BREACH_CONST int kAttribObjectRow0 = 3;      // vec4: ObjectTransform.row0 (row1, row2 at the next two locations)
 BREACH_CONST int kAttribObjectInfo = 6;      // uvec4: ObjectInfo (mesh, material, flags, the mesh's UV format)
 BREACH_CONST int kAttribObject = 7;          // GPU-driven renderer, baseinstance rung: uint object id per instance
+BREACH_CONST int kAttribUv1 = 8;             // direct renderer and attribute fetch: vec2 TEXCOORD_1
+BREACH_CONST int kAttribColor = 9;           // direct renderer and attribute fetch: vec4 COLOR_0
 BREACH_CONST int kFragColor = 0;             // colour output of every draw shader
 // Texture units: the direct renderer's base colour texture, or the first of the GPU-driven renderer's arrays.
 BREACH_CONST int kBaseColorUnit = 0;
@@ -120,6 +124,7 @@ BREACH_CONST int kBaseColorUnit = 0;
 BREACH_CONST int kMetalRoughUnit = 1;
 BREACH_CONST int kNormalMapUnit = 2;
 BREACH_CONST int kEmissiveUnit = 3;
+BREACH_CONST int kOcclusionUnit = 4;
 BREACH_CONST int kShadowAtlasUnit = 25;      // the shadow atlas (depth compare sampler), above every material unit
 
 // Compute workgroup sizes. Each pipeline bucket's cull slots are padded to a multiple of kCullGroupSize so a
@@ -145,6 +150,11 @@ BREACH_CONST uint kNoTexture = 0xFFFFFFFFu;
 BREACH_CONST uint kUvNone = 0u;              // the mesh has no UVs: no words stored, drawn untextured
 BREACH_CONST uint kUvUnorm16 = 1u;           // one word per vertex: u, v as unorm16 codes over the mesh's UV rectangle
 BREACH_CONST uint kUvFloat2 = 2u;            // two words per vertex: u, v as float bits
+// COLOR_0 stream formats (MeshRecord.streams.x), chosen per mesh (src/breach/vertex/color_stream.h).
+BREACH_CONST uint kColorNone = 0u;           // no COLOR_0: no words, the colour is 1
+BREACH_CONST uint kColorUnorm8 = 1u;         // one word per vertex: RGBA unorm8 (unpackUnorm4x8)
+BREACH_CONST uint kColorUnorm16 = 2u;        // two words per vertex: RG, BA unorm16 (unpackUnorm2x16)
+BREACH_CONST uint kColorFloat4 = 3u;         // four words per vertex: RGBA float bits
 
 // Object flags (ObjectInfo.flags).
 BREACH_CONST uint kObjectSkip = 1u;          // non-finite transform: never drawn (warned at upload)
@@ -158,6 +168,7 @@ BREACH_CONST uint kMaterialHasMetalRough = 16u; // metallic-roughness texture re
 BREACH_CONST uint kMaterialHasNormalMap = 32u;
 BREACH_CONST uint kMaterialHasEmissiveMap = 64u;
 BREACH_CONST uint kMaterialUvTransform = 128u;  // a sampled slot has a KHR_texture_transform (MaterialRecord.uvTransform)
+BREACH_CONST uint kMaterialHasOcclusion = 256u; // occlusion texture resident (R scales the ambient by its strength)
 
 // Debug views (ViewData.params.x); render/renderer.h DebugView takes its values from these.
 BREACH_CONST uint kDebugNone = 0u;

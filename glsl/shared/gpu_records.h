@@ -15,6 +15,10 @@ struct MeshRecord {
     uvec4 uv;         // x UV format (kUvNone, kUvUnorm16, kUvFloat2), y first word of the mesh's UV stream, zw unused
     vec4 uvDecode;    // kUvUnorm16: xy offset, zw step; uv = offset + float(code) * step per axis (else zero)
     uvec4 lod;        // x first MeshLodRecord of levels 1.., y their count (0: level 0 only), zw unused
+    // The mesh's other streams in the UV SSBO: x COLOR_0 format (kColor*), y its first word, z TEXCOORD_1 format
+    // (kUv*), w its first word; uv1Decode as uvDecode, for TEXCOORD_1.
+    uvec4 streams;
+    vec4 uv1Decode;
 };
 
 // One coarser level of a mesh (kMeshLodBinding): a triangle list over the mesh's vertices, in the pool's index buffer,
@@ -45,7 +49,8 @@ struct ObjectInfo {
     uint mesh;
     uint material;
     uint flags;       // kObject* flags
-    uint uvFormat;    // the mesh's UV format (MeshRecord.uv.x), for the attribute fetch, which reads no mesh record
+    uint uvFormat;    // the mesh's UV formats, for the attribute fetch, which reads no mesh record: bits 0-7
+                      // TEXCOORD_0's (MeshRecord.uv.x), bits 8-15 TEXCOORD_1's (MeshRecord.streams.z)
 };
 
 // Textures as a uvec2 each: (array slot, layer) on the arrays path, the bindless handle (lo, hi) on the bindless one;
@@ -55,11 +60,12 @@ struct MaterialRecord {
     uvec4 textures0;  // xy: base colour, zw: metallic-roughness (B metallic, G roughness)
     uvec4 textures1;  // xy: normal map, zw: emissive
     vec4 params;      // x alpha cutoff, y metallic factor, z roughness factor, w normal scale
-    vec4 emissive;    // rgb: emissive factor * strength (linear), w unused
-    uvec4 flags;      // x kMaterial* flags, yzw unused
-    // KHR_texture_transform per texture slot k (base colour, metallic-roughness, normal, emissive): rows 2k and
-    // 2k+1 of its 2x3 map, uv' = (dot(row.xy, uv) + row.z) per row; read only with kMaterialUvTransform.
-    vec4 uvTransform[8];
+    vec4 emissive;    // rgb: emissive factor * strength (linear), w occlusion strength
+    uvec4 flags;      // x kMaterial* flags, y bit k: texture slot k samples TEXCOORD_1 (else TEXCOORD_0), zw unused
+    // KHR_texture_transform per texture slot k (base colour, metallic-roughness, normal, emissive, occlusion): rows
+    // 2k and 2k+1 of its 2x3 map, uv' = (dot(row.xy, uv) + row.z) per row; read only with kMaterialUvTransform.
+    vec4 uvTransform[10];
+    uvec4 textures2;  // xy: occlusion (R), zw unused
 };
 
 // Exactly GL's DrawElementsIndirectCommand (20 bytes, tightly packed: the indirect stride is 20).
@@ -128,11 +134,11 @@ struct ObjectUpdate {
 BREACH_NAMESPACE_END
 
 #ifndef BREACH_GLSL
-static_assert(sizeof(breach::gpu::MeshRecord) == 112, "MeshRecord std430 size");
+static_assert(sizeof(breach::gpu::MeshRecord) == 144, "MeshRecord std430 size");
 static_assert(sizeof(breach::gpu::MeshLodRecord) == 16, "MeshLodRecord std430 size");
 static_assert(sizeof(breach::gpu::ObjectTransform) == 48, "ObjectTransform std430 size");
 static_assert(sizeof(breach::gpu::ObjectInfo) == 16, "ObjectInfo std430 size");
-static_assert(sizeof(breach::gpu::MaterialRecord) == 224, "MaterialRecord std430 size");
+static_assert(sizeof(breach::gpu::MaterialRecord) == 272, "MaterialRecord std430 size");
 static_assert(sizeof(breach::gpu::ShadowRecord) == 128, "ShadowRecord std430 size");
 static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
 static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");

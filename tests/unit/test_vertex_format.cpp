@@ -144,9 +144,11 @@ TEST(VertexFormat, LayoutStridesAndDefines) {
     EXPECT_TRUE(l.hasUv);
     EXPECT_EQ(l.strideWords, 6u);
     using Defines = std::vector<std::pair<std::string, std::string>>;
-    EXPECT_EQ(l.shaderDefines(), (Defines{{"VERTEX_STRIDE", "6"}, {"VERTEX_PACKED", "0"}, {"VERTEX_HAS_UV", "1"}}));
+    EXPECT_EQ(l.shaderDefines(), (Defines{{"VERTEX_STRIDE", "6"}, {"VERTEX_PACKED", "0"}, {"VERTEX_HAS_UV", "1"}, {"VERTEX_HAS_UV1", "0"},
+                       {"VERTEX_HAS_COLOR", "0"}}));
     EXPECT_EQ(VertexLayout::make(VertexFormat::Packed, false).shaderDefines(),
-              (Defines{{"VERTEX_STRIDE", "4"}, {"VERTEX_PACKED", "1"}, {"VERTEX_HAS_UV", "0"}}));
+              (Defines{{"VERTEX_STRIDE", "4"}, {"VERTEX_PACKED", "1"}, {"VERTEX_HAS_UV", "0"}, {"VERTEX_HAS_UV1", "0"},
+                       {"VERTEX_HAS_COLOR", "0"}}));
 }
 
 TEST(VertexFormat, AppendVerticesWordContents) {

@@ -40,19 +40,20 @@ glm::mat3 normalMatrix(const glm::dmat4& world) {
 }
 } // namespace
 
-// Interleaved position, normal[, uv] in a VAO of its own: the layout a conventional renderer uses.
-DirectRenderer::GpuMesh DirectRenderer::uploadMesh(const Mesh& m) {
+// Interleaved position, normal[, uv][, uv1][, colour] in a VAO of its own: the layout a conventional renderer uses.
+DirectRenderer::GpuMesh DirectRenderer::uploadMesh(const Mesh& m, GLuint ones) {
     GpuMesh g;
-    g.hasUvs = m.hasUvs();
-    // Interleaved position, normal[, uv]: the layout a conventional renderer uses.
-    size_t stride = 6 + (g.hasUvs ? 2 : 0);
+    const size_t uv = 6, uv1 = uv + (m.hasUvs() ? 2 : 0), color = uv1 + (m.hasUvs1() ? 2 : 0);
+    const size_t stride = color + (m.hasColors() ? 4 : 0);
     std::vector<float> v(m.positions.size() * stride);
     for (size_t i = 0; i < m.positions.size(); ++i) {
         float* o = &v[i * stride];
         o[0] = m.positions[i].x; o[1] = m.positions[i].y; o[2] = m.positions[i].z;
         glm::vec3 n = m.hasNormals() ? m.normals[i] : glm::vec3(0, 0, 1);
         o[3] = n.x; o[4] = n.y; o[5] = n.z;
-        if (g.hasUvs) { o[6] = m.uvs[i].x; o[7] = m.uvs[i].y; }
+        if (m.hasUvs()) { o[uv] = m.uvs[i].x; o[uv + 1] = m.uvs[i].y; }
+        if (m.hasUvs1()) { o[uv1] = m.uvs1[i].x; o[uv1 + 1] = m.uvs1[i].y; }
+        for (int k = 0; k < 4 && m.hasColors(); ++k) o[color + size_t(k)] = m.colors[i][k];
     }
     g.vertices = gl::createBuffer();
     glNamedBufferStorage(g.vertices.get(), GLsizeiptr(std::max<size_t>(4, v.size() * 4)),
@@ -65,14 +66,21 @@ DirectRenderer::GpuMesh DirectRenderer::uploadMesh(const Mesh& m) {
     GLuint vao = g.vao.get();
     glVertexArrayVertexBuffer(vao, 0, g.vertices.get(), 0, GLsizei(stride * 4));
     glVertexArrayElementBuffer(vao, g.indices.get());
-    auto attrib = [&](int location, GLint size, GLuint offset) {
+    auto attrib = [&](int location, GLint size, size_t offset, GLuint binding) {
         glEnableVertexArrayAttrib(vao, GLuint(location));
-        glVertexArrayAttribFormat(vao, GLuint(location), size, GL_FLOAT, GL_FALSE, offset);
-        glVertexArrayAttribBinding(vao, GLuint(location), 0);
+        glVertexArrayAttribFormat(vao, GLuint(location), size, GL_FLOAT, GL_FALSE, GLuint(offset * 4));
+        glVertexArrayAttribBinding(vao, GLuint(location), binding);
     };
-    attrib(gpu::kAttribPosition, 3, 0);
-    attrib(gpu::kAttribNormal, 3, 12);
-    if (g.hasUvs) attrib(gpu::kAttribUv, 2, 24);
+    attrib(gpu::kAttribPosition, 3, 0, 0);
+    attrib(gpu::kAttribNormal, 3, 3, 0);
+    if (m.hasUvs()) attrib(gpu::kAttribUv, 2, uv, 0);
+    if (m.hasUvs1()) attrib(gpu::kAttribUv1, 2, uv1, 0);
+    if (m.hasColors()) {
+        attrib(gpu::kAttribColor, 4, color, 0);
+    } else if (ones) { // stride 0: every vertex reads the one vec4 (ARB_vertex_attrib_binding)
+        glVertexArrayVertexBuffer(vao, 1, ones, 0, 0);
+        attrib(gpu::kAttribColor, 4, 0, 1);
+    }
     return g;
 }
 
@@ -85,15 +93,18 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     if (!why.empty()) return false;
     // Only what the scene has is compiled in: the light loop where it has point/spot lights, each texture kind
     // where a drawn mesh with UVs has a material that uses it.
-    bool metalRough = false, normalMaps = false, emissiveMaps = false, uvTransforms = false;
+    bool metalRough = false, normalMaps = false, emissiveMaps = false, occlusionMaps = false, uvTransforms = false;
     for (const Object& o : scene.objects) {
-        if (!scene.meshes[o.mesh].hasUvs()) continue;
+        const Mesh& mesh = scene.meshes[o.mesh];
         const Material& m = scene.materials[o.material];
-        metalRough |= m.metallicRoughnessTexture >= 0;
-        normalMaps |= m.normalTexture >= 0;
-        emissiveMaps |= m.emissiveTexture >= 0;
-        uvTransforms |= m.hasUvTransform();
+        metalRough |= m.samples(TextureSlot::MetalRough, mesh);
+        normalMaps |= m.samples(TextureSlot::Normal, mesh);
+        emissiveMaps |= m.samples(TextureSlot::Emissive, mesh);
+        occlusionMaps |= m.samples(TextureSlot::Occlusion, mesh);
+        uvTransforms |= (mesh.hasUvs() || mesh.hasUvs1()) && m.hasUvTransform();
     }
+    const VertexLayout layout = VertexLayout::forScene(scene, VertexFormat::Float32); // which attributes exist
+    uv1_ = layout.hasUv1;
     lights_.create(scene);
     const gl::ContextInfo info = gl::queryContextInfo();
     if (options.shadows && sceneCastsShadows(scene)) // the casters' bounds' loops
@@ -104,7 +115,10 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
                                  {"MATERIAL_METAL_ROUGH_MAPS", metalRough ? "1" : "0"},
                                  {"MATERIAL_NORMAL_MAPS", normalMaps ? "1" : "0"},
                                  {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"},
-                                 {"MATERIAL_UV_TRANSFORMS", uvTransforms ? "1" : "0"}};
+                                 {"MATERIAL_OCCLUSION_MAPS", occlusionMaps ? "1" : "0"},
+                                 {"MATERIAL_UV_TRANSFORMS", uvTransforms ? "1" : "0"},
+                                 {"VERTEX_HAS_UV1", layout.hasUv1 ? "1" : "0"},
+                                 {"VERTEX_HAS_COLOR", layout.hasColor ? "1" : "0"}};
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, defines, why);
     if (!program_) return false;
     if (shadows_.enabled()) {
@@ -117,7 +131,13 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
 
     meshes_.clear();
     meshes_.reserve(scene.meshes.size());
-    for (const Mesh& m : scene.meshes) meshes_.push_back(uploadMesh(m));
+    ones_ = {};
+    if (layout.hasColor) {
+        const float one[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        ones_ = gl::createBuffer();
+        glNamedBufferStorage(ones_.get(), sizeof one, one, 0);
+    }
+    for (const Mesh& m : scene.meshes) meshes_.push_back(uploadMesh(m, ones_.get()));
     textures_.clear();
     // Chains the scene lacks are made with the plan its materials imply, as the material table does, so both
     // renderers sample the same levels even for a scene built in code.
@@ -256,13 +276,17 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     const glm::mat4 model(rel);
     glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
     glUniformMatrix3fv(gpu::kLocNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
-    const MaterialMaps maps{mat.baseColorTexture >= 0 && gm.hasUvs, mat.metallicRoughnessTexture >= 0 && gm.hasUvs,
-                            mat.normalTexture >= 0 && gm.hasUvs, mat.emissiveTexture >= 0 && gm.hasUvs};
+    const Mesh& mesh = world.scene().meshes[o.mesh];
+    const MaterialMaps maps{mat.samples(TextureSlot::BaseColor, mesh), mat.samples(TextureSlot::MetalRough, mesh),
+                            mat.samples(TextureSlot::Normal, mesh), mat.samples(TextureSlot::Emissive, mesh),
+                            mat.samples(TextureSlot::Occlusion, mesh)};
     glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
     glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
     const uint32_t flags = materialFlags(mat, maps);
     glUniform1ui(gpu::kLocMaterialFlags, flags);
     if (flags & gpu::kMaterialUvTransform) setUvTransforms(mat);
+    if (uv1_) glUniform1ui(gpu::kLocUvSets, uvSetBits(mat)); // in the program where some mesh has TEXCOORD_1
+    if (maps.occlusion) glUniform1f(gpu::kLocOcclusionStrength, mat.occlusionStrength);
     glUniform1ui(gpu::kLocObjectId, i);
     glUniform4f(gpu::kLocMetalRough, mat.metallic, mat.roughness, mat.normalScale, 0.0f);
     const glm::vec3 emissive = mat.emissive * mat.emissiveStrength;
@@ -271,6 +295,7 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     if (maps.metalRough) bindTexture(bound, 1, gpu::kMetalRoughUnit, mat.metallicRoughnessTexture);
     if (maps.normal) bindTexture(bound, 2, gpu::kNormalMapUnit, mat.normalTexture);
     if (maps.emissive) bindTexture(bound, 3, gpu::kEmissiveUnit, mat.emissiveTexture);
+    if (maps.occlusion) bindTexture(bound, 4, gpu::kOcclusionUnit, mat.occlusionTexture);
     bindVao(state, bound, gm);
     glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
     return 1;
@@ -350,11 +375,13 @@ void DirectRenderer::drawCaster(gl::StateScope& state, const World& world, const
     const glm::mat4 model(rel);
     glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
     const bool masked = mat.alphaMode == AlphaMode::Mask;
-    const bool textured = masked && mat.baseColorTexture >= 0 && gm.hasUvs;
+    const Mesh& mesh = world.scene().meshes[o.mesh];
+    const bool textured = masked && mat.samples(TextureSlot::BaseColor, mesh);
     const bool transformed = textured && !mat.uvTransforms[size_t(TextureSlot::BaseColor)].identity();
     glUniform1ui(gpu::kLocMaterialFlags, (masked ? gpu::kMaterialAlphaMask : 0u) | (textured ? gpu::kMaterialTextured : 0u) |
                                              (transformed ? gpu::kMaterialUvTransform : 0u));
     if (transformed) setUvTransforms(mat);
+    if (textured && uv1_) glUniform1ui(gpu::kLocUvSets, uvSetBits(mat));
     if (masked) {
         glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
         glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);

@@ -36,14 +36,14 @@ private:
         gl::VertexArray vao;
         gl::Buffer vertices, indices;
         GLsizei indexCount = 0;
-        bool hasUvs = false;
     };
     // What a run of draws has bound already (a repeated binding is skipped).
     struct BoundTextures {
-        GLuint textures[4] = {0, 0, 0, 0};
+        GLuint textures[kTextureSlotCount] = {0, 0, 0, 0, 0};
         GLuint vao = 0;
     };
-    static GpuMesh uploadMesh(const Mesh& m);
+    // ones: a vec4 of 1 that a mesh without COLOR_0 reads at stride 0 (0: no mesh of the scene has colours).
+    static GpuMesh uploadMesh(const Mesh& m, GLuint ones);
     // A view's passes this frame (render/pass.h): shadows (a light casts), draw (the solid buckets), blend (visible
     // blended objects), overlay (the shadow-atlas view, debug lines).
     std::vector<Pass> viewPasses(const PerView& pv, const ViewGpu& view, BucketMask mask) const;
@@ -78,6 +78,8 @@ private:
     UniformBuffer<gpu::FrameData> frameUniforms_;
     LightTable lights_; // relative to the frame's anchor
     std::vector<GpuMesh> meshes_;
+    gl::Buffer ones_; // COLOR_0 of meshes without it, where some mesh has it
+    bool uv1_ = false; // some mesh has TEXCOORD_1: the programs read u_uvSets
     std::vector<gl::Texture> textures_;
     std::array<std::vector<uint32_t>, kBucketCount> buckets_;
     std::vector<glm::mat3> normalMatrices_;

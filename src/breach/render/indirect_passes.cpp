@@ -52,7 +52,7 @@ void IndirectRenderer::draw(const World& world, ViewGpu& view, const PassTarget&
     if (!source_->hasCommands(*pv.commands)) return;
     if (scene_.pool().generation() != poolGeneration_) {
         glVertexArrayElementBuffer(vao_.get(), scene_.pool().indexBuffer());
-        if (fetch_ == VertexFetch::Attributes) attachPoolAttributes();
+        if (fetch_ == VertexFetch::Attributes) attachPoolAttributes(world.scene());
         poolGeneration_ = scene_.pool().generation();
     }
     view.updateUniforms(frame_.frame, frame_.anchor);

@@ -121,6 +121,8 @@ constexpr GLuint kUvAttributeBinding = 1; // attribute fetch: a UV per pool vert
 constexpr GLuint kTransformBinding = 2;   // attribute fetch: ObjectTransform per instance
 constexpr GLuint kInfoBinding = 4;        // attribute fetch: ObjectInfo per instance
 constexpr GLuint kObjectIdBinding = 3;    // baseinstance rung: the object id per instance
+constexpr GLuint kUv1AttributeBinding = 5;   // attribute fetch: a TEXCOORD_1 per pool vertex
+constexpr GLuint kColorAttributeBinding = 6; // attribute fetch: a COLOR_0 per pool vertex
 } // namespace
 
 void IndirectRenderer::buildVertexArray(const World& world) {
@@ -139,7 +141,7 @@ void IndirectRenderer::buildVertexArray(const World& world) {
         glVertexArrayAttribBinding(vao_.get(), a, kObjectIdBinding);
     }
     if (fetch_ == VertexFetch::Attributes) {
-        attachPoolAttributes();
+        attachPoolAttributes(world.scene());
         attachObjectAttributes();
     }
 }
@@ -164,7 +166,7 @@ void IndirectRenderer::attachObjectAttributes() {
     glVertexArrayAttribBinding(vao_.get(), info, kInfoBinding);
 }
 
-void IndirectRenderer::attachPoolAttributes() {
+void IndirectRenderer::attachPoolAttributes(const Scene& scene) {
     const MeshPool& pool = scene_.pool();
     const VertexLayout& layout = pool.layout();
     glVertexArrayVertexBuffer(vao_.get(), kPoolBinding, pool.vertexBuffer(), 0, GLsizei(layout.strideWords * 4));
@@ -173,26 +175,60 @@ void IndirectRenderer::attachPoolAttributes() {
         glVertexArrayAttribFormat(vao_.get(), a, 3, GL_FLOAT, GL_FALSE, a == GLuint(gpu::kAttribPosition) ? 0 : 12);
         glVertexArrayAttribBinding(vao_.get(), a, kPoolBinding);
     }
-    if (!layout.hasUv) return;
-    // The float32 pool's UV streams are float2 per vertex, each mesh's at its own offset: copied on the GPU to the
-    // vertex index they belong to, so one attribute array serves every draw (baseVertex indexes it like the pool).
+    if (layout.hasUv) attachUvAttribute(attributeUvs_, gpu::kAttribUv, kUvAttributeBinding, false);
+    if (layout.hasUv1) attachUvAttribute(attributeUvs1_, gpu::kAttribUv1, kUv1AttributeBinding, true);
+    if (layout.hasColor) attachColorAttribute(scene);
+}
+
+// The float32 pool's UV streams are float2 per vertex, each mesh's at its own offset: copied on the GPU to the
+// vertex index they belong to, so one attribute array serves every draw (baseVertex indexes it like the pool).
+void IndirectRenderer::attachUvAttribute(gl::Buffer& buffer, int location, GLuint binding, bool set1) {
+    const MeshPool& pool = scene_.pool();
     const GLsizeiptr bytes = GLsizeiptr(std::max<uint64_t>(1, pool.vertexCapacity()) * 8);
-    attributeUvs_ = gl::createBuffer();
-    glNamedBufferStorage(attributeUvs_.get(), bytes, nullptr, 0);
+    buffer = gl::createBuffer();
+    glNamedBufferStorage(buffer.get(), bytes, nullptr, 0);
     const float zero[2] = {0.0f, 0.0f};
-    glClearNamedBufferData(attributeUvs_.get(), GL_RG32F, GL_RG, GL_FLOAT, zero);
+    glClearNamedBufferData(buffer.get(), GL_RG32F, GL_RG, GL_FLOAT, zero);
     for (uint32_t id = 0; id < pool.tableSize(); ++id) {
         const uint64_t n = pool.vertexCount(id);
         const gpu::MeshRecord& r = pool.record(id);
-        if (n == 0 || r.uv.x != gpu::kUvFloat2) continue;
-        glCopyNamedBufferSubData(pool.uvBuffer(), attributeUvs_.get(), GLintptr(uint64_t(r.uv.y) * 4),
+        const uint32_t format = set1 ? r.streams.z : r.uv.x, first = set1 ? r.streams.w : r.uv.y;
+        if (n == 0 || format != gpu::kUvFloat2) continue;
+        glCopyNamedBufferSubData(pool.uvBuffer(), buffer.get(), GLintptr(uint64_t(first) * 4),
                                  GLintptr(uint64_t(r.range.z) * 8), GLsizeiptr(n * 8));
     }
-    const GLuint a = GLuint(gpu::kAttribUv);
-    glVertexArrayVertexBuffer(vao_.get(), kUvAttributeBinding, attributeUvs_.get(), 0, 8);
+    const GLuint a = GLuint(location);
+    glVertexArrayVertexBuffer(vao_.get(), binding, buffer.get(), 0, 8);
     glEnableVertexArrayAttrib(vao_.get(), a);
     glVertexArrayAttribFormat(vao_.get(), a, 2, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao_.get(), a, kUvAttributeBinding);
+    glVertexArrayAttribBinding(vao_.get(), a, binding);
+}
+
+// COLOR_0 as a float4 per pool vertex, 1 where a mesh has none: the float32 pool's Float4 streams are copied as the
+// UVs are; its Unorm8 streams are the exact codes of the mesh's floats (vertex/color_stream.h), so the attribute
+// holds those floats, uploaded from the Scene, as pulling decodes them.
+void IndirectRenderer::attachColorAttribute(const Scene& scene) {
+    const MeshPool& pool = scene_.pool();
+    const GLsizeiptr bytes = GLsizeiptr(std::max<uint64_t>(1, pool.vertexCapacity()) * 16);
+    attributeColors_ = gl::createBuffer();
+    glNamedBufferStorage(attributeColors_.get(), bytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+    const float one[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glClearNamedBufferData(attributeColors_.get(), GL_RGBA32F, GL_RGBA, GL_FLOAT, one);
+    const std::vector<uint32_t>& poolMesh = scene_.meshOfObject();
+    std::vector<bool> done(pool.tableSize(), false);
+    for (size_t i = 0; i < scene.objects.size() && i < poolMesh.size(); ++i) {
+        const uint32_t id = poolMesh[i];
+        const Mesh& mesh = scene.meshes[scene.objects[i].mesh];
+        if (id >= done.size() || done[id] || pool.colorFormat(id) == ColorFormat::None) continue;
+        done[id] = true;
+        glNamedBufferSubData(attributeColors_.get(), GLintptr(uint64_t(pool.record(id).range.z) * 16),
+                             GLsizeiptr(mesh.colors.size() * 16), mesh.colors.data());
+    }
+    const GLuint a = GLuint(gpu::kAttribColor);
+    glVertexArrayVertexBuffer(vao_.get(), kColorAttributeBinding, attributeColors_.get(), 0, 16);
+    glEnableVertexArrayAttrib(vao_.get(), a);
+    glVertexArrayAttribFormat(vao_.get(), a, 4, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao_.get(), a, kColorAttributeBinding);
 }
 
 IndirectRenderer::PerView& IndirectRenderer::perView(ViewGpu& view) {

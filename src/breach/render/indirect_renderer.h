@@ -126,9 +126,13 @@ private:
     uint64_t poolGeneration_ = 0;
     VertexFetch fetch_ = VertexFetch::Pull;
     gl::Buffer attributeUvs_; // attribute fetch: a float2 UV per pool vertex (zeros for meshes without UVs)
-    // Attribute fetch: binds the pool's vertex buffer and attributeUvs_ (rebuilt from the UV streams) to the VAO;
-    // again whenever the pool's buffers are replaced.
-    void attachPoolAttributes();
+    gl::Buffer attributeUvs1_;   // attribute fetch: a float2 TEXCOORD_1 per pool vertex (zeros without)
+    gl::Buffer attributeColors_; // attribute fetch: a float4 COLOR_0 per pool vertex (ones without)
+    // Attribute fetch: binds the pool's vertex buffer and attributeUvs_ (rebuilt from the UV streams) to the VAO,
+    // with TEXCOORD_1 and COLOR_0 where the layout has them; again whenever the pool's buffers are replaced.
+    void attachPoolAttributes(const Scene& scene);
+    void attachUvAttribute(gl::Buffer& buffer, int location, GLuint binding, bool set1);
+    void attachColorAttribute(const Scene& scene);
     void attachObjectAttributes();
 };
 

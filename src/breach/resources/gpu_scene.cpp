@@ -42,7 +42,8 @@ bool GpuScene::create(const World& world, const GpuSceneOptions& options, std::s
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         meshOf[i] = meshOf_[scene.objects[i].mesh];
         materialOf[i] = scene.objects[i].material;
-        uvOf[i] = pool_.record(meshOf[i]).uv.x;
+        const gpu::MeshRecord& r = pool_.record(meshOf[i]);
+        uvOf[i] = r.uv.x | r.streams.z << 8; // ObjectInfo.uvFormat: TEXCOORD_0's and TEXCOORD_1's formats
     }
     meshOf_ = meshOf;
     if (!objects_.create(world, meshOf, materialOf, uvOf, options.pool, why)) return false;

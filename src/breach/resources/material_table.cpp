@@ -15,10 +15,11 @@ uint32_t materialFlags(const Material& m, const MaterialMaps& maps) {
     if (maps.metalRough) flags |= gpu::kMaterialHasMetalRough;
     if (maps.normal) flags |= gpu::kMaterialHasNormalMap;
     if (maps.emissive) flags |= gpu::kMaterialHasEmissiveMap;
+    if (maps.occlusion) flags |= gpu::kMaterialHasOcclusion;
     if (m.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
     if (m.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
     if (m.doubleSided) flags |= gpu::kMaterialDoubleSided;
-    const bool sampled[kTextureSlotCount] = {maps.baseColor, maps.metalRough, maps.normal, maps.emissive};
+    const bool sampled[kTextureSlotCount] = {maps.baseColor, maps.metalRough, maps.normal, maps.emissive, maps.occlusion};
     for (size_t k = 0; k < kTextureSlotCount; ++k)
         if (sampled[k] && !m.uvTransforms[k].identity()) flags |= gpu::kMaterialUvTransform;
     return flags;
@@ -32,6 +33,13 @@ void writeUvTransforms(const Material& m, glm::vec4 (&rows)[2 * kTextureSlotCoun
     }
 }
 
+uint32_t uvSetBits(const Material& m) {
+    uint32_t bits = 0;
+    for (size_t k = 0; k < kTextureSlotCount; ++k)
+        if (m.slotTexture(TextureSlot(k)) >= 0 && m.texCoords[k] == 1) bits |= 1u << k;
+    return bits;
+}
+
 MaterialTable::~MaterialTable() {
     for (GLuint64 h : handles_) glMakeTextureHandleNonResidentARB(h);
 }
@@ -42,13 +50,14 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         why = "GL_ARB_bindless_texture is not available on this driver";
         return false;
     }
-    // Which textures are sampled at all: by a material of an object whose mesh has UVs.
+    // Which textures are sampled at all: by a slot of a material of an object whose mesh has the slot's UV set.
     std::vector<bool> used(scene.textures.size(), false);
     for (const Object& o : scene.objects) {
         const Material& m = scene.materials[o.material];
-        if (!scene.meshes[o.mesh].hasUvs()) continue;
-        for (int t : {m.baseColorTexture, m.metallicRoughnessTexture, m.normalTexture, m.emissiveTexture})
-            if (t >= 0 && size_t(t) < used.size()) used[size_t(t)] = true;
+        for (size_t k = 0; k < kTextureSlotCount; ++k) {
+            const int t = m.slotTexture(TextureSlot(k));
+            if (m.samples(TextureSlot(k), scene.meshes[o.mesh]) && size_t(t) < used.size()) used[size_t(t)] = true;
+        }
     }
     struct Slot {
         uint32_t array = gpu::kNoTexture, layer = 0;
@@ -119,14 +128,17 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         gpu::MaterialRecord r{};
         r.baseColor = m.baseColor;
         const Slot base = slotOf(m.baseColorTexture), mr = slotOf(m.metallicRoughnessTexture),
-                   normal = slotOf(m.normalTexture), emissive = slotOf(m.emissiveTexture);
+                   normal = slotOf(m.normalTexture), emissive = slotOf(m.emissiveTexture),
+                   occlusion = slotOf(m.occlusionTexture);
         r.textures0 = glm::uvec4(pack(base), pack(mr));
         r.textures1 = glm::uvec4(pack(normal), pack(emissive));
+        r.textures2 = glm::uvec4(pack(occlusion), 0u, 0u);
         r.params = glm::vec4(m.alphaCutoff, m.metallic, m.roughness, m.normalScale);
-        r.emissive = glm::vec4(m.emissive * m.emissiveStrength, 0.0f);
-        // Texture flags are cleared per mesh without UVs in the shader.
-        const uint32_t flags = materialFlags(m, {resident(base), resident(mr), resident(normal), resident(emissive)});
-        r.flags = glm::uvec4(flags, 0, 0, 0);
+        r.emissive = glm::vec4(m.emissive * m.emissiveStrength, m.occlusionStrength);
+        // Texture flags are cleared in the shader per mesh without a slot's UV set.
+        const uint32_t flags = materialFlags(
+            m, {resident(base), resident(mr), resident(normal), resident(emissive), resident(occlusion)});
+        r.flags = glm::uvec4(flags, uvSetBits(m), 0, 0);
         writeUvTransforms(m, r.uvTransform);
         records_.push_back(r);
     }
@@ -151,6 +163,7 @@ std::vector<std::pair<std::string, std::string>> MaterialTable::shaderDefines() 
             {"MATERIAL_METAL_ROUGH_MAPS", has(gpu::kMaterialHasMetalRough)},
             {"MATERIAL_NORMAL_MAPS", has(gpu::kMaterialHasNormalMap)},
             {"MATERIAL_EMISSIVE_MAPS", has(gpu::kMaterialHasEmissiveMap)},
+            {"MATERIAL_OCCLUSION_MAPS", has(gpu::kMaterialHasOcclusion)},
             {"MATERIAL_UV_TRANSFORMS", has(gpu::kMaterialUvTransform)}};
 }
 

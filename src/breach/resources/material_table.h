@@ -13,9 +13,9 @@
 
 namespace breach {
 
-// Which of a material's texture maps a draw samples (present, resident, and the mesh has UVs).
+// Which of a material's texture maps a draw samples (present, resident, and the mesh has the slot's UV set).
 struct MaterialMaps {
-    bool baseColor = false, metalRough = false, normal = false, emissive = false;
+    bool baseColor = false, metalRough = false, normal = false, emissive = false, occlusion = false;
 };
 // The shaders' material flags (shared/constants.h kMaterial*): the maps sampled, alpha mode, double-sidedness.
 // One function for the GPU-driven renderers' material table and the direct renderer's per-draw uniform.
@@ -23,12 +23,14 @@ uint32_t materialFlags(const Material& m, const MaterialMaps& maps);
 // The material's UV transforms as the shaders read them: slot k's two rows at 2k, 2k + 1 (MaterialRecord, and the
 // direct renderer's u_uvTransform).
 void writeUvTransforms(const Material& m, glm::vec4 (&rows)[2 * kTextureSlotCount]);
+// Bit k: texture slot k has a texture and samples TEXCOORD_1 (MaterialRecord.flags.y, the direct u_uvSets).
+uint32_t uvSetBits(const Material& m);
 
 enum class TexturePath { Auto, Arrays, Bindless };
 
 class MaterialTable {
 public:
-    // meshHasUv: per scene mesh; a texture is used only where the mesh has UVs, so textures no drawn mesh can
+    // A texture is used only where a drawn mesh has the UV set its slot names, so textures no drawn mesh can
     // sample are not uploaded ("model only what a scene needs").
     bool create(const Scene& scene, TexturePath path, bool bindlessAvailable, std::string& why);
     void bind() const;

@@ -1,6 +1,8 @@
 // Mesh pool: range bookkeeping on the CPU, immutable GL buffers that are replaced (with a GPU-side copy) when full.
 #include "breach/resources/mesh_pool.h"
 
+#include "breach/vertex/color_stream.h"
+
 #include "shared/constants.h"
 
 #include <algorithm>
@@ -126,21 +128,48 @@ void MeshPool::reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, ui
     }
 }
 
-UvEncoding MeshPool::encodingFor(const Mesh& mesh, float texelsPerUv) const {
-    // Words made offline for this layout are stored as they are, with the UV stream chosen then.
-    if (poolVerticesFit(mesh, layout_)) return mesh.poolVertices->uv;
-    // A layout without UVs has shaders that decode none: store none rather than words nothing reads.
-    return layout_.hasUv ? chooseUvEncoding(mesh, layout_.format, texelsPerUv) : UvEncoding{};
+MeshPool::Streams MeshPool::encodingFor(const Mesh& mesh, float texelsPerUv, float texelsPerUv1) const {
+    // Words made offline for this layout are stored as they are, with the streams chosen then.
+    if (poolVerticesFit(mesh, layout_))
+        return {mesh.poolVertices->uv, mesh.poolVertices->uv1, mesh.poolVertices->color};
+    // A layout without a stream kind has shaders that decode none: store none rather than words nothing reads.
+    Streams s;
+    if (layout_.hasUv) s.uv = chooseUvEncoding(mesh, layout_.format, texelsPerUv);
+    if (layout_.hasUv1) s.uv1 = chooseUv1Encoding(mesh, layout_.format, texelsPerUv1);
+    if (layout_.hasColor) s.color = chooseColorFormat(mesh, layout_.format);
+    return s;
 }
 
-uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
+void MeshPool::uploadStreams(const Mesh& mesh, const Slot& slot, bool stored) {
+    const uint64_t n = slot.vertexCount;
+    const Streams& st = slot.streams;
+    uint64_t at = slot.uvOffset;
+    auto put = [&](const void* data, uint64_t words) {
+        if (words) glNamedBufferSubData(uvs_.get(), GLintptr(at * 4), GLsizeiptr(words * 4), data);
+        at += words;
+    };
+    if (stored) {
+        put(mesh.poolVertices->uvWords.data(), n * st.uv.wordsPerVertex());
+        put(mesh.poolVertices->uv1Words.data(), n * st.uv1.wordsPerVertex());
+        put(mesh.poolVertices->colorWords.data(), n * colorWordsPerVertex(st.color));
+        return;
+    }
+    std::vector<uint32_t> words;
+    appendUvs(mesh, st.uv, words);
+    appendUvs1(mesh, st.uv1, words);
+    appendColors(mesh, st.color, words);
+    put(words.data(), words.size());
+}
+
+uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv, float texelsPerUv1) {
     require(bool(vertices_), "add before create", 0);
     const uint64_t vcount = mesh.positions.size(), level0 = mesh.indices.size(), lcount = mesh.lods.size();
     uint64_t icount = level0; // level 0, then every LOD level, in one range
     for (const MeshLod& l : mesh.lods) icount += l.indices.size();
     const bool stored = poolVerticesFit(mesh, layout_);
-    const UvEncoding uv = encodingFor(mesh, texelsPerUv);
-    const uint64_t uvcount = vcount * uv.wordsPerVertex();
+    const Streams streams = encodingFor(mesh, texelsPerUv, texelsPerUv1);
+    const UvEncoding& uv = streams.uv;
+    const uint64_t uvcount = vcount * streams.wordsPerVertex();
     const uint32_t id = freeIds_.empty() ? uint32_t(records_.size()) : *freeIds_.begin();
     if (!fits(vcount, icount, uvcount, uint64_t(id) + 1, lcount)) return kNoMesh;
     reserve(vcount, icount, uvcount, uint64_t(id) + 1, lcount);
@@ -151,11 +180,12 @@ uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     slot.uvCount = uvcount;
     slot.indexCount = icount;
     slot.lodCount = lcount;
-    slot.uv = uv;
+    slot.streams = streams;
     // A mesh's pool words are checked against its floats where they come from a file (package reader), so their
     // sizes hold; a mismatch here is a caller that built PoolVertices by hand and broke them.
     require(!stored || (mesh.poolVertices->vertexWords.size() == vcount * layout_.strideWords * 4 &&
-                        mesh.poolVertices->uvWords.size() == uvcount * 4),
+                        mesh.poolVertices->uvWords.size() + mesh.poolVertices->uv1Words.size() +
+                                mesh.poolVertices->colorWords.size() == uvcount * 4),
             "add of a mesh whose pool words do not match its vertex count", id);
     if (vcount) {
         slot.vertexOffset = *vertexRanges_.allocate(vcount);
@@ -171,14 +201,7 @@ uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     }
     if (uvcount) {
         slot.uvOffset = *uvRanges_.allocate(uvcount);
-        if (stored) {
-            glNamedBufferSubData(uvs_.get(), GLintptr(slot.uvOffset * 4), GLsizeiptr(uvcount * 4),
-                                 mesh.poolVertices->uvWords.data());
-        } else {
-            std::vector<uint32_t> words;
-            appendUvs(mesh, uv, words);
-            glNamedBufferSubData(uvs_.get(), GLintptr(slot.uvOffset * 4), GLsizeiptr(words.size() * 4), words.data());
-        }
+        uploadStreams(mesh, slot, stored);
     }
     ++(stored ? storedAdds_ : convertedAdds_);
     std::vector<gpu::MeshLodRecord> lodRecords;
@@ -210,6 +233,11 @@ uint32_t MeshPool::add(const Mesh& mesh, float texelsPerUv) {
     r.aabbMax = glm::vec4(mesh.bounds.max, 0.0f);
     r.uv = glm::uvec4(uint32_t(uv.format), uint32_t(slot.uvOffset), 0u, 0u);
     if (uv.format == UvFormat::Unorm16) r.uvDecode = glm::vec4(uv.offset, uv.step);
+    const uint64_t uv1At = slot.uvOffset + vcount * uv.wordsPerVertex();
+    const uint64_t colorAt = uv1At + vcount * streams.uv1.wordsPerVertex();
+    r.streams = glm::uvec4(uint32_t(streams.color), streams.color != ColorFormat::None ? uint32_t(colorAt) : 0u,
+                           uint32_t(streams.uv1.format), streams.uv1.format != UvFormat::None ? uint32_t(uv1At) : 0u);
+    if (streams.uv1.format == UvFormat::Unorm16) r.uv1Decode = glm::vec4(streams.uv1.offset, streams.uv1.step);
     if (id == records_.size()) {
         records_.push_back(r);
         slots_.push_back(slot);
@@ -248,13 +276,13 @@ bool MeshPool::uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, s
         why = "mesh pool: uploadScene before create";
         return false;
     }
-    bool uvs = false;
-    for (const Mesh& m : scene.meshes) uvs = uvs || m.hasUvs();
-    if (uvs && !layout_.hasUv) {
-        why = "mesh pool: the scene has UVs but the vertex layout stores none (use VertexLayout::forScene)";
+    const VertexLayout need = VertexLayout::forScene(scene, layout_.format);
+    if ((need.hasUv && !layout_.hasUv) || (need.hasUv1 && !layout_.hasUv1) || (need.hasColor && !layout_.hasColor)) {
+        why = "mesh pool: the scene has UVs, TEXCOORD_1 or colours but the vertex layout stores none (use "
+              "VertexLayout::forScene)";
         return false;
     }
-    const std::vector<float> texels = meshTexelsPerUv(scene);
+    const std::vector<float> texels = meshTexelsPerUv(scene), texels1 = meshTexelsPerUv1(scene);
     uint64_t totalV = 0, totalI = 0, totalUv = 0, totalLods = 0;
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& m = scene.meshes[i];
@@ -262,7 +290,7 @@ bool MeshPool::uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, s
         totalI += m.indices.size();
         for (const MeshLod& l : m.lods) totalI += l.indices.size();
         totalLods += m.lods.size();
-        totalUv += m.positions.size() * encodingFor(m, texels[i]).wordsPerVertex();
+        totalUv += m.positions.size() * encodingFor(m, texels[i], texels1[i]).wordsPerVertex();
     }
     const uint64_t records = records_.size() + scene.meshes.size();
     const bool ok = records_.empty() ? totalV <= maxVertices_ && totalI <= maxIndices_ && totalUv <= maxUvWords_ &&
@@ -292,7 +320,7 @@ bool MeshPool::uploadScene(const Scene& scene, std::vector<uint32_t>& meshIds, s
     meshIds.clear();
     meshIds.reserve(scene.meshes.size());
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
-        meshIds.push_back(add(scene.meshes[i], texels[i]));
+        meshIds.push_back(add(scene.meshes[i], texels[i], texels1[i]));
         require(meshIds.back() != kNoMesh && generation_ == generation, "uploadScene did not reserve enough",
                 uint32_t(meshIds.size() - 1));
     }
@@ -306,7 +334,17 @@ const gpu::MeshRecord& MeshPool::record(uint32_t id) const {
 
 const UvEncoding& MeshPool::uvEncoding(uint32_t id) const {
     require(id < slots_.size() && slots_[id].live, "uvEncoding of a mesh that is not live", id);
-    return slots_[id].uv;
+    return slots_[id].streams.uv;
+}
+
+const UvEncoding& MeshPool::uv1Encoding(uint32_t id) const {
+    require(id < slots_.size() && slots_[id].live, "uv1Encoding of a mesh that is not live", id);
+    return slots_[id].streams.uv1;
+}
+
+ColorFormat MeshPool::colorFormat(uint32_t id) const {
+    require(id < slots_.size() && slots_[id].live, "colorFormat of a mesh that is not live", id);
+    return slots_[id].streams.color;
 }
 
 void MeshPool::bind() const {

@@ -58,7 +58,8 @@ public:
     // (chooseUvEncoding); a layout without UVs stores none. A mesh with pool words that fit the layout
     // (poolVerticesFit: a package conditioned for this format) is uploaded as those words, with their UV stream,
     // without conversion. kNoMesh when the mesh cannot fit under the limits above (nothing changes then).
-    uint32_t add(const Mesh& mesh, float texelsPerUv = kDefaultTexelsPerUv);
+    // texelsPerUv1 does the same for TEXCOORD_1; the colour stream's format follows chooseColorFormat.
+    uint32_t add(const Mesh& mesh, float texelsPerUv = kDefaultTexelsPerUv, float texelsPerUv1 = kDefaultTexelsPerUv);
     // Frees the mesh's ranges and zeroes its record (indexCount 0), so a stale draw draws nothing. The id must be
     // live: anything else is a caller bug and aborts.
     void remove(uint32_t id);
@@ -70,6 +71,9 @@ public:
     uint64_t vertexCapacity() const { return vertexRanges_.capacity(); }
     // The UV stream format of a live mesh (also in its record: uv.x, uvDecode).
     const UvEncoding& uvEncoding(uint32_t id) const;
+    // Its TEXCOORD_1 stream format (record: streams.z, uv1Decode) and colour stream format (streams.x).
+    const UvEncoding& uv1Encoding(uint32_t id) const;
+    ColorFormat colorFormat(uint32_t id) const;
     uint32_t meshCount() const { return liveCount_; }
     uint32_t tableSize() const { return uint32_t(records_.size()); }
     const VertexLayout& layout() const { return layout_; }
@@ -88,19 +92,26 @@ public:
     PoolStats stats() const;
 
 private:
+    // A mesh's streams in the UV buffer, one range in this order: TEXCOORD_0, TEXCOORD_1, COLOR_0.
+    struct Streams {
+        UvEncoding uv, uv1;
+        ColorFormat color = ColorFormat::None;
+        uint64_t wordsPerVertex() const { return uv.wordsPerVertex() + uv1.wordsPerVertex() + colorWordsPerVertex(color); }
+    };
     struct Slot {
         uint64_t vertexOffset = 0, vertexCount = 0;
-        uint64_t uvOffset = 0, uvCount = 0; // in words
+        uint64_t uvOffset = 0, uvCount = 0; // in words: every stream of the mesh
         uint64_t indexOffset = 0, indexCount = 0; // level 0 and the LOD levels after it
         uint64_t lodOffset = 0, lodCount = 0;     // MeshLodRecords
-        UvEncoding uv;
+        Streams streams;
         bool live = false;
     };
 
     // Grows each part so that the given extra counts fit without another reallocation; false if over a limit.
     bool fits(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records, uint64_t lods) const;
     void reserve(uint64_t vertices, uint64_t indices, uint64_t uvWords, uint64_t records, uint64_t lods);
-    UvEncoding encodingFor(const Mesh& mesh, float texelsPerUv) const;
+    Streams encodingFor(const Mesh& mesh, float texelsPerUv, float texelsPerUv1) const;
+    void uploadStreams(const Mesh& mesh, const Slot& slot, bool stored);
     void writeRecord(uint32_t id);
 
     VertexLayout layout_;

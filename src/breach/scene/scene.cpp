@@ -14,9 +14,25 @@ uint64_t Scene::triangleCount() const {
 }
 
 bool Material::hasUvTransform() const {
-    const int textures[kTextureSlotCount] = {baseColorTexture, metallicRoughnessTexture, normalTexture, emissiveTexture};
     for (size_t k = 0; k < kTextureSlotCount; ++k)
-        if (textures[k] >= 0 && !uvTransforms[k].identity()) return true;
+        if (slotTexture(TextureSlot(k)) >= 0 && !uvTransforms[k].identity()) return true;
+    return false;
+}
+
+int Material::slotTexture(TextureSlot slot) const {
+    switch (slot) {
+    case TextureSlot::BaseColor: return baseColorTexture;
+    case TextureSlot::MetalRough: return metallicRoughnessTexture;
+    case TextureSlot::Normal: return normalTexture;
+    case TextureSlot::Emissive: return emissiveTexture;
+    case TextureSlot::Occlusion: return occlusionTexture;
+    }
+    return -1;
+}
+
+bool Material::usesUvSet1() const {
+    for (size_t k = 0; k < kTextureSlotCount; ++k)
+        if (slotTexture(TextureSlot(k)) >= 0 && texCoords[k] == 1) return true;
     return false;
 }
 

@@ -44,6 +44,8 @@ struct Mesh {
     std::vector<glm::vec3> positions; // object space
     std::vector<glm::vec3> normals;   // empty or positions.size(); unit length
     std::vector<glm::vec2> uvs;       // empty or positions.size(); TEXCOORD_0
+    std::vector<glm::vec2> uvs1;      // empty or positions.size(); TEXCOORD_1 (kept only where a material samples it)
+    std::vector<glm::vec4> colors;    // empty or positions.size(); COLOR_0, linear RGBA (VEC3 sources: alpha 1)
     std::vector<uint32_t> indices;    // triangle list, every index < positions.size()
     Aabb bounds;                      // object space, of positions
     Sphere sphere;                    // object space, encloses every position
@@ -61,6 +63,10 @@ struct Mesh {
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
     bool hasNormals() const { return !normals.empty(); }
     bool hasUvs() const { return !uvs.empty(); }
+    bool hasUvs1() const { return !uvs1.empty(); }
+    bool hasColors() const { return !colors.empty(); }
+    // Whether the mesh has texture coordinate set 0 (TEXCOORD_0) or 1 (TEXCOORD_1).
+    bool hasUvSet(int set) const { return set == 1 ? hasUvs1() : set == 0 && hasUvs(); }
 };
 
 enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
@@ -80,7 +86,7 @@ struct Texture {
 };
 
 // glTF 2.0 metallic-roughness material; defaults are the spec's (a material that says nothing is fully metallic
-// and fully rough). Texture fields index Scene::textures, -1 = none; every texture is sampled with TEXCOORD_0.
+// and fully rough). Texture fields index Scene::textures, -1 = none; each slot samples the set texCoords names.
 struct Material {
     std::string name;
     glm::vec4 baseColor{1.0f};        // linear RGBA factor
@@ -96,10 +102,22 @@ struct Material {
     int metallicRoughnessTexture = -1; // linear texture (srgb false): B = metallic, G = roughness, multiplying the factors
     int normalTexture = -1;           // linear tangent-space normal map (srgb false), RGB = XYZ * 0.5 + 0.5
     float normalScale = 1.0f;         // normalTexture.scale: scales the map's X and Y
-    // Per texture slot (TextureSlot order), KHR_texture_transform's map of TEXCOORD_0; identity without one.
+    int occlusionTexture = -1;        // linear texture (srgb false): R = ambient occlusion
+    float occlusionStrength = 1.0f;   // occlusionTexture.strength, 0..1: ambient *= 1 + strength * (R - 1)
+    // Per texture slot (TextureSlot order), KHR_texture_transform's map of its texture coordinates; identity without.
     std::array<UvTransform, kTextureSlotCount> uvTransforms{};
+    // Per texture slot, the texture coordinate set it samples (textureInfo.texCoord or the transform's): 0 or 1.
+    std::array<uint8_t, kTextureSlotCount> texCoords{};
     // A slot that samples a texture through a transform other than the identity.
     bool hasUvTransform() const;
+    // The texture of a slot (-1 = none).
+    int slotTexture(TextureSlot slot) const;
+    // Whether a slot samples its texture on this mesh: it has one and the mesh has the slot's coordinate set.
+    bool samples(TextureSlot slot, const Mesh& mesh) const {
+        return slotTexture(slot) >= 0 && mesh.hasUvSet(texCoords[size_t(slot)]);
+    }
+    // Whether some slot with a texture samples coordinate set 1.
+    bool usesUvSet1() const;
 };
 
 // One mesh instance placed in the world.

@@ -543,7 +543,7 @@ std::vector<MipChainPlan> planMipChains(const Scene& scene) {
     auto valid = [n](int t) { return t >= 0 && size_t(t) < n; };
     for (const Material& m : scene.materials) {
         if (valid(m.normalTexture)) uses[size_t(m.normalTexture)].normal = true;
-        for (int t : {m.baseColorTexture, m.metallicRoughnessTexture, m.emissiveTexture})
+        for (int t : {m.baseColorTexture, m.metallicRoughnessTexture, m.emissiveTexture, m.occlusionTexture})
             if (valid(t)) uses[size_t(t)].other = true;
         if (!valid(m.baseColorTexture)) continue;
         Uses& u = uses[size_t(m.baseColorTexture)];

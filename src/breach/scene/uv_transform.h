@@ -13,8 +13,8 @@
 namespace breach {
 
 // A material's texture slots, in the order of its UV transforms (and of MaterialRecord::uvTransform).
-enum class TextureSlot : uint8_t { BaseColor, MetalRough, Normal, Emissive };
-constexpr size_t kTextureSlotCount = 4;
+enum class TextureSlot : uint8_t { BaseColor, MetalRough, Normal, Emissive, Occlusion };
+constexpr size_t kTextureSlotCount = 5;
 
 struct UvTransform {
     glm::vec2 offset{0.0f};

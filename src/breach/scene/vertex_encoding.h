@@ -31,6 +31,17 @@ struct UvEncoding {
     uint32_t wordsPerVertex() const { return format == UvFormat::Unorm16 ? 1u : format == UvFormat::Float2 ? 2u : 0u; }
 };
 
+// One mesh's COLOR_0 stream (values are gpu::kColor* of glsl/shared/constants.h, stored in MeshRecord.streams.x).
+enum class ColorFormat : uint32_t {
+    None = 0,    // no COLOR_0: no words (the colour is 1)
+    Unorm8 = 1,  // 1 word per vertex: r | g << 8 | b << 16 | a << 24, c = float(q) / 255 (GLSL unpackUnorm4x8)
+    Unorm16 = 2, // 2 words per vertex: r | g << 16, b | a << 16, c = float(q) / 65535
+    Float4 = 3,  // 4 words per vertex: r, g, b, a float bits (exact)
+};
+constexpr uint32_t colorWordsPerVertex(ColorFormat f) {
+    return f == ColorFormat::Unorm8 ? 1u : f == ColorFormat::Unorm16 ? 2u : f == ColorFormat::Float4 ? 4u : 0u;
+}
+
 // A mesh's vertices in one pool format, made from its floats by encodePoolVertices (vertex/vertex_format.h) for the
 // scene it belongs to (the UV choice depends on the textures its objects sample): the words MeshPool would write,
 // so it uploads them as they are when its layout has this format. Little-endian u32 words.
@@ -39,6 +50,10 @@ struct PoolVertices {
     UvEncoding uv;     // the mesh's UV stream (None: no words)
     Bytes vertexWords; // positions.size() * strideWords(format) * 4 bytes
     Bytes uvWords;     // positions.size() * uv.wordsPerVertex() * 4 bytes
+    UvEncoding uv1;    // the mesh's TEXCOORD_1 stream (None: no words)
+    Bytes uv1Words;    // positions.size() * uv1.wordsPerVertex() * 4 bytes
+    ColorFormat color = ColorFormat::None; // the mesh's COLOR_0 stream
+    Bytes colorWords;  // positions.size() * colorWordsPerVertex(color) * 4 bytes
 };
 
 } // namespace breach

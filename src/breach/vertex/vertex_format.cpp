@@ -2,6 +2,8 @@
 // vertex_fetch.glsl reads.
 #include "breach/vertex/vertex_format.h"
 
+#include "breach/vertex/color_stream.h"
+
 #include "shared/constants.h"
 
 #include <algorithm>
@@ -97,32 +99,40 @@ const char* vertexFormatName(VertexFormat format) {
     return format == VertexFormat::Packed ? "packed" : "float32";
 }
 
-VertexLayout VertexLayout::make(VertexFormat format, bool hasUv) {
+VertexLayout VertexLayout::make(VertexFormat format, bool hasUv, bool hasUv1, bool hasColor) {
     VertexLayout l;
     l.format = format;
     l.hasUv = hasUv;
+    l.hasUv1 = hasUv1;
+    l.hasColor = hasColor;
     l.strideWords = format == VertexFormat::Packed ? 4u : 6u;
     return l;
 }
 
 VertexLayout VertexLayout::forScene(const Scene& scene, VertexFormat format) {
     bool uv = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasUvs(); });
-    return make(format, uv);
+    bool uv1 = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasUvs1(); });
+    bool color = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasColors(); });
+    return make(format, uv, uv1, color);
 }
 
 std::vector<std::pair<std::string, std::string>> VertexLayout::shaderDefines() const {
     return {{"VERTEX_STRIDE", std::to_string(strideWords)},
             {"VERTEX_PACKED", format == VertexFormat::Packed ? "1" : "0"},
-            {"VERTEX_HAS_UV", hasUv ? "1" : "0"}};
+            {"VERTEX_HAS_UV", hasUv ? "1" : "0"},
+            {"VERTEX_HAS_UV1", hasUv1 ? "1" : "0"},
+            {"VERTEX_HAS_COLOR", hasColor ? "1" : "0"}};
 }
 
-UvEncoding chooseUvEncoding(const Mesh& mesh, VertexFormat format, float texelsPerUv) {
+namespace {
+
+UvEncoding chooseUvStreamEncoding(const std::vector<glm::vec2>& uvs, VertexFormat format, float texelsPerUv) {
     UvEncoding e;
-    if (!mesh.hasUvs()) return e;
+    if (uvs.empty()) return e;
     e.format = UvFormat::Float2;
     if (format != VertexFormat::Packed) return e;
     glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-    for (const glm::vec2& t : mesh.uvs) {
+    for (const glm::vec2& t : uvs) {
         if (!std::isfinite(t.x) || !std::isfinite(t.y)) return e; // float keeps them as they are
         lo = glm::min(lo, t);
         hi = glm::max(hi, t);
@@ -153,9 +163,35 @@ UvEncoding chooseUvEncoding(const Mesh& mesh, VertexFormat format, float texelsP
     return e;
 }
 
+void appendUvStream(const std::vector<glm::vec2>& uvs, size_t n, const UvEncoding& encoding, std::vector<uint32_t>& out) {
+    if (encoding.format == UvFormat::None) return;
+    // One entry per vertex, so the shader never reads past the stream (Mesh promises uvs.size() == positions.size()).
+    out.reserve(out.size() + n * encoding.wordsPerVertex());
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec2 t = i < uvs.size() ? uvs[i] : glm::vec2(0.0f);
+        if (encoding.format == UvFormat::Unorm16) {
+            out.push_back(encodeUvAxis(t.x, encoding.offset.x, encoding.step.x) |
+                          (encodeUvAxis(t.y, encoding.offset.y, encoding.step.y) << 16));
+        } else {
+            out.push_back(floatBits(t.x));
+            out.push_back(floatBits(t.y));
+        }
+    }
+}
+
+} // namespace
+
+UvEncoding chooseUvEncoding(const Mesh& mesh, VertexFormat format, float texelsPerUv) {
+    return chooseUvStreamEncoding(mesh.uvs, format, texelsPerUv);
+}
+
+UvEncoding chooseUv1Encoding(const Mesh& mesh, VertexFormat format, float texelsPerUv) {
+    return chooseUvStreamEncoding(mesh.uvs1, format, texelsPerUv);
+}
+
 PoolBytes poolBytes(const Scene& scene, VertexFormat format) {
     const VertexLayout layout = VertexLayout::forScene(scene, format);
-    const std::vector<float> texels = meshTexelsPerUv(scene);
+    const std::vector<float> texels = meshTexelsPerUv(scene), texels1 = meshTexelsPerUv1(scene);
     PoolBytes b;
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& m = scene.meshes[i];
@@ -163,6 +199,8 @@ PoolBytes poolBytes(const Scene& scene, VertexFormat format) {
         b.vertices += n;
         b.vertexBytes += n * layout.strideWords * 4;
         if (layout.hasUv) b.uvBytes += n * chooseUvEncoding(m, format, texels[i]).wordsPerVertex() * 4;
+        if (layout.hasUv1) b.uvBytes += n * chooseUv1Encoding(m, format, texels1[i]).wordsPerVertex() * 4;
+        if (layout.hasColor) b.uvBytes += n * colorWordsPerVertex(chooseColorFormat(m, format)) * 4;
         b.indexBytes += uint64_t(m.indices.size()) * 4;
         for (const MeshLod& l : m.lods) b.indexBytes += uint64_t(l.indices.size()) * 4;
     }
@@ -182,21 +220,27 @@ std::vector<float> meshTexelsPerUv(const Scene& scene) {
     return out;
 }
 
-void appendUvs(const Mesh& mesh, const UvEncoding& encoding, std::vector<uint32_t>& out) {
-    if (encoding.format == UvFormat::None) return;
-    // One entry per vertex, so the shader never reads past the stream (Mesh promises uvs.size() == positions.size()).
-    const size_t n = mesh.positions.size();
-    out.reserve(out.size() + n * encoding.wordsPerVertex());
-    for (size_t i = 0; i < n; ++i) {
-        const glm::vec2 t = i < mesh.uvs.size() ? mesh.uvs[i] : glm::vec2(0.0f);
-        if (encoding.format == UvFormat::Unorm16) {
-            out.push_back(encodeUvAxis(t.x, encoding.offset.x, encoding.step.x) |
-                          (encodeUvAxis(t.y, encoding.offset.y, encoding.step.y) << 16));
-        } else {
-            out.push_back(floatBits(t.x));
-            out.push_back(floatBits(t.y));
+std::vector<float> meshTexelsPerUv1(const Scene& scene) {
+    std::vector<float> out(scene.meshes.size(), 0.0f);
+    for (const Object& o : scene.objects) {
+        if (o.mesh >= scene.meshes.size() || o.material >= scene.materials.size()) continue;
+        const Material& m = scene.materials[o.material];
+        for (size_t k = 0; k < kTextureSlotCount; ++k) {
+            const int tex = m.slotTexture(TextureSlot(k));
+            if (m.texCoords[k] != 1 || tex < 0 || size_t(tex) >= scene.textures.size()) continue;
+            const Texture& t = scene.textures[size_t(tex)];
+            out[o.mesh] = std::max(out[o.mesh], float(std::max(t.width, t.height)));
         }
     }
+    return out;
+}
+
+void appendUvs(const Mesh& mesh, const UvEncoding& encoding, std::vector<uint32_t>& out) {
+    appendUvStream(mesh.uvs, mesh.positions.size(), encoding, out);
+}
+
+void appendUvs1(const Mesh& mesh, const UvEncoding& encoding, std::vector<uint32_t>& out) {
+    appendUvStream(mesh.uvs1, mesh.positions.size(), encoding, out);
 }
 
 glm::vec2 decodeUv(const UvEncoding& encoding, const uint32_t* w) {
@@ -314,30 +358,79 @@ bool isPowerOfTwo(float f) {
 
 } // namespace
 
-PoolVertices encodePoolVertices(const Mesh& mesh, const VertexLayout& layout, float texelsPerUv) {
+PoolVertices encodePoolVertices(const Mesh& mesh, const VertexLayout& layout, float texelsPerUv, float texelsPerUv1) {
     PoolVertices p;
     p.format = layout.format;
     p.uv = layout.hasUv ? chooseUvEncoding(mesh, layout.format, texelsPerUv) : UvEncoding{};
+    p.uv1 = layout.hasUv1 ? chooseUv1Encoding(mesh, layout.format, texelsPerUv1) : UvEncoding{};
+    p.color = layout.hasColor ? chooseColorFormat(mesh, layout.format) : ColorFormat::None;
     std::vector<uint32_t> words;
     appendVertices(mesh, layout, words);
     p.vertexWords = wordBytes(words);
     words.clear();
     appendUvs(mesh, p.uv, words);
     p.uvWords = wordBytes(words);
+    words.clear();
+    appendUvs1(mesh, p.uv1, words);
+    p.uv1Words = wordBytes(words);
+    words.clear();
+    appendColors(mesh, p.color, words);
+    p.colorWords = wordBytes(words);
     return p;
 }
 
 void encodePoolVertices(Scene& scene, VertexFormat format) {
     const VertexLayout layout = VertexLayout::forScene(scene, format);
-    const std::vector<float> texels = meshTexelsPerUv(scene);
+    const std::vector<float> texels = meshTexelsPerUv(scene), texels1 = meshTexelsPerUv1(scene);
     for (size_t i = 0; i < scene.meshes.size(); ++i)
-        scene.meshes[i].poolVertices = encodePoolVertices(scene.meshes[i], layout, texels[i]);
+        scene.meshes[i].poolVertices = encodePoolVertices(scene.meshes[i], layout, texels[i], texels1[i]);
 }
 
 bool poolVerticesFit(const Mesh& mesh, const VertexLayout& layout) {
     return mesh.poolVertices && mesh.poolVertices->format == layout.format &&
-           (layout.hasUv || mesh.poolVertices->uv.format == UvFormat::None);
+           (layout.hasUv || mesh.poolVertices->uv.format == UvFormat::None) &&
+           (layout.hasUv1 || mesh.poolVertices->uv1.format == UvFormat::None) &&
+           (layout.hasColor || mesh.poolVertices->color == ColorFormat::None);
 }
+
+namespace {
+
+// One UV stream's format, size and decode parameters (`what`: "uv" or "uv1", the messages' prefix); "" when right.
+std::string checkUvLayout(const std::vector<glm::vec2>& uvs, size_t n, const UvEncoding& e, const Bytes& words,
+                          const std::string& what) {
+    const bool has = !uvs.empty();
+    if (has != (e.format != UvFormat::None))
+        return what + " format: " + (has ? "none for a mesh with UVs" : "a UV stream for a mesh without UVs");
+    if (words.size() != n * e.wordsPerVertex() * 4)
+        return what + " words: " + std::to_string(words.size()) + " bytes, not the " +
+               std::to_string(n * e.wordsPerVertex() * 4) + " of " + std::to_string(n) + " vertices";
+    if (e.format == UvFormat::Unorm16)
+        for (int a = 0; a < 2; ++a)
+            if (!std::isfinite(e.offset[a]) || std::fabs(e.offset[a]) > 0x1p100f || !isPowerOfTwo(e.step[a]) ||
+                double(e.step[a]) < kMinUvStep || e.step[a] > 0x1p64f)
+                return what + " decode: offset must be finite (|offset| <= 2^100) and step a power of two in [2^-40, 2^64]";
+    return {};
+}
+
+// Its words against the floats (after checkUvLayout).
+std::string checkUvValues(const std::vector<glm::vec2>& uvs, size_t n, const UvEncoding& e, const Bytes& words,
+                          const std::string& what) {
+    for (size_t i = 0; i < n; ++i) {
+        if (e.format == UvFormat::Float2) {
+            if (wordAt(words, 2 * i) != floatBits(uvs[i].x) || wordAt(words, 2 * i + 1) != floatBits(uvs[i].y))
+                return what + " words: vertex " + std::to_string(i) + "'s UV is not the mesh's";
+        } else if (e.format == UvFormat::Unorm16) {
+            const uint32_t code = wordAt(words, i);
+            const glm::vec2 d = decodeUv(e, &code);
+            for (int a = 0; a < 2; ++a)
+                if (!(std::fabs(double(d[a]) - double(uvs[i][a])) <= 0.5 * double(e.step[a])))
+                    return what + " words: vertex " + std::to_string(i) + "'s UV decodes more than half a step from the mesh's";
+        }
+    }
+    return {};
+}
+
+} // namespace
 
 std::string checkPoolVertices(const Mesh& mesh) {
     if (!mesh.poolVertices) return {};
@@ -347,16 +440,7 @@ std::string checkPoolVertices(const Mesh& mesh) {
     if (p.vertexWords.size() != n * stride * 4)
         return "vertex words: " + std::to_string(p.vertexWords.size()) + " bytes, not the " +
                std::to_string(n * stride * 4) + " of " + std::to_string(n) + " " + vertexFormatName(p.format) + " vertices";
-    if (mesh.hasUvs() != (p.uv.format != UvFormat::None))
-        return std::string("uv format: ") + (mesh.hasUvs() ? "none for a mesh with UVs" : "a UV stream for a mesh without UVs");
-    if (p.uvWords.size() != n * p.uv.wordsPerVertex() * 4)
-        return "uv words: " + std::to_string(p.uvWords.size()) + " bytes, not the " +
-               std::to_string(n * p.uv.wordsPerVertex() * 4) + " of " + std::to_string(n) + " vertices";
-    if (p.uv.format == UvFormat::Unorm16)
-        for (int a = 0; a < 2; ++a)
-            if (!std::isfinite(p.uv.offset[a]) || std::fabs(p.uv.offset[a]) > 0x1p100f || !isPowerOfTwo(p.uv.step[a]) ||
-                double(p.uv.step[a]) < kMinUvStep || p.uv.step[a] > 0x1p64f)
-                return "uv decode: offset must be finite (|offset| <= 2^100) and step a power of two in [2^-40, 2^64]";
+    if (std::string why = checkUvLayout(mesh.uvs, n, p.uv, p.uvWords, "uv"); !why.empty()) return why;
     const bool normals = mesh.normals.size() == n;
     for (size_t i = 0; i < n; ++i) {
         const glm::vec3& pos = mesh.positions[i];
@@ -375,18 +459,11 @@ std::string checkPoolVertices(const Mesh& mesh) {
             if (len > 0.5f && !(glm::dot(decodeOctahedral(wordAt(p.vertexWords, w + 3)), nrm / len) >= 0.9999985f))
                 return "vertex words: vertex " + std::to_string(i) + "'s normal is more than 0.1 degrees from the mesh's";
         }
-        if (p.uv.format == UvFormat::Float2) {
-            if (wordAt(p.uvWords, 2 * i) != floatBits(mesh.uvs[i].x) || wordAt(p.uvWords, 2 * i + 1) != floatBits(mesh.uvs[i].y))
-                return "uv words: vertex " + std::to_string(i) + "'s UV is not the mesh's";
-        } else if (p.uv.format == UvFormat::Unorm16) {
-            const uint32_t code = wordAt(p.uvWords, i);
-            const glm::vec2 d = decodeUv(p.uv, &code);
-            for (int a = 0; a < 2; ++a)
-                if (!(std::fabs(double(d[a]) - double(mesh.uvs[i][a])) <= 0.5 * double(p.uv.step[a])))
-                    return "uv words: vertex " + std::to_string(i) + "'s UV decodes more than half a step from the mesh's";
-        }
     }
-    return {};
+    if (std::string why = checkUvValues(mesh.uvs, n, p.uv, p.uvWords, "uv"); !why.empty()) return why;
+    if (std::string why = checkUvLayout(mesh.uvs1, n, p.uv1, p.uv1Words, "uv1"); !why.empty()) return why;
+    if (std::string why = checkUvValues(mesh.uvs1, n, p.uv1, p.uv1Words, "uv1"); !why.empty()) return why;
+    return checkColorWords(mesh, p.color, p.colorWords);
 }
 
 } // namespace breach

@@ -29,12 +29,16 @@ const char* vertexFormatName(VertexFormat format);
 struct VertexLayout {
     VertexFormat format = VertexFormat::Packed;
     bool hasUv = false; // some mesh has UVs: the shaders decode UV streams (else every UV is zero)
+    bool hasUv1 = false;   // some mesh has TEXCOORD_1 (else the shaders have no second set)
+    bool hasColor = false; // some mesh has COLOR_0 (else the shaders multiply by no vertex colour)
     uint32_t strideWords = 4;
 
-    static VertexLayout make(VertexFormat format, bool hasUv);
-    // Only attributes the scene has: UVs when any mesh has them.
+    static VertexLayout make(VertexFormat format, bool hasUv, bool hasUv1 = false, bool hasColor = false);
+    // Only attributes the scene has: each stream kind when any mesh has it.
     static VertexLayout forScene(const Scene& scene, VertexFormat format);
-    // VERTEX_STRIDE, VERTEX_PACKED, VERTEX_HAS_UV for vertex_fetch.glsl.
+    // Whether the shaders declare the streams' SSBO (some mesh has a UV, TEXCOORD_1 or colour stream).
+    bool hasStreams() const { return hasUv || hasUv1 || hasColor; }
+    // VERTEX_STRIDE, VERTEX_PACKED, VERTEX_HAS_UV, VERTEX_HAS_UV1, VERTEX_HAS_COLOR for vertex_fetch.glsl.
     std::vector<std::pair<std::string, std::string>> shaderDefines() const;
 };
 
@@ -53,13 +57,19 @@ constexpr double kMinUvStep = 1.0 / 1099511627776.0; // 2^-40: decodes stay clea
 // What MeshPool::add assumes when the caller does not say: a 4096-texel texture.
 constexpr float kDefaultTexelsPerUv = 4096.0f;
 UvEncoding chooseUvEncoding(const Mesh& mesh, VertexFormat format, float texelsPerUv);
+// The same rule for TEXCOORD_1 (mesh.uvs1), with the texels of the slots that sample set 1 (meshTexelsPerUv1).
+UvEncoding chooseUv1Encoding(const Mesh& mesh, VertexFormat format, float texelsPerUv);
 
 // Per scene mesh: the largest base-colour texture dimension over the materials of the objects that draw it
 // (0 when no object samples a texture with it: no UVs, or untextured materials only).
 std::vector<float> meshTexelsPerUv(const Scene& scene);
+// Per scene mesh: the largest dimension of the textures its objects' materials sample with TEXCOORD_1 (0: none).
+std::vector<float> meshTexelsPerUv1(const Scene& scene);
 
 // Appends mesh.positions.size() * encoding.wordsPerVertex() words (nothing for UvFormat::None or a mesh without UVs).
 void appendUvs(const Mesh& mesh, const UvEncoding& encoding, std::vector<uint32_t>& out);
+// The same for TEXCOORD_1 (mesh.uvs1); decodeUv reads both.
+void appendUvs1(const Mesh& mesh, const UvEncoding& encoding, std::vector<uint32_t>& out);
 // Decodes one vertex's UV from its first UV word, operation for operation as fetchUv in vertex_fetch.glsl.
 glm::vec2 decodeUv(const UvEncoding& encoding, const uint32_t* vertexWords);
 
@@ -83,7 +93,7 @@ glm::vec2 unpackUnorm2(uint32_t word);
 // where the layout has no UVs) and the u32 indices (level 0 and the LOD levels). GL-free, so breach-condition can print it.
 struct PoolBytes {
     uint64_t vertices = 0;                               // vertex count over the scene's meshes (each mesh once)
-    uint64_t vertexBytes = 0, uvBytes = 0, indexBytes = 0;
+    uint64_t vertexBytes = 0, uvBytes = 0, indexBytes = 0; // uvBytes: every stream (UV, TEXCOORD_1, colour)
     double perVertex() const { return vertices ? double(vertexBytes + uvBytes) / double(vertices) : 0.0; }
 };
 PoolBytes poolBytes(const Scene& scene, VertexFormat format);
@@ -93,19 +103,22 @@ PoolBytes poolBytes(const Scene& scene, VertexFormat format);
 void appendVertices(const Mesh& mesh, const VertexLayout& layout, std::vector<uint32_t>& out);
 
 // A mesh's pool words (Mesh::poolVertices) for a layout: appendVertices, and appendUvs with the UV stream
-// MeshPool::add would choose for texelsPerUv (none where the layout has no UVs).
-PoolVertices encodePoolVertices(const Mesh& mesh, const VertexLayout& layout, float texelsPerUv);
+// MeshPool::add would choose for texelsPerUv (none where the layout has no UVs), TEXCOORD_1's for texelsPerUv1 and
+// the colour stream likewise.
+PoolVertices encodePoolVertices(const Mesh& mesh, const VertexLayout& layout, float texelsPerUv,
+                                float texelsPerUv1 = kDefaultTexelsPerUv);
 // Every mesh's, as MeshPool::uploadScene would write them for this scene (VertexLayout::forScene, meshTexelsPerUv):
 // what breach-condition --vertex-format stores.
 void encodePoolVertices(Scene& scene, VertexFormat format);
-// Whether a pool of this layout uploads mesh.poolVertices as they are (same format; UV words only where the layout
-// decodes UVs); else it encodes the floats.
+// Whether a pool of this layout uploads mesh.poolVertices as they are (same format; UV, TEXCOORD_1 and colour words
+// only where the layout decodes them); else it encodes the floats.
 bool poolVerticesFit(const Mesh& mesh, const VertexLayout& layout);
 // "" when mesh.poolVertices is absent or agrees with the mesh's floats; else why, without the mesh's path. Sizes;
 // positions bit for bit; Float32 normals bit for bit (+Z for a mesh without normals), packed ones within 0.1 degrees
 // of a normal of length > 0.5; Float2 UVs bit for bit, Unorm16 ones decoding within half a step, with a finite
 // offset and a power-of-two step in [2^-40, 2^64]; a UV stream exactly when the mesh has UVs. What the package
-// reader and writer require, so a package's pool words draw what its floats say.
+// reader and writer require, so a package's pool words draw what its floats say. TEXCOORD_1 words as UV words;
+// colour words as checkColorWords (vertex/color_stream.h).
 std::string checkPoolVertices(const Mesh& mesh);
 
 } // namespace breach
