@@ -226,10 +226,54 @@ mutate('texture_transform_offset_arity.gltf', texture_transform({'offset': [1]})
 mutate('texture_transform_rotation_1e39.gltf', texture_transform({'rotation': 1e39}))
 mutate('texture_transform_texcoord_negative.gltf', texture_transform({'texCoord': -1}))
 
+# COLOR_0, TEXCOORD_1 and occlusion textures (gltf_quantization.cpp's COLOR_n rule, gltf_mesh.cpp, gltf_validate.cpp):
+# each attribute in a third buffer, one accessor per file.
+def extra_attribute(name, component_type, type_, count, values, normalized=False, fmt='f'):
+    def change(d):
+        blob = struct.pack('<%d%s' % (len(values), fmt), *values)
+        blob += b'\0' * (-len(blob) % 4)
+        d['buffers'].append({'byteLength': len(blob), 'uri': data_uri(blob)})
+        d['bufferViews'].append({'buffer': 2, 'byteOffset': 0, 'byteLength': len(blob)})
+        accessor = {'bufferView': 3, 'componentType': component_type, 'count': count, 'type': type_}
+        if normalized:
+            accessor['normalized'] = True
+        d['accessors'].append(accessor)
+        d['meshes'][0]['primitives'][0]['attributes'][name] = 3
+    return change
+mutate('color0_vec2.gltf', extra_attribute('COLOR_0', 5126, 'VEC2', 3, [1.0] * 6))
+mutate('color0_ubyte_not_normalized.gltf', extra_attribute('COLOR_0', 5121, 'VEC4', 3, [255] * 12, fmt='B'))
+mutate('color0_count_mismatch.gltf', extra_attribute('COLOR_0', 5126, 'VEC3', 2, [1.0] * 6))
+mutate('color0_nan.gltf', extra_attribute('COLOR_0', 5126, 'VEC3', 3, [1.0] * 4 + [float('nan')] + [1.0] * 4))
+mutate('texcoord1_vec3.gltf', extra_attribute('TEXCOORD_1', 5126, 'VEC3', 3, [0.5] * 9))
+def occlusion_strength(d):
+    d['textures'] = [{}]
+    d['materials'][0]['occlusionTexture'] = {'index': 0, 'strength': 2}
+mutate('occlusion_strength_out_of_range.gltf', occlusion_strength)
+# Valid: a triangle with COLOR_0 (VEC4 normalized UNSIGNED_BYTE) and TEXCOORD_1, its material's occlusion texture on
+# set 1 at strength 0.5 and its base colour on set 0 (a 2x2 PNG in a data URI).
+def vertex_attributes(d):
+    colors = struct.pack('<12B', 255, 0, 0, 255, 0, 128, 0, 255, 0, 0, 51, 128)
+    uvs = struct.pack('<6f', 0, 0, 1, 0, 0, 1)
+    uvs1 = struct.pack('<6f', 0.25, 0.25, 0.75, 0.25, 0.25, 0.75)
+    blob = colors + uvs + uvs1
+    d['buffers'].append({'byteLength': len(blob), 'uri': data_uri(blob)})
+    d['bufferViews'] += [{'buffer': 2, 'byteOffset': 0, 'byteLength': 12},
+                         {'buffer': 2, 'byteOffset': 12, 'byteLength': 24},
+                         {'buffer': 2, 'byteOffset': 36, 'byteLength': 24}]
+    d['accessors'] += [{'bufferView': 3, 'componentType': 5121, 'normalized': True, 'count': 3, 'type': 'VEC4'},
+                       {'bufferView': 4, 'componentType': 5126, 'count': 3, 'type': 'VEC2'},
+                       {'bufferView': 5, 'componentType': 5126, 'count': 3, 'type': 'VEC2'}]
+    d['meshes'][0]['primitives'][0]['attributes'].update(COLOR_0=3, TEXCOORD_0=4, TEXCOORD_1=5)
+    d['images'] = [{'uri': 'data:image/png;base64,' + base64.b64encode(png(2, 2, 8, 6, TEXTURE_ROWS)).decode()}]
+    d['textures'] = [{'source': 0}]
+    d['materials'][0]['pbrMetallicRoughness']['baseColorTexture'] = {'index': 0}
+    d['materials'][0]['occlusionTexture'] = {'index': 0, 'texCoord': 1, 'strength': 0.5}
+mutate('vertex_attributes.gltf', vertex_attributes)
+
 # Valid: every texture slot of a metallic-roughness material. Image 0 is both colour and data (glTF texture 0 is the
 # base colour and the metallic-roughness texture of material 0, texture 3 repeats its (image, sampler) pair as an
 # emissive texture), image 1 a normal map, image 2 an emissive map; material 1 says nothing (the spec's defaults),
-# material 2 asks for TEXCOORD_1 twice (both dropped with one warning per slot).
+# material 2 samples TEXCOORD_1 twice (kept: no primitive draws with it, so no warning either).
 PBR_ROWS = [TEXTURE_ROWS,
             b'\0' + b'\x80\x80\xff\xff' * 2 + b'\0' + b'\x80\x80\xff\xff' * 2,  # flat normal map
             b'\0' + b'\xff\xff\x00\xff' * 2 + b'\0' + b'\x00\x00\xff\xff' * 2]

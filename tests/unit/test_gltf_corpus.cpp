@@ -94,6 +94,15 @@ const Hostile kHostile[] = {
     {"texture_transform_texcoord_negative.gltf",
      "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform.texCoord: must be an integer "
      ">= 0"},
+    {"color0_vec2.gltf", "meshes[0].primitives[0].attributes.COLOR_0: must be VEC3 or VEC4 FLOAT or normalized "
+                         "UNSIGNED_BYTE/SHORT, got FLOAT with 2 components"},
+    {"color0_ubyte_not_normalized.gltf", "meshes[0].primitives[0].attributes.COLOR_0: must be VEC3 or VEC4 FLOAT or "
+                                         "normalized UNSIGNED_BYTE/SHORT, got UNSIGNED_BYTE with 4 components"},
+    {"color0_count_mismatch.gltf", "meshes[0].primitives[0].attributes.COLOR_0: count 2 != POSITION count 3"},
+    {"color0_nan.gltf", "meshes[0].primitives[0].attributes.COLOR_0: element 1 is not finite"},
+    {"texcoord1_vec3.gltf", "meshes[0].primitives[0].attributes.TEXCOORD_1: must be VEC2 FLOAT or normalized "
+                            "UNSIGNED_BYTE/SHORT, got FLOAT with 3 components"},
+    {"occlusion_strength_out_of_range.gltf", "materials[0].occlusionTexture.strength: must be in 0..1"},
     {"draco_truncated.gltf", BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": draco: Failed to decode point attributes.")},
     {"draco_attribute_id_missing.gltf",
      BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": attribute POSITION: unique id 7 is not in the draco stream")},
@@ -142,7 +151,8 @@ const char* const kDedicatedHostile[] = {"image_uri_fifo.gltf"};
 const char* const kValidOrRepaired[] = {"missing_normals.gltf", "triangle.gltf", "triangle.glb",
                                         "uri_percent_encoded_ok.gltf", "no_scenes.gltf", "textured_triangle.glb",
                                         "pbr_textures.glb", "lights_punctual.gltf", // these two: test_gltf_materials.cpp
-                                        "draco_triangle.gltf", "webp_texture.gltf"}; // test_gltf_draco/_webp.cpp
+                                        "draco_triangle.gltf", "webp_texture.gltf",  // test_gltf_draco/_webp.cpp
+                                        "vertex_attributes.gltf"};                   // test_vertex_attributes.cpp
 
 TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
     // The count the README and the notes quote comes from here, not from a hand count.

@@ -113,7 +113,8 @@ const Broken kBroken[] = {
     {"wrongTypes/badUint.gltf", "materials[0].pbrMetallicRoughness.baseColorTexture.index: expected an integer index 0..2147483647", nullptr},
     {"TestNoRootNode/NoScene.gltf", "scene: index 0 >= scene count 0", nullptr},
     {"TestNoRootNode/SceneWithoutNodes.gltf", nullptr, nullptr},
-    {"issue_3269/texcoord_crash.gltf", nullptr, "meshes[0].primitives[0].attributes.TEXCOORD_1: attribute TEXCOORD_1 is ignored"},
+    // TEXCOORD_1 without TEXCOORD_0 under a base colour on set 0: imported, the set nothing samples not kept.
+    {"issue_3269/texcoord_crash.gltf", nullptr, nullptr},
     // Decoded where draco is compiled in (cmake/optional_decoders.cmake; unit/test_gltf_draco.cpp checks what it holds).
     {"draco/2CylinderEngine.gltf", BREACH_HAVE_DRACO ? nullptr : "extensionsRequired[0]: extension KHR_draco_mesh_compression is not supported",
      nullptr},

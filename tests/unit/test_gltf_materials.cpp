@@ -27,7 +27,7 @@ bool modelExists(const std::string& path) {
 #define REQUIRE_MODEL_FILE(path) \
     if (!modelExists(path)) GTEST_SKIP() << (path) << " is absent (apt-get install assimp-testmodels)"
 
-const std::string kTexcoordWarning = "only TEXCOORD_0 is supported; texture ignored";
+const std::string kTexcoordWarning = "only TEXCOORD_0 and TEXCOORD_1 are supported; texture ignored";
 
 TEST(GltfMaterials, EverySlotWithItsEncodingAndOneImageUsedAsColourAndData) {
     const std::string path = kMaterialsCorpus + "pbr_textures.glb";
@@ -83,16 +83,17 @@ TEST(GltfMaterials, EverySlotWithItsEncodingAndOneImageUsedAsColourAndData) {
     EXPECT_EQ(d.normalTexture, -1);
     EXPECT_EQ(d.emissiveTexture, -1);
 
-    // TEXCOORD_1 drops the texture with a warning per slot; glTF texture 3 repeats texture 0's (image, sampler)
-    // and, used as colour, is the same Scene texture.
+    // TEXCOORD_1 keeps the texture on set 1; glTF texture 3 repeats texture 0's (image, sampler) and, used as
+    // colour, is the same Scene texture.
     const breach::Material& uv1 = s.materials[2];
-    EXPECT_EQ(uv1.metallicRoughnessTexture, -1);
-    EXPECT_EQ(uv1.normalTexture, -1);
+    EXPECT_EQ(uv1.metallicRoughnessTexture, m.metallicRoughnessTexture);
+    EXPECT_EQ(uv1.normalTexture, m.normalTexture);
+    EXPECT_EQ(uv1.texCoords[size_t(breach::TextureSlot::MetalRough)], 1);
+    EXPECT_EQ(uv1.texCoords[size_t(breach::TextureSlot::Normal)], 1);
+    EXPECT_EQ(uv1.texCoords[size_t(breach::TextureSlot::Emissive)], 0);
     EXPECT_EQ(uv1.emissiveTexture, m.baseColorTexture);
     EXPECT_EQ(s.textures.size(), 4u); // image 0 twice (sRGB, linear), images 1 and 2 once
-    EXPECT_EQ(r.warnings, (std::vector<std::string>{
-                              path + ": materials[2].pbrMetallicRoughness.metallicRoughnessTexture.texCoord: " + kTexcoordWarning,
-                              path + ": materials[2].normalTexture.texCoord: " + kTexcoordWarning}));
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 }
 
 TEST(GltfMaterials, CopiesOfAnImageCountAgainstTheImageBudget) {
@@ -133,7 +134,8 @@ TEST(GltfMaterials, PunctualLightsCastShadowsWhenDirectionalOnly) {
 }
 
 // Every material of a real file against its JSON: factors with the spec's defaults, and each texture slot either
-// absent, dropped (texCoord != 0) or a Scene texture of the right encoding holding the image's pixels. Returns the
+// absent, dropped (texCoord > 1) or a Scene texture of the right encoding holding the image's pixels on the set the
+// reference names. Returns the
 // Scene so that callers can check what is particular to the file.
 breach::Scene checkAgainstJson(const std::string& path, breach::ImportResult& r) {
     breach::Scene s;
@@ -166,13 +168,16 @@ breach::Scene checkAgainstJson(const std::string& path, breach::ImportResult& r)
                      {"metallicRoughnessTexture", pbr.value("metallicRoughnessTexture", nlohmann::json()),
                       m.metallicRoughnessTexture, false},
                      {"normalTexture", jm.value("normalTexture", nlohmann::json()), m.normalTexture, false},
-                     {"emissiveTexture", jm.value("emissiveTexture", nlohmann::json()), m.emissiveTexture, true}};
-        for (const Slot& slot : slots) {
+                     {"emissiveTexture", jm.value("emissiveTexture", nlohmann::json()), m.emissiveTexture, true},
+                     {"occlusionTexture", jm.value("occlusionTexture", nlohmann::json()), m.occlusionTexture, false}};
+        for (size_t k = 0; k < std::size(slots); ++k) {
+            const Slot& slot = slots[k];
             SCOPED_TRACE(slot.name);
-            if (slot.info.is_null() || slot.info.value("texCoord", 0) != 0) {
+            if (slot.info.is_null() || slot.info.value("texCoord", 0) > 1) {
                 EXPECT_EQ(slot.index, -1);
                 continue;
             }
+            EXPECT_EQ(int(m.texCoords[k]), slot.info.value("texCoord", 0));
             if (slot.index < 0 || size_t(slot.index) >= s.textures.size()) {
                 ADD_FAILURE() << "texture " << slot.index << " of " << s.textures.size();
                 continue;
@@ -219,7 +224,7 @@ TEST(GltfMaterials, ClearCoatTestAgainstItsJson) {
     EXPECT_EQ(s.textures.size(), 5u);
 }
 
-TEST(GltfMaterials, BoxTexcoordsDropsItsSecondUvSetTexture) {
+TEST(GltfMaterials, BoxTexcoordsKeepsItsSecondUvSetTexture) {
     // The same glTF texture as base colour on TEXCOORD_0 and as metallic-roughness on TEXCOORD_1.
     const std::string path = kMaterialsModels + "BoxTexcoords-glTF/boxTexcoords.gltf";
     REQUIRE_MODEL_FILE(path);
@@ -229,12 +234,13 @@ TEST(GltfMaterials, BoxTexcoordsDropsItsSecondUvSetTexture) {
     EXPECT_EQ(s.materials[0].metallic, 0.0f);
     EXPECT_EQ(s.materials[0].roughness, 1.0f);
     EXPECT_EQ(s.materials[0].baseColorTexture, 0);
-    EXPECT_EQ(s.materials[0].metallicRoughnessTexture, -1);
+    ASSERT_GE(s.materials[0].metallicRoughnessTexture, 0);
+    EXPECT_FALSE(s.textures[size_t(s.materials[0].metallicRoughnessTexture)].srgb);
+    EXPECT_EQ(s.materials[0].texCoords[size_t(breach::TextureSlot::MetalRough)], 1);
     EXPECT_TRUE(s.materials[0].doubleSided);
-    EXPECT_EQ(s.textures.size(), 1u);
-    EXPECT_NE(std::find(r.warnings.begin(), r.warnings.end(),
-                        path + ": materials[0].pbrMetallicRoughness.metallicRoughnessTexture.texCoord: " + kTexcoordWarning),
-              r.warnings.end());
+    EXPECT_EQ(s.textures.size(), 2u); // the image as sRGB colour and as linear data
+    for (const breach::Mesh& m : s.meshes) EXPECT_TRUE(m.hasUvs1()); // its material samples set 1
+    for (const std::string& w : r.warnings) EXPECT_EQ(w.find(kTexcoordWarning), std::string::npos) << w;
 }
 
 TEST(GltfMaterials, TextureTransformTestCarriesTheTransformsOfItsJson) {

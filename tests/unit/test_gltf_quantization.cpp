@@ -105,9 +105,16 @@ TEST(GltfQuantization, AttributeFormatsAreTheSpecificationsTables) {
     // TANGENT 3 each, TEXCOORD 9 each (the specification's rows).
     EXPECT_EQ(accepted, (5 + 4) + (9 + 3 + 3 + 9 + 9));
     EXPECT_EQ(refused, 5 * 11 * 2 - accepted);
-    // Attributes outside both tables are not checked here (COLOR_0, JOINTS_0 are other tables).
+    // Attributes outside both tables are not checked here (JOINTS_0 is another table); COLOR_n is the core
+    // specification's rule with or without the extension.
     std::string why;
-    EXPECT_TRUE(importerAllows("COLOR_0", TINYGLTF_TYPE_SCALAR, {kUint, false}, false, why));
+    EXPECT_TRUE(importerAllows("JOINTS_0", TINYGLTF_TYPE_SCALAR, {kUint, false}, false, why));
+    EXPECT_FALSE(importerAllows("COLOR_0", TINYGLTF_TYPE_SCALAR, {kUint, false}, false, why));
+    for (bool quantized : {false, true}) {
+        EXPECT_TRUE(importerAllows("COLOR_0", TINYGLTF_TYPE_VEC3, {kUbyte, true}, quantized, why));
+        EXPECT_TRUE(importerAllows("COLOR_1", TINYGLTF_TYPE_VEC4, {kFloat, false}, quantized, why));
+        EXPECT_FALSE(importerAllows("COLOR_0", TINYGLTF_TYPE_VEC4, {kShort, true}, quantized, why));
+    }
 }
 
 TEST(GltfQuantization, RefusalsNameTheFormatsAllowed) {

@@ -90,6 +90,7 @@ public:
                 if (!mesh) continue;
                 const int material = model_.meshes[m].primitives[p].material;
                 mesh->material = material >= 0 ? material : int(defaultMaterial());
+                keepUsedUvSets(*mesh, at("meshes", m) + "." + at("primitives", p));
                 primitives.push_back(std::move(*mesh));
             }
             converted_.push_back(std::move(primitives));
@@ -141,18 +142,18 @@ private:
             const auto& f = pbr.baseColorFactor;
             m.baseColor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
             m.baseColorTexture = textureSlot(pbr.baseColorTexture, path + ".pbrMetallicRoughness.baseColorTexture", true,
-                                             m.uvTransforms[size_t(TextureSlot::BaseColor)]);
+                                             m, TextureSlot::BaseColor);
             // Factors were checked finite and in 0..1 by validateMaterials; tinygltf fills the spec defaults (1, 1).
             m.metallic = float(pbr.metallicFactor);
             m.roughness = float(pbr.roughnessFactor);
             m.metallicRoughnessTexture = textureSlot(pbr.metallicRoughnessTexture,
                                                      path + ".pbrMetallicRoughness.metallicRoughnessTexture", false,
-                                                     m.uvTransforms[size_t(TextureSlot::MetalRough)]);
-            m.normalTexture = textureSlot(src.normalTexture, path + ".normalTexture", false,
-                                          m.uvTransforms[size_t(TextureSlot::Normal)]);
+                                                     m, TextureSlot::MetalRough);
+            m.normalTexture = textureSlot(src.normalTexture, path + ".normalTexture", false, m, TextureSlot::Normal);
             m.normalScale = float(src.normalTexture.scale);
-            m.emissiveTexture = textureSlot(src.emissiveTexture, path + ".emissiveTexture", true,
-                                            m.uvTransforms[size_t(TextureSlot::Emissive)]);
+            m.emissiveTexture = textureSlot(src.emissiveTexture, path + ".emissiveTexture", true, m, TextureSlot::Emissive);
+            m.occlusionTexture = textureSlot(src.occlusionTexture, path + ".occlusionTexture", false, m, TextureSlot::Occlusion);
+            m.occlusionStrength = float(src.occlusionTexture.strength); // 0..1 (validateMaterials)
             m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
             m.alphaCutoff = float(src.alphaCutoff);
             m.doubleSided = src.doubleSided;
@@ -170,21 +171,33 @@ private:
         }
     }
 
-    // A material's texture reference (TextureInfo or NormalTextureInfo) and its KHR_texture_transform: only
-    // TEXCOORD_0 is supported (another set, named by the reference or by its transform, drops the texture with a
-    // warning, once per kind of slot and file). srgb: colour (base colour, emissive) or data (metallic-roughness,
-    // normal).
+    // A material's texture reference (TextureInfo, NormalTextureInfo or OcclusionTextureInfo) and its
+    // KHR_texture_transform, into the slot's transform and texture coordinate set: TEXCOORD_0 and TEXCOORD_1 are
+    // supported (another set, named by the reference or by its transform, drops the texture with a warning, once per
+    // kind of slot and file). srgb: colour (base colour, emissive) or data (metallic-roughness, normal, occlusion).
     template <class Info>
-    int textureSlot(const Info& info, const std::string& path, bool srgb, UvTransform& transform) {
+    int textureSlot(const Info& info, const std::string& path, bool srgb, Material& m, TextureSlot slot) {
         if (info.index < 0) return -1;
         int texCoord = info.texCoord;
-        transform = readTextureTransform(info.extensions, path, texCoord);
-        if (texCoord != 0) {
-            const std::string slot = path.substr(path.find('.') + 1); // "normalTexture", "pbrMetallicRoughness...."
-            warnings_.once("texcoord:" + slot, path + ".texCoord", "only TEXCOORD_0 is supported; texture ignored");
+        m.uvTransforms[size_t(slot)] = readTextureTransform(info.extensions, path, texCoord);
+        if (texCoord != 0 && texCoord != 1) {
+            const std::string kind = path.substr(path.find('.') + 1); // "normalTexture", "pbrMetallicRoughness...."
+            warnings_.once("texcoord:" + kind, path + ".texCoord",
+                           "only TEXCOORD_0 and TEXCOORD_1 are supported; texture ignored");
             return -1;
         }
+        m.texCoords[size_t(slot)] = uint8_t(texCoord);
         return texture(size_t(info.index), srgb);
+    }
+
+    // TEXCOORD_1 is kept only where the primitive's material samples it (the pool stores nothing else); a material
+    // that samples it on a primitive without it does not sample those slots there (the renderers' rule).
+    void keepUsedUvSets(Mesh& mesh, const std::string& path) {
+        const Material& material = scene_.materials[size_t(mesh.material)];
+        if (!material.usesUvSet1()) mesh.uvs1.clear();
+        else if (!mesh.hasUvs1())
+            warnings_.once("notexcoord1", path + ".attributes",
+                           "the material samples TEXCOORD_1, which the primitive lacks; those textures are not sampled");
     }
 
     // One Scene texture per (image, sampler, encoding): glTF textures that repeat a pair share it, and one image

@@ -7,6 +7,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -91,6 +92,15 @@ std::vector<Vec> readVectors(const tinygltf::Model& model, int index, const std:
     return out;
 }
 
+// COLOR_0 as linear RGBA (VEC3: alpha 1), normalized integers as the spec's c / (2^n - 1).
+std::vector<glm::vec4> readColors(const tinygltf::Model& model, int index, const std::string& path) {
+    if (model.accessors[size_t(index)].type == TINYGLTF_TYPE_VEC4) return readVectors<glm::vec4>(model, index, path);
+    const std::vector<glm::vec3> rgb = readVectors<glm::vec3>(model, index, path);
+    std::vector<glm::vec4> out(rgb.size());
+    for (size_t i = 0; i < rgb.size(); ++i) out[i] = glm::vec4(rgb[i], 1.0f);
+    return out;
+}
+
 std::vector<uint32_t> triangleList(std::vector<uint32_t> order, int mode, const std::string& path) {
     if (mode == TINYGLTF_MODE_TRIANGLES) {
         if (order.size() % 3 != 0)
@@ -139,7 +149,7 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
         const tinygltf::Accessor& a = model.accessors[size_t(index)];
         if (name == "POSITION") continue;
         requireAttributeFormat(name, a, quantized, attributePath); // also the ones skipped below: a bad type is a bad file
-        if (name != "NORMAL" && name != "TEXCOORD_0") {
+        if (name != "NORMAL" && name != "TEXCOORD_0" && name != "TEXCOORD_1" && name != "COLOR_0") {
             warnings.once("attr:" + name, attributePath, "attribute " + name + " is ignored");
             continue;
         }
@@ -147,8 +157,15 @@ std::optional<Mesh> convertPrimitive(const tinygltf::Model& model, const tinyglt
             throw ImportFailure(attributePath, "count " + std::to_string(a.count) + " != POSITION count " + std::to_string(vertexCount));
         if (name == "NORMAL") {
             mesh.normals = readVectors<glm::vec3>(model, index, attributePath);
-        } else {
+        } else if (name == "TEXCOORD_0") {
             mesh.uvs = readVectors<glm::vec2>(model, index, attributePath);
+        } else if (name == "TEXCOORD_1") {
+            mesh.uvs1 = readVectors<glm::vec2>(model, index, attributePath); // dropped if no material samples it
+        } else {
+            mesh.colors = readColors(model, index, attributePath);
+            // White everywhere multiplies by 1: not kept (exporters write it for meshes without colours).
+            if (std::all_of(mesh.colors.begin(), mesh.colors.end(), [](const glm::vec4& c) { return c == glm::vec4(1.0f); }))
+                mesh.colors.clear();
         }
     }
 

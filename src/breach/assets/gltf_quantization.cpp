@@ -36,25 +36,32 @@ uint32_t storageOf(const tinygltf::Accessor& a) {
 
 struct AttributeRule {
     int type;                  // TINYGLTF_TYPE_VEC2/3/4
+    int otherType;             // a second legal type (COLOR_n: VEC3 or VEC4), else 0
     uint32_t core, quantized;  // legal storages without / with KHR_mesh_quantization
     const char *coreText, *quantizedText;
 };
 
 // The specifications' tables. The TEXCOORD core text is the importer's message from before quantization.
 bool ruleFor(const std::string& name, AttributeRule& rule) {
-    static const AttributeRule kPosition{TINYGLTF_TYPE_VEC3, kFloat, kFloat | kAnyInteger, "VEC3 FLOAT",
+    static const AttributeRule kPosition{TINYGLTF_TYPE_VEC3, 0, kFloat, kFloat | kAnyInteger, "VEC3 FLOAT",
                                          "VEC3 FLOAT or BYTE/UNSIGNED_BYTE/SHORT/UNSIGNED_SHORT, normalized or not"};
-    static const AttributeRule kNormal{TINYGLTF_TYPE_VEC3, kFloat, kFloat | kByteNorm | kShortNorm, "VEC3 FLOAT",
+    static const AttributeRule kNormal{TINYGLTF_TYPE_VEC3, 0, kFloat, kFloat | kByteNorm | kShortNorm, "VEC3 FLOAT",
                                        "VEC3 FLOAT or normalized BYTE/SHORT"};
-    static const AttributeRule kTangent{TINYGLTF_TYPE_VEC4, kFloat, kFloat | kByteNorm | kShortNorm, "VEC4 FLOAT",
+    static const AttributeRule kTangent{TINYGLTF_TYPE_VEC4, 0, kFloat, kFloat | kByteNorm | kShortNorm, "VEC4 FLOAT",
                                         "VEC4 FLOAT or normalized BYTE/SHORT"};
-    static const AttributeRule kTexcoord{TINYGLTF_TYPE_VEC2, kFloat | kUbyteNorm | kUshortNorm, kFloat | kAnyInteger,
+    static const AttributeRule kTexcoord{TINYGLTF_TYPE_VEC2, 0, kFloat | kUbyteNorm | kUshortNorm, kFloat | kAnyInteger,
                                          "VEC2 FLOAT or normalized UNSIGNED_BYTE/SHORT",
                                          "VEC2 FLOAT or BYTE/UNSIGNED_BYTE/SHORT/UNSIGNED_SHORT, normalized or not"};
+    // KHR_mesh_quantization leaves COLOR_n as the core specification has it.
+    static const AttributeRule kColor{TINYGLTF_TYPE_VEC4, TINYGLTF_TYPE_VEC3, kFloat | kUbyteNorm | kUshortNorm,
+                                      kFloat | kUbyteNorm | kUshortNorm,
+                                      "VEC3 or VEC4 FLOAT or normalized UNSIGNED_BYTE/SHORT",
+                                      "VEC3 or VEC4 FLOAT or normalized UNSIGNED_BYTE/SHORT"};
     if (name == "POSITION") rule = kPosition;
     else if (name == "NORMAL") rule = kNormal;
     else if (name == "TANGENT") rule = kTangent;
     else if (name.compare(0, 9, "TEXCOORD_") == 0) rule = kTexcoord;
+    else if (name.compare(0, 6, "COLOR_") == 0) rule = kColor;
     else return false;
     return true;
 }
@@ -77,7 +84,7 @@ void requireAttributeFormat(const std::string& name, const tinygltf::Accessor& a
     AttributeRule rule{};
     if (!ruleFor(name, rule)) return;
     const uint32_t storage = storageOf(a);
-    const bool typeOk = a.type == rule.type;
+    const bool typeOk = a.type == rule.type || (rule.otherType != 0 && a.type == rule.otherType);
     if (typeOk && (storage & (quantized ? rule.quantized : rule.core))) return;
     const size_t components = elementSize(a) / std::max<size_t>(1, componentSize(a.componentType));
     std::string why = std::string("must be ") + (quantized ? rule.quantizedText : rule.coreText) + ", got " +

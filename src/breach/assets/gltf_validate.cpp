@@ -227,6 +227,9 @@ void validateMaterials(const tinygltf::Model& model) {
         if (m.pbrMetallicRoughness.roughnessFactor < 0 || m.pbrMetallicRoughness.roughnessFactor > 1)
             throw ImportFailure(path + ".pbrMetallicRoughness.roughnessFactor", "must be in 0..1");
         checkFinite({m.normalTexture.scale}, path + ".normalTexture.scale");
+        // glTF 2.0 material.occlusionTextureInfo.schema.json: strength in 0..1 (default 1).
+        if (!(m.occlusionTexture.strength >= 0 && m.occlusionTexture.strength <= 1))
+            throw ImportFailure(path + ".occlusionTexture.strength", "must be in 0..1");
         if (m.alphaMode != "OPAQUE" && m.alphaMode != "MASK" && m.alphaMode != "BLEND")
             throw ImportFailure(path + ".alphaMode", "'" + m.alphaMode + "' is not OPAQUE, MASK or BLEND");
         validateTextureRef(model, m.pbrMetallicRoughness.baseColorTexture.index, path + ".pbrMetallicRoughness.baseColorTexture");

@@ -19,7 +19,8 @@ namespace breach::gltf {
 bool usesMeshQuantization(const tinygltf::Model& model);
 
 // Throws ImportFailure(path, "must be <formats>, got <format>") unless `a` stores attribute `name` legally. Checked:
-// POSITION, NORMAL, TANGENT and TEXCOORD_n; other attributes (COLOR_n, JOINTS_n, ...) are not in these tables.
+// POSITION, NORMAL, TANGENT, TEXCOORD_n and COLOR_n (unchanged by the extension); other attributes (JOINTS_n, ...) are
+// not in these tables.
 // Without `quantized`, a format only KHR_mesh_quantization allows says so in the message.
 void requireAttributeFormat(const std::string& name, const tinygltf::Accessor& a, bool quantized, const std::string& path);
 
