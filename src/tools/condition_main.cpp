@@ -105,7 +105,7 @@ int dump(const std::string& path) {
 void dropTextures(Scene& scene) {
     scene.textures.clear();
     for (Material& m : scene.materials)
-        m.baseColorTexture = m.emissiveTexture = m.metallicRoughnessTexture = m.normalTexture = -1;
+        m.baseColorTexture = m.emissiveTexture = m.metallicRoughnessTexture = m.normalTexture = m.occlusionTexture = -1;
 }
 
 std::string fixed(double v, int digits) {

@@ -755,7 +755,7 @@ void addJsonCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     }
     d.push_back({"json_unknown_key", withDoc([](json& j) { j["meshes"][1]["lod"] = 1; }),
                  "meshes[1].lod: unknown key (expected name, material, vertex_count, index_count, positions, normals, uvs, "
-                 "indices, index_size, bounds, sphere, lods, pool)"});
+                 "uvs1, colors, indices, index_size, bounds, sphere, lods, pool)"});
     d.push_back({"json_unknown_top_key", withDoc([](json& j) { j["animations"] = json::array(); }),
                  "animations: unknown key (expected breach_package, source, meshes, materials, textures, object_count, lights, "
                  "cameras)"});
@@ -928,7 +928,8 @@ void addMaterialTextureLightCameraCases(const std::vector<uint8_t>& /*good*/, st
 void addPoolCases(const std::vector<uint8_t>& good, std::vector<Damaged>& d) {
     // The meshes' pool words (VTXW: the triangle's 3 x 4 words, then the quad's 4 x 4; UVSW: the triangle's 3 codes).
     d.push_back({"pool_unknown_key", withDoc([](json& j) { j["meshes"][0]["pool"]["stride"] = 4; }),
-                 "meshes[0].pool.stride: unknown key (expected format, vertex_words, uv_format, uv_words, uv_offset, uv_step)"});
+                 "meshes[0].pool.stride: unknown key (expected format, vertex_words, uv_format, uv_words, uv_offset, uv_step, "
+                 "uv1_format, uv1_words, uv1_offset, uv1_step, color_format, color_words)"});
     d.push_back({"pool_bad_format", withDoc([](json& j) { j["meshes"][0]["pool"]["format"] = "half"; }),
                  "meshes[0].pool.format: 'half' is not packed or float32"});
     d.push_back({"pool_bad_uv_format", withDoc([](json& j) { j["meshes"][0]["pool"]["uv_format"] = "half2"; }),

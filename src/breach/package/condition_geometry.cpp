@@ -62,6 +62,8 @@ bool optimizable(const Mesh& m) {
     if (m.positions.size() > std::numeric_limits<uint32_t>::max() || m.indices.size() % 3 != 0) return false;
     if (!m.normals.empty() && m.normals.size() != m.positions.size()) return false;
     if (!m.uvs.empty() && m.uvs.size() != m.positions.size()) return false;
+    if (!m.uvs1.empty() && m.uvs1.size() != m.positions.size()) return false;
+    if (!m.colors.empty() && m.colors.size() != m.positions.size()) return false;
     const uint32_t n = uint32_t(m.positions.size());
     return std::all_of(m.indices.begin(), m.indices.end(), [n](uint32_t i) { return i < n; });
 }
@@ -211,6 +213,8 @@ void conditionMesh(Mesh& mesh, bool blended, bool measure, MeshGeometryStats& ms
     remapStream(mesh.positions, remap, unique);
     remapStream(mesh.normals, remap, unique);
     remapStream(mesh.uvs, remap, unique);
+    remapStream(mesh.uvs1, remap, unique);
+    remapStream(mesh.colors, remap, unique);
     mesh.poolVertices.reset(); // words in the old vertex order: encodePoolVertices makes them again
     mesh.indices.resize(ordered.size());
     meshopt_remapIndexBuffer(mesh.indices.data(), ordered.data(), ordered.size(), remap.data());
@@ -260,6 +264,8 @@ uint64_t meshContentHash(const Mesh& mesh) {
     h.bytes(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
     h.bytes(mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
     h.bytes(mesh.uvs.data(), mesh.uvs.size() * sizeof(glm::vec2));
+    h.bytes(mesh.uvs1.data(), mesh.uvs1.size() * sizeof(glm::vec2));
+    h.bytes(mesh.colors.data(), mesh.colors.size() * sizeof(glm::vec4));
     h.bytes(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
     return h.finish();
 }
@@ -270,7 +276,8 @@ bool sameMeshContent(const Mesh& a, const Mesh& b) {
         if (!sameBytes(a.lods[k].indices, b.lods[k].indices) || std::memcmp(&a.lods[k].error, &b.lods[k].error, sizeof(float)) != 0)
             return false;
     return a.material == b.material && sameBytes(a.positions, b.positions) && sameBytes(a.normals, b.normals) &&
-           sameBytes(a.uvs, b.uvs) && sameBytes(a.indices, b.indices);
+           sameBytes(a.uvs, b.uvs) && sameBytes(a.uvs1, b.uvs1) && sameBytes(a.colors, b.colors) &&
+           sameBytes(a.indices, b.indices);
 }
 
 #if BREACH_HAVE_MESHOPTIMIZER

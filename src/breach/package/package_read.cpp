@@ -68,12 +68,13 @@ std::string sectionPath(size_t i, uint32_t kind) { return at("sections", i) + " 
 bool knownKind(uint32_t kind) {
     return kind == kJson || kind == kPositions || kind == kNormals || kind == kUvs || kind == kIndices16 ||
            kind == kIndices || kind == kTexels || kind == kObjects || kind == kNames || kind == kPoolVertices ||
-           kind == kPoolUvs;
+           kind == kPoolUvs || kind == kUvs1 || kind == kColors;
 }
 
 uint64_t elementSize(uint32_t kind) {
     if (kind == kPositions || kind == kNormals) return 12;
-    if (kind == kUvs) return 8;
+    if (kind == kUvs || kind == kUvs1) return 8;
+    if (kind == kColors) return 16;
     if (kind == kIndices || kind == kPoolVertices || kind == kPoolUvs) return 4;
     if (kind == kIndices16) return 2;
     if (kind == kObjects) return sizeof(ObjectRecord);
@@ -379,50 +380,90 @@ Bytes packageBytes(const uint8_t* first, uint64_t size, const std::shared_ptr<co
     return Bytes(std::vector<uint8_t>(first, first + size));
 }
 
+// A mesh's array sections (the claims of every mesh count against them).
+struct MeshSections {
+    ArraySection pos, nrm, uv, uv1, col, idx2, idx4, poolWords, poolUvWords;
+};
+
+UvFormat uvFormatKey(const json& v, const std::string& path, const char* key) {
+    const std::string name = text(v, path, key);
+    if (name == "none") return UvFormat::None;
+    if (name == "unorm16") return UvFormat::Unorm16;
+    if (name == "float2") return UvFormat::Float2;
+    throw Failure(member(path, key), "'" + escaped(name) + "' is not none, unorm16 or float2");
+}
+
+// One UV stream of a pool object: `prefix` "uv" or "uv1" names its keys (<prefix>_words, _offset, _step).
+void readPoolUvStream(const json& v, const std::string& path, const std::string& prefix, uint64_t n, UvEncoding& e,
+                      Bytes& out, ArraySection& uvWords, const std::shared_ptr<const void>& keeper) {
+    const std::string wordsKey = prefix + "_words", offsetKey = prefix + "_offset", stepKey = prefix + "_step";
+    if (e.format != UvFormat::None) {
+        const uint64_t count = n * e.wordsPerVertex();
+        const uint8_t* u = range(uvWords, unsignedKey(v, path, wordsKey.c_str(), UINT64_MAX), count,
+                                 member(path, wordsKey.c_str()), "words");
+        out = packageBytes(u, count * 4, keeper);
+    } else if (find(v, wordsKey.c_str())) {
+        throw Failure(member(path, wordsKey.c_str()), "present for " + prefix + "_format none");
+    }
+    if (e.format == UvFormat::Unorm16) {
+        double d[2];
+        numbers(v, path, offsetKey.c_str(), 2, true, d);
+        e.offset = glm::vec2(float(d[0]), float(d[1]));
+        numbers(v, path, stepKey.c_str(), 2, true, d);
+        e.step = glm::vec2(float(d[0]), float(d[1]));
+    } else {
+        for (const std::string& key : {offsetKey, stepKey})
+            if (find(v, key.c_str()))
+                throw Failure(member(path, key.c_str()), "present for " + prefix + "_format " +
+                                                             (e.format == UvFormat::None ? "none" : "float2"));
+    }
+}
+
+// The optional COLOR_0 stream of a pool object (absent: none).
+void readPoolColors(const json& v, const std::string& path, uint64_t n, PoolVertices& p, ArraySection& uvWords,
+                    const std::shared_ptr<const void>& keeper) {
+    if (!find(v, "color_format")) {
+        if (find(v, "color_words")) throw Failure(member(path, "color_words"), "present without color_format");
+        return;
+    }
+    const std::string name = text(v, path, "color_format");
+    if (name == "unorm8") p.color = ColorFormat::Unorm8;
+    else if (name == "unorm16") p.color = ColorFormat::Unorm16;
+    else if (name == "float4") p.color = ColorFormat::Float4;
+    else throw Failure(member(path, "color_format"), "'" + escaped(name) + "' is not unorm8, unorm16 or float4");
+    const uint64_t count = n * colorWordsPerVertex(p.color);
+    const uint8_t* c = range(uvWords, unsignedKey(v, path, "color_words", UINT64_MAX), count, member(path, "color_words"), "words");
+    p.colorWords = packageBytes(c, count * 4, keeper);
+}
+
 // A mesh's "pool" object: its vertices in a mesh-pool format, checked against the floats already read into m.
 void readPool(const json& v, const std::string& path, Mesh& m, ArraySection& words, ArraySection& uvWords,
               const std::shared_ptr<const void>& keeper) {
-    expectObject(v, path, {"format", "vertex_words", "uv_format", "uv_words", "uv_offset", "uv_step"});
+    expectObject(v, path, {"format", "vertex_words", "uv_format", "uv_words", "uv_offset", "uv_step", "uv1_format",
+                           "uv1_words", "uv1_offset", "uv1_step", "color_format", "color_words"});
     PoolVertices p;
     const std::string format = text(v, path, "format");
     if (!parseVertexFormat(format, p.format))
         throw Failure(member(path, "format"), "'" + escaped(format) + "' is not packed or float32");
-    const std::string uvFormat = text(v, path, "uv_format");
-    if (uvFormat == "none") p.uv.format = UvFormat::None;
-    else if (uvFormat == "unorm16") p.uv.format = UvFormat::Unorm16;
-    else if (uvFormat == "float2") p.uv.format = UvFormat::Float2;
-    else throw Failure(member(path, "uv_format"), "'" + escaped(uvFormat) + "' is not none, unorm16 or float2");
+    p.uv.format = uvFormatKey(v, path, "uv_format");
     const uint64_t n = m.positions.size();
     const uint64_t count = n * strideWords(p.format);
     const uint8_t* w = range(words, unsignedKey(v, path, "vertex_words", UINT64_MAX), count, member(path, "vertex_words"), "words");
     p.vertexWords = packageBytes(w, count * 4, keeper);
-    if (p.uv.format != UvFormat::None) {
-        const uint64_t uvCount = n * p.uv.wordsPerVertex();
-        const uint8_t* u = range(uvWords, unsignedKey(v, path, "uv_words", UINT64_MAX), uvCount, member(path, "uv_words"), "words");
-        p.uvWords = packageBytes(u, uvCount * 4, keeper);
-    } else if (find(v, "uv_words")) {
-        throw Failure(member(path, "uv_words"), "present for uv_format none");
-    }
-    if (p.uv.format == UvFormat::Unorm16) {
-        double d[2];
-        numbers(v, path, "uv_offset", 2, true, d);
-        p.uv.offset = glm::vec2(float(d[0]), float(d[1]));
-        numbers(v, path, "uv_step", 2, true, d);
-        p.uv.step = glm::vec2(float(d[0]), float(d[1]));
-    } else {
-        for (const char* key : {"uv_offset", "uv_step"})
-            if (find(v, key)) throw Failure(member(path, key), "present for uv_format " + uvFormat);
-    }
+    readPoolUvStream(v, path, "uv", n, p.uv, p.uvWords, uvWords, keeper);
+    // TEXCOORD_1 (optional: absent = none, as in every package before it).
+    if (find(v, "uv1_format")) p.uv1.format = uvFormatKey(v, path, "uv1_format");
+    readPoolUvStream(v, path, "uv1", n, p.uv1, p.uv1Words, uvWords, keeper);
+    readPoolColors(v, path, n, p, uvWords, keeper);
     m.poolVertices = std::move(p);
     if (const std::string why = checkPoolVertices(m); !why.empty()) throw Failure(path, why);
 }
 
-Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArraySection& nrm, ArraySection& uv,
-              ArraySection& idx2, ArraySection& idx4, ArraySection& poolWords, ArraySection& poolUvWords,
-              const PackageLimits& limits, const std::shared_ptr<const void>& keeper) {
+Mesh readMesh(const json& v, size_t i, const Scene& s, MeshSections& sec, const PackageLimits& limits,
+              const std::shared_ptr<const void>& keeper) {
     const std::string path = at("meshes", i);
-    expectObject(v, path, {"name", "material", "vertex_count", "index_count", "positions", "normals", "uvs", "indices",
-                           "index_size", "bounds", "sphere", "lods", "pool"});
+    expectObject(v, path, {"name", "material", "vertex_count", "index_count", "positions", "normals", "uvs", "uvs1",
+                           "colors", "indices", "index_size", "bounds", "sphere", "lods", "pool"});
     Mesh m;
     m.name = text(v, path, "name");
     m.material = int(reference(v, path, "material", s.materials.size(), "material", true));
@@ -444,12 +485,15 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
     m.sphere.radius = floatKey(sphere, member(path, "sphere"), "radius");
     atLeastZero(m.sphere.radius, member(path, "sphere.radius"));
 
-    const uint8_t* p = range(pos, unsignedKey(v, path, "positions", UINT64_MAX), vertices, member(path, "positions"), "vertices");
-    const uint8_t* n = nullptr;
-    const uint8_t* t = nullptr;
-    if (find(v, "normals")) n = range(nrm, unsignedKey(v, path, "normals", UINT64_MAX), vertices, member(path, "normals"), "normals");
-    if (find(v, "uvs")) t = range(uv, unsignedKey(v, path, "uvs", UINT64_MAX), vertices, member(path, "uvs"), "uvs");
-    ArraySection& indexSection = indexSize == 2 ? idx2 : idx4;
+    const uint8_t* p = range(sec.pos, unsignedKey(v, path, "positions", UINT64_MAX), vertices, member(path, "positions"), "vertices");
+    auto optional = [&](ArraySection& a, const char* key) -> const uint8_t* {
+        return find(v, key) ? range(a, unsignedKey(v, path, key, UINT64_MAX), vertices, member(path, key), key) : nullptr;
+    };
+    const uint8_t* n = optional(sec.nrm, "normals");
+    const uint8_t* t = optional(sec.uv, "uvs");
+    const uint8_t* t1 = optional(sec.uv1, "uvs1");
+    const uint8_t* col = optional(sec.col, "colors");
+    ArraySection& indexSection = indexSize == 2 ? sec.idx2 : sec.idx4;
     const uint8_t* x = range(indexSection, unsignedKey(v, path, "indices", UINT64_MAX), indices, member(path, "indices"), "indices");
 
     // The LOD chain (optional: absent = none): its ranges count against the same section claim as level 0's.
@@ -486,19 +530,23 @@ Mesh readMesh(const json& v, size_t i, const Scene& s, ArraySection& pos, ArrayS
     copyFinite(m.positions, p, vertices, member(path, "positions"));
     if (n) copyFinite(m.normals, n, vertices, member(path, "normals"));
     if (t) copyFinite(m.uvs, t, vertices, member(path, "uvs"));
+    if (t1) copyFinite(m.uvs1, t1, vertices, member(path, "uvs1"));
+    if (col) copyFinite(m.colors, col, vertices, member(path, "colors"));
     m.indices.resize(size_t(indices));
     copyIndices(m.indices, x, indexSize, vertices, member(path, "indices"));
     for (size_t k = 0; k < m.lods.size(); ++k)
         copyIndices(m.lods[k].indices, lodBytes[k], indexSize, vertices, member(at(member(path, "lods"), k), "indices"));
-    if (const json* pool = find(v, "pool")) readPool(*pool, member(path, "pool"), m, poolWords, poolUvWords, keeper);
+    if (const json* pool = find(v, "pool")) readPool(*pool, member(path, "pool"), m, sec.poolWords, sec.poolUvWords, keeper);
     return m;
 }
 
 // [offset x, offset y, scale x, scale y, rotation] per texture slot (package_write.cpp's addUvTransforms).
+// Packages before occlusion textures have 4 (the occlusion slot's transform is then the identity).
 void readUvTransforms(const json& v, const std::string& path, Material& m) {
-    if (!v.is_array() || v.size() != kTextureSlotCount)
-        throw Failure(path, "expected " + std::to_string(kTextureSlotCount) + " transforms");
-    for (size_t k = 0; k < kTextureSlotCount; ++k) {
+    if (!v.is_array() || (v.size() != kTextureSlotCount && v.size() != kTextureSlotCount - 1))
+        throw Failure(path, "expected " + std::to_string(kTextureSlotCount - 1) + " or " +
+                                std::to_string(kTextureSlotCount) + " transforms");
+    for (size_t k = 0; k < v.size(); ++k) {
         const json& e = v[k];
         const std::string p = at(path, k);
         double t[5];
@@ -517,7 +565,8 @@ Material readMaterial(const json& v, size_t i, uint64_t textures) {
     const std::string path = at("materials", i);
     expectObject(v, path, {"name", "base_color", "base_color_texture", "alpha_mode", "alpha_cutoff", "double_sided", "emissive",
                            "emissive_strength", "emissive_texture", "metallic", "roughness", "metallic_roughness_texture",
-                           "normal_texture", "normal_scale", "uv_transforms"});
+                           "normal_texture", "normal_scale", "uv_transforms", "occlusion_texture", "occlusion_strength",
+                           "tex_coords"});
     Material m;
     m.name = text(v, path, "name");
     double c[4];
@@ -544,6 +593,22 @@ Material readMaterial(const json& v, size_t i, uint64_t textures) {
     m.normalTexture = int(reference(v, path, "normal_texture", textures, "texture", true));
     m.normalScale = floatKey(v, path, "normal_scale");
     if (const json* t = find(v, "uv_transforms")) readUvTransforms(*t, member(path, "uv_transforms"), m);
+    // Optional (packages before them: no occlusion texture, every slot on TEXCOORD_0), present together.
+    if (find(v, "occlusion_texture") || find(v, "occlusion_strength")) {
+        m.occlusionTexture = int(reference(v, path, "occlusion_texture", textures, "texture", true));
+        m.occlusionStrength = floatKey(v, path, "occlusion_strength");
+        inUnitRange(m.occlusionStrength, member(path, "occlusion_strength"));
+    }
+    if (const json* sets = find(v, "tex_coords")) {
+        if (!sets->is_array() || sets->size() != kTextureSlotCount)
+            throw Failure(member(path, "tex_coords"), "expected " + std::to_string(kTextureSlotCount) + " sets (0 or 1)");
+        for (size_t k = 0; k < kTextureSlotCount; ++k) {
+            const json& e = (*sets)[k];
+            if (!e.is_number_unsigned() || e.get<uint64_t>() > 1)
+                throw Failure(at(member(path, "tex_coords"), k), "expected 0 or 1");
+            m.texCoords[k] = uint8_t(e.get<uint64_t>());
+        }
+    }
     return m;
 }
 
@@ -715,13 +780,13 @@ void readDocument(const json& doc, const uint8_t* data, const Container& c, cons
     for (size_t i = 0; i < textures.size(); ++i) s.textures.push_back(readTexture(textures[i], i, texl, textureBytes, limits, keeper));
     s.materials.reserve(materials.size());
     for (size_t i = 0; i < materials.size(); ++i) s.materials.push_back(readMaterial(materials[i], i, s.textures.size()));
-    ArraySection pos = arraySection(data, c, kPositions, "POS3"), nrm = arraySection(data, c, kNormals, "NRM3"),
-                 uv = arraySection(data, c, kUvs, "UV_2"), idx2 = arraySection(data, c, kIndices16, "IDX2"),
-                 idx4 = arraySection(data, c, kIndices, "IDX4"), vtxw = arraySection(data, c, kPoolVertices, "VTXW"),
-                 uvsw = arraySection(data, c, kPoolUvs, "UVSW");
+    MeshSections sec{arraySection(data, c, kPositions, "POS3"),  arraySection(data, c, kNormals, "NRM3"),
+                     arraySection(data, c, kUvs, "UV_2"),        arraySection(data, c, kUvs1, "UV12"),
+                     arraySection(data, c, kColors, "COL4"),     arraySection(data, c, kIndices16, "IDX2"),
+                     arraySection(data, c, kIndices, "IDX4"),    arraySection(data, c, kPoolVertices, "VTXW"),
+                     arraySection(data, c, kPoolUvs, "UVSW")};
     s.meshes.reserve(meshes.size());
-    for (size_t i = 0; i < meshes.size(); ++i)
-        s.meshes.push_back(readMesh(meshes[i], i, s, pos, nrm, uv, idx2, idx4, vtxw, uvsw, limits, keeper));
+    for (size_t i = 0; i < meshes.size(); ++i) s.meshes.push_back(readMesh(meshes[i], i, s, sec, limits, keeper));
     readObjects(doc, data, c, limits, s);
     s.lights.reserve(lights.size());
     for (size_t i = 0; i < lights.size(); ++i) s.lights.push_back(readLight(lights[i], i));

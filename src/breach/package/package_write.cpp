@@ -98,7 +98,23 @@ const char* uvFormatName(UvFormat f) {
     }
 }
 
-// The mesh's pool words (Mesh::poolVertices) as its "pool" object, after the reader's own check of them.
+const char* colorFormatName(ColorFormat f) {
+    switch (f) {
+    case ColorFormat::Unorm8: return "unorm8";
+    case ColorFormat::Unorm16: return "unorm16";
+    case ColorFormat::Float4: return "float4";
+    default: return "none";
+    }
+}
+
+// Where a mesh's elements start in each array section (elements, not bytes; pool words in words).
+struct MeshFirsts {
+    uint64_t vertex = 0, normal = 0, uv = 0, uv1 = 0, color = 0, index = 0, poolWord = 0, poolUvWord = 0;
+};
+
+// The mesh's pool words (Mesh::poolVertices) as its "pool" object, after the reader's own check of them. Its
+// streams follow each other in UVSW: TEXCOORD_0, TEXCOORD_1, COLOR_0; the keys of the latter two are present only
+// for a mesh that has them (a package without them is the bytes it was before they existed).
 json poolJson(const Mesh& m, const std::string& path, uint64_t firstWord, uint64_t firstUvWord) {
     const PoolVertices& p = *m.poolVertices;
     if (const std::string why = checkPoolVertices(m); !why.empty()) throw WriteFailure(path + ".pool: " + why);
@@ -108,17 +124,36 @@ json poolJson(const Mesh& m, const std::string& path, uint64_t firstWord, uint64
         j["uv_offset"] = json::array({double(p.uv.offset.x), double(p.uv.offset.y)});
         j["uv_step"] = json::array({double(p.uv.step.x), double(p.uv.step.y)});
     }
+    uint64_t next = firstUvWord + p.uvWords.size() / 4;
+    if (p.uv1.format != UvFormat::None) {
+        j["uv1_format"] = uvFormatName(p.uv1.format);
+        j["uv1_words"] = next;
+        next += p.uv1Words.size() / 4;
+    }
+    if (p.uv1.format == UvFormat::Unorm16) {
+        j["uv1_offset"] = json::array({double(p.uv1.offset.x), double(p.uv1.offset.y)});
+        j["uv1_step"] = json::array({double(p.uv1.step.x), double(p.uv1.step.y)});
+    }
+    if (p.color != ColorFormat::None) {
+        j["color_format"] = colorFormatName(p.color);
+        j["color_words"] = next;
+    }
     return j;
 }
 
-json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNormal, uint64_t firstUv, uint64_t firstIndex,
-              bool index16, uint64_t firstPoolWord, uint64_t firstPoolUvWord) {
+void checkPerVertex(size_t size, size_t n, const std::string& path, const char* what) {
+    if (size != 0 && size != n)
+        throw WriteFailure(path + "." + what + ": " + std::to_string(size) + " " + what + " for " + std::to_string(n) +
+                           " vertices");
+}
+
+json meshJson(const Mesh& m, size_t i, const MeshFirsts& first, bool index16) {
     const std::string path = at("meshes", i);
     const size_t n = m.positions.size();
-    if (!m.normals.empty() && m.normals.size() != n)
-        throw WriteFailure(path + ".normals: " + std::to_string(m.normals.size()) + " normals for " + std::to_string(n) + " vertices");
-    if (!m.uvs.empty() && m.uvs.size() != n)
-        throw WriteFailure(path + ".uvs: " + std::to_string(m.uvs.size()) + " uvs for " + std::to_string(n) + " vertices");
+    checkPerVertex(m.normals.size(), n, path, "normals");
+    checkPerVertex(m.uvs.size(), n, path, "uvs");
+    checkPerVertex(m.uvs1.size(), n, path, "uvs1");
+    checkPerVertex(m.colors.size(), n, path, "colors");
     if (m.indices.size() % 3 != 0)
         throw WriteFailure(path + ".indices: " + std::to_string(m.indices.size()) + " indices is not a triangle list");
     if (uint64_t(n) > 0xFFFFFFFFull) throw WriteFailure(path + ": more than 2^32 - 1 vertices");
@@ -126,22 +161,24 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
               {"material", m.material},
               {"vertex_count", uint64_t(n)},
               {"index_count", uint64_t(m.indices.size())},
-              {"positions", firstVertex},
-              {"indices", firstIndex},
+              {"positions", first.vertex},
+              {"indices", first.index},
               {"index_size", index16 ? 2 : 4},
               {"bounds", {{"min", f3(m.bounds.min)}, {"max", f3(m.bounds.max)}}},
               {"sphere", {{"center", f3(m.sphere.center)}, {"radius", double(m.sphere.radius)}}}};
-    if (m.hasNormals()) j["normals"] = firstNormal;
-    if (m.hasUvs()) j["uvs"] = firstUv;
-    if (m.poolVertices) j["pool"] = poolJson(m, path, firstPoolWord, firstPoolUvWord);
+    if (m.hasNormals()) j["normals"] = first.normal;
+    if (m.hasUvs()) j["uvs"] = first.uv;
+    if (m.hasUvs1()) j["uvs1"] = first.uv1;
+    if (m.hasColors()) j["colors"] = first.color;
+    if (m.poolVertices) j["pool"] = poolJson(m, path, first.poolWord, first.poolUvWord);
     // Present only for a mesh with a chain: a package without LODs is the bytes it was before LODs existed.
     checkLods(m, path);
     if (!m.lods.empty()) {
         json lods = json::array();
-        uint64_t first = firstIndex + m.indices.size(); // each level right after the one before, in the same section
+        uint64_t at = first.index + m.indices.size(); // each level right after the one before, in the same section
         for (const MeshLod& l : m.lods) {
-            lods.push_back({{"indices", first}, {"index_count", uint64_t(l.indices.size())}, {"error", double(l.error)}});
-            first += l.indices.size();
+            lods.push_back({{"indices", at}, {"index_count", uint64_t(l.indices.size())}, {"error", double(l.error)}});
+            at += l.indices.size();
         }
         j["lods"] = std::move(lods);
     }
@@ -153,7 +190,10 @@ json meshJson(const Mesh& m, size_t i, uint64_t firstVertex, uint64_t firstNorma
 void addUvTransforms(json& j, const Material& m) {
     bool any = false;
     json slots = json::array();
-    for (const UvTransform& t : m.uvTransforms) {
+    // The occlusion slot's transform is written only where it is not the identity: 4 arrays otherwise, as before.
+    const size_t count = m.uvTransforms[size_t(TextureSlot::Occlusion)].identity() ? 4 : kTextureSlotCount;
+    for (size_t k = 0; k < count; ++k) {
+        const UvTransform& t = m.uvTransforms[k];
         any = any || !t.identity();
         slots.push_back({double(t.offset.x), double(t.offset.y), double(t.scale.x), double(t.scale.y), double(t.rotation)});
     }
@@ -176,6 +216,16 @@ json materialJson(const Material& m) {
             {"normal_texture", m.normalTexture},
             {"normal_scale", double(m.normalScale)}};
     addUvTransforms(j, m);
+    // Occlusion and texture coordinate sets: present only where they differ from the defaults (none; all set 0).
+    if (m.occlusionTexture >= 0 || m.occlusionStrength != 1.0f) {
+        j["occlusion_texture"] = m.occlusionTexture;
+        j["occlusion_strength"] = double(m.occlusionStrength);
+    }
+    if (m.texCoords != std::array<uint8_t, kTextureSlotCount>{}) {
+        json sets = json::array();
+        for (uint8_t t : m.texCoords) sets.push_back(int(t));
+        j["tex_coords"] = std::move(sets);
+    }
     return j;
 }
 
@@ -223,7 +273,7 @@ uint64_t alignUp(uint64_t v) { return (v + kAlignment - 1) / kAlignment * kAlign
 
 // The array sections of a package being written (each a section of its own; empty ones are left out).
 struct Sections {
-    std::vector<uint8_t> pos, nrm, uv, idx2, idx4, texl, objs, names, poolWords, poolUvWords;
+    std::vector<uint8_t> pos, nrm, uv, uv1, col, idx2, idx4, texl, objs, names, poolWords, poolUvWords;
 };
 
 // Level 0, then its LOD levels, in the mesh's index section: u16 where every index fits (half the index bytes on
@@ -246,28 +296,37 @@ void storeIndices(const std::vector<uint32_t>& v, bool index16, Sections& out, u
 
 json encodeMeshes(const Scene& s, Sections& out) {
     json meshes = json::array();
-    uint64_t vertices = 0, normals = 0, uvs = 0, indices16 = 0, indices32 = 0;
+    MeshFirsts first;
+    uint64_t indices16 = 0, indices32 = 0;
     for (size_t i = 0; i < s.meshes.size(); ++i) {
         const Mesh& m = s.meshes[i];
         const bool index16 = m.positions.size() <= kMaxIndex16Vertices;
-        meshes.push_back(meshJson(m, i, vertices, normals, uvs, index16 ? indices16 : indices32, index16,
-                                  out.poolWords.size() / 4, out.poolUvWords.size() / 4));
+        first.index = index16 ? indices16 : indices32;
+        first.poolWord = out.poolWords.size() / 4;
+        first.poolUvWord = out.poolUvWords.size() / 4;
+        meshes.push_back(meshJson(m, i, first, index16));
         if (m.poolVertices) {
             appendBytes(out.poolWords, m.poolVertices->vertexWords);
             appendBytes(out.poolUvWords, m.poolVertices->uvWords);
+            appendBytes(out.poolUvWords, m.poolVertices->uv1Words);
+            appendBytes(out.poolUvWords, m.poolVertices->colorWords);
         }
         appendBytes(out.pos, m.positions);
         appendBytes(out.nrm, m.normals);
         appendBytes(out.uv, m.uvs);
+        appendBytes(out.uv1, m.uvs1);
+        appendBytes(out.col, m.colors);
         for (size_t k = 0; k < m.indices.size(); ++k) // LOD levels are checked in meshJson
             if (m.indices[k] >= m.positions.size())
                 throw WriteFailure(at("meshes", i) + ".indices: index " + std::to_string(m.indices[k]) + " at " +
                                    std::to_string(k) + " >= vertex count " + std::to_string(m.positions.size()));
         storeIndices(m.indices, index16, out, indices16, indices32);
         for (const MeshLod& l : m.lods) storeIndices(l.indices, index16, out, indices16, indices32);
-        vertices += m.positions.size();
-        normals += m.normals.size();
-        uvs += m.uvs.size();
+        first.vertex += m.positions.size();
+        first.normal += m.normals.size();
+        first.uv += m.uvs.size();
+        first.uv1 += m.uvs1.size();
+        first.color += m.colors.size();
     }
     return meshes;
 }
@@ -381,7 +440,8 @@ void encode(const Scene& s, std::vector<uint8_t>& out) {
     // Fixed order; empty array sections are left out (an absent section reads as an empty one).
     std::vector<std::pair<uint32_t, const std::vector<uint8_t>*>> sections = {{kJson, &jsonBytes}};
     for (auto [kind, bytes] : {std::pair<uint32_t, const std::vector<uint8_t>*>{kPositions, &sec.pos},
-                               {kNormals, &sec.nrm}, {kUvs, &sec.uv}, {kIndices16, &sec.idx2}, {kIndices, &sec.idx4},
+                               {kNormals, &sec.nrm}, {kUvs, &sec.uv}, {kUvs1, &sec.uv1}, {kColors, &sec.col},
+                               {kIndices16, &sec.idx2}, {kIndices, &sec.idx4},
                                {kPoolVertices, &sec.poolWords}, {kPoolUvs, &sec.poolUvWords}, {kTexels, &sec.texl},
                                {kObjects, &sec.objs}, {kNames, &sec.names}})
         if (!bytes->empty()) sections.emplace_back(kind, bytes);
