@@ -25,6 +25,9 @@ void check(const breach::Scene& s) {
     for (const breach::Mesh& m : s.meshes) {
         const size_t n = m.positions.size();
         if ((!m.normals.empty() && m.normals.size() != n) || (!m.uvs.empty() && m.uvs.size() != n)) __builtin_trap();
+        if ((!m.uvs1.empty() && m.uvs1.size() != n) || (!m.colors.empty() && m.colors.size() != n)) __builtin_trap();
+        for (const glm::vec4& c : m.colors)
+            if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a)) __builtin_trap();
         if (m.indices.size() % 3 != 0) __builtin_trap();
         for (uint32_t i : m.indices)
             if (i >= n) __builtin_trap();
@@ -61,9 +64,13 @@ void check(const breach::Scene& s) {
     }
     for (const breach::Texture& t : s.textures)
         if (t.width == 0 || t.height == 0 || t.rgba8.size() != size_t(t.width) * t.height * 4) __builtin_trap();
-    for (const breach::Material& m : s.materials)
-        for (int t : {m.baseColorTexture, m.emissiveTexture, m.metallicRoughnessTexture, m.normalTexture})
+    for (const breach::Material& m : s.materials) {
+        for (int t : {m.baseColorTexture, m.emissiveTexture, m.metallicRoughnessTexture, m.normalTexture, m.occlusionTexture})
             if (t < -1 || t >= int(s.textures.size())) __builtin_trap();
+        for (uint8_t set : m.texCoords)
+            if (set > 1) __builtin_trap();
+        if (!(m.occlusionStrength >= 0.0f && m.occlusionStrength <= 1.0f)) __builtin_trap();
+    }
 }
 
 void tryLoad(const uint8_t* data, size_t size) {
