@@ -43,8 +43,10 @@ bool GpuScene::create(const World& world, const GpuSceneOptions& options, std::s
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
         meshOf[i] = meshOf_[o.mesh];
+        const gpu::MeshRecord& r = pool_.record(meshOf[i]);
         const uint32_t flags = scene.meshes[o.mesh].unlit() ? gpu::kObjectUnlit : 0u;
-        infos[i] = {meshOf[i], o.material, flags, pool_.record(meshOf[i]).uv.x};
+        // ObjectInfo.uvFormat: TEXCOORD_0's and TEXCOORD_1's formats.
+        infos[i] = {meshOf[i], o.material, flags, r.uv.x | r.streams.z << 8};
     }
     meshOf_ = meshOf;
     if (!objects_.create(world, std::move(infos), options.pool, why)) return false;

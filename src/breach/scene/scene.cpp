@@ -22,9 +22,25 @@ uint64_t Scene::triangleCount() const {
 }
 
 bool Material::hasUvTransform() const {
-    const int textures[kTextureSlotCount] = {baseColorTexture, metallicRoughnessTexture, normalTexture, emissiveTexture};
     for (size_t k = 0; k < kTextureSlotCount; ++k)
-        if (textures[k] >= 0 && !uvTransforms[k].identity()) return true;
+        if (slotTexture(TextureSlot(k)) >= 0 && !uvTransforms[k].identity()) return true;
+    return false;
+}
+
+int Material::slotTexture(TextureSlot slot) const {
+    switch (slot) {
+    case TextureSlot::BaseColor: return baseColorTexture;
+    case TextureSlot::MetalRough: return metallicRoughnessTexture;
+    case TextureSlot::Normal: return normalTexture;
+    case TextureSlot::Emissive: return emissiveTexture;
+    case TextureSlot::Occlusion: return occlusionTexture;
+    }
+    return -1;
+}
+
+bool Material::usesUvSet1() const {
+    for (size_t k = 0; k < kTextureSlotCount; ++k)
+        if (slotTexture(TextureSlot(k)) >= 0 && texCoords[k] == 1) return true;
     return false;
 }
 
@@ -113,7 +129,8 @@ void generateNormals(Mesh& mesh) {
 void generateFlatNormals(Mesh& mesh) {
     const size_t count = mesh.positions.size();
     std::vector<glm::vec3> positions, normals;
-    std::vector<glm::vec2> uvs;
+    std::vector<glm::vec2> uvs, uvs1;
+    std::vector<glm::vec4> colors;
     positions.reserve(mesh.indices.size());
     normals.reserve(mesh.indices.size());
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -127,11 +144,15 @@ void generateFlatNormals(Mesh& mesh) {
             positions.push_back(mesh.positions[k]);
             normals.push_back(face);
             if (!mesh.uvs.empty()) uvs.push_back(mesh.uvs[k]);
+            if (!mesh.uvs1.empty()) uvs1.push_back(mesh.uvs1[k]);
+            if (!mesh.colors.empty()) colors.push_back(mesh.colors[k]);
         }
     }
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
     mesh.uvs = std::move(uvs);
+    mesh.uvs1 = std::move(uvs1);
+    mesh.colors = std::move(colors);
     mesh.indices.resize(mesh.positions.size());
     for (size_t i = 0; i < mesh.indices.size(); ++i) mesh.indices[i] = uint32_t(i);
     mesh.lods.clear();
