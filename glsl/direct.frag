@@ -25,6 +25,20 @@ layout(binding = kNormalMapUnit) uniform sampler2D u_normalTexture;
 #if MATERIAL_EMISSIVE_MAPS
 layout(binding = kEmissiveUnit) uniform sampler2D u_emissiveTexture;
 #endif
+#if MATERIAL_SPECULAR || MATERIAL_CLEARCOAT
+layout(location = kLocMaterialExtFlags) uniform uint u_materialExtFlags; // kMaterialExt*: the extensions' maps
+#endif
+#if MATERIAL_SPECULAR
+layout(location = kLocSpecular) uniform vec4 u_specular; // MaterialExtRecord.specular
+layout(binding = kSpecularUnit) uniform sampler2D u_specularTexture;
+layout(binding = kSpecularColorUnit) uniform sampler2D u_specularColorTexture;
+#endif
+#if MATERIAL_CLEARCOAT
+layout(location = kLocClearcoat) uniform vec4 u_clearcoat; // MaterialExtRecord.clearcoat
+layout(binding = kClearcoatUnit) uniform sampler2D u_clearcoatTexture;
+layout(binding = kClearcoatRoughnessUnit) uniform sampler2D u_clearcoatRoughnessTexture;
+layout(binding = kClearcoatNormalUnit) uniform sampler2D u_clearcoatNormalTexture;
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -49,7 +63,7 @@ void main() {
     uint flags = u_materialFlags;
     // Explicit gradients, as the GPU-driven renderer samples (same mip selection, same image).
     vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
-#if MATERIAL_NORMAL_MAPS
+#if MATERIAL_NORMAL_MAPS || MATERIAL_CLEARCOAT
     vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
 #endif
     if ((flags & kMaterialTextured) != 0u) base *= sampleSlot(u_baseColorTexture, flags, 0u, dx, dy);
@@ -78,6 +92,32 @@ void main() {
         vec3 t = textureGrad(u_normalTexture, n.uv, n.dx, n.dy).xyz * 2.0 - 1.0;
         t.xy *= u_metalRough.z;
         s.normal = breachPerturbNormal(s.normal, dpdx, dpdy, n.dx, n.dy, t);
+    }
+#endif
+    breachSurfaceLayerDefaults(s);
+    // The extensions' maps read TEXCOORD_0 untransformed (the importer warns of a transform on one).
+#if MATERIAL_SPECULAR
+    if ((flags & kMaterialSpecular) != 0u) {
+        uint e = u_materialExtFlags;
+        float strength = (e & kMaterialExtSpecularMap) != 0u ? textureGrad(u_specularTexture, v_uv, dx, dy).a : 1.0;
+        vec3 color = (e & kMaterialExtSpecularColorMap) != 0u ? textureGrad(u_specularColorTexture, v_uv, dx, dy).rgb
+                                                              : vec3(1.0);
+        breachApplySpecular(s, u_specular, strength, color);
+    }
+#endif
+#if MATERIAL_CLEARCOAT
+    if ((flags & kMaterialClearcoat) != 0u) {
+        uint e = u_materialExtFlags;
+        float weight = (e & kMaterialExtClearcoatMap) != 0u ? textureGrad(u_clearcoatTexture, v_uv, dx, dy).r : 1.0;
+        float rough = (e & kMaterialExtClearcoatRoughnessMap) != 0u
+                          ? textureGrad(u_clearcoatRoughnessTexture, v_uv, dx, dy).g : 1.0;
+        vec3 nc = s.geometricNormal;
+        if ((e & kMaterialExtClearcoatNormalMap) != 0u) {
+            vec3 t = textureGrad(u_clearcoatNormalTexture, v_uv, dx, dy).xyz * 2.0 - 1.0;
+            t.xy *= u_clearcoat.z;
+            nc = breachPerturbNormal(nc, dpdx, dpdy, dx, dy, t);
+        }
+        breachApplyClearcoat(s, u_clearcoat, weight, rough, nc);
     }
 #endif
     o_color = breachShade(s, v_uv, flags, u_objectId);

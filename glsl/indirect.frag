@@ -9,6 +9,9 @@
 #include "uv_transform.glsl"
 
 layout(std430, binding = kMaterialBinding) readonly buffer Materials { MaterialRecord materials[]; };
+#if MATERIAL_SPECULAR || MATERIAL_CLEARCOAT
+layout(std430, binding = kMaterialExtBinding) readonly buffer MaterialExts { MaterialExtRecord materialExts[]; };
+#endif
 #if !TEXTURE_BINDLESS && TEXTURE_ARRAY_COUNT > 0
 layout(binding = kBaseColorUnit) uniform sampler2DArray u_arrays[TEXTURE_ARRAY_COUNT];
 #endif
@@ -68,7 +71,7 @@ void main() {
     s.geometricNormal = s.normal;
 #if VERTEX_HAS_UV
     vec2 dx = dFdx(v_uv), dy = dFdy(v_uv);
-#if MATERIAL_NORMAL_MAPS
+#if MATERIAL_NORMAL_MAPS || MATERIAL_CLEARCOAT
     vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
 #endif
     if ((flags & kMaterialTextured) != 0u) base *= sampleSlot(m, flags, 0u, m.textures0.xy, dx, dy);
@@ -97,6 +100,40 @@ void main() {
         s.normal = breachPerturbNormal(s.normal, dpdx, dpdy, n.dx, n.dy, t);
     }
 #endif
+#endif
+    breachSurfaceLayerDefaults(s);
+#if MATERIAL_SPECULAR || MATERIAL_CLEARCOAT
+    if ((flags & (kMaterialSpecular | kMaterialClearcoat)) != 0u) {
+        MaterialExtRecord x = materialExts[m.flags.y];
+        uint e = v_uvFormat == kUvNone ? 0u : x.flags.x; // the extensions' maps read TEXCOORD_0, untransformed
+#if !VERTEX_HAS_UV
+        e = 0u;
+        vec2 dx = vec2(0.0), dy = vec2(0.0);
+        vec3 dpdx = vec3(0.0), dpdy = vec3(0.0);
+#endif
+#if MATERIAL_SPECULAR
+        if ((flags & kMaterialSpecular) != 0u) {
+            float strength = (e & kMaterialExtSpecularMap) != 0u ? sampleTexture(x.textures0.xy, v_uv, dx, dy).a : 1.0;
+            vec3 color = (e & kMaterialExtSpecularColorMap) != 0u ? sampleTexture(x.textures0.zw, v_uv, dx, dy).rgb
+                                                                  : vec3(1.0);
+            breachApplySpecular(s, x.specular, strength, color);
+        }
+#endif
+#if MATERIAL_CLEARCOAT
+        if ((flags & kMaterialClearcoat) != 0u) {
+            float weight = (e & kMaterialExtClearcoatMap) != 0u ? sampleTexture(x.textures1.xy, v_uv, dx, dy).r : 1.0;
+            float rough = (e & kMaterialExtClearcoatRoughnessMap) != 0u ? sampleTexture(x.textures1.zw, v_uv, dx, dy).g
+                                                                        : 1.0;
+            vec3 nc = s.geometricNormal;
+            if ((e & kMaterialExtClearcoatNormalMap) != 0u) {
+                vec3 t = sampleTexture(x.textures2.xy, v_uv, dx, dy).xyz * 2.0 - 1.0;
+                t.xy *= x.clearcoat.z;
+                nc = breachPerturbNormal(nc, dpdx, dpdy, dx, dy, t);
+            }
+            breachApplyClearcoat(s, x.clearcoat, weight, rough, nc);
+        }
+#endif
+    }
 #endif
     o_color = breachShade(s, v_uv, flags, v_object);
     if ((flags & kMaterialAlphaBlend) == 0u) o_color.a = 1.0;

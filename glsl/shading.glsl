@@ -11,6 +11,7 @@
 //   SCENE_SHADOWS  1 when a light of the scene casts shadows (shadow.glsl: the view's ShadowBlock and the atlas)
 
 #include "brdf.glsl"
+#include "material_layers.glsl"
 
 #ifndef SCENE_LIGHTS
 #define SCENE_LIGHTS 0
@@ -20,6 +21,9 @@
 #endif
 #ifndef SCENE_SHADOWS
 #define SCENE_SHADOWS 0
+#endif
+#ifndef MATERIAL_UNLIT
+#define MATERIAL_UNLIT 0
 #endif
 #if SCENE_SHADOWS
 #include "shadow.glsl"
@@ -50,6 +54,12 @@ vec3 breachToneMap(vec3 x) {
 }
 
 
+// KHR_materials_unlit: the base colour (factor x texture x vertex colour) as it is, no light, no tone map; what
+// the basecolor debug view shows. One function, for any kind of surface the renderer draws unlit.
+vec4 breachUnlit(BreachSurface s) {
+    return s.baseColor;
+}
+
 // Returns linear RGBA (tone mapped). N: interpolated normal, not yet normalised (normal maps already applied by
 // the caller pass their result in s.normal; this function only flips it for double-sided back faces).
 vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
@@ -76,17 +86,36 @@ vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
 #else
     if (debugView == kDebugLightTiles) return vec4(0.0, 0.0, 0.0, 1.0); // no point or spot lights
 #endif
+#if MATERIAL_UNLIT
+    if ((flags & kMaterialUnlit) != 0u) return breachUnlit(s);
+#endif
     vec3 v = -s.position * inversesqrt(max(dot(s.position, s.position), 1e-20));
     BreachBrdf b = breachBrdf(s);
     vec3 c = s.emissive + breachAmbient(b, s.roughness, max(dot(n, v), 1e-4), frame.ambient.rgb);
+#if MATERIAL_CLEARCOAT
+    // The coat's lobe beside the base's, per light; layered over it at the end (material_layers.glsl).
+    bool coated = s.clearcoat > 0.0;
+    vec3 nc = s.clearcoatNormal;
+    if ((flags & kMaterialDoubleSided) != 0u && !gl_FrontFacing) nc = -nc;
+    BreachBrdf coat = breachCoatBrdf(s.clearcoatRoughness);
+    float ncv = max(dot(nc, v), 1e-4);
+    vec3 cc = coated ? breachAmbient(coat, s.clearcoatRoughness, ncv, frame.ambient.rgb) : vec3(0.0);
+#endif
 #if SCENE_SHADOWS
     vec3 ng = s.geometricNormal;
     if ((flags & kMaterialDoubleSided) != 0u && !gl_FrontFacing) ng = -ng;
     vec3 pAnchor = s.position + view.eyeFromAnchor.xyz;
     vec3 sunL = -frame.sunDirection.xyz;
     if (dot(n, sunL) > 0.0) c += breachDirect(b, n, v, sunL, frame.sunRadiance.rgb * breachSunShadow(pAnchor, ng, sunL));
+#if MATERIAL_CLEARCOAT
+    if (coated && dot(nc, sunL) > 0.0)
+        cc += breachDirect(coat, nc, v, sunL, frame.sunRadiance.rgb * breachSunShadow(pAnchor, ng, sunL));
+#endif
 #else
     c += breachDirect(b, n, v, -frame.sunDirection.xyz, frame.sunRadiance.rgb);
+#if MATERIAL_CLEARCOAT
+    if (coated) cc += breachDirect(coat, nc, v, -frame.sunDirection.xyz, frame.sunRadiance.rgb);
+#endif
 #endif
 #if SCENE_LIGHTS
 #if LIGHTS_TILED
@@ -103,7 +132,13 @@ vec4 breachShade(BreachSurface s, vec2 uv, uint flags, uint objectId) {
         if (E.r + E.g + E.b > 0.0) E *= breachLightShadow(L.params.y, L.positionRange.xyz, pAnchor, ng, l);
 #endif
         if (E.r + E.g + E.b > 0.0) c += breachDirect(b, n, v, l, E);
+#if MATERIAL_CLEARCOAT
+        if (coated && E.r + E.g + E.b > 0.0) cc += breachDirect(coat, nc, v, l, E);
+#endif
     }
+#endif
+#if MATERIAL_CLEARCOAT
+    if (coated) c = breachCoatLayer(c, cc, s.clearcoat, ncv);
 #endif
     return vec4(breachToneMap(c), s.baseColor.a);
 }

@@ -56,10 +56,21 @@ struct MaterialRecord {
     uvec4 textures1;  // xy: normal map, zw: emissive
     vec4 params;      // x alpha cutoff, y metallic factor, z roughness factor, w normal scale
     vec4 emissive;    // rgb: emissive factor * strength (linear), w unused
-    uvec4 flags;      // x kMaterial* flags, yzw unused
+    uvec4 flags;      // x kMaterial* flags, y its MaterialExtRecord (with kMaterialSpecular or kMaterialClearcoat), zw unused
     // KHR_texture_transform per texture slot k (base colour, metallic-roughness, normal, emissive): rows 2k and
     // 2k+1 of its 2x3 map, uv' = (dot(row.xy, uv) + row.z) per row; read only with kMaterialUvTransform.
     vec4 uvTransform[8];
+};
+
+// The glTF material extensions of a material that has any (kMaterialExtBinding; materials without them have no
+// record): read only under the MaterialRecord's kMaterialSpecular / kMaterialClearcoat flags.
+struct MaterialExtRecord {
+    vec4 specular;    // rgb: dielectricF0(ior) * specularColorFactor (clamped to 1 after the texture), w: specularFactor
+    vec4 clearcoat;   // x clearcoatFactor, y clearcoatRoughnessFactor, z clearcoat normal scale, w unused
+    uvec4 textures0;  // xy: specularTexture (A), zw: specularColorTexture (RGB, sRGB)
+    uvec4 textures1;  // xy: clearcoatTexture (R), zw: clearcoatRoughnessTexture (G)
+    uvec4 textures2;  // xy: clearcoatNormalTexture, zw unused
+    uvec4 flags;      // x kMaterialExt* flags (the maps resident), yzw unused
 };
 
 // Exactly GL's DrawElementsIndirectCommand (20 bytes, tightly packed: the indirect stride is 20).
@@ -133,6 +144,7 @@ static_assert(sizeof(breach::gpu::MeshLodRecord) == 16, "MeshLodRecord std430 si
 static_assert(sizeof(breach::gpu::ObjectTransform) == 48, "ObjectTransform std430 size");
 static_assert(sizeof(breach::gpu::ObjectInfo) == 16, "ObjectInfo std430 size");
 static_assert(sizeof(breach::gpu::MaterialRecord) == 224, "MaterialRecord std430 size");
+static_assert(sizeof(breach::gpu::MaterialExtRecord) == 96, "MaterialExtRecord std430 size");
 static_assert(sizeof(breach::gpu::ShadowRecord) == 128, "ShadowRecord std430 size");
 static_assert(sizeof(breach::gpu::DrawCommand) == 20, "DrawCommand must match GL's 20-byte layout");
 static_assert(sizeof(breach::gpu::BucketRecord) == 16, "BucketRecord std430 size");

@@ -104,8 +104,11 @@ int dump(const std::string& path) {
 // --textures none: the scene without textures; materials keep their factors.
 void dropTextures(Scene& scene) {
     scene.textures.clear();
-    for (Material& m : scene.materials)
+    for (Material& m : scene.materials) {
         m.baseColorTexture = m.emissiveTexture = m.metallicRoughnessTexture = m.normalTexture = -1;
+        m.ext.specularTexture = m.ext.specularColorTexture = m.ext.clearcoatTexture = -1;
+        m.ext.clearcoatRoughnessTexture = m.ext.clearcoatNormalTexture = -1;
+    }
 }
 
 std::string fixed(double v, int digits) {

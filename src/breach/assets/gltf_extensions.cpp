@@ -4,18 +4,17 @@
 namespace breach::gltf {
 
 ExtensionSupport extensionSupport(const std::string& name) {
-    static const char* const kRead[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                        "KHR_texture_transform", "KHR_mesh_quantization"};
-    // Unlit materials drawn lit: the colours are the file's, the shading is not (warned).
-    static const char* const kIgnored[] = {"KHR_materials_unlit"};
+    static const char* const kRead[] = {"KHR_lights_punctual",      "KHR_materials_emissive_strength",
+                                        "KHR_texture_transform",    "KHR_mesh_quantization",
+                                        "KHR_materials_unlit",      "KHR_materials_ior",
+                                        "KHR_materials_specular",   "KHR_materials_clearcoat"};
     for (const char* n : kRead)
         if (name == n) return ExtensionSupport::Read;
     // Optional decoders (cmake/optional_decoders.cmake): read where compiled in, else refused when required.
     if (name == "KHR_draco_mesh_compression") return BREACH_HAVE_DRACO ? ExtensionSupport::Read : ExtensionSupport::Refused;
     if (name == "EXT_texture_webp") return BREACH_HAVE_WEBP ? ExtensionSupport::Read : ExtensionSupport::Refused;
     if (name == "EXT_meshopt_compression") return haveMeshoptDecoder() ? ExtensionSupport::Read : ExtensionSupport::Refused;
-    for (const char* n : kIgnored)
-        if (name == n) return ExtensionSupport::Ignored;
+    // ExtensionSupport::Ignored has no member today: KHR_materials_unlit was one until it was read.
     return ExtensionSupport::Refused;
 }
 

@@ -6,6 +6,7 @@
 #include "breach/assets/detail/gltf_draco_indices.h"
 #include "breach/assets/detail/gltf_extensions.h"
 #include "breach/assets/detail/gltf_guard.h"
+#include "breach/assets/detail/gltf_material_extensions.h"
 #include "breach/assets/detail/gltf_mesh.h"
 #include "breach/assets/detail/gltf_meshopt.h"
 #include "breach/assets/detail/gltf_schema.h"
@@ -166,6 +167,8 @@ private:
                                         "must be a finite number >= 0");
                 m.emissiveStrength = float(s);
             }
+            m.ext = readMaterialExtensions(src, path, [this](const tinygltf::Value& info, const std::string& p, bool srgb,
+                                                             float* scale) { return extensionTexture(info, p, srgb, scale); });
             scene_.materials.push_back(m);
         }
     }
@@ -185,6 +188,25 @@ private:
             return -1;
         }
         return texture(size_t(info.index), srgb);
+    }
+
+    // A material extension's textureInfo (gltf_material_extensions.cpp): the checks a TextureInfo gets from tinygltf
+    // and validateMaterials, then textureSlot's rules. Transforms of these textures are not carried (warned).
+    int extensionTexture(const tinygltf::Value& info, const std::string& path, bool srgb, float* scale) {
+        int texCoord = checkExtensionTextureInfo(info, path, model_.textures.size(), scale);
+        if (info.Has("extensions") && info.Get("extensions").IsObject()) {
+            const tinygltf::ExtensionMap ext(info.Get("extensions").Get<tinygltf::Value::Object>().begin(),
+                                             info.Get("extensions").Get<tinygltf::Value::Object>().end());
+            if (!readTextureTransform(ext, path, texCoord).identity())
+                warnings_.once("ext-transform", path + ".extensions.KHR_texture_transform",
+                               "KHR_texture_transform on a material extension's texture is not supported; drawn untransformed");
+        }
+        if (texCoord != 0) {
+            const std::string slot = path.substr(path.rfind('.') + 1); // "clearcoatTexture"
+            warnings_.once("texcoord:" + slot, path + ".texCoord", "only TEXCOORD_0 is supported; texture ignored");
+            return -1;
+        }
+        return texture(size_t(info.Get("index").GetNumberAsInt()), srgb);
     }
 
     // One Scene texture per (image, sampler, encoding): glTF textures that repeat a pair share it, and one image

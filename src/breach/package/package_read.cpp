@@ -513,11 +513,37 @@ void readUvTransforms(const json& v, const std::string& path, Material& m) {
     }
 }
 
+// package_write.cpp's addMaterialExtensions: every key, the ranges the glTF importer allows.
+MaterialExtensions readMaterialExtensions(const json& v, const std::string& path, uint64_t textures) {
+    expectObject(v, path, {"unlit", "ior", "specular", "specular_color", "specular_texture", "specular_color_texture",
+                           "clearcoat", "clearcoat_roughness", "clearcoat_texture", "clearcoat_roughness_texture",
+                           "clearcoat_normal_texture", "clearcoat_normal_scale"});
+    MaterialExtensions e;
+    e.unlit = flag(v, path, "unlit");
+    e.ior = floatKey(v, path, "ior");
+    if (!(e.ior == 0 || e.ior >= 1)) throw Failure(member(path, "ior"), "must be 0 or >= 1");
+    e.specular = floatKey(v, path, "specular");
+    inUnitRange(e.specular, member(path, "specular"));
+    e.specularColor = vec3Key(v, path, "specular_color");
+    for (int k = 0; k < 3; ++k) atLeastZero(e.specularColor[k], member(path, "specular_color"));
+    e.specularTexture = int(reference(v, path, "specular_texture", textures, "texture", true));
+    e.specularColorTexture = int(reference(v, path, "specular_color_texture", textures, "texture", true));
+    e.clearcoat = floatKey(v, path, "clearcoat");
+    inUnitRange(e.clearcoat, member(path, "clearcoat"));
+    e.clearcoatRoughness = floatKey(v, path, "clearcoat_roughness");
+    inUnitRange(e.clearcoatRoughness, member(path, "clearcoat_roughness"));
+    e.clearcoatTexture = int(reference(v, path, "clearcoat_texture", textures, "texture", true));
+    e.clearcoatRoughnessTexture = int(reference(v, path, "clearcoat_roughness_texture", textures, "texture", true));
+    e.clearcoatNormalTexture = int(reference(v, path, "clearcoat_normal_texture", textures, "texture", true));
+    e.clearcoatNormalScale = floatKey(v, path, "clearcoat_normal_scale");
+    return e;
+}
+
 Material readMaterial(const json& v, size_t i, uint64_t textures) {
     const std::string path = at("materials", i);
     expectObject(v, path, {"name", "base_color", "base_color_texture", "alpha_mode", "alpha_cutoff", "double_sided", "emissive",
                            "emissive_strength", "emissive_texture", "metallic", "roughness", "metallic_roughness_texture",
-                           "normal_texture", "normal_scale", "uv_transforms"});
+                           "normal_texture", "normal_scale", "uv_transforms", "extensions"});
     Material m;
     m.name = text(v, path, "name");
     double c[4];
@@ -544,6 +570,7 @@ Material readMaterial(const json& v, size_t i, uint64_t textures) {
     m.normalTexture = int(reference(v, path, "normal_texture", textures, "texture", true));
     m.normalScale = floatKey(v, path, "normal_scale");
     if (const json* t = find(v, "uv_transforms")) readUvTransforms(*t, member(path, "uv_transforms"), m);
+    if (const json* e = find(v, "extensions")) m.ext = readMaterialExtensions(*e, member(path, "extensions"), textures);
     return m;
 }
 

@@ -160,6 +160,25 @@ void addUvTransforms(json& j, const Material& m) {
     if (any) j["uv_transforms"] = std::move(slots);
 }
 
+// The glTF material extensions (unlit, ior, specular, clearcoat), every field; absent where the material has none of
+// them (a package of a scene without them has the same bytes as before they existed).
+void addMaterialExtensions(json& j, const Material& m) {
+    const MaterialExtensions& e = m.ext;
+    if (e == MaterialExtensions{}) return;
+    j["extensions"] = {{"unlit", e.unlit},
+                       {"ior", double(e.ior)},
+                       {"specular", double(e.specular)},
+                       {"specular_color", f3(e.specularColor)},
+                       {"specular_texture", e.specularTexture},
+                       {"specular_color_texture", e.specularColorTexture},
+                       {"clearcoat", double(e.clearcoat)},
+                       {"clearcoat_roughness", double(e.clearcoatRoughness)},
+                       {"clearcoat_texture", e.clearcoatTexture},
+                       {"clearcoat_roughness_texture", e.clearcoatRoughnessTexture},
+                       {"clearcoat_normal_texture", e.clearcoatNormalTexture},
+                       {"clearcoat_normal_scale", double(e.clearcoatNormalScale)}};
+}
+
 json materialJson(const Material& m) {
     json j = {{"name", m.name},
             {"base_color", f4(m.baseColor)},
@@ -176,6 +195,7 @@ json materialJson(const Material& m) {
             {"normal_texture", m.normalTexture},
             {"normal_scale", double(m.normalScale)}};
     addUvTransforms(j, m);
+    addMaterialExtensions(j, m);
     return j;
 }
 

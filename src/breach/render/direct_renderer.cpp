@@ -16,6 +16,7 @@
 #include "breach/render/pass_clock.h"
 #include "breach/resources/gpu_scene.h"
 #include "breach/resources/light_table.h"
+#include "breach/resources/material_features.h"
 #include "breach/resources/material_table.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
@@ -83,28 +84,16 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     // (render/capabilities.h).
     why = validate(name(), options);
     if (!why.empty()) return false;
-    // Only what the scene has is compiled in: the light loop where it has point/spot lights, each texture kind
-    // where a drawn mesh with UVs has a material that uses it.
-    bool metalRough = false, normalMaps = false, emissiveMaps = false, uvTransforms = false;
-    for (const Object& o : scene.objects) {
-        if (!scene.meshes[o.mesh].hasUvs()) continue;
-        const Material& m = scene.materials[o.material];
-        metalRough |= m.metallicRoughnessTexture >= 0;
-        normalMaps |= m.normalTexture >= 0;
-        emissiveMaps |= m.emissiveTexture >= 0;
-        uvTransforms |= m.hasUvTransform();
-    }
     lights_.create(scene);
     const gl::ContextInfo info = gl::queryContextInfo();
     if (options.shadows && sceneCastsShadows(scene)) // the casters' bounds' loops
         framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads, lingerNs(options));
     if (!shadows_.create(world, options, info, framePool_.get(), why)) return false;
-    const std::vector<std::pair<std::string, std::string>> defines = {{"SCENE_LIGHTS", lights_.count() ? "1" : "0"},
-                                 {"SCENE_SHADOWS", shadows_.enabled() ? "1" : "0"},
-                                 {"MATERIAL_METAL_ROUGH_MAPS", metalRough ? "1" : "0"},
-                                 {"MATERIAL_NORMAL_MAPS", normalMaps ? "1" : "0"},
-                                 {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"},
-                                 {"MATERIAL_UV_TRANSFORMS", uvTransforms ? "1" : "0"}};
+    // Only what the scene has is compiled in: the light loop where it has point/spot lights, each kind of map and
+    // material extension where a drawn material uses it (materialShaderDefines, as the GPU-driven renderers).
+    std::vector<std::pair<std::string, std::string>> defines = {{"SCENE_LIGHTS", lights_.count() ? "1" : "0"},
+                                                                {"SCENE_SHADOWS", shadows_.enabled() ? "1" : "0"}};
+    for (auto& d : materialShaderDefines(scene)) defines.push_back(d);
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, defines, why);
     if (!program_) return false;
     if (shadows_.enabled()) {
@@ -256,8 +245,7 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     const glm::mat4 model(rel);
     glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
     glUniformMatrix3fv(gpu::kLocNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
-    const MaterialMaps maps{mat.baseColorTexture >= 0 && gm.hasUvs, mat.metallicRoughnessTexture >= 0 && gm.hasUvs,
-                            mat.normalTexture >= 0 && gm.hasUvs, mat.emissiveTexture >= 0 && gm.hasUvs};
+    const MaterialMaps maps = materialMaps(mat, gm.hasUvs);
     glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
     glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
     const uint32_t flags = materialFlags(mat, maps);
@@ -271,6 +259,7 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     if (maps.metalRough) bindTexture(bound, 1, gpu::kMetalRoughUnit, mat.metallicRoughnessTexture);
     if (maps.normal) bindTexture(bound, 2, gpu::kNormalMapUnit, mat.normalTexture);
     if (maps.emissive) bindTexture(bound, 3, gpu::kEmissiveUnit, mat.emissiveTexture);
+    if (flags & (gpu::kMaterialSpecular | gpu::kMaterialClearcoat)) setExtensions(mat, flags, gm.hasUvs, bound);
     bindVao(state, bound, gm);
     glDrawElements(GL_TRIANGLES, gm.indexCount, GL_UNSIGNED_INT, nullptr);
     return 1;
@@ -280,6 +269,20 @@ void DirectRenderer::setUvTransforms(const Material& m) {
     glm::vec4 rows[2 * kTextureSlotCount];
     writeUvTransforms(m, rows);
     glUniform4fv(gpu::kLocUvTransform, GLsizei(2 * kTextureSlotCount), glm::value_ptr(rows[0]));
+}
+
+void DirectRenderer::setExtensions(const Material& m, uint32_t flags, bool hasUvs, BoundTextures& bound) const {
+    const MaterialExtMaps maps = materialExtMaps(m, hasUvs);
+    glUniform1ui(gpu::kLocMaterialExtFlags, materialExtFlags(maps));
+    // Each uniform exists only where a drawn material has its extension (materialShaderDefines).
+    if (flags & gpu::kMaterialSpecular) glUniform4fv(gpu::kLocSpecular, 1, glm::value_ptr(specularParams(m.ext)));
+    if (flags & gpu::kMaterialClearcoat) glUniform4fv(gpu::kLocClearcoat, 1, glm::value_ptr(clearcoatParams(m.ext)));
+    const MaterialExtensions& e = m.ext;
+    if (maps.specular) bindTexture(bound, 4, gpu::kSpecularUnit, e.specularTexture);
+    if (maps.specularColor) bindTexture(bound, 5, gpu::kSpecularColorUnit, e.specularColorTexture);
+    if (maps.clearcoat) bindTexture(bound, 6, gpu::kClearcoatUnit, e.clearcoatTexture);
+    if (maps.clearcoatRoughness) bindTexture(bound, 7, gpu::kClearcoatRoughnessUnit, e.clearcoatRoughnessTexture);
+    if (maps.clearcoatNormal) bindTexture(bound, 8, gpu::kClearcoatNormalUnit, e.clearcoatNormalTexture);
 }
 
 void DirectRenderer::bindTexture(BoundTextures& bound, int slot, int unit, int texture) const {

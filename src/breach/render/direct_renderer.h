@@ -40,7 +40,7 @@ private:
     };
     // What a run of draws has bound already (a repeated binding is skipped).
     struct BoundTextures {
-        GLuint textures[4] = {0, 0, 0, 0};
+        GLuint textures[9] = {}; // per TextureSlot, then the extensions' maps (specular, colour, coat, roughness, normal)
         GLuint vao = 0;
     };
     static GpuMesh uploadMesh(const Mesh& m);
@@ -68,6 +68,8 @@ private:
     void bindTexture(BoundTextures& bound, int slot, int unit, int texture) const;
     // The material's KHR_texture_transform rows into u_uvTransform (only for a draw whose flags say it has one).
     static void setUvTransforms(const Material& m);
+    // The material's extension factors and maps (only for a draw whose flags say it has specular or clearcoat).
+    void setExtensions(const Material& m, uint32_t flags, bool hasUvs, BoundTextures& bound) const;
     static void bindVao(gl::StateScope& state, BoundTextures& bound, const GpuMesh& gm);
     RenderOptions options_;
     gl::Program program_;

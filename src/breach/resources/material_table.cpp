@@ -1,9 +1,11 @@
 // Material table and texture residency.
 #include "breach/resources/material_table.h"
 
+#include "breach/resources/material_features.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
 
+#include <functional>
 #include <map>
 #include <tuple>
 
@@ -18,6 +20,9 @@ uint32_t materialFlags(const Material& m, const MaterialMaps& maps) {
     if (m.alphaMode == AlphaMode::Mask) flags |= gpu::kMaterialAlphaMask;
     if (m.alphaMode == AlphaMode::Blend) flags |= gpu::kMaterialAlphaBlend;
     if (m.doubleSided) flags |= gpu::kMaterialDoubleSided;
+    if (m.ext.unlit) flags |= gpu::kMaterialUnlit; // the extensions it excludes are not read with it
+    else if (m.ext.hasSpecular()) flags |= gpu::kMaterialSpecular;
+    if (!m.ext.unlit && m.ext.hasClearcoat()) flags |= gpu::kMaterialClearcoat;
     const bool sampled[kTextureSlotCount] = {maps.baseColor, maps.metalRough, maps.normal, maps.emissive};
     for (size_t k = 0; k < kTextureSlotCount; ++k)
         if (sampled[k] && !m.uvTransforms[k].identity()) flags |= gpu::kMaterialUvTransform;
@@ -48,6 +53,8 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         const Material& m = scene.materials[o.material];
         if (!scene.meshes[o.mesh].hasUvs()) continue;
         for (int t : {m.baseColorTexture, m.metallicRoughnessTexture, m.normalTexture, m.emissiveTexture})
+            if (t >= 0 && size_t(t) < used.size()) used[size_t(t)] = true;
+        for (int t : extensionTextures(m))
             if (t >= 0 && size_t(t) < used.size()) used[size_t(t)] = true;
     }
     struct Slot {
@@ -109,6 +116,7 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         }
     }
     records_.clear();
+    extRecords_.clear();
     auto slotOf = [&](int t) { return t >= 0 && size_t(t) < slots.size() ? slots[size_t(t)] : Slot{}; };
     auto resident = [&](const Slot& sl) { return bindless_ ? sl.handle != 0 : sl.array != gpu::kNoTexture; };
     auto pack = [&](const Slot& sl) {
@@ -128,30 +136,63 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         const uint32_t flags = materialFlags(m, {resident(base), resident(mr), resident(normal), resident(emissive)});
         r.flags = glm::uvec4(flags, 0, 0, 0);
         writeUvTransforms(m, r.uvTransform);
+        if (needsExtRecord(m)) {
+            r.flags.y = uint32_t(extRecords_.size());
+            extRecords_.push_back(extRecord(m, [&](int t) { return pack(slotOf(t)); },
+                                            [&](int t) { return resident(slotOf(t)); }));
+        }
         records_.push_back(r);
     }
     table_ = gl::createBuffer();
     glNamedBufferStorage(table_.get(), GLsizeiptr(std::max<size_t>(1, records_.size()) * sizeof(gpu::MaterialRecord)),
                          records_.empty() ? nullptr : records_.data(), 0);
+    extTable_ = gl::createBuffer();
+    glNamedBufferStorage(extTable_.get(), GLsizeiptr(std::max<size_t>(1, extRecords_.size()) * sizeof(gpu::MaterialExtRecord)),
+                         extRecords_.empty() ? nullptr : extRecords_.data(), 0);
+    materialDefines_ = materialShaderDefines(scene);
     return true;
+}
+
+std::array<int, 5> MaterialTable::extensionTextures(const Material& m) {
+    if (!needsExtRecord(m)) return {-1, -1, -1, -1, -1};
+    const MaterialExtensions& e = m.ext;
+    return {e.specularTexture, e.specularColorTexture, e.clearcoatTexture, e.clearcoatRoughnessTexture,
+            e.clearcoatNormalTexture};
+}
+
+gpu::MaterialExtRecord MaterialTable::extRecord(const Material& m, const std::function<glm::uvec2(int)>& pack,
+                                                const std::function<bool(int)>& resident) {
+    const MaterialExtensions& e = m.ext;
+    gpu::MaterialExtRecord x{};
+    x.specular = specularParams(e);
+    x.clearcoat = clearcoatParams(e);
+    x.textures0 = glm::uvec4(pack(e.specularTexture), pack(e.specularColorTexture));
+    x.textures1 = glm::uvec4(pack(e.clearcoatTexture), pack(e.clearcoatRoughnessTexture));
+    x.textures2 = glm::uvec4(pack(e.clearcoatNormalTexture), 0u, 0u);
+    // The maps a draw with UVs samples, where resident; the shader clears them for a mesh without UVs.
+    MaterialExtMaps maps = materialExtMaps(m, true);
+    maps.specular = maps.specular && resident(e.specularTexture);
+    maps.specularColor = maps.specularColor && resident(e.specularColorTexture);
+    maps.clearcoat = maps.clearcoat && resident(e.clearcoatTexture);
+    maps.clearcoatRoughness = maps.clearcoatRoughness && resident(e.clearcoatRoughnessTexture);
+    maps.clearcoatNormal = maps.clearcoatNormal && resident(e.clearcoatNormalTexture);
+    x.flags = glm::uvec4(materialExtFlags(maps), 0u, 0u, 0u);
+    return x;
 }
 
 void MaterialTable::bind() const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMaterialBinding, table_.get());
+    // Only where a material has extensions: a frame without them makes the GL calls it always made.
+    if (!extRecords_.empty()) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kMaterialExtBinding, extTable_.get());
     for (size_t i = 0; i < arrays_.size(); ++i) glBindTextureUnit(GLuint(gpu::kBaseColorUnit) + GLuint(i), arrays_[i].get());
 }
 
 std::vector<std::pair<std::string, std::string>> MaterialTable::shaderDefines() const {
-    // Only the texture kinds some material has are compiled in (no normal-map path without normal maps).
-    uint32_t any = 0;
-    for (const gpu::MaterialRecord& r : records_) any |= r.flags.x;
-    auto has = [&](uint32_t flag) { return (any & flag) != 0 ? "1" : "0"; };
-    return {{"TEXTURE_ARRAY_COUNT", std::to_string(arrays_.size())},
-            {"TEXTURE_BINDLESS", bindless_ ? "1" : "0"},
-            {"MATERIAL_METAL_ROUGH_MAPS", has(gpu::kMaterialHasMetalRough)},
-            {"MATERIAL_NORMAL_MAPS", has(gpu::kMaterialHasNormalMap)},
-            {"MATERIAL_EMISSIVE_MAPS", has(gpu::kMaterialHasEmissiveMap)},
-            {"MATERIAL_UV_TRANSFORMS", has(gpu::kMaterialUvTransform)}};
+    // Only the kinds of map and extension a drawn material has are compiled in (materialShaderDefines).
+    std::vector<std::pair<std::string, std::string>> defines = {{"TEXTURE_ARRAY_COUNT", std::to_string(arrays_.size())},
+                                                                {"TEXTURE_BINDLESS", bindless_ ? "1" : "0"}};
+    defines.insert(defines.end(), materialDefines_.begin(), materialDefines_.end());
+    return defines;
 }
 
 } // namespace breach

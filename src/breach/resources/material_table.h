@@ -7,6 +7,8 @@
 #include "breach/scene/scene.h"
 #include "shared/gpu_records.h"
 
+#include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,9 +44,17 @@ public:
     // TEXTURE_ARRAY_COUNT, TEXTURE_BINDLESS for the fragment shader.
     std::vector<std::pair<std::string, std::string>> shaderDefines() const;
     const std::vector<gpu::MaterialRecord>& records() const { return records_; }
+    // The materials with extensions (MaterialRecord.flags.y indexes it); empty when none has any.
+    const std::vector<gpu::MaterialExtRecord>& extRecords() const { return extRecords_; }
 
 private:
+    static std::array<int, 5> extensionTextures(const Material& m);
+    static gpu::MaterialExtRecord extRecord(const Material& m, const std::function<glm::uvec2(int)>& pack,
+                                            const std::function<bool(int)>& resident);
     gl::Buffer table_;
+    gl::Buffer extTable_;
+    std::vector<gpu::MaterialExtRecord> extRecords_;
+    std::vector<std::pair<std::string, std::string>> materialDefines_;
     std::vector<gl::Texture> arrays_;    // arrays path
     std::vector<gl::Texture> singles_;   // bindless path
     std::vector<GLuint64> handles_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "breach/scene/bytes.h"
+#include "breach/scene/material_extensions.h"
 #include "breach/scene/uv_transform.h"
 #include "breach/scene/vertex_encoding.h"
 
@@ -98,6 +99,8 @@ struct Material {
     float normalScale = 1.0f;         // normalTexture.scale: scales the map's X and Y
     // Per texture slot (TextureSlot order), KHR_texture_transform's map of TEXCOORD_0; identity without one.
     std::array<UvTransform, kTextureSlotCount> uvTransforms{};
+    // KHR_materials_unlit, _ior, _specular, _clearcoat (their defaults: none of them).
+    MaterialExtensions ext;
     // A slot that samples a texture through a transform other than the identity.
     bool hasUvTransform() const;
 };

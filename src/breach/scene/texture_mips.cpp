@@ -545,6 +545,11 @@ std::vector<MipChainPlan> planMipChains(const Scene& scene) {
         if (valid(m.normalTexture)) uses[size_t(m.normalTexture)].normal = true;
         for (int t : {m.baseColorTexture, m.metallicRoughnessTexture, m.emissiveTexture})
             if (valid(t)) uses[size_t(t)].other = true;
+        // The material extensions' maps (scene/material_extensions.h): the coat's normal map is a normal map.
+        if (valid(m.ext.clearcoatNormalTexture)) uses[size_t(m.ext.clearcoatNormalTexture)].normal = true;
+        for (int t : {m.ext.specularTexture, m.ext.specularColorTexture, m.ext.clearcoatTexture,
+                      m.ext.clearcoatRoughnessTexture})
+            if (valid(t)) uses[size_t(t)].other = true;
         if (!valid(m.baseColorTexture)) continue;
         Uses& u = uses[size_t(m.baseColorTexture)];
         if (m.alphaMode == AlphaMode::Blend) u.blended = true;
