@@ -225,6 +225,26 @@ def texture_transform(ext):
 mutate('texture_transform_offset_arity.gltf', texture_transform({'offset': [1]}))
 mutate('texture_transform_rotation_1e39.gltf', texture_transform({'rotation': 1e39}))
 mutate('texture_transform_texcoord_negative.gltf', texture_transform({'texCoord': -1}))
+# KHR_materials_ior, _specular, _clearcoat: the schemas' ranges (ior 0 or >= 1, factors in 0..1, specular colour
+# >= 0), every number finite as a float, texture references in range (gltf_material_extensions.cpp).
+def material_extension(name, value, textures=False):
+    def change(d):
+        d['extensionsUsed'] = [name]
+        d['materials'][0]['extensions'] = {name: value}
+        if textures:
+            d['textures'] = [{}]
+    return change
+mutate('material_ior_below_one.gltf', material_extension('KHR_materials_ior', {'ior': 0.5}))
+mutate('material_ior_1e39.gltf', material_extension('KHR_materials_ior', {'ior': 1e39}))
+mutate('material_ior_not_object.gltf', material_extension('KHR_materials_ior', [1.5]))
+mutate('material_specular_factor_negative.gltf', material_extension('KHR_materials_specular', {'specularFactor': -0.5}))
+mutate('material_specular_color_negative.gltf',
+       material_extension('KHR_materials_specular', {'specularColorFactor': [1, -1, 1]}))
+mutate('material_clearcoat_factor_above_one.gltf', material_extension('KHR_materials_clearcoat', {'clearcoatFactor': 2}))
+mutate('material_clearcoat_texture_index.gltf',
+       material_extension('KHR_materials_clearcoat', {'clearcoatFactor': 1, 'clearcoatTexture': {'index': 4}}, True))
+mutate('material_clearcoat_normal_scale_1e39.gltf', material_extension(
+    'KHR_materials_clearcoat', {'clearcoatFactor': 1, 'clearcoatNormalTexture': {'index': 0, 'scale': 1e39}}, True))
 
 # Valid: every texture slot of a metallic-roughness material. Image 0 is both colour and data (glTF texture 0 is the
 # base colour and the metallic-roughness texture of material 0, texture 3 repeats its (image, sampler) pair as an
@@ -233,7 +253,7 @@ mutate('texture_transform_texcoord_negative.gltf', texture_transform({'texCoord'
 PBR_ROWS = [TEXTURE_ROWS,
             b'\0' + b'\x80\x80\xff\xff' * 2 + b'\0' + b'\x80\x80\xff\xff' * 2,  # flat normal map
             b'\0' + b'\xff\xff\x00\xff' * 2 + b'\0' + b'\x00\x00\xff\xff' * 2]
-def pbr_textures_glb():
+def pbr_doc():
     images = [png(2, 2, 8, 6, rows) for rows in PBR_ROWS]
     uvs = struct.pack('<6f', 0, 0, 1, 0, 0, 1)
     blob = data + uvs
@@ -251,6 +271,9 @@ def pbr_textures_glb():
     doc['images'] = [{'bufferView': 4 + i, 'mimeType': 'image/png'} for i in range(3)]
     doc['samplers'] = [{'magFilter': 9728, 'wrapS': 33071}]
     doc['textures'] = [{'source': 0, 'sampler': 0}, {'source': 1}, {'source': 2, 'sampler': 0}, {'source': 0, 'sampler': 0}]
+    return doc, blob
+def pbr_textures_glb():
+    doc, blob = pbr_doc()
     doc['extensionsUsed'] = ['KHR_materials_emissive_strength']
     doc['materials'] = [
         {'name': 'every-slot',
@@ -266,6 +289,36 @@ def pbr_textures_glb():
     ]
     return glb(doc, blob)
 files['pbr_textures.glb'] = pbr_textures_glb()
+
+# Valid: KHR_materials_unlit, _ior, _specular, _clearcoat on pbr_textures.glb's images (0 colour/data, 1 normal map,
+# 2 emissive), clearcoat required; a coat texture on TEXCOORD_1 (dropped, warned) and one with a transform (drawn
+# untransformed, warned).
+def material_extensions_glb():
+    doc, blob = pbr_doc()
+    doc['extensionsUsed'] = ['KHR_materials_unlit', 'KHR_materials_ior', 'KHR_materials_specular',
+                             'KHR_materials_clearcoat', 'KHR_texture_transform']
+    doc['extensionsRequired'] = ['KHR_materials_clearcoat']
+    doc['materials'] = [
+        {'name': 'unlit', 'pbrMetallicRoughness': {'baseColorFactor': [1, 0.5, 0.25, 1], 'baseColorTexture': {'index': 0},
+                                                   'metallicFactor': 0, 'roughnessFactor': 0.9},
+         'extensions': {'KHR_materials_unlit': {}}},
+        {'name': 'specular', 'extensions': {
+            'KHR_materials_ior': {'ior': 1.45},
+            'KHR_materials_specular': {'specularFactor': 0.5, 'specularColorFactor': [1, 0.5, 2],
+                                       'specularTexture': {'index': 0}, 'specularColorTexture': {'index': 0}}}},
+        {'name': 'clearcoat', 'extensions': {'KHR_materials_clearcoat': {
+            'clearcoatFactor': 0.75, 'clearcoatRoughnessFactor': 0.25, 'clearcoatTexture': {'index': 0},
+            'clearcoatRoughnessTexture': {'index': 0}, 'clearcoatNormalTexture': {'index': 1, 'scale': 0.5}}}},
+        {'name': 'ior-zero', 'extensions': {'KHR_materials_ior': {'ior': 0}}},
+        {'name': 'coat-second-uv-set', 'extensions': {'KHR_materials_clearcoat': {
+            'clearcoatFactor': 1, 'clearcoatTexture': {'index': 2, 'texCoord': 1}}}},
+        {'name': 'coat-transformed', 'extensions': {'KHR_materials_clearcoat': {
+            'clearcoatFactor': 1,
+            'clearcoatTexture': {'index': 2, 'extensions': {'KHR_texture_transform': {'scale': [2, 2]}}}}}},
+    ]
+    doc['meshes'][0]['primitives'] = [dict(doc['meshes'][0]['primitives'][0], material=i) for i in range(6)]
+    return glb(doc, blob)
+files['material_extensions.glb'] = material_extensions_glb()
 
 # Valid: KHR_lights_punctual, one light of each type on its own node (castShadows: directional only, docs/lights.md).
 def lights_punctual(d):

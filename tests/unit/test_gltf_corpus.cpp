@@ -94,6 +94,19 @@ const Hostile kHostile[] = {
     {"texture_transform_texcoord_negative.gltf",
      "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform.texCoord: must be an integer "
      ">= 0"},
+    {"material_ior_below_one.gltf", "materials[0].extensions.KHR_materials_ior.ior: must be 0 or >= 1"},
+    {"material_ior_1e39.gltf", "materials[0].extensions.KHR_materials_ior.ior: must be a finite number"},
+    {"material_ior_not_object.gltf", "materials[0].extensions.KHR_materials_ior: expected an object"},
+    {"material_specular_factor_negative.gltf",
+     "materials[0].extensions.KHR_materials_specular.specularFactor: must be in 0..1"},
+    {"material_specular_color_negative.gltf",
+     "materials[0].extensions.KHR_materials_specular.specularColorFactor[1]: must be >= 0"},
+    {"material_clearcoat_factor_above_one.gltf",
+     "materials[0].extensions.KHR_materials_clearcoat.clearcoatFactor: must be in 0..1"},
+    {"material_clearcoat_texture_index.gltf",
+     "materials[0].extensions.KHR_materials_clearcoat.clearcoatTexture.index: texture 4 does not exist (1 textures)"},
+    {"material_clearcoat_normal_scale_1e39.gltf",
+     "materials[0].extensions.KHR_materials_clearcoat.clearcoatNormalTexture.scale: must be a finite number"},
     {"draco_truncated.gltf", BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": draco: Failed to decode point attributes.")},
     {"draco_attribute_id_missing.gltf",
      BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": attribute POSITION: unique id 7 is not in the draco stream")},
@@ -142,6 +155,7 @@ const char* const kDedicatedHostile[] = {"image_uri_fifo.gltf"};
 const char* const kValidOrRepaired[] = {"missing_normals.gltf", "triangle.gltf", "triangle.glb",
                                         "uri_percent_encoded_ok.gltf", "no_scenes.gltf", "textured_triangle.glb",
                                         "pbr_textures.glb", "lights_punctual.gltf", // these two: test_gltf_materials.cpp
+                                        "material_extensions.glb", // test_gltf_material_extensions.cpp, test_package.cpp
                                         "draco_triangle.gltf", "webp_texture.gltf"}; // test_gltf_draco/_webp.cpp
 
 TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {

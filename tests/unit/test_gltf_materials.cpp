@@ -162,11 +162,23 @@ breach::Scene checkAgainstJson(const std::string& path, breach::ImportResult& r)
             nlohmann::json info;
             int index;
             bool srgb;
-        } slots[] = {{"baseColorTexture", pbr.value("baseColorTexture", nlohmann::json()), m.baseColorTexture, true},
-                     {"metallicRoughnessTexture", pbr.value("metallicRoughnessTexture", nlohmann::json()),
-                      m.metallicRoughnessTexture, false},
-                     {"normalTexture", jm.value("normalTexture", nlohmann::json()), m.normalTexture, false},
-                     {"emissiveTexture", jm.value("emissiveTexture", nlohmann::json()), m.emissiveTexture, true}};
+        };
+        std::vector<Slot> slots = {
+            {"baseColorTexture", pbr.value("baseColorTexture", nlohmann::json()), m.baseColorTexture, true},
+            {"metallicRoughnessTexture", pbr.value("metallicRoughnessTexture", nlohmann::json()),
+             m.metallicRoughnessTexture, false},
+            {"normalTexture", jm.value("normalTexture", nlohmann::json()), m.normalTexture, false},
+            {"emissiveTexture", jm.value("emissiveTexture", nlohmann::json()), m.emissiveTexture, true}};
+        // KHR_materials_clearcoat's maps (linear), read since the extension is.
+        const auto ext = jm.value("extensions", nlohmann::json::object());
+        const auto coat = ext.value("KHR_materials_clearcoat", nlohmann::json::object());
+        slots.push_back({"clearcoatTexture", coat.value("clearcoatTexture", nlohmann::json()), m.ext.clearcoatTexture, false});
+        slots.push_back({"clearcoatRoughnessTexture", coat.value("clearcoatRoughnessTexture", nlohmann::json()),
+                         m.ext.clearcoatRoughnessTexture, false});
+        slots.push_back({"clearcoatNormalTexture", coat.value("clearcoatNormalTexture", nlohmann::json()),
+                         m.ext.clearcoatNormalTexture, false});
+        EXPECT_EQ(m.ext.clearcoat, coat.value("clearcoatFactor", 0.0f));
+        EXPECT_EQ(m.ext.clearcoatRoughness, coat.value("clearcoatRoughnessFactor", 0.0f));
         for (const Slot& slot : slots) {
             SCOPED_TRACE(slot.name);
             if (slot.info.is_null() || slot.info.value("texCoord", 0) != 0) {
@@ -191,7 +203,7 @@ breach::Scene checkAgainstJson(const std::string& path, breach::ImportResult& r)
 }
 
 TEST(GltfMaterials, ClearCoatTestAgainstItsJson) {
-    // KHR_materials_clearcoat (ignored) over metallic-roughness materials with roughness, normal and emissive maps.
+    // KHR_materials_clearcoat over metallic-roughness materials with roughness, normal and emissive maps.
     const std::string path = kMaterialsModels + "ClearCoat-glTF/ClearCoatTest.gltf";
     REQUIRE_MODEL_FILE(path);
     breach::ImportResult r;
@@ -215,8 +227,13 @@ TEST(GltfMaterials, ClearCoatTestAgainstItsJson) {
     EXPECT_EQ(s.materials[9].normalTexture, s.materials[10].normalTexture);
     EXPECT_EQ(s.materials[9].normalTexture, s.materials[15].normalTexture);
     EXPECT_NE(s.materials[9].normalTexture, s.materials[14].normalTexture); // image 4, PlasticWrap_normals.jpg
-    // Scene textures: image 1 (colour), 2 (data), 3 and 4 (normal maps), 5 (emissive); image 0 is used by clearcoat only.
-    EXPECT_EQ(s.textures.size(), 5u);
+    // Scene textures: image 1 (colour), 2 (data), 3 and 4 (normal maps), 5 (emissive), and the coat's: image 0
+    // (PartialCoating.png, its weight), 2 again as the roughness map (the same linear texture), 3 as a normal map.
+    EXPECT_EQ(s.textures.size(), 6u);
+    EXPECT_EQ(s.materials[1].ext.clearcoat, 1.0f); // "Simple_Coated"
+    EXPECT_EQ(s.materials[1].ext.clearcoatRoughness, 0.03f);
+    EXPECT_FALSE(s.materials[0].ext.hasClearcoat());
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings.front(); // the extension is read, not warned about
 }
 
 TEST(GltfMaterials, BoxTexcoordsDropsItsSecondUvSetTexture) {

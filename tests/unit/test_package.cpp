@@ -4,6 +4,7 @@
 // valid one; tests/corpus/package/ holds the same bytes as files (the fuzz seeds), checked against this list and
 // rewritten with BREACH_WRITE_PACKAGE_CORPUS=1.
 #include "../common/shared_scenes.h"
+#include "breach/assets/gltf_import.h"
 #include "breach/assets/lights_json.h"
 #include "breach/assets/scene_source.h"
 #include "breach/package/condition_geometry.h"
@@ -101,6 +102,19 @@ void expectMaterialEqual(const Material& a, const Material& b, const std::string
         EXPECT_BITS(a.uvTransforms[k].scale, b.uvTransforms[k].scale, slot + ".scale");
         EXPECT_BITS(a.uvTransforms[k].rotation, b.uvTransforms[k].rotation, slot + ".rotation");
     }
+    const MaterialExtensions &x = a.ext, &y = b.ext;
+    EXPECT_FIELD(x.unlit, y.unlit, ".ext.unlit");
+    EXPECT_BITS(x.ior, y.ior, ".ext.ior");
+    EXPECT_BITS(x.specular, y.specular, ".ext.specular");
+    EXPECT_BITS(x.specularColor, y.specularColor, ".ext.specularColor");
+    EXPECT_FIELD(x.specularTexture, y.specularTexture, ".ext.specularTexture");
+    EXPECT_FIELD(x.specularColorTexture, y.specularColorTexture, ".ext.specularColorTexture");
+    EXPECT_BITS(x.clearcoat, y.clearcoat, ".ext.clearcoat");
+    EXPECT_BITS(x.clearcoatRoughness, y.clearcoatRoughness, ".ext.clearcoatRoughness");
+    EXPECT_FIELD(x.clearcoatTexture, y.clearcoatTexture, ".ext.clearcoatTexture");
+    EXPECT_FIELD(x.clearcoatRoughnessTexture, y.clearcoatRoughnessTexture, ".ext.clearcoatRoughnessTexture");
+    EXPECT_FIELD(x.clearcoatNormalTexture, y.clearcoatNormalTexture, ".ext.clearcoatNormalTexture");
+    EXPECT_BITS(x.clearcoatNormalScale, y.clearcoatNormalScale, ".ext.clearcoatNormalScale");
 }
 
 void expectTextureEqual(const Texture& a, const Texture& b, const std::string& where) {
@@ -267,6 +281,22 @@ TEST(Package, RoundTripsEveryTestSceneExactly) {
     }
     std::printf("round trip on %zu scenes; skipped (not on this machine):%s\n", done, skipped.empty() ? " none" : skipped.c_str());
     EXPECT_GE(done, 3u);
+}
+
+TEST(Package, RoundTripsMaterialExtensionsAndWritesNoKeyWithout) {
+    // tests/corpus/material_extensions.glb: unlit, ior 1.45 and 0, specular and clearcoat with every map.
+    Scene scene;
+    const ImportResult r = importGltf(BREACH_SOURCE_DIR "/tests/corpus/material_extensions.glb", scene);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_TRUE(scene.materials[2].ext.hasClearcoat());
+    expectRoundTrip(scene, "material_extensions");
+    // Without extensions the optional key is absent: the bytes of a package written before it existed.
+    for (Material& m : scene.materials) m.ext = MaterialExtensions{};
+    std::vector<uint8_t> bytes;
+    std::string why;
+    ASSERT_TRUE(encodePackage(scene, bytes, why)) << why;
+    const std::string text(bytes.begin(), bytes.end());
+    EXPECT_EQ(text.find("\"extensions\""), std::string::npos);
 }
 
 TEST(Package, RoundTripsASceneTenMillionUnitsFromTheOriginExactly) {
