@@ -104,7 +104,7 @@ void main() {
     breachSurfaceLayerDefaults(s);
 #if MATERIAL_SPECULAR || MATERIAL_CLEARCOAT
     if ((flags & (kMaterialSpecular | kMaterialClearcoat)) != 0u) {
-        MaterialExtRecord x = materialExts[m.flags.y];
+        MaterialExtRecord x = materialExts[m.flags.z];
         uint e = v_uvFormat == kUvNone ? 0u : x.flags.x; // the extensions' maps read TEXCOORD_0, untransformed
 #if !VERTEX_HAS_UV
         e = 0u;

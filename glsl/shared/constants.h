@@ -15,7 +15,7 @@ BREACH_CONST uint kObjectBinding = 2u;       // SSBO ObjectTransform[]: per fram
 BREACH_CONST uint kObjectInfoBinding = 27u;  // SSBO ObjectInfo[]: mesh, material, flags per object
 BREACH_CONST uint kMeshBinding = 3u;         // SSBO MeshRecord[]
 BREACH_CONST uint kMaterialBinding = 4u;     // SSBO MaterialRecord[]
-BREACH_CONST uint kMaterialExtBinding = 33u; // SSBO MaterialExtRecord[]: the materials with extensions (MaterialRecord.flags.y)
+BREACH_CONST uint kMaterialExtBinding = 33u; // SSBO MaterialExtRecord[]: the materials with extensions (MaterialRecord.flags.z)
 BREACH_CONST uint kCullListBinding = 5u;     // SSBO uint[]: object index per cull slot (kNoObject = padding)
 BREACH_CONST uint kSlotPrefixBinding = 6u;   // SSBO uint[]: rank of a visible slot within its workgroup
 BREACH_CONST uint kGroupCountBinding = 7u;   // SSBO uint[]: visible slots per workgroup
@@ -126,11 +126,11 @@ BREACH_CONST int kMetalRoughUnit = 1;
 BREACH_CONST int kNormalMapUnit = 2;
 BREACH_CONST int kEmissiveUnit = 3;
 // The direct renderer's material-extension textures (MaterialExtRecord's on the GPU-driven one).
-BREACH_CONST int kSpecularUnit = 4;
-BREACH_CONST int kSpecularColorUnit = 5;
-BREACH_CONST int kClearcoatUnit = 6;
-BREACH_CONST int kClearcoatRoughnessUnit = 7;
-BREACH_CONST int kClearcoatNormalUnit = 8;
+BREACH_CONST int kSpecularUnit = 5;
+BREACH_CONST int kSpecularColorUnit = 6;
+BREACH_CONST int kClearcoatUnit = 7;
+BREACH_CONST int kClearcoatRoughnessUnit = 8;
+BREACH_CONST int kClearcoatNormalUnit = 9;
 BREACH_CONST int kShadowAtlasUnit = 25;      // the shadow atlas (depth compare sampler), above every material unit
 
 // Compute workgroup sizes. Each pipeline bucket's cull slots are padded to a multiple of kCullGroupSize so a
@@ -171,9 +171,9 @@ BREACH_CONST uint kMaterialHasEmissiveMap = 64u;
 BREACH_CONST uint kMaterialUvTransform = 128u;  // a sampled slot has a KHR_texture_transform (MaterialRecord.uvTransform)
 // glTF material extensions (scene/material_extensions.h); each compiles its shader code in only where a drawn
 // material has it (MATERIAL_UNLIT, MATERIAL_SPECULAR, MATERIAL_CLEARCOAT).
-BREACH_CONST uint kMaterialUnlit = 256u;        // KHR_materials_unlit: base colour only (shading.glsl breachUnlit)
-BREACH_CONST uint kMaterialSpecular = 512u;     // KHR_materials_ior / _specular: MaterialExtRecord.specular
-BREACH_CONST uint kMaterialClearcoat = 1024u;   // KHR_materials_clearcoat: MaterialExtRecord.clearcoat
+BREACH_CONST uint kMaterialUnlit = 512u;        // KHR_materials_unlit: base colour only (shading.glsl breachUnlit)
+BREACH_CONST uint kMaterialSpecular = 1024u;     // KHR_materials_ior / _specular: MaterialExtRecord.specular
+BREACH_CONST uint kMaterialClearcoat = 2048u;   // KHR_materials_clearcoat: MaterialExtRecord.clearcoat
 // The extensions' texture maps (MaterialExtRecord.flags.x, the direct renderer's u_materialExtFlags): resident and
 // the mesh has UVs.
 BREACH_CONST uint kMaterialExtSpecularMap = 1u;        // specularTexture (A)

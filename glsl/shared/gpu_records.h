@@ -56,7 +56,7 @@ struct MaterialRecord {
     uvec4 textures1;  // xy: normal map, zw: emissive
     vec4 params;      // x alpha cutoff, y metallic factor, z roughness factor, w normal scale
     vec4 emissive;    // rgb: emissive factor * strength (linear), w unused
-    uvec4 flags;      // x kMaterial* flags, y its MaterialExtRecord (with kMaterialSpecular or kMaterialClearcoat), zw unused
+    uvec4 flags;      // x kMaterial* flags, z its MaterialExtRecord (with kMaterialSpecular or kMaterialClearcoat), yw unused
     // KHR_texture_transform per texture slot k (base colour, metallic-roughness, normal, emissive): rows 2k and
     // 2k+1 of its 2x3 map, uv' = (dot(row.xy, uv) + row.z) per row; read only with kMaterialUvTransform.
     vec4 uvTransform[8];

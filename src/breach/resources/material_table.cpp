@@ -137,7 +137,7 @@ bool MaterialTable::create(const Scene& scene, TexturePath path, bool bindlessAv
         r.flags = glm::uvec4(flags, 0, 0, 0);
         writeUvTransforms(m, r.uvTransform);
         if (needsExtRecord(m)) {
-            r.flags.y = uint32_t(extRecords_.size());
+            r.flags.z = uint32_t(extRecords_.size());
             extRecords_.push_back(extRecord(m, [&](int t) { return pack(slotOf(t)); },
                                             [&](int t) { return resident(slotOf(t)); }));
         }

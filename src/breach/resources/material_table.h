@@ -44,7 +44,7 @@ public:
     // TEXTURE_ARRAY_COUNT, TEXTURE_BINDLESS for the fragment shader.
     std::vector<std::pair<std::string, std::string>> shaderDefines() const;
     const std::vector<gpu::MaterialRecord>& records() const { return records_; }
-    // The materials with extensions (MaterialRecord.flags.y indexes it); empty when none has any.
+    // The materials with extensions (MaterialRecord.flags.z indexes it); empty when none has any.
     const std::vector<gpu::MaterialExtRecord>& extRecords() const { return extRecords_; }
 
 private:
