@@ -104,6 +104,19 @@ const Hostile kHostile[] = {
     {"texcoord1_vec3.gltf", "meshes[0].primitives[0].attributes.TEXCOORD_1: must be VEC2 FLOAT or normalized "
                             "UNSIGNED_BYTE/SHORT, got FLOAT with 3 components"},
     {"occlusion_strength_out_of_range.gltf", "materials[0].occlusionTexture.strength: must be in 0..1"},
+    {"material_ior_below_one.gltf", "materials[0].extensions.KHR_materials_ior.ior: must be 0 or >= 1"},
+    {"material_ior_1e39.gltf", "materials[0].extensions.KHR_materials_ior.ior: must be a finite number"},
+    {"material_ior_not_object.gltf", "materials[0].extensions.KHR_materials_ior: expected an object"},
+    {"material_specular_factor_negative.gltf",
+     "materials[0].extensions.KHR_materials_specular.specularFactor: must be in 0..1"},
+    {"material_specular_color_negative.gltf",
+     "materials[0].extensions.KHR_materials_specular.specularColorFactor[1]: must be >= 0"},
+    {"material_clearcoat_factor_above_one.gltf",
+     "materials[0].extensions.KHR_materials_clearcoat.clearcoatFactor: must be in 0..1"},
+    {"material_clearcoat_texture_index.gltf",
+     "materials[0].extensions.KHR_materials_clearcoat.clearcoatTexture.index: texture 4 does not exist (1 textures)"},
+    {"material_clearcoat_normal_scale_1e39.gltf",
+     "materials[0].extensions.KHR_materials_clearcoat.clearcoatNormalTexture.scale: must be a finite number"},
     {"draco_truncated.gltf", BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": draco: Failed to decode point attributes.")},
     {"draco_attribute_id_missing.gltf",
      BREACH_DRACO_ERROR(BREACH_DRACO_PATH ": attribute POSITION: unique id 7 is not in the draco stream")},
@@ -153,7 +166,8 @@ const char* const kValidOrRepaired[] = {"missing_normals.gltf", "triangle.gltf",
                                         "uri_percent_encoded_ok.gltf", "no_scenes.gltf", "textured_triangle.glb",
                                         "pbr_textures.glb", "lights_punctual.gltf", // these two: test_gltf_materials.cpp
                                         "draco_triangle.gltf", "webp_texture.gltf",  // test_gltf_draco/_webp.cpp
-                                        "vertex_attributes.gltf"};                   // test_vertex_attributes.cpp
+                                        "vertex_attributes.gltf",                    // test_vertex_attributes.cpp
+                                        "material_extensions.glb"}; // test_gltf_material_extensions.cpp, test_package.cpp
 
 TEST(GltfCorpus, EveryFileIsTestedAndTheCountIsPrinted) {
     // The count the README and the notes quote comes from here, not from a hand count.

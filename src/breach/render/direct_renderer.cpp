@@ -16,6 +16,7 @@
 #include "breach/render/pass_clock.h"
 #include "breach/resources/gpu_scene.h"
 #include "breach/resources/light_table.h"
+#include "breach/resources/material_features.h"
 #include "breach/resources/material_table.h"
 #include "breach/resources/texture2d.h"
 #include "shared/constants.h"
@@ -94,18 +95,6 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     // (render/capabilities.h).
     why = validate(name(), options);
     if (!why.empty()) return false;
-    // Only what the scene has is compiled in: the light loop where it has point/spot lights, each texture kind
-    // where a drawn mesh with UVs has a material that uses it.
-    bool metalRough = false, normalMaps = false, emissiveMaps = false, occlusionMaps = false, uvTransforms = false;
-    for (const Object& o : scene.objects) {
-        const Mesh& mesh = scene.meshes[o.mesh];
-        const Material& m = scene.materials[o.material];
-        metalRough |= m.samples(TextureSlot::MetalRough, mesh);
-        normalMaps |= m.samples(TextureSlot::Normal, mesh);
-        emissiveMaps |= m.samples(TextureSlot::Emissive, mesh);
-        occlusionMaps |= m.samples(TextureSlot::Occlusion, mesh);
-        uvTransforms |= (mesh.hasUvs() || mesh.hasUvs1()) && m.hasUvTransform();
-    }
     const VertexLayout layout = VertexLayout::forScene(scene, VertexFormat::Float32); // which attributes exist
     uv1_ = layout.hasUv1;
     lights_.create(scene);
@@ -113,15 +102,14 @@ bool DirectRenderer::init(const World& world, const RenderOptions& options, std:
     if (options.shadows && sceneCastsShadows(scene)) // the casters' bounds' loops
         framePool_ = platform::TaskPool::forObjects(world.objectCount(), options.uploadThreads, lingerNs(options));
     if (!shadows_.create(world, options, info, framePool_.get(), why)) return false;
-    const std::vector<std::pair<std::string, std::string>> defines = {{"SCENE_LIGHTS", lights_.count() ? "1" : "0"},
-                                 {"SCENE_SHADOWS", shadows_.enabled() ? "1" : "0"},
-                                 {"MATERIAL_METAL_ROUGH_MAPS", metalRough ? "1" : "0"},
-                                 {"MATERIAL_NORMAL_MAPS", normalMaps ? "1" : "0"},
-                                 {"MATERIAL_EMISSIVE_MAPS", emissiveMaps ? "1" : "0"},
-                                 {"MATERIAL_OCCLUSION_MAPS", occlusionMaps ? "1" : "0"},
-                                 {"MATERIAL_UV_TRANSFORMS", uvTransforms ? "1" : "0"},
-                                 {"VERTEX_HAS_UV1", layout.hasUv1 ? "1" : "0"},
-                                 {"VERTEX_HAS_COLOR", layout.hasColor ? "1" : "0"}};
+    // Only what the scene has is compiled in: the light loop where it has point/spot lights, each kind of map and
+    // material extension where a drawn material uses it (materialShaderDefines, as the GPU-driven renderers), the
+    // attributes some mesh has.
+    std::vector<std::pair<std::string, std::string>> defines = {{"SCENE_LIGHTS", lights_.count() ? "1" : "0"},
+                                                                {"SCENE_SHADOWS", shadows_.enabled() ? "1" : "0"},
+                                                                {"VERTEX_HAS_UV1", layout.hasUv1 ? "1" : "0"},
+                                                                {"VERTEX_HAS_COLOR", layout.hasColor ? "1" : "0"}};
+    for (auto& d : materialShaderDefines(scene)) defines.push_back(d);
     program_ = gl::buildProgram({{GL_VERTEX_SHADER, "direct.vert"}, {GL_FRAGMENT_SHADER, "direct.frag"}}, defines, why);
     if (!program_) return false;
     if (shadows_.enabled()) {
@@ -280,9 +268,7 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     glUniformMatrix4fv(gpu::kLocModel, 1, GL_FALSE, glm::value_ptr(model));
     glUniformMatrix3fv(gpu::kLocNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrices_[i]));
     const Mesh& mesh = world.scene().meshes[o.mesh];
-    const MaterialMaps maps{mat.samples(TextureSlot::BaseColor, mesh), mat.samples(TextureSlot::MetalRough, mesh),
-                            mat.samples(TextureSlot::Normal, mesh), mat.samples(TextureSlot::Emissive, mesh),
-                            mat.samples(TextureSlot::Occlusion, mesh)};
+    const MaterialMaps maps = materialMaps(mat, mesh);
     glUniform4fv(gpu::kLocBaseColor, 1, glm::value_ptr(mat.baseColor));
     glUniform1f(gpu::kLocAlphaCutoff, mat.alphaCutoff);
     const uint32_t flags = materialFlags(mat, maps) | (gm.unlit ? gpu::kMaterialUnlit : 0u);
@@ -299,6 +285,7 @@ uint64_t DirectRenderer::drawObject(gl::StateScope& state, const World& world, c
     if (maps.normal) bindTexture(bound, 2, gpu::kNormalMapUnit, mat.normalTexture);
     if (maps.emissive) bindTexture(bound, 3, gpu::kEmissiveUnit, mat.emissiveTexture);
     if (maps.occlusion) bindTexture(bound, 4, gpu::kOcclusionUnit, mat.occlusionTexture);
+    if (flags & (gpu::kMaterialSpecular | gpu::kMaterialClearcoat)) setExtensions(mat, flags, mesh.hasUvs(), bound);
     bindVao(state, bound, gm);
     glDrawElements(gm.mode, gm.indexCount, GL_UNSIGNED_INT, nullptr);
     return 1;
@@ -308,6 +295,20 @@ void DirectRenderer::setUvTransforms(const Material& m) {
     glm::vec4 rows[2 * kTextureSlotCount];
     writeUvTransforms(m, rows);
     glUniform4fv(gpu::kLocUvTransform, GLsizei(2 * kTextureSlotCount), glm::value_ptr(rows[0]));
+}
+
+void DirectRenderer::setExtensions(const Material& m, uint32_t flags, bool hasUvs, BoundTextures& bound) const {
+    const MaterialExtMaps maps = materialExtMaps(m, hasUvs);
+    glUniform1ui(gpu::kLocMaterialExtFlags, materialExtFlags(maps));
+    // Each uniform exists only where a drawn material has its extension (materialShaderDefines).
+    if (flags & gpu::kMaterialSpecular) glUniform4fv(gpu::kLocSpecular, 1, glm::value_ptr(specularParams(m.ext)));
+    if (flags & gpu::kMaterialClearcoat) glUniform4fv(gpu::kLocClearcoat, 1, glm::value_ptr(clearcoatParams(m.ext)));
+    const MaterialExtensions& e = m.ext;
+    if (maps.specular) bindTexture(bound, 5, gpu::kSpecularUnit, e.specularTexture);
+    if (maps.specularColor) bindTexture(bound, 6, gpu::kSpecularColorUnit, e.specularColorTexture);
+    if (maps.clearcoat) bindTexture(bound, 7, gpu::kClearcoatUnit, e.clearcoatTexture);
+    if (maps.clearcoatRoughness) bindTexture(bound, 8, gpu::kClearcoatRoughnessUnit, e.clearcoatRoughnessTexture);
+    if (maps.clearcoatNormal) bindTexture(bound, 9, gpu::kClearcoatNormalUnit, e.clearcoatNormalTexture);
 }
 
 void DirectRenderer::bindTexture(BoundTextures& bound, int slot, int unit, int texture) const {

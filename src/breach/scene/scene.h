@@ -3,6 +3,7 @@
 #pragma once
 
 #include "breach/scene/bytes.h"
+#include "breach/scene/material_extensions.h"
 #include "breach/scene/uv_transform.h"
 #include "breach/scene/vertex_encoding.h"
 
@@ -122,6 +123,8 @@ struct Material {
     std::array<UvTransform, kTextureSlotCount> uvTransforms{};
     // Per texture slot, the texture coordinate set it samples (textureInfo.texCoord or the transform's): 0 or 1.
     std::array<uint8_t, kTextureSlotCount> texCoords{};
+    // KHR_materials_unlit, _ior, _specular, _clearcoat (their defaults: none of them).
+    MaterialExtensions ext;
     // A slot that samples a texture through a transform other than the identity.
     bool hasUvTransform() const;
     // The texture of a slot (-1 = none).
