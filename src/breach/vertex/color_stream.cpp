@@ -1,5 +1,6 @@
 // COLOR_0 streams of the mesh pool: the per-mesh format choice, the words, their decode.
 #include "breach/vertex/color_stream.h"
+#include "breach/vertex/float_bits.h"
 
 #include "shared/constants.h"
 
@@ -14,18 +15,6 @@ static_assert(uint32_t(breach::ColorFormat::Float4) == breach::gpu::kColorFloat4
 namespace breach {
 
 namespace {
-
-uint32_t colorBits(float f) {
-    uint32_t u;
-    std::memcpy(&u, &f, 4);
-    return u;
-}
-
-float bitsColor(uint32_t u) {
-    float f;
-    std::memcpy(&f, &u, 4);
-    return f;
-}
 
 // The nearest code of a component in [0, 1] (NaN and out-of-range values clamp; the chooser never sends them).
 uint32_t unormCode(float c, float scale) {
@@ -69,7 +58,7 @@ void appendColors(const Mesh& mesh, ColorFormat format, std::vector<uint32_t>& o
             out.push_back(unormCode(c.b, 65535.0f) | unormCode(c.a, 65535.0f) << 16);
             break;
         default:
-            for (int k = 0; k < 4; ++k) out.push_back(colorBits(c[k]));
+            for (int k = 0; k < 4; ++k) out.push_back(floatBits(c[k]));
             break;
         }
     }
@@ -83,7 +72,7 @@ glm::vec4 decodeColor(ColorFormat format, const uint32_t* w) {
     case ColorFormat::Unorm16:
         return {unormValue(w[0] & 0xFFFFu, 65535.0f), unormValue(w[0] >> 16, 65535.0f),
                 unormValue(w[1] & 0xFFFFu, 65535.0f), unormValue(w[1] >> 16, 65535.0f)};
-    case ColorFormat::Float4: return {bitsColor(w[0]), bitsColor(w[1]), bitsColor(w[2]), bitsColor(w[3])};
+    case ColorFormat::Float4: return {bitsFloat(w[0]), bitsFloat(w[1]), bitsFloat(w[2]), bitsFloat(w[3])};
     default: return glm::vec4(1.0f);
     }
 }
@@ -103,7 +92,7 @@ std::string checkColorWords(const Mesh& mesh, ColorFormat format, const Bytes& w
         for (int k = 0; k < 4; ++k) {
             const float c = mesh.colors[i][k];
             const bool ok = format == ColorFormat::Unorm16 ? std::fabs(double(d[k]) - double(c)) <= 0.5 / 65535.0 + 1e-7
-                                                           : colorBits(d[k]) == colorBits(c);
+                                                           : floatBits(d[k]) == floatBits(c);
             if (!ok) return "color words: vertex " + std::to_string(i) + "'s colour is not the mesh's";
         }
     }

@@ -1,6 +1,7 @@
 // Vertex packing for the mesh pool: octahedral normals, per-mesh UV streams, and the word layouts
 // vertex_fetch.glsl reads.
 #include "breach/vertex/vertex_format.h"
+#include "breach/vertex/float_bits.h"
 
 #include "breach/vertex/color_stream.h"
 
@@ -18,18 +19,6 @@ static_assert(uint32_t(breach::UvFormat::Float2) == breach::gpu::kUvFloat2, "UvF
 namespace breach {
 
 namespace {
-
-uint32_t floatBits(float f) {
-    uint32_t u;
-    std::memcpy(&u, &f, 4);
-    return u;
-}
-
-float bitsFloat(uint32_t u) {
-    float f;
-    std::memcpy(&f, &u, 4);
-    return f;
-}
 
 uint16_t floatToHalf(float f) {
     const uint32_t x = floatBits(f);
