@@ -1149,6 +1149,8 @@ TEST(Package, RoundTripsPointsAndLinesAndConditionsAroundThem) {
         s.objects.push_back(o);
     }
     expectRoundTrip(s, "points-and-lines");
+    if (!geometryConditioningAvailable())
+        GTEST_SKIP() << "round trip checked; no meshoptimizer in this build, so no conditioning to try";
     Scene conditioned = s;
     conditionGeometry(conditioned);
     LodOptions lods;
