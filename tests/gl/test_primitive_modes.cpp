@@ -102,132 +102,146 @@ uint32_t baseColorOf(glm::vec4 color, const char* renderer) {
     return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
 }
 
-class PrimitiveModes : public GlTest, public ::testing::WithParamInterface<const char*> {};
-class PrimitiveModeFiles : public GlTest, public ::testing::WithParamInterface<int> {};
+// One test per property, every renderer (and every file) in a loop: one process each under CTest, not 80.
+class PrimitiveModes : public GlTest {};
 
-TEST_P(PrimitiveModes, EachPointIsOnePixelInItsUnlitColour) {
-    const glm::vec4 color(0.8f, 0.3f, 0.1f, 1.0f);
-    const RenderResult r = render(scene({pointGrid(8, 6)}, color), request(GetParam()));
-    const std::map<uint32_t, uint64_t> seen = colours(r.image);
-    ASSERT_EQ(seen.size(), 1u) << "points drawn in more than one colour (lit, or blended with the background)";
-    EXPECT_EQ(seen.begin()->first, baseColorOf(color, GetParam())) << "not the material's unlit base colour";
-    EXPECT_EQ(seen.begin()->second, 48u) << "48 points, one pixel each";
-    EXPECT_EQ(r.counters.visible, 1u);
-    EXPECT_EQ(r.counters.triangles, 0u) << "points are not triangles";
+TEST_F(PrimitiveModes, EachPointIsOnePixelInItsUnlitColour) {
+    for (const char* renderer : kRenderers) {
+        SCOPED_TRACE(renderer);
+        const glm::vec4 color(0.8f, 0.3f, 0.1f, 1.0f);
+        const RenderResult r = render(scene({pointGrid(8, 6)}, color), request(renderer));
+        const std::map<uint32_t, uint64_t> seen = colours(r.image);
+        ASSERT_EQ(seen.size(), 1u) << "points drawn in more than one colour (lit, or blended with the background)";
+        EXPECT_EQ(seen.begin()->first, baseColorOf(color, renderer)) << "not the material's unlit base colour";
+        EXPECT_EQ(seen.begin()->second, 48u) << "48 points, one pixel each";
+        EXPECT_EQ(r.counters.visible, 1u);
+        EXPECT_EQ(r.counters.triangles, 0u) << "points are not triangles";
+    }
 }
 
-TEST_P(PrimitiveModes, LinesCoverTheirPixelLength) {
-    // A horizontal segment from pixel centre x = 40.5 to 280.5 on row 120.5 (diamond-exit rule: 240 pixels), a
-    // vertical one from row 20.5 to 220.5 at column 300.5 (200 pixels), and an unlit colour throughout.
-    Mesh lines;
-    lines.name = "lines";
-    lines.topology = Topology::Lines;
-    const auto at = [](float px, float py) { return glm::vec3((px - 160.0f) / 160.0f, (py - 120.0f) / 160.0f, 0.0f); };
-    lines.positions = {at(40.5f, 120.5f), at(280.5f, 120.5f), at(300.5f, 20.5f), at(300.5f, 220.5f)};
-    lines.indices = {0, 1, 2, 3};
-    const RenderResult r = render(scene({lines}), request(GetParam()));
-    const std::map<uint32_t, uint64_t> seen = colours(r.image);
-    ASSERT_EQ(seen.size(), 1u);
-    EXPECT_EQ(seen.begin()->second, 440u);
-    EXPECT_EQ(r.counters.triangles, 0u);
+TEST_F(PrimitiveModes, LinesCoverTheirPixelLength) {
+    for (const char* renderer : kRenderers) {
+        SCOPED_TRACE(renderer);
+        // A horizontal segment from pixel centre x = 40.5 to 280.5 on row 120.5 (diamond-exit rule: 240 pixels), a
+        // vertical one from row 20.5 to 220.5 at column 300.5 (200 pixels), and an unlit colour throughout.
+        Mesh lines;
+        lines.name = "lines";
+        lines.topology = Topology::Lines;
+        const auto at = [](float px, float py) { return glm::vec3((px - 160.0f) / 160.0f, (py - 120.0f) / 160.0f, 0.0f); };
+        lines.positions = {at(40.5f, 120.5f), at(280.5f, 120.5f), at(300.5f, 20.5f), at(300.5f, 220.5f)};
+        lines.indices = {0, 1, 2, 3};
+        const RenderResult r = render(scene({lines}), request(renderer));
+        const std::map<uint32_t, uint64_t> seen = colours(r.image);
+        ASSERT_EQ(seen.size(), 1u);
+        EXPECT_EQ(seen.begin()->second, 440u);
+        EXPECT_EQ(r.counters.triangles, 0u);
+    }
 }
 
-TEST_P(PrimitiveModes, CountedAsObjectsNotTriangles) {
-    Mesh quad;
-    quad.name = "quad";
-    quad.positions = {{-0.2f, -0.2f, 0.0f}, {0.2f, -0.2f, 0.0f}, {0.2f, 0.2f, 0.0f}, {-0.2f, 0.2f, 0.0f}};
-    quad.normals.assign(4, glm::vec3(0, 0, 1));
-    quad.indices = {0, 1, 2, 0, 2, 3};
-    Mesh lines = quad;
-    lines.name = "outline";
-    lines.topology = Topology::Lines;
-    lines.normals.clear();
-    lines.indices = {0, 1, 1, 2, 2, 3, 3, 0};
-    Scene s = scene({quad, lines, pointGrid(2, 2)});
-    s.objects[1].world = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5, 0.0, 0.0));
-    const RenderResult r = render(s, request(GetParam()));
-    EXPECT_EQ(r.counters.visible, 3u);
-    EXPECT_EQ(r.counters.triangles, 2u);
-    // Moved out of the frustum, the lines are culled like any object.
-    s.objects[1].world = glm::translate(glm::dmat4(1.0), glm::dvec3(40.0, 0.0, 0.0));
-    EXPECT_EQ(render(s, request(GetParam())).counters.visible, 2u);
+TEST_F(PrimitiveModes, CountedAsObjectsNotTriangles) {
+    for (const char* renderer : kRenderers) {
+        SCOPED_TRACE(renderer);
+        Mesh quad;
+        quad.name = "quad";
+        quad.positions = {{-0.2f, -0.2f, 0.0f}, {0.2f, -0.2f, 0.0f}, {0.2f, 0.2f, 0.0f}, {-0.2f, 0.2f, 0.0f}};
+        quad.normals.assign(4, glm::vec3(0, 0, 1));
+        quad.indices = {0, 1, 2, 0, 2, 3};
+        Mesh lines = quad;
+        lines.name = "outline";
+        lines.topology = Topology::Lines;
+        lines.normals.clear();
+        lines.indices = {0, 1, 1, 2, 2, 3, 3, 0};
+        Scene s = scene({quad, lines, pointGrid(2, 2)});
+        s.objects[1].world = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5, 0.0, 0.0));
+        const RenderResult r = render(s, request(renderer));
+        EXPECT_EQ(r.counters.visible, 3u);
+        EXPECT_EQ(r.counters.triangles, 2u);
+        // Moved out of the frustum, the lines are culled like any object.
+        s.objects[1].world = glm::translate(glm::dmat4(1.0), glm::dvec3(40.0, 0.0, 0.0));
+        EXPECT_EQ(render(s, request(renderer)).counters.visible, 2u);
+    }
 }
 
-TEST_P(PrimitiveModes, CullingDrawsWhatNoCullingDraws) {
-    // Lines and points spread around and behind the camera, a wall in front of some of them: frustum and
-    // occlusion culling (indirect only) keep every pixel of the unculled frame.
-    Mesh wall;
-    wall.name = "wall";
-    wall.positions = {{-0.3f, -1.0f, 0.5f}, {0.3f, -1.0f, 0.5f}, {0.3f, 1.0f, 0.5f}, {-0.3f, 1.0f, 0.5f}};
-    wall.normals.assign(4, glm::vec3(0, 0, 1));
-    wall.indices = {0, 1, 2, 0, 2, 3};
-    Scene s = scene({wall});
-    for (int k = 0; k < 24; ++k) {
-        Mesh m = k % 2 ? pointGrid(3, 3) : Mesh{};
-        if (k % 2 == 0) {
-            m.name = "segment";
-            m.topology = Topology::Lines;
-            m.positions = {{-0.3f, -0.2f, 0.0f}, {0.3f, 0.25f, 0.0f}};
-            m.indices = {0, 1};
+TEST_F(PrimitiveModes, CullingDrawsWhatNoCullingDraws) {
+    for (const char* renderer : kRenderers) {
+        SCOPED_TRACE(renderer);
+        // Lines and points spread around and behind the camera, a wall in front of some of them: frustum and
+        // occlusion culling (indirect only) keep every pixel of the unculled frame.
+        Mesh wall;
+        wall.name = "wall";
+        wall.positions = {{-0.3f, -1.0f, 0.5f}, {0.3f, -1.0f, 0.5f}, {0.3f, 1.0f, 0.5f}, {-0.3f, 1.0f, 0.5f}};
+        wall.normals.assign(4, glm::vec3(0, 0, 1));
+        wall.indices = {0, 1, 2, 0, 2, 3};
+        Scene s = scene({wall});
+        for (int k = 0; k < 24; ++k) {
+            Mesh m = k % 2 ? pointGrid(3, 3) : Mesh{};
+            if (k % 2 == 0) {
+                m.name = "segment";
+                m.topology = Topology::Lines;
+                m.positions = {{-0.3f, -0.2f, 0.0f}, {0.3f, 0.25f, 0.0f}};
+                m.indices = {0, 1};
+            }
+            place(s, std::move(m), 0, glm::dvec3(0.7 * std::cos(k * 0.9), 0.5 * std::sin(k * 1.3), k % 3 ? -0.2 * k : 3.0));
         }
-        place(s, std::move(m), 0, glm::dvec3(0.7 * std::cos(k * 0.9), 0.5 * std::sin(k * 1.3), k % 3 ? -0.2 * k : 3.0));
-    }
-    const RenderResult none = render(s, request(GetParam(), CullMode::None));
-    EXPECT_GT(colours(none.image).size(), 1u);
-    const RenderResult frustum = render(s, request(GetParam(), CullMode::Frustum));
-    expectWithin(diffImages(none.image, frustum.image), PixelBound{0, 0}, "frustum culling vs none");
-    EXPECT_LT(frustum.counters.visible, none.counters.visible) << "the ones behind the camera are culled";
-    if (std::string(GetParam()) == "indirect") {
-        RenderRequest occ = request(GetParam(), CullMode::Occlusion);
-        occ.frames = 3; // the history settles
-        expectWithin(diffImages(none.image, render(s, occ).image), PixelBound{0, 0}, "occlusion culling vs none");
+        const RenderResult none = render(s, request(renderer, CullMode::None));
+        EXPECT_GT(colours(none.image).size(), 1u);
+        const RenderResult frustum = render(s, request(renderer, CullMode::Frustum));
+        expectWithin(diffImages(none.image, frustum.image), PixelBound{0, 0}, "frustum culling vs none");
+        EXPECT_LT(frustum.counters.visible, none.counters.visible) << "the ones behind the camera are culled";
+        if (std::string(renderer) == "indirect") {
+            RenderRequest occ = request(renderer, CullMode::Occlusion);
+            occ.frames = 3; // the history settles
+            expectWithin(diffImages(none.image, render(s, occ).image), PixelBound{0, 0}, "occlusion culling vs none");
+        }
     }
 }
 
-TEST_P(PrimitiveModes, DrawsWhatTheDirectRendererDraws) {
-    Mesh quad;
-    quad.name = "quad";
-    quad.positions = {{-0.9f, -0.6f, -0.3f}, {0.9f, -0.6f, -0.3f}, {0.9f, 0.6f, -0.3f}, {-0.9f, 0.6f, -0.3f}};
-    quad.normals.assign(4, glm::vec3(0, 0, 1));
-    quad.indices = {0, 1, 2, 0, 2, 3};
-    Mesh lit; // lines with normals are lit
-    lit.name = "lit lines";
-    lit.topology = Topology::Lines;
-    for (int k = 0; k < 16; ++k) {
-        const float a = float(k) * 0.39f;
-        lit.positions.push_back({0.6f * std::cos(a), 0.5f * std::sin(a), 0.1f});
-        lit.normals.push_back(glm::normalize(glm::vec3(std::cos(a), std::sin(a), 1.0f)));
+TEST_F(PrimitiveModes, DrawsWhatTheDirectRendererDraws) {
+    for (const char* renderer : kRenderers) {
+        SCOPED_TRACE(renderer);
+        Mesh quad;
+        quad.name = "quad";
+        quad.positions = {{-0.9f, -0.6f, -0.3f}, {0.9f, -0.6f, -0.3f}, {0.9f, 0.6f, -0.3f}, {-0.9f, 0.6f, -0.3f}};
+        quad.normals.assign(4, glm::vec3(0, 0, 1));
+        quad.indices = {0, 1, 2, 0, 2, 3};
+        Mesh lit; // lines with normals are lit
+        lit.name = "lit lines";
+        lit.topology = Topology::Lines;
+        for (int k = 0; k < 16; ++k) {
+            const float a = float(k) * 0.39f;
+            lit.positions.push_back({0.6f * std::cos(a), 0.5f * std::sin(a), 0.1f});
+            lit.normals.push_back(glm::normalize(glm::vec3(std::cos(a), std::sin(a), 1.0f)));
+        }
+        for (uint32_t k = 0; k + 1 < 16; ++k) lit.indices.insert(lit.indices.end(), {k, k + 1});
+        Scene s = scene({quad, lit, pointGrid(8, 6)});
+        s.materials.push_back(flat(glm::vec4(0.2f, 0.7f, 0.3f, 1.0f)));
+        s.objects[0].material = 1;
+        const RenderResult direct = render(s, request("direct"));
+        const RenderResult other = render(s, request(renderer));
+        expectWithin(diffImages(direct.image, other.image), PixelBound{2, 0}, std::string(renderer) + " vs direct");
+        // The lit lines are shaded: more than the one colour of the unlit points beside the quad's.
+        EXPECT_GT(colours(direct.image).size(), 3u);
     }
-    for (uint32_t k = 0; k + 1 < 16; ++k) lit.indices.insert(lit.indices.end(), {k, k + 1});
-    Scene s = scene({quad, lit, pointGrid(8, 6)});
-    s.materials.push_back(flat(glm::vec4(0.2f, 0.7f, 0.3f, 1.0f)));
-    s.objects[0].material = 1;
-    const RenderResult direct = render(s, request("direct"));
-    const RenderResult other = render(s, request(GetParam()));
-    expectWithin(diffImages(direct.image, other.image), PixelBound{2, 0}, std::string(GetParam()) + " vs direct");
-    // The lit lines are shaded: more than the one colour of the unlit points beside the quad's.
-    EXPECT_GT(colours(direct.image).size(), 3u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Renderers, PrimitiveModes, ::testing::ValuesIn(kRenderers), rendererParamName);
-
-TEST_P(PrimitiveModeFiles, LoadAndDrawAlikeInBothRenderers) {
-    char name[96];
-    std::snprintf(name, sizeof name, "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_%02d.gltf", GetParam());
-    const std::string path = assimpModel(name);
-    if (path.empty()) GTEST_SKIP() << name << " is absent (apt-get install assimp-testmodels)";
-    const Scene s = loadOrFail(path);
-    RenderRequest r;
-    r.renderer = "direct";
-    r.width = 160;
-    r.height = 120;
-    const RenderResult direct = render(s, r);
-    r.renderer = "indirect";
-    const RenderResult indirect = render(s, r);
-    EXPECT_GT(contentPixels(direct.image), 20u) << "nothing drawn";
-    expectWithin(diffImages(direct.image, indirect.image), PixelBound{2, 0}, "indirect vs direct");
+TEST_F(PrimitiveModes, AssetGeneratorFilesDrawAlikeInBothRenderers) {
+    for (int k = 0; k <= 15; ++k) {
+        char name[96];
+        std::snprintf(name, sizeof name, "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_%02d.gltf", k);
+        const std::string path = assimpModel(name);
+        if (path.empty()) GTEST_SKIP() << name << " is absent (apt-get install assimp-testmodels)";
+        SCOPED_TRACE(name);
+        const Scene s = loadOrFail(path);
+        RenderRequest r;
+        r.renderer = "direct";
+        r.width = 160;
+        r.height = 120;
+        const RenderResult direct = render(s, r);
+        r.renderer = "indirect";
+        const RenderResult indirect = render(s, r);
+        EXPECT_GT(contentPixels(direct.image), 20u) << "nothing drawn";
+        expectWithin(diffImages(direct.image, indirect.image), PixelBound{2, 0}, "indirect vs direct");
+    }
 }
-
-INSTANTIATE_TEST_SUITE_P(AssetGenerator, PrimitiveModeFiles, ::testing::Range(0, 16));
 
 } // namespace primitive_modes
